@@ -1,0 +1,102 @@
+cmake_minimum_required(VERSION 3.25)
+project(posec VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Pose compiler and BVH/glTF converter")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(POSEC_BUILD_TESTS "Build the test suite" ON)
+option(POSEC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+include(GNUInstallDirs)
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(FastFloat REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports impossible overlaps in inlined std::string concatenation (GCC bug 105329).
+  add_compile_options(-Wno-restrict)
+endif()
+if(POSEC_WARNINGS_AS_ERRORS)
+  add_compile_options(-Werror)
+endif()
+
+configure_file(src/core/version.hpp.in ${PROJECT_BINARY_DIR}/generated/posec/version.hpp @ONLY)
+
+add_library(posec
+  src/core/skeleton.cpp
+  src/core/joint_builder.cpp
+  src/core/fk.cpp
+  src/core/limits.cpp
+  src/core/describe.cpp
+  src/core/suggest.cpp
+  src/io/diagnostics.cpp
+  src/io/text_input.cpp
+  src/io/json_document.cpp
+  src/io/skeleton_json_reader.cpp
+  src/io/pose_json_reader.cpp
+  src/io/pose_csv_reader.cpp
+  src/io/pose_reader.cpp
+  src/io/number_format.cpp
+  src/io/output_file.cpp
+  src/io/world_csv_writer.cpp
+  src/core/compile.cpp
+  src/core/validate.cpp
+)
+add_library(posec::posec ALIAS posec)
+target_include_directories(posec
+  PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(posec
+  PUBLIC glm::glm
+  PRIVATE nlohmann_json::nlohmann_json FastFloat::fast_float Threads::Threads)
+set_target_properties(posec PROPERTIES EXPORT_NAME posec POSITION_INDEPENDENT_CODE ON)
+
+add_executable(posec_cli
+  src/cli/main.cpp
+  src/cli/common_options.cpp
+  src/cli/compile_command.cpp
+  src/cli/info_command.cpp
+  src/cli/validate_command.cpp
+)
+target_link_libraries(posec_cli PRIVATE posec CLI11::CLI11)
+target_include_directories(posec_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
+set_target_properties(posec_cli PROPERTIES OUTPUT_NAME posec)
+
+install(TARGETS posec EXPORT posecTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS posec_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/posec DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/generated/posec/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/posec)
+install(DIRECTORY schemas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/posec/schemas)
+install(EXPORT posecTargets NAMESPACE posec::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/posec)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/posecConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/posecConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/posec)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/posecConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/posecConfig.cmake ${PROJECT_BINARY_DIR}/posecConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/posec)
+
+if(POSEC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,33 @@
+// A clip: Φ for every frame, frames in one contiguous row-major array (frames × DoFs).
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace posec {
+
+struct Clip {
+  std::string name;
+  double fps = 30.0;
+  std::size_t dof_count = 0;
+  std::size_t frames = 0;
+  std::vector<double> values;  // frames × dof_count, internal units
+
+  [[nodiscard]] std::size_t frame_count() const { return frames; }
+  // Appends one frame and returns it.
+  std::span<double> append_frame(std::span<const double> initial) {
+    values.insert(values.end(), initial.begin(), initial.end());
+    ++frames;
+    return {values.data() + (frames - 1) * dof_count, dof_count};
+  }
+  [[nodiscard]] std::span<const double> frame(std::size_t index) const {
+    return {values.data() + index * dof_count, dof_count};
+  }
+  [[nodiscard]] std::span<double> frame(std::size_t index) {
+    return {values.data() + index * dof_count, dof_count};
+  }
+};
+
+}  // namespace posec

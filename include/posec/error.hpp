@@ -1,0 +1,50 @@
+// Errors posec reports about its inputs: where (file, line/column or JSON pointer) and what.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace posec {
+
+// One problem in one input. A text position (line, column, 1-based) or a JSON pointer says where;
+// neither is set for problems of a whole file (e.g. it cannot be opened).
+struct Diagnostic {
+  std::string file;
+  std::size_t line = 0;
+  std::size_t column = 0;
+  std::string pointer;
+  bool has_pointer = false;
+  std::string message;
+
+  // "FILE:LINE:COL: message", "FILE: /pointer: message" or "FILE: message".
+  [[nodiscard]] std::string to_string() const;
+};
+
+[[nodiscard]] Diagnostic at_position(std::string file, std::size_t line, std::size_t column,
+                                     std::string message);
+[[nodiscard]] Diagnostic at_pointer(std::string file, std::string pointer, std::string message);
+[[nodiscard]] Diagnostic in_file(std::string file, std::string message);
+
+// Thrown by readers and writers for bad input; carries every problem found (at least one).
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(Diagnostic diagnostic);
+  explicit InputError(std::vector<Diagnostic> diagnostics);
+  [[nodiscard]] const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+// Receives warnings (one line each, without the "posec: warning: " prefix).
+using WarningSink = void (*)(void* context, const std::string& message);
+struct Warnings {
+  WarningSink sink = nullptr;
+  void* context = nullptr;
+  void operator()(const std::string& message) const {
+    if (sink != nullptr) sink(context, message);
+  }
+};
+
+}  // namespace posec

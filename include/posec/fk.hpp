@@ -1,0 +1,37 @@
+// Forward kinematics: local matrices from Φ, and world matrices W_joint = W_parent · L_joint over
+// whole clips.
+#pragma once
+
+#include <cstddef>
+#include <span>
+
+#include "posec/clip.hpp"
+#include "posec/skeleton.hpp"
+
+namespace posec {
+
+// An affine transform as the top three rows of a 4×4 matrix, row-major: m[r * 4 + c] is row r,
+// column c; the fourth row is implicitly [0, 0, 0, 1].
+struct Affine {
+  double m[12] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
+
+  [[nodiscard]] double operator()(int row, int column) const { return m[row * 4 + column]; }
+  double& operator()(int row, int column) { return m[row * 4 + column]; }
+};
+
+[[nodiscard]] Affine operator*(const Affine& a, const Affine& b);
+
+// The local matrix L = T(offset) · C1 · … · Cn of one joint for pose phi (all of Φ).
+[[nodiscard]] Affine local_matrix(const Skeleton& skeleton, std::size_t joint,
+                                  std::span<const double> phi);
+
+// World matrices of every joint for one pose; world.size() must be the joint count.
+void evaluate_pose(const Skeleton& skeleton, std::span<const double> phi, std::span<Affine> world);
+
+// World matrices for frames [first_frame, first_frame + frame_count) of a clip, into world
+// (frame_count × joints, frame-major). Frames are split over up to `threads` threads (0: one per
+// core); the result does not depend on the thread count.
+void evaluate_clip(const Skeleton& skeleton, const Clip& clip, std::size_t first_frame,
+                   std::size_t frame_count, std::span<Affine> world, unsigned threads = 0);
+
+}  // namespace posec

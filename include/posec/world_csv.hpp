@@ -1,0 +1,37 @@
+// World-matrix CSV output: one row per frame and joint; see docs/formats.md.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+
+#include "posec/fk.hpp"
+#include "posec/output_file.hpp"
+#include "posec/skeleton.hpp"
+
+namespace posec {
+
+enum class CsvLayout { Matrices, Positions };
+
+struct WorldCsvOptions {
+  CsvLayout layout = CsvLayout::Matrices;
+  int precision = 0;  // significant digits; 0: shortest round-trip
+};
+
+// Streams frames of world matrices as CSV to an output; frames arrive in chunks, in order.
+class WorldCsvWriter {
+ public:
+  WorldCsvWriter(OutputFile& out, const Skeleton& skeleton, double fps, WorldCsvOptions options);
+  // world holds frame_count × joints matrices for frames first_frame, first_frame + 1, …
+  void write_frames(std::size_t first_frame, std::size_t frame_count,
+                    std::span<const Affine> world);
+
+ private:
+  OutputFile& out_;
+  const Skeleton& skeleton_;
+  double fps_;
+  WorldCsvOptions options_;
+  std::vector<std::string> quoted_names_;
+};
+
+}  // namespace posec

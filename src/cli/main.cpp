@@ -1,0 +1,65 @@
+// posec's entry point: the command table, and exit statuses that mean something.
+#include <cstdio>
+#include <exception>
+
+#include "cli/commands.hpp"
+#include "posec/version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace posec::cli;
+  CLI::App app{"posec: a pose compiler. Reads skeletons and poses, evaluates forward kinematics, "
+               "writes world matrices.",
+               "posec"};
+  app.set_version_flag("--version", std::string("posec ") + posec::kVersion);
+  app.require_subcommand(1);
+  app.fallthrough();
+  GlobalOptions global;
+  app.add_flag("-q,--quiet", global.quiet, "Print no warnings (errors are still printed)");
+  app.footer(R"(Examples:
+  posec compile samples/arm/arm.skeleton.json samples/arm/wave.pose.csv -o arm.csv
+  posec compile arm.skeleton.json wave.pose.json -o - --to csv --csv positions
+  posec info samples/humanoid/humanoid.skeleton.json
+  posec validate samples/*/*.skeleton.json
+
+Exit status: 0 success, 2 error (bad input, bad options, failed write).
+Run `posec COMMAND --help` for a command's options. File formats: docs/formats.md.)");
+
+  Runner run;
+  add_compile_command(app, global, run);
+  add_info_command(app, global, run);
+  add_validate_command(app, global, run);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return kExitOk;
+  } catch (const CLI::CallForAllHelp&) {
+    std::fputs(app.help("", CLI::AppFormatMode::All).c_str(), stdout);
+    return kExitOk;
+  } catch (const CLI::CallForVersion&) {
+    std::printf("posec %s\n", posec::kVersion);
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    // Subcommand help is handled by CLI11 through the same exceptions, with the subcommand's text.
+    if (e.get_exit_code() == 0) {
+      app.exit(e);
+      return kExitOk;
+    }
+    print_error(e.what());
+    std::fputs("Run `posec --help` for usage.\n", stderr);
+    return kExitError;
+  }
+  try {
+    return run ? run() : kExitError;
+  } catch (const posec::InputError& e) {
+    print_error(e);
+    return kExitError;
+  } catch (const std::bad_alloc&) {
+    print_error("out of memory");
+    return kExitError;
+  } catch (const std::exception& e) {
+    print_error(e.what());
+    return kExitError;
+  }
+}

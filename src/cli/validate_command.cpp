@@ -1,0 +1,45 @@
+// `posec validate FILE…`: every error of every file, exit 0 only when all are valid.
+#include <cstdio>
+
+#include "cli/commands.hpp"
+#include "posec/validate.hpp"
+
+namespace posec::cli {
+
+void add_validate_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
+  CLI::App* cmd = app.add_subcommand(
+      "validate", "Check skeleton and pose files; print every error found");
+  struct State {
+    std::vector<std::string> files;
+    std::string skeleton;
+  };
+  auto state = std::make_shared<State>();
+  cmd->add_option("files", state->files, "Skeleton (posec JSON) and pose (JSON, CSV) files")
+      ->required();
+  cmd->add_option("-s,--skeleton", state->skeleton,
+                  "Skeleton to check pose files against (without it, only their structure is checked)");
+  cmd->footer(R"(Examples:
+  posec validate samples/arm/arm.skeleton.json
+  posec validate --skeleton arm.skeleton.json wave.pose.json wave.pose.csv
+
+Exit status: 0 every file is valid, 2 otherwise.)");
+  cmd->callback([state, &global, &run] {
+    run = [state, &global] {
+      ValidateOptions options;
+      options.files = state->files;
+      options.skeleton_path = state->skeleton;
+      options.warnings = stderr_warnings(global);
+      const ValidateReport report = validate_files(options);
+      for (const Diagnostic& d : report.diagnostics) {
+        std::fprintf(stderr, "posec: error: %s\n", d.to_string().c_str());
+      }
+      if (!global.quiet) {
+        std::fprintf(stderr, "posec: %zu of %zu file%s valid\n", report.valid_files,
+                     options.files.size(), options.files.size() == 1 ? "" : "s");
+      }
+      return report.diagnostics.empty() ? kExitOk : kExitError;
+    };
+  });
+}
+
+}  // namespace posec::cli

@@ -1,0 +1,242 @@
+// JSON parsing with positions, pointers and collected problems.
+#include "io/json_document.hpp"
+
+#include <cmath>
+#include <set>
+
+#include "core/suggest.hpp"
+
+namespace posec::json {
+
+namespace {
+
+std::pair<std::size_t, std::size_t> line_column(std::string_view text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  std::size_t line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
+  }
+  return {line, offset - line_start + 1};
+}
+
+// nlohmann's message without its "[json.exception…] parse error at line…:" prefix.
+std::string plain_message(const std::string& what) {
+  const auto syntax = what.find("syntax error");
+  if (syntax != std::string::npos) return what.substr(syntax);
+  const auto bracket = what.find("] ");
+  return bracket == std::string::npos ? what : what.substr(bracket + 2);
+}
+
+// Tracks where the parser is, to name duplicate keys by pointer.
+class DuplicateKeyCheck {
+ public:
+  explicit DuplicateKeyCheck(std::vector<std::string>& duplicates) : duplicates_(duplicates) {}
+
+  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+      case Json::parse_event_t::array_start:
+        frames_.push_back({event == Json::parse_event_t::object_start, {}, 0, {},
+                           frames_.empty() ? std::string() : here()});
+        break;
+      case Json::parse_event_t::key: {
+        Frame& top = frames_.back();
+        top.key = parsed.get<std::string>();
+        if (!top.keys.insert(top.key).second) duplicates_.push_back(here());
+        break;
+      }
+      case Json::parse_event_t::value:
+        if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+        break;
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        frames_.pop_back();
+        if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool object;
+    std::set<std::string> keys;
+    std::size_t index;
+    std::string key;
+    std::string pointer;  // of this container
+  };
+  // Pointer of the value being read in the innermost container.
+  [[nodiscard]] std::string here() const {
+    const Frame& top = frames_.back();
+    return top.object ? child(top.pointer, top.key) : child(top.pointer, top.index);
+  }
+
+  std::vector<Frame> frames_;
+  std::vector<std::string>& duplicates_;
+};
+
+}  // namespace
+
+Json parse_document(std::string_view text, const std::string& source) {
+  std::vector<std::string> duplicates;
+  Json document;
+  try {
+    document = Json::parse(text.begin(), text.end(), DuplicateKeyCheck(duplicates));
+  } catch (const Json::parse_error& e) {
+    const auto [line, column] = line_column(text, e.byte == 0 ? 0 : e.byte - 1);
+    throw InputError(at_position(source, line, column, plain_message(e.what())));
+  } catch (const Json::exception& e) {
+    // Number overflow (1e400) and the like: nlohmann names the token, so locate it.
+    std::string message = plain_message(e.what());
+    const auto quote = message.find('\'');
+    if (quote != std::string::npos) {
+      const auto end = message.find('\'', quote + 1);
+      const std::string token = message.substr(quote + 1, end - quote - 1);
+      const auto at = token.empty() ? std::string_view::npos : text.find(token);
+      if (at != std::string_view::npos) {
+        const auto [line, column] = line_column(text, at);
+        throw InputError(at_position(source, line, column,
+                                     "number " + token + " is out of range of a double"));
+      }
+    }
+    throw InputError(in_file(source, message));
+  }
+  if (!duplicates.empty()) {
+    std::vector<Diagnostic> diagnostics;
+    for (const std::string& pointer : duplicates) {
+      diagnostics.push_back(at_pointer(source, pointer, "duplicate key"));
+    }
+    throw InputError(std::move(diagnostics));
+  }
+  return document;
+}
+
+std::string child(const std::string& pointer, std::string_view key) {
+  std::string out = pointer + "/";
+  for (char c : key) {
+    if (c == '~') {
+      out += "~0";
+    } else if (c == '/') {
+      out += "~1";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string child(const std::string& pointer, std::size_t index) {
+  return pointer + "/" + std::to_string(index);
+}
+
+std::string type_name(const Json& value) {
+  switch (value.type()) {
+    case Json::value_t::null: return "null";
+    case Json::value_t::boolean: return "a boolean";
+    case Json::value_t::string: return "a string";
+    case Json::value_t::object: return "an object";
+    case Json::value_t::array: return "an array";
+    case Json::value_t::binary: return "binary data";
+    case Json::value_t::discarded: return "nothing";
+    default: return "a number";
+  }
+}
+
+void Problems::add(const std::string& pointer, std::string message) {
+  diagnostics_.push_back(at_pointer(source_, pointer, std::move(message)));
+}
+
+void Problems::throw_if_any() const {
+  if (!diagnostics_.empty()) throw InputError(diagnostics_);
+}
+
+bool Problems::expect_object(const Json& value, const std::string& pointer) {
+  if (value.is_object()) return true;
+  add(pointer, "expected an object, got " + type_name(value));
+  return false;
+}
+
+void Problems::check_keys(const Json& object, const std::string& pointer,
+                          const std::vector<std::string>& allowed) {
+  for (const auto& [key, value] : object.items()) {
+    bool known = false;
+    for (const std::string& name : allowed) known |= name == key;
+    if (!known) {
+      add(child(pointer, key), "unknown key \"" + key + "\"" + suggestion_suffix(key, allowed));
+    }
+  }
+}
+
+std::optional<std::string> Problems::string_at(const Json& object, const std::string& pointer,
+                                               std::string_view key, bool required) {
+  const auto it = object.find(key);
+  if (it == object.end()) {
+    if (required) add(pointer, "missing required key \"" + std::string(key) + "\"");
+    return std::nullopt;
+  }
+  if (!it->is_string()) {
+    add(child(pointer, key), "expected a string, got " + type_name(*it));
+    return std::nullopt;
+  }
+  return it->get<std::string>();
+}
+
+std::optional<double> Problems::number(const Json& value, const std::string& pointer) {
+  if (!value.is_number()) {
+    add(pointer, "expected a number, got " + type_name(value));
+    return std::nullopt;
+  }
+  const double x = value.get<double>();
+  if (!std::isfinite(x)) {
+    add(pointer, "the number is not finite");
+    return std::nullopt;
+  }
+  return x;
+}
+
+std::optional<double> Problems::number_at(const Json& object, const std::string& pointer,
+                                          std::string_view key, bool required) {
+  const auto it = object.find(key);
+  if (it == object.end()) {
+    if (required) add(pointer, "missing required key \"" + std::string(key) + "\"");
+    return std::nullopt;
+  }
+  return number(*it, child(pointer, key));
+}
+
+std::optional<std::vector<double>> Problems::numbers(const Json& value, const std::string& pointer,
+                                                     std::size_t count) {
+  if (!value.is_array() || value.size() != count) {
+    add(pointer, "expected an array of " + std::to_string(count) + " numbers, got " +
+                     (value.is_array() ? "an array of " + std::to_string(value.size())
+                                       : type_name(value)));
+    return std::nullopt;
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto x = number(value[i], child(pointer, i));
+    if (!x) return std::nullopt;
+    out.push_back(*x);
+  }
+  return out;
+}
+
+void Problems::check_header(const Json& document, std::string_view format, int version) {
+  const auto found = string_at(document, "", "format", true);
+  if (found && *found != format) {
+    add("/format", "expected \"format\": \"" + std::string(format) + "\", got \"" + *found + "\"");
+  }
+  const auto it = document.find("version");
+  if (it == document.end()) {
+    add("", "missing required key \"version\"");
+  } else if (!it->is_number_integer() || it->get<long long>() != version) {
+    add("/version", "unsupported version " + it->dump() + "; this posec reads version " +
+                        std::to_string(version));
+  }
+}
+
+}  // namespace posec::json
