@@ -23,9 +23,12 @@ struct Expansion {
   std::vector<LocalDof> dofs;
   std::vector<Channel> channels;
   std::vector<std::pair<std::string, std::string>> problems;  // field, message
+  std::vector<std::string> dof_fields;  // where each DoF is declared, for messages
+  std::string declaring_field;          // set while a custom channel is expanded
 
   int add_dof(std::string name, DofKind kind, double rest = 0.0) {
     dofs.push_back({std::move(name), kind, rest});
+    dof_fields.push_back(declaring_field);
     return static_cast<int>(dofs.size()) - 1;
   }
   void add_channel(ChannelOp op, const Axis& axis, int dof, double coefficient = 1.0) {
@@ -85,6 +88,7 @@ void expand_translation(Expansion& e) {
 void expand_custom_channel(Expansion& e, const ChannelSpec& spec, std::size_t index,
                            AngleUnit angle_unit) {
   const std::string field = "/channels/" + std::to_string(index);
+  e.declaring_field = field;
   Channel channel;
   channel.op = spec.op;
   channel.axis = spec.axis;
@@ -285,8 +289,9 @@ std::vector<SpecProblem> build_skeleton(const std::vector<JointSpec>& specs, Ang
     joint.offset = spec.offset;
     joint.spec = spec;
     if (spec.name.empty()) problem("/name", "a joint name must not be empty");
-    if (!skeleton.joint_index.emplace(spec.name, static_cast<std::uint32_t>(j)).second &&
-        !spec.name.empty()) {
+    const bool duplicate_joint =
+        !skeleton.joint_index.emplace(spec.name, static_cast<std::uint32_t>(j)).second;
+    if (duplicate_joint && !spec.name.empty()) {
       problem("/name", "duplicate joint name \"" + spec.name + "\"");
     }
     if (!spec.parent.empty()) {
@@ -311,23 +316,29 @@ std::vector<SpecProblem> build_skeleton(const std::vector<JointSpec>& specs, Ang
 
     Expansion e = expand(spec, angle_unit);
     for (auto& [field, message] : e.problems) problem(field, message);
+    // Without a well-formed type, its DoF names are unknown: checking rest and limits against
+    // them would only add noise.
+    const bool type_ok = e.problems.empty();
 
     std::vector<std::string> local_names;
     std::set<std::string, std::less<>> seen_names;
-    for (const LocalDof& dof : e.dofs) {
-      local_names.push_back(dof.name);
-      if (!seen_names.insert(dof.name).second) {
-        problem("/channels", "DoF name \"" + dof.name + "\" is used twice in this joint");
+    bool duplicate_in_joint = false;
+    for (std::size_t d = 0; d < e.dofs.size(); ++d) {
+      local_names.push_back(e.dofs[d].name);
+      if (!seen_names.insert(e.dofs[d].name).second) {
+        duplicate_in_joint = true;
+        problem(e.dof_fields[d], "DoF name \"" + e.dofs[d].name + "\" is used twice in this joint");
       }
     }
     for (const auto& [name, value] : spec.rest) {
-      if (!seen_names.contains(name)) {
+      if (type_ok && !seen_names.contains(name)) {
         problem("/rest/" + name, "unknown DoF \"" + name + "\" for a " +
                                      std::string(to_string(spec.type)) + " joint" +
                                      suggestion_suffix(name, local_names));
       }
     }
     for (const auto& [name, limits] : spec.limits) {
+      if (!type_ok) break;
       if (!seen_names.contains(name)) {
         problem("/limits/" + name, "unknown DoF \"" + name + "\" for a " +
                                        std::string(to_string(spec.type)) + " joint" +
@@ -371,7 +382,8 @@ std::vector<SpecProblem> build_skeleton(const std::vector<JointSpec>& specs, Ang
                                format_number(rest_file));
       }
       if (!skeleton.dof_index.emplace(dof.full_name, static_cast<std::uint32_t>(skeleton.dofs.size()))
-               .second) {
+               .second &&
+          !duplicate_in_joint && !duplicate_joint) {
         problem("/name", "DoF name \"" + dof.full_name + "\" is already used by another joint");
       }
       skeleton.dofs.push_back(std::move(dof));

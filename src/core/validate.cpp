@@ -3,6 +3,7 @@
 
 #include <optional>
 
+#include "io/json_document.hpp"
 #include "posec/compile.hpp"
 #include "posec/input.hpp"
 #include "posec/pose_reader.hpp"
@@ -11,15 +12,12 @@
 namespace posec {
 
 namespace {
-// The "format" a JSON document declares, read without a full parse; empty when there is none.
-std::string declared_format(const std::string& text) {
-  const auto key = text.find("\"format\"");
-  if (key == std::string::npos) return "";
-  for (const char* format : {"posec-skeleton", "posec-pose"}) {
-    const auto at = text.find(std::string("\"") + format + "\"", key);
-    if (at != std::string::npos && at < key + 64) return format;
-  }
-  return "";
+// A JSON file is a pose file when it says so; anything else is read as a skeleton, whose reader
+// then names what is wrong.
+bool declares_pose(const std::string& text, const std::string& source) {
+  const json::Json document = json::parse_document(text, source);
+  const auto format = document.is_object() ? document.find("format") : document.end();
+  return format != document.end() && format->is_string() && *format == "posec-pose";
 }
 }  // namespace
 
@@ -38,7 +36,7 @@ ValidateReport validate_files(const ValidateOptions& options) {
     try {
       const TextInput input = read_input(path);
       const PoseFormat format = detect_pose_format(path, input.text);
-      if (format == PoseFormat::Json && declared_format(input.text) != "posec-pose") {
+      if (format == PoseFormat::Json && !declares_pose(input.text, input.display_name)) {
         (void)read_skeleton_json(input.text, input.display_name);
       } else if (skeleton) {
         (void)read_pose(format, input.text, input.display_name, *skeleton, PoseReadOptions{},

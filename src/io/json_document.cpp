@@ -23,6 +23,31 @@ std::pair<std::size_t, std::size_t> line_column(std::string_view text, std::size
   return {line, offset - line_start + 1};
 }
 
+// nlohmann reports the offset of a token's last byte; people look for where the token starts.
+std::size_t token_start(std::string_view text, std::size_t last) {
+  if (last >= text.size()) return text.size();
+  if (text[last] == '"' && last > 0) {
+    std::size_t i = last;
+    while (i > 0) {
+      --i;
+      if (text[i] == '"') {
+        std::size_t backslashes = 0;
+        for (std::size_t k = i; k > 0 && text[k - 1] == '\\'; --k) ++backslashes;
+        if (backslashes % 2 == 0) return i;
+      }
+    }
+    return last;
+  }
+  auto in_word = [](char c) {
+    return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '.' ||
+           c == '+' || c == '-';
+  };
+  if (!in_word(text[last])) return last;
+  std::size_t i = last;
+  while (i > 0 && in_word(text[i - 1])) --i;
+  return i;
+}
+
 // nlohmann's message without its "[json.exception…] parse error at line…:" prefix.
 std::string plain_message(const std::string& what) {
   const auto syntax = what.find("syntax error");
@@ -87,7 +112,8 @@ Json parse_document(std::string_view text, const std::string& source) {
   try {
     document = Json::parse(text.begin(), text.end(), DuplicateKeyCheck(duplicates));
   } catch (const Json::parse_error& e) {
-    const auto [line, column] = line_column(text, e.byte == 0 ? 0 : e.byte - 1);
+    const auto [line, column] =
+        line_column(text, e.byte == 0 ? 0 : token_start(text, e.byte - 1));
     throw InputError(at_position(source, line, column, plain_message(e.what())));
   } catch (const Json::exception& e) {
     // Number overflow (1e400) and the like: nlohmann names the token, so locate it.

@@ -1,0 +1,313 @@
+// Runs the built `posec` as a user would and checks its outputs, messages and exit statuses.
+// Expected world matrices come from tests/expected, made by the closed-form oracle
+// (tests/oracle/closed_form_fk.py), never captured from posec itself.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSource = POSEC_SOURCE_DIR;
+
+struct Result {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string quote(const std::string& arg) {
+  std::string out = "'";
+  for (char c : arg) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("posec-cli-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs posec in the scratch folder with the given arguments and standard input.
+  Result posec(const std::vector<std::string>& args, const std::string& input = "") {
+    std::ofstream(dir_ / "stdin.txt", std::ios::binary) << input;
+    std::string command = "cd " + quote(dir_.string()) + " && " + quote(POSEC_BINARY);
+    for (const std::string& arg : args) command += " " + quote(arg);
+    command += " < stdin.txt > stdout.txt 2> stderr.txt";
+    const int raw = std::system(command.c_str());
+    Result run;
+    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    run.out = slurp(dir_ / "stdout.txt");
+    run.err = slurp(dir_ / "stderr.txt");
+    fs::remove(dir_ / "stdin.txt");
+    fs::remove(dir_ / "stdout.txt");
+    fs::remove(dir_ / "stderr.txt");
+    return run;
+  }
+
+  // Files the scratch folder holds (temporaries included), for "nothing left behind" checks.
+  std::vector<std::string> files() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  fs::path dir_;
+};
+
+std::string sample(const std::string& relative) { return (kSource / "samples" / relative).string(); }
+
+std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> row;
+    std::string field;
+    std::istringstream fields(line);
+    while (std::getline(fields, field, ',')) row.push_back(field);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// Same header, same frame/joint columns, every number within tolerance of the oracle's.
+void expect_csv_near(const std::string& actual, const fs::path& expected_file, double tolerance) {
+  const auto a = parse_csv(actual);
+  const auto e = parse_csv(slurp(expected_file));
+  ASSERT_EQ(a.size(), e.size()) << expected_file;
+  ASSERT_FALSE(e.empty());
+  EXPECT_EQ(a[0], e[0]) << "header";
+  double worst = 0.0;
+  for (std::size_t r = 1; r < e.size(); ++r) {
+    ASSERT_EQ(a[r].size(), e[r].size()) << "row " << r;
+    EXPECT_EQ(a[r][0], e[r][0]) << "frame, row " << r;
+    EXPECT_EQ(a[r][2], e[r][2]) << "joint, row " << r;
+    for (std::size_t c = 1; c < e[r].size(); ++c) {
+      if (c == 2) continue;
+      const double x = std::stod(a[r][c]);
+      const double y = std::stod(e[r][c]);
+      worst = std::max(worst, std::abs(x - y));
+      EXPECT_NEAR(x, y, tolerance) << expected_file.filename() << " row " << r << " column " << c;
+    }
+  }
+  ::testing::Test::RecordProperty("max_abs_difference", std::to_string(worst));
+}
+
+constexpr double kTolerance = 1e-12;
+
+struct SampleCase {
+  const char* skeleton;
+  const char* pose;  // empty: rest pose
+  const char* expected;
+};
+
+TEST_F(Cli, SamplesMatchTheClosedFormOracle) {
+  const SampleCase cases[] = {
+      {"arm/arm.skeleton.json", "arm/wave.pose.json", "arm_wave.world.csv"},
+      {"arm/arm.skeleton.json", "arm/wave.pose.csv", "arm_wave.world.csv"},
+      {"arm/arm.skeleton.json", "", "arm_rest.world.csv"},
+      {"humanoid/humanoid.skeleton.json", "humanoid/walk.pose.json", "humanoid_walk.world.csv"},
+      {"humanoid/humanoid.skeleton.json", "humanoid/walk.pose.csv", "humanoid_walk.world.csv"},
+      {"showcase/showcase.skeleton.json", "showcase/sweep.pose.json", "showcase_sweep.world.csv"},
+      {"showcase/showcase.skeleton.json", "showcase/sweep.pose.csv", "showcase_sweep.world.csv"},
+      {"showcase/showcase.skeleton.json", "", "showcase_rest.world.csv"},
+  };
+  for (const SampleCase& c : cases) {
+    SCOPED_TRACE(std::string(c.skeleton) + " " + c.pose);
+    std::vector<std::string> args = {"compile", sample(c.skeleton)};
+    if (*c.pose != '\0') args.push_back(sample(c.pose));
+    args.insert(args.end(), {"-o", "out.csv"});
+    const Result run = posec(args);
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_EQ(run.err, "");
+    expect_csv_near(slurp(dir_ / "out.csv"), kSource / "tests/expected" / c.expected, kTolerance);
+  }
+}
+
+TEST_F(Cli, PositionsLayoutAndStdout) {
+  const Result run = posec({"compile", sample("humanoid/humanoid.skeleton.json"),
+                         sample("humanoid/walk.pose.json"), "-o", "-", "--to", "csv", "--csv",
+                         "positions"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  expect_csv_near(run.out, kSource / "tests/expected/humanoid_walk.positions.csv", kTolerance);
+}
+
+TEST_F(Cli, PoseFromStdin) {
+  const Result run = posec({"compile", sample("arm/arm.skeleton.json"), "-", "-o", "out.csv"},
+                        slurp(kSource / "samples/arm/wave.pose.csv"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  expect_csv_near(slurp(dir_ / "out.csv"), kSource / "tests/expected/arm_wave.world.csv", kTolerance);
+}
+
+TEST_F(Cli, SameBytesWhateverTheThreadCount) {
+  const std::string skeleton = sample("showcase/showcase.skeleton.json");
+  const std::string pose = sample("showcase/sweep.pose.json");
+  ASSERT_EQ(posec({"compile", skeleton, pose, "-o", "a.csv", "-j", "1"}).status, 0);
+  ASSERT_EQ(posec({"compile", skeleton, pose, "-o", "b.csv", "-j", "2"}).status, 0);
+  ASSERT_EQ(posec({"compile", skeleton, pose, "-o", "c.csv"}).status, 0);
+  EXPECT_EQ(slurp(dir_ / "a.csv"), slurp(dir_ / "b.csv"));
+  EXPECT_EQ(slurp(dir_ / "a.csv"), slurp(dir_ / "c.csv"));
+}
+
+TEST_F(Cli, PrecisionAndNegativeZero) {
+  const Result run = posec({"compile", sample("arm/arm.skeleton.json"), "-o", "-", "--to", "csv",
+                         "--precision", "4"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  // elbow at rest (10°): cos 10° = 0.98480775…, written with 4 significant digits.
+  EXPECT_NE(run.out.find(",0.9848,-0.1736,1.1,"), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("-0,"), std::string::npos) << "-0 must be written as 0";
+}
+
+TEST_F(Cli, LimitsClampWarnsOncePerDof) {
+  const std::string pose = "frame,elbow.angle\n0,170\n1,160\n2,20\n";
+  Result run = posec({"compile", sample("arm/arm.skeleton.json"), "-", "-o", "-", "--to", "csv",
+                   "--csv", "positions"}, pose);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err,
+            "posec: warning: <stdin>: elbow.angle: 2 of 3 frames outside [0, 150] deg, clamped\n");
+  run = posec({"compile", sample("arm/arm.skeleton.json"), "-", "-o", "out.csv", "--limits",
+               "error"}, pose);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("elbow.angle = 170 at frame 0 is outside its limits [0, 150] deg"),
+            std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out.csv"));
+  run = posec({"compile", sample("arm/arm.skeleton.json"), "-", "-o", "-", "--to", "csv",
+               "--quiet"}, pose);
+  EXPECT_EQ(run.status, 0);
+  EXPECT_EQ(run.err, "");
+}
+
+TEST_F(Cli, BadPoseFileNamesLineAndColumnAndLeavesNothing) {
+  std::ofstream(dir_ / "bad.pose.csv") << "frame,elbow.angle\n0,45\n1,4x5\n";
+  const Result run = posec({"compile", sample("arm/arm.skeleton.json"), "bad.pose.csv", "-o", "out.csv"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "posec: error: bad.pose.csv:3:3: expected a number, got \"4x5\"\n");
+  EXPECT_EQ(files(), std::vector<std::string>{"bad.pose.csv"});
+}
+
+TEST_F(Cli, ExistingOutputSurvivesAFailedRun) {
+  std::ofstream(dir_ / "out.csv") << "precious";
+  std::ofstream(dir_ / "bad.pose.csv") << "frame,elbow.angel\n0,45\n";
+  const Result run = posec({"compile", sample("arm/arm.skeleton.json"), "bad.pose.csv", "-o", "out.csv"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err,
+            "posec: error: bad.pose.csv:1:7: unknown DoF \"elbow.angel\" (did you mean "
+            "\"elbow.angle\"?)\n");
+  EXPECT_EQ(slurp(dir_ / "out.csv"), "precious");
+  EXPECT_EQ(files(), (std::vector<std::string>{"bad.pose.csv", "out.csv"}));
+}
+
+TEST_F(Cli, RefusesToOverwriteAnInput) {
+  fs::copy_file(kSource / "samples/arm/wave.pose.csv", dir_ / "wave.csv");
+  const std::string before = slurp(dir_ / "wave.csv");
+  const Result run = posec({"compile", sample("arm/arm.skeleton.json"), "wave.csv", "-o", "wave.csv"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("would overwrite an input"), std::string::npos) << run.err;
+  EXPECT_EQ(slurp(dir_ / "wave.csv"), before);
+}
+
+TEST_F(Cli, BadSkeletonNamesThePointer) {
+  std::ofstream(dir_ / "arm.skeleton.json")
+      << R"({"format": "posec-skeleton", "version": 1, "joints": [)"
+      << R"({"name": "a", "type": "fixed"}, {"name": "b", "parent": "a", "type": "fixed"},)"
+      << R"({"name": "c", "parent": "b", "type": "fixed"}, {"name": "d", "type": "hindge"}]})";
+  const Result run = posec({"compile", "arm.skeleton.json", "-o", "out.csv"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "posec: error: arm.skeleton.json: /joints/3/type: unknown joint type "
+                     "\"hindge\" (did you mean \"hinge\"?)\n");
+  EXPECT_FALSE(fs::exists(dir_ / "out.csv"));
+}
+
+TEST_F(Cli, SyntaxErrorGivesLineAndColumn) {
+  std::ofstream(dir_ / "s.json") << "{\n  \"format\": \"posec-skeleton\"\n  \"version\": 1\n}\n";
+  const Result run = posec({"validate", "s.json"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err.rfind("posec: error: s.json:3:3: syntax error", 0), 0u) << run.err;
+}
+
+TEST_F(Cli, UnknownOutputFormatAndMissingTo) {
+  Result run = posec({"compile", sample("arm/arm.skeleton.json"), "-o", "out.xyz"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("unknown output format \"xyz\""), std::string::npos) << run.err;
+  run = posec({"compile", sample("arm/arm.skeleton.json"), "-o", "-"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("needs --to"), std::string::npos) << run.err;
+  EXPECT_EQ(files(), std::vector<std::string>{});
+}
+
+TEST_F(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(posec({}).status, 2);
+  EXPECT_EQ(posec({"frobnicate"}).status, 2);
+  const Result run = posec({"compile", sample("arm/arm.skeleton.json")});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("posec: error:"), std::string::npos);
+}
+
+TEST_F(Cli, HelpAndVersion) {
+  Result run = posec({"--version"});
+  EXPECT_EQ(run.status, 0);
+  EXPECT_EQ(run.out.rfind("posec ", 0), 0u);
+  for (const char* command : {"compile", "info", "validate"}) {
+    run = posec({command, "--help"});
+    EXPECT_EQ(run.status, 0) << command;
+    EXPECT_NE(run.out.find("Examples:"), std::string::npos) << command;
+    EXPECT_NE(run.out.find("Exit status"), std::string::npos) << command;
+  }
+  run = posec({"--help"});
+  EXPECT_EQ(run.status, 0);
+  EXPECT_NE(run.out.find("compile"), std::string::npos);
+}
+
+TEST_F(Cli, InfoShowsTreeLayoutAndProducts) {
+  const Result run = posec({"info", sample("arm/arm.skeleton.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("  shoulder  ball xyz"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("    elbow  hinge x"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("shoulder: L = T(offset)·Rz(rz)·Ry(ry)·Rx(rx)"), std::string::npos);
+  EXPECT_NE(run.out.find("wrist: L = T(offset)·Ry(ry)·Rx(rx)"), std::string::npos);
+  EXPECT_NE(run.out.find("3  elbow.angle  angle  10 deg  [0, 150]"), std::string::npos) << run.out;
+  const Result json = posec({"info", "--json", sample("arm/arm.skeleton.json")});
+  ASSERT_EQ(json.status, 0);
+  EXPECT_NE(json.out.find("\"name\": \"elbow.angle\""), std::string::npos);
+}
+
+TEST_F(Cli, ValidateReportsEveryFile) {
+  std::ofstream(dir_ / "bad1.json") << R"({"format": "posec-skeleton", "version": 2, "joints": []})";
+  std::ofstream(dir_ / "bad2.pose.csv") << "frame,x\n0,nan\n";
+  Result run = posec({"validate", sample("arm/arm.skeleton.json"), "bad1.json", "bad2.pose.csv"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("bad1.json: /version: unsupported version 2"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("bad1.json: /joints: a skeleton needs at least one joint"), std::string::npos);
+  EXPECT_NE(run.err.find("bad2.pose.csv:2:3: \"nan\" is not a finite number"), std::string::npos)
+      << run.err;
+  run = posec({"validate", "--skeleton", sample("arm/arm.skeleton.json"), sample("arm/wave.pose.json"),
+               sample("arm/wave.pose.csv"), sample("arm/arm.skeleton.json")});
+  EXPECT_EQ(run.status, 0) << run.err;
+}
+
+}  // namespace
