@@ -124,9 +124,12 @@ struct ParsedCsv {
 
 double parse_number(const Field& field, const Line& line, const std::string& source) {
   const std::string_view text = field.value();
+  // fast_float reads JSON-like numbers; spreadsheets also write an explicit plus sign.
+  const std::string_view digits =
+      text.size() > 1 && text[0] == '+' && text[1] != '-' && text[1] != '+' ? text.substr(1) : text;
   double value = 0.0;
-  const auto result = fast_float::from_chars(text.data(), text.data() + text.size(), value);
-  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) {
+  const auto result = fast_float::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (result.ec != std::errc() || result.ptr != digits.data() + digits.size()) {
     if (result.ec == std::errc::result_out_of_range) {
       throw InputError(at_position(source, line.number, field.column,
                                    "number \"" + std::string(text) + "\" is out of range of a double"));
@@ -135,8 +138,11 @@ double parse_number(const Field& field, const Line& line, const std::string& sou
                                  "expected a number, got \"" + std::string(text) + "\""));
   }
   if (!std::isfinite(value)) {
+    const bool spelled = text.find_first_of("nNiI") != std::string_view::npos;
     throw InputError(at_position(source, line.number, field.column,
-                                 "\"" + std::string(text) + "\" is not a finite number"));
+                                 "\"" + std::string(text) + "\" " +
+                                     (spelled ? "is not a finite number"
+                                              : "is out of range of a double")));
   }
   return value;
 }

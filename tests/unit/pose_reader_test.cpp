@@ -1,0 +1,205 @@
+// Pose readers: the odd-but-valid forms they accept and the errors they give, with locations.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "posec/pose_reader.hpp"
+#include "posec/skeleton_json.hpp"
+
+namespace posec {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+Skeleton arm() {
+  return read_skeleton_json(R"({"format": "posec-skeleton", "version": 1, "joints": [
+    {"name": "shoulder", "type": "ball", "rotation": "quaternion"},
+    {"name": "elbow", "parent": "shoulder", "type": "hinge", "axis": "x", "rest": {"angle": 10}},
+    {"name": "reach", "parent": "elbow", "type": "prismatic", "axis": "y"},
+    {"name": "squash", "parent": "reach", "type": "volume", "axis": "y"}]})",
+                            "arm.json");
+}
+
+std::vector<std::string> captured;
+void capture(void*, const std::string& message) { captured.push_back(message); }
+Warnings capturing() {
+  captured.clear();
+  return Warnings{&capture, nullptr};
+}
+
+Diagnostic failure(const std::function<void()>& read) {
+  try {
+    read();
+  } catch (const InputError& e) {
+    return e.diagnostics().front();
+  }
+  ADD_FAILURE() << "accepted";
+  return {};
+}
+
+// Φ: shoulder.qx qy qz qw, elbow.angle, reach.t, squash.s
+TEST(PoseCsv, HeaderSubsetEmptyCellsAndRest) {
+  const Clip clip = read_pose_csv("elbow.angle,reach.t\n90,\n,0.5\n", "p.csv", arm(), {}, {});
+  ASSERT_EQ(clip.frame_count(), 2u);
+  ASSERT_EQ(clip.dof_count, 7u);
+  EXPECT_DOUBLE_EQ(clip.frame(0)[4], 90 * kDeg);
+  EXPECT_DOUBLE_EQ(clip.frame(0)[5], 0.0);          // empty cell: rest
+  EXPECT_DOUBLE_EQ(clip.frame(1)[4], 10 * kDeg);    // rest value from the skeleton
+  EXPECT_DOUBLE_EQ(clip.frame(1)[5], 0.5);
+  EXPECT_DOUBLE_EQ(clip.frame(1)[3], 1.0);          // identity quaternion
+  EXPECT_DOUBLE_EQ(clip.frame(1)[6], 1.0);          // volume rest 1
+  EXPECT_DOUBLE_EQ(clip.fps, 30.0);
+}
+
+TEST(PoseCsv, CrlfBlankLinesSpacesAndNumberForms) {
+  const Clip clip = read_pose_csv("\r\n elbow.angle , reach.t\r\n\r\n1e1, -0\r\n  .5,+2\r\n\n", "p.csv",
+                                  arm(), {}, {});
+  ASSERT_EQ(clip.frame_count(), 2u);
+  EXPECT_DOUBLE_EQ(clip.frame(0)[4], 10 * kDeg);
+  EXPECT_DOUBLE_EQ(clip.frame(1)[4], 0.5 * kDeg);
+  EXPECT_DOUBLE_EQ(clip.frame(1)[5], 2.0);
+}
+
+TEST(PoseCsv, QuotedHeaderNames) {
+  const Clip clip = read_pose_csv("\"elbow.angle\",\"reach.t\"\n1,2\n", "p.csv", arm(), {}, {});
+  EXPECT_DOUBLE_EQ(clip.frame(0)[5], 2.0);
+}
+
+TEST(PoseCsv, TimeColumnSetsFps) {
+  Clip clip = read_pose_csv("time,reach.t\n0,1\n0.0416666667,2\n0.0833333333,3\n", "p.csv", arm(),
+                            {}, {});
+  EXPECT_EQ(clip.fps, 24.0);  // snapped: 1/spacing is within 1e-4 of 24
+  clip = read_pose_csv("time,reach.t\n1,1\n1.4,2\n", "p.csv", arm(), {}, {});
+  EXPECT_DOUBLE_EQ(clip.fps, 2.5);
+  PoseReadOptions options;
+  options.fps_override = 60.0;
+  clip = read_pose_csv("time,reach.t\n0,1\n0.5,2\n", "p.csv", arm(), options, {});
+  EXPECT_EQ(clip.fps, 60.0);
+}
+
+TEST(PoseCsv, FrameColumnMustBeConsecutive) {
+  EXPECT_EQ(read_pose_csv("frame,reach.t\n1,1\n2,2\n", "p.csv", arm(), {}, {}).frame_count(), 2u);
+  const Diagnostic d = failure([] {
+    (void)read_pose_csv("frame,reach.t\n0,1\n2,2\n", "p.csv", arm(), {}, {});
+  });
+  EXPECT_EQ(d.line, 3u);
+  EXPECT_NE(d.message.find("consecutive"), std::string::npos) << d.message;
+}
+
+TEST(PoseCsv, UnevenTimesAreAnError) {
+  const Diagnostic d = failure([] {
+    (void)read_pose_csv("time,reach.t\n0,1\n0.1,2\n0.3,3\n0.4,4\n", "p.csv", arm(), {}, {});
+  });
+  EXPECT_EQ(d.line, 3u);
+  EXPECT_NE(d.message.find("evenly spaced"), std::string::npos) << d.message;
+}
+
+TEST(PoseCsv, ErrorsCarryLineAndColumn) {
+  struct Case {
+    const char* text;
+    std::size_t line;
+    std::size_t column;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"elbow.angle,reach.t\n1,2\n3,nan\n", 3, 3, "\"nan\" is not a finite number"},
+      {"elbow.angle,reach.t\n1,2\n3,inf\n", 3, 3, "\"inf\" is not a finite number"},
+      {"elbow.angle,reach.t\n1,2,3\n", 2, 1, "expected 2 fields as in the header, got 3"},
+      {"elbow.angle,reach.t\n1\n", 2, 1, "expected 2 fields as in the header, got 1"},
+      {"elbow.angle,reach.x\n1,2\n", 1, 13, "unknown DoF \"reach.x\" (did you mean \"reach.t\"?)"},
+      {"elbow.angle,elbow.angle\n1,2\n", 1, 13, "DoF \"elbow.angle\" is listed twice"},
+      {"elbow.angle,,reach.t\n1,2,3\n", 1, 13, "empty column name"},
+      {"elbow.angle\n1e999\n", 2, 1, "out of range"},
+      {"elbow.angle\n0x10\n", 2, 1, "expected a number, got \"0x10\""},
+      {"elbow.angle\n", 1, 1, "no frames after the header"},
+      {"\"elbow.angle\n1\n", 1, 1, "unterminated quoted field"},
+      {"squash.s\n1\n0\n", 3, 1, "squash.s = 0 in frame 1: a volume joint's scale must be > 0"},
+      {"shoulder.qx,shoulder.qw\n0,1\n0,0\n", 3, 1, "is zero in frame 1"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.text);
+    const Diagnostic d = failure([&] { (void)read_pose_csv(c.text, "p.csv", arm(), {}, {}); });
+    EXPECT_EQ(d.file, "p.csv");
+    EXPECT_EQ(d.line, c.line);
+    EXPECT_EQ(d.column, c.column);
+    EXPECT_NE(d.message.find(c.message), std::string::npos) << d.message;
+  }
+  EXPECT_NE(failure([] { (void)read_pose_csv("", "p.csv", arm(), {}, {}); }).message.find("empty"),
+            std::string::npos);
+}
+
+TEST(PoseQuaternion, NormalisedWithOneWarningPerFile) {
+  const Clip clip = read_pose_csv("shoulder.qz,shoulder.qw\n0,2\n0,3\n0.6,0.8\n", "p.csv", arm(), {},
+                                  capturing());
+  EXPECT_DOUBLE_EQ(clip.frame(0)[3], 1.0);
+  EXPECT_DOUBLE_EQ(clip.frame(1)[3], 1.0);
+  EXPECT_DOUBLE_EQ(clip.frame(2)[2], 0.6);
+  ASSERT_EQ(captured.size(), 1u);
+  EXPECT_NE(captured[0].find("shoulder.q[xyzw] has length 2 in frame 0"), std::string::npos)
+      << captured[0];
+  // Within 1e-3 of unit length: normalised silently.
+  (void)read_pose_csv("shoulder.qw\n1.0005\n", "p.csv", arm(), {}, capturing());
+  EXPECT_TRUE(captured.empty());
+}
+
+TEST(PoseJson, ObjectAndDenseRowsAgree) {
+  const Clip objects = read_pose_json(
+      R"({"format": "posec-pose", "version": 1, "fps": 24,
+          "frames": [{"elbow.angle": 90, "reach.t": 0.25}, {"reach.t": 1}]})",
+      "p.json", arm(), {}, {});
+  const Clip dense = read_pose_json(
+      R"({"format": "posec-pose", "version": 1, "fps": 24, "dofs": ["reach.t", "elbow.angle"],
+          "frames": [[0.25, 90], [1, 10]]})",
+      "p.json", arm(), {}, {});
+  EXPECT_EQ(objects.values, dense.values);
+  EXPECT_EQ(objects.fps, 24.0);
+  EXPECT_DOUBLE_EQ(objects.frame(1)[4], 10 * kDeg);
+}
+
+TEST(PoseJson, RadiansByFileUnits) {
+  const Clip clip = read_pose_json(
+      R"({"format": "posec-pose", "version": 1, "units": {"angle": "rad"},
+          "frames": [{"elbow.angle": 1.5}, {}]})",
+      "p.json", arm(), {}, {});
+  EXPECT_DOUBLE_EQ(clip.frame(0)[4], 1.5);
+  EXPECT_DOUBLE_EQ(clip.frame(1)[4], 10 * kDeg);  // rest, whatever the file's unit
+}
+
+TEST(PoseJson, ErrorsNameThePointer) {
+  struct Case {
+    const char* text;
+    const char* pointer;
+    const char* message;
+  };
+  const Case cases[] = {
+      {R"({"format": "posec-pose", "version": 1, "frames": [{"elbow.angel": 1}]})",
+       "/frames/0/elbow.angel", "unknown DoF \"elbow.angel\" (did you mean \"elbow.angle\"?)"},
+      {R"({"format": "posec-pose", "version": 1, "frames": [{"reach.t": 1e999}]})", "",
+       "out of range"},
+      {R"({"format": "posec-pose", "version": 1, "frames": [{"shoulder.qw": 0}]})", "/frames/0",
+       "is zero in frame 0"},
+      {R"({"format": "posec-pose", "version": 1, "frames": [{"reach.t": 1, "reach.t": 2}]})",
+       "/frames/0/reach.t", "duplicate key"},
+      {R"({"format": "posec-pose", "version": 1, "fps": 30, "fps": 60, "frames": [{}]})", "/fps",
+       "duplicate key"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.text);
+    const Diagnostic d = failure([&] { (void)read_pose_json(c.text, "p.json", arm(), {}, {}); });
+    if (*c.pointer != '\0') {
+      EXPECT_TRUE(d.has_pointer);
+      EXPECT_EQ(d.pointer, c.pointer);
+    }
+    EXPECT_NE(d.message.find(c.message), std::string::npos) << d.message;
+  }
+}
+
+TEST(PoseFormat, DetectedByNameThenContent) {
+  EXPECT_EQ(detect_pose_format("a.json", "x"), PoseFormat::Json);
+  EXPECT_EQ(detect_pose_format("a.csv", "{"), PoseFormat::Csv);
+  EXPECT_EQ(detect_pose_format("-", "  \n{\"format\""), PoseFormat::Json);
+  EXPECT_EQ(detect_pose_format("-", "elbow.angle\n1\n"), PoseFormat::Csv);
+}
+
+}  // namespace
+}  // namespace posec

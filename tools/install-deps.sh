@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs what posec's build and tests need on Debian 12, and only what is missing.
+# Usage: tools/install-deps.sh [--tests]   (as root, or through sudo)
+set -euo pipefail
+
+packages=(cmake ninja-build g++ pkg-config libglm-dev nlohmann-json3-dev libcli11-dev
+          libtinygltf-dev libfast-float-dev)
+if [[ "${1:-}" == "--tests" ]]; then
+  packages+=(libgtest-dev libbenchmark-dev)
+  # The test oracles (ajv, three.js, glTF-Validator) run in Node; a Node from elsewhere will do.
+  command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[[ ${#missing[@]} -eq 0 ]] && exit 0
+
+sudo=()
+[[ $(id -u) -eq 0 ]] || sudo=(sudo)
+echo "installing: ${missing[*]}" >&2
+"${sudo[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
