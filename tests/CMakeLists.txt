@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(posec_unit_tests
+  unit/test_support.cpp
+  unit/reader_fixtures_test.cpp
+  unit/pose_reader_test.cpp
+  unit/output_test.cpp
+  unit/joint_types_test.cpp
+  unit/fk_test.cpp
+  unit/limits_test.cpp
+)
+target_link_libraries(posec_unit_tests PRIVATE posec GTest::gtest GTest::gtest_main)
+target_include_directories(posec_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(posec_unit_tests PRIVATE
+  POSEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  POSEC_BINARY="$<TARGET_FILE:posec_cli>")
+gtest_discover_tests(posec_unit_tests DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(schema)
+
+add_executable(posec_cli_tests cli/cli_test.cpp)
+target_link_libraries(posec_cli_tests PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(posec_cli_tests PRIVATE
+  POSEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  POSEC_BINARY="$<TARGET_FILE:posec_cli>")
+add_dependencies(posec_cli_tests posec_cli)
+gtest_discover_tests(posec_cli_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME install.consumer
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.consumer PROPERTIES LABELS install)
