@@ -12,6 +12,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(POSEC_BUILD_TESTS "Build the test suite" ON)
+option(POSEC_BUILD_BENCH "Build the benchmarks in bench/ (needs Google Benchmark)" ON)
 option(POSEC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 include(GNUInstallDirs)
@@ -52,6 +53,11 @@ add_library(posec
   src/io/output_file.cpp
   src/io/world_csv_writer.cpp
   src/core/compile.cpp
+  src/core/euler.cpp
+  src/io/bvh_reader.cpp
+  src/io/bvh_writer.cpp
+  src/io/skeleton_json_writer.cpp
+  src/io/pose_writer.cpp
   src/core/validate.cpp
 )
 add_library(posec::posec ALIAS posec)
@@ -69,6 +75,7 @@ set_target_properties(posec PROPERTIES EXPORT_NAME posec POSITION_INDEPENDENT_CO
 add_executable(posec_cli
   src/cli/main.cpp
   src/cli/common_options.cpp
+  src/cli/pipeline_options.cpp
   src/cli/compile_command.cpp
   src/cli/info_command.cpp
   src/cli/validate_command.cpp
@@ -99,4 +106,7 @@ install(FILES ${PROJECT_BINARY_DIR}/posecConfig.cmake ${PROJECT_BINARY_DIR}/pose
 if(POSEC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(POSEC_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
 endif()

@@ -1,9 +1,10 @@
-// The compile pipeline as one library call: skeleton + pose files → FK → world-matrix CSV.
+// The pipeline as library calls: read (skeleton, clips) → FK → write, for `compile` and `convert`.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "posec/bvh.hpp"
 #include "posec/error.hpp"
 #include "posec/limits.hpp"
 #include "posec/pose_reader.hpp"
@@ -11,27 +12,57 @@
 
 namespace posec {
 
-enum class OutputFormat { Csv };
+enum class InputFormat { SkeletonJson, Bvh };
+enum class OutputFormat { WorldCsv, Bvh, SkeletonJson };
 
-struct CompileOptions {
-  std::string skeleton_path;
-  std::vector<std::string> pose_paths;  // empty: the rest pose, one frame
-  std::string output_path;              // "-" for standard output
-  std::string output_format;            // empty: from the output's extension
-  LimitPolicy limits = LimitPolicy::Clamp;
+struct ReadOptions {
+  BvhReadOptions bvh;
   PoseReadOptions pose;
-  WorldCsvOptions csv;
-  unsigned threads = 0;
+  LimitPolicy limits = LimitPolicy::Clamp;
   Warnings warnings;
 };
 
-// Reads, evaluates and writes; throws InputError for bad input or options. Writes nothing on error.
+// A skeleton and the clips to evaluate on it, as read.
+struct Scene {
+  Skeleton skeleton;
+  std::vector<Clip> clips;
+  std::vector<std::string> clip_sources;  // the file each clip came from
+  std::string euler_order;                // a BVH source's rotation order, else empty
+  std::vector<std::string> files_read;
+};
+
+// Reads the skeleton (posec JSON or BVH) and the pose files. Without pose files the clip is a BVH's
+// own motion, or the rest pose as one frame. Limits are applied to every clip.
+[[nodiscard]] Scene load_scene(const std::string& skeleton_path,
+                               const std::vector<std::string>& pose_paths,
+                               const ReadOptions& options);
+
+struct WriteOptions {
+  std::string output_path;    // "-" for standard output
+  std::string output_format;  // "csv", "bvh", "json"; empty: from the output's extension
+  WorldCsvOptions csv;
+  BvhWriteOptions bvh;
+  std::string poses_path;     // skeleton JSON output: also write the clip here (.csv or .json)
+  unsigned threads = 0;
+};
+
+// Writes the scene's clip in the chosen format. Throws InputError; writes nothing on error.
+void write_scene(const Scene& scene, const WriteOptions& options);
+
+struct CompileOptions {
+  std::string skeleton_path;
+  std::vector<std::string> pose_paths;
+  ReadOptions read;
+  WriteOptions write;
+};
+
+// load_scene then write_scene, after refusing any output that is also an input.
 void compile(const CompileOptions& options);
 
 // Loads a skeleton file (posec JSON) by path ("-": standard input).
 [[nodiscard]] Skeleton load_skeleton(const std::string& path);
 
-// Picks the output format from an explicit name ("csv") or the path's extension.
+[[nodiscard]] InputFormat detect_input_format(const std::string& path, std::string_view text);
 [[nodiscard]] OutputFormat resolve_output_format(const std::string& path,
                                                  const std::string& explicit_format);
 

@@ -39,3 +39,14 @@ struct PoseReadOptions {
 void check_pose_structure(PoseFormat format, std::string_view text, const std::string& source);
 
 }  // namespace posec
+
+#include "posec/output_file.hpp"
+
+namespace posec {
+
+// A clip as a pose file: CSV with a leading `time` column (so the frame rate survives), or
+// posec-pose JSON with dense rows. Angles in the skeleton's angle unit.
+void write_pose_csv(OutputFile& out, const Skeleton& skeleton, const Clip& clip, int precision = 0);
+void write_pose_json(OutputFile& out, const Skeleton& skeleton, const Clip& clip, int precision = 0);
+
+}  // namespace posec

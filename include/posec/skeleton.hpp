@@ -32,6 +32,7 @@ enum class JointType {
 struct Axis {
   glm::dvec3 direction{1.0, 0.0, 0.0};
   int index = 0;
+  glm::dvec3 given{1.0, 0.0, 0.0};  // as written in the file, so that writers reproduce it exactly
 
   static Axis coordinate(int index);
   // Normalises; returns nothing for a zero (or non-finite) vector.

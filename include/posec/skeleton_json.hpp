@@ -13,3 +13,11 @@ namespace posec {
 [[nodiscard]] Skeleton read_skeleton_json(std::string_view text, const std::string& source);
 
 }  // namespace posec
+
+namespace posec {
+
+// The skeleton as posec-skeleton JSON (2-space indented, keys in a fixed order). Reading it back
+// gives the same joints, DoFs, rest values and limits.
+[[nodiscard]] std::string write_skeleton_json(const Skeleton& skeleton);
+
+}  // namespace posec

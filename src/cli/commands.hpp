@@ -28,6 +28,7 @@ void print_error(const std::string& message);
 using Runner = std::function<int()>;
 
 void add_compile_command(CLI::App& app, const GlobalOptions& global, Runner& run);
+void add_convert_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_info_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_validate_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 

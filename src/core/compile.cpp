@@ -1,4 +1,4 @@
-// The compile pipeline: read skeleton and poses, apply limits, evaluate FK in chunks, write.
+// The pipeline: read skeleton and clips, apply limits, evaluate FK in chunks, write one format.
 #include "posec/compile.hpp"
 
 #include <algorithm>
@@ -25,64 +25,9 @@ std::string lower_extension(const std::string& path) {
                  [](unsigned char c) { return static_cast<char>(c >= 'A' && c <= 'Z' ? c + 32 : c); });
   return ext;
 }
-}  // namespace
 
-Skeleton load_skeleton(const std::string& path) {
-  const TextInput input = read_input(path);
-  return read_skeleton_json(input.text, input.display_name);
-}
-
-OutputFormat resolve_output_format(const std::string& path, const std::string& explicit_format) {
-  const std::string format = explicit_format.empty() ? lower_extension(path) : explicit_format;
-  if (format == "csv") return OutputFormat::Csv;
-  if (format.empty()) {
-    throw InputError(in_file(path, path == "-" ? "writing to standard output needs --to FORMAT (csv)"
-                                               : "cannot tell the output format from the file name; "
-                                                 "use a .csv extension or --to csv"));
-  }
-  throw InputError(in_file(path, "unknown output format \"" + format + "\"; this posec writes csv"));
-}
-
-void compile(const CompileOptions& options) {
-  const OutputFormat format = resolve_output_format(options.output_path, options.output_format);
-  (void)format;
-  // Refuse before reading anything, so an input is never replaced by its own output.
-  for (const std::string* input : {&options.skeleton_path}) {
-    if (same_file(*input, options.output_path)) {
-      throw InputError(in_file(options.output_path, "the output would overwrite an input"));
-    }
-  }
-  for (const std::string& pose : options.pose_paths) {
-    if (same_file(pose, options.output_path)) {
-      throw InputError(in_file(options.output_path, "the output would overwrite an input"));
-    }
-  }
-  std::size_t stdin_uses = options.skeleton_path == "-" ? 1 : 0;
-  for (const std::string& pose : options.pose_paths) stdin_uses += pose == "-" ? 1 : 0;
-  if (stdin_uses > 1) throw InputError(in_file("<stdin>", "standard input can be read only once"));
-  if (options.pose_paths.size() > 1) {
-    throw InputError(in_file(options.output_path,
-                             "a CSV file holds one clip; got " +
-                                 std::to_string(options.pose_paths.size()) +
-                                 " pose files (compile them one at a time)"));
-  }
-
-  const Skeleton skeleton = load_skeleton(options.skeleton_path);
-  Clip clip;
-  std::string source = options.skeleton_path;
-  if (options.pose_paths.empty()) {
-    clip.dof_count = skeleton.dof_count();
-    clip.fps = options.pose.fps_override.value_or(options.pose.default_fps);
-    clip.append_frame(skeleton.rest_pose());
-  } else {
-    const TextInput input = read_input(options.pose_paths.front());
-    source = input.display_name;
-    clip = read_pose(detect_pose_format(input.path, input.text), input.text, input.display_name,
-                     skeleton, options.pose, options.warnings);
-  }
-  apply_limits(skeleton, clip, options.limits, source, options.warnings);
-
-  OutputFile out(options.output_path);
+void write_world_csv(const Skeleton& skeleton, const Clip& clip, OutputFile& out,
+                     const WriteOptions& options) {
   WorldCsvWriter writer(out, skeleton, clip.fps, options.csv);
   const std::size_t frames = clip.frame_count();
   std::vector<Affine> world(std::min(frames, kChunkFrames) * skeleton.joint_count());
@@ -92,7 +37,144 @@ void compile(const CompileOptions& options) {
     evaluate_clip(skeleton, clip, first, count, chunk, options.threads);
     writer.write_frames(first, count, chunk);
   }
-  out.commit();
+}
+
+void refuse_overwrite(const std::vector<std::string>& inputs, const std::string& output) {
+  for (const std::string& input : inputs) {
+    if (same_file(input, output)) {
+      throw InputError(in_file(output, "the output would overwrite an input (" + input + ")"));
+    }
+  }
+}
+}  // namespace
+
+Skeleton load_skeleton(const std::string& path) {
+  const TextInput input = read_input(path);
+  return read_skeleton_json(input.text, input.display_name);
+}
+
+InputFormat detect_input_format(const std::string& path, std::string_view text) {
+  const std::string ext = lower_extension(path);
+  if (ext == "bvh") return InputFormat::Bvh;
+  if (ext == "json") return InputFormat::SkeletonJson;
+  std::size_t i = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
+  while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r' || text[i] == '\n')) ++i;
+  return text.substr(i).starts_with("HIERARCHY") ? InputFormat::Bvh : InputFormat::SkeletonJson;
+}
+
+OutputFormat resolve_output_format(const std::string& path, const std::string& explicit_format) {
+  const std::string format = explicit_format.empty() ? lower_extension(path) : explicit_format;
+  if (format == "csv") return OutputFormat::WorldCsv;
+  if (format == "bvh") return OutputFormat::Bvh;
+  if (format == "json") return OutputFormat::SkeletonJson;
+  if (format.empty()) {
+    throw InputError(in_file(path, path == "-" ? "writing to standard output needs --to FORMAT (csv, bvh, json)"
+                                               : "cannot tell the output format from the file name; "
+                                                 "use a .csv, .bvh or .json extension, or --to"));
+  }
+  throw InputError(in_file(path, "unknown output format \"" + format +
+                                     "\"; this posec writes csv, bvh and json"));
+}
+
+Scene load_scene(const std::string& skeleton_path, const std::vector<std::string>& pose_paths,
+                 const ReadOptions& options) {
+  std::size_t stdin_uses = skeleton_path == "-" ? 1 : 0;
+  for (const std::string& pose : pose_paths) stdin_uses += pose == "-" ? 1 : 0;
+  if (stdin_uses > 1) throw InputError(in_file("<stdin>", "standard input can be read only once"));
+
+  Scene scene;
+  const TextInput input = read_input(skeleton_path);
+  scene.files_read.push_back(skeleton_path);
+  if (detect_input_format(skeleton_path, input.text) == InputFormat::Bvh) {
+    BvhDocument document = read_bvh(input.text, input.display_name, options.bvh, options.warnings);
+    scene.skeleton = std::move(document.skeleton);
+    scene.euler_order = document.euler_order;
+    if (pose_paths.empty()) {
+      if (options.pose.fps_override) document.clip.fps = *options.pose.fps_override;
+      scene.clips.push_back(std::move(document.clip));
+      scene.clip_sources.push_back(input.display_name);
+    }
+  } else {
+    scene.skeleton = read_skeleton_json(input.text, input.display_name);
+    if (pose_paths.empty()) {
+      Clip rest;
+      rest.dof_count = scene.skeleton.dof_count();
+      rest.fps = options.pose.fps_override.value_or(options.pose.default_fps);
+      rest.append_frame(scene.skeleton.rest_pose());
+      scene.clips.push_back(std::move(rest));
+      scene.clip_sources.push_back(input.display_name);
+    }
+  }
+  for (const std::string& path : pose_paths) {
+    const TextInput pose = read_input(path);
+    scene.files_read.push_back(path);
+    scene.clips.push_back(read_pose(detect_pose_format(pose.path, pose.text), pose.text,
+                                    pose.display_name, scene.skeleton, options.pose, options.warnings));
+    scene.clip_sources.push_back(pose.display_name);
+  }
+  for (std::size_t c = 0; c < scene.clips.size(); ++c) {
+    apply_limits(scene.skeleton, scene.clips[c], options.limits, scene.clip_sources[c], options.warnings);
+  }
+  return scene;
+}
+
+void write_scene(const Scene& scene, const WriteOptions& options) {
+  const OutputFormat format = resolve_output_format(options.output_path, options.output_format);
+  if (scene.clips.size() > 1) {
+    throw InputError(in_file(options.output_path,
+                             "this output format holds one clip; got " +
+                                 std::to_string(scene.clips.size()) +
+                                 " pose files (write them one at a time)"));
+  }
+  if (!options.poses_path.empty() && format != OutputFormat::SkeletonJson) {
+    throw InputError(in_file(options.poses_path, "--poses goes with a skeleton JSON output"));
+  }
+  const Clip& clip = scene.clips.front();
+  switch (format) {
+    case OutputFormat::WorldCsv: {
+      OutputFile out(options.output_path);
+      write_world_csv(scene.skeleton, clip, out, options);
+      out.commit();
+      break;
+    }
+    case OutputFormat::Bvh: {
+      BvhWriteOptions bvh = options.bvh;
+      if (bvh.euler_order.empty()) bvh.euler_order = scene.euler_order;
+      OutputFile out(options.output_path);
+      write_bvh(out, scene.skeleton, clip, bvh);
+      out.commit();
+      break;
+    }
+    case OutputFormat::SkeletonJson: {
+      // Both files are complete before either is renamed into place.
+      OutputFile out(options.output_path);
+      out.write(write_skeleton_json(scene.skeleton));
+      if (options.poses_path.empty()) {
+        out.commit();
+        break;
+      }
+      OutputFile poses(options.poses_path);
+      if (lower_extension(options.poses_path) == "json") {
+        write_pose_json(poses, scene.skeleton, clip, options.csv.precision);
+      } else {
+        write_pose_csv(poses, scene.skeleton, clip, options.csv.precision);
+      }
+      out.commit();
+      poses.commit();
+      break;
+    }
+  }
+}
+
+void compile(const CompileOptions& options) {
+  std::vector<std::string> inputs = options.pose_paths;
+  inputs.push_back(options.skeleton_path);
+  (void)resolve_output_format(options.write.output_path, options.write.output_format);
+  // Refuse before reading anything, so an input is never replaced by its own output.
+  refuse_overwrite(inputs, options.write.output_path);
+  if (!options.write.poses_path.empty()) refuse_overwrite(inputs, options.write.poses_path);
+  const Scene scene = load_scene(options.skeleton_path, options.pose_paths, options.read);
+  write_scene(scene, options.write);
 }
 
 }  // namespace posec

@@ -123,7 +123,13 @@ void expand_custom_channel(Expansion& e, const ChannelSpec& spec, std::size_t in
       break;
     case ChannelOp::Quaternion:
       if (constant) {
-        channel.constant_quat = spec.quat;
+        const auto& q = spec.quat;
+        const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        if (!(norm > 0.0)) {
+          e.problem(field, "a zero quaternion is not a rotation");
+          return;
+        }
+        for (int i = 0; i < 4; ++i) channel.constant_quat[i] = q[i] / norm;
       } else {
         channel.dof = e.add_dof(spec.name + "x", DofKind::QuaternionComponent);
         e.add_dof(spec.name + "y", DofKind::QuaternionComponent);

@@ -45,6 +45,7 @@ Axis Axis::coordinate(int index) {
   axis.index = index;
   axis.direction = glm::dvec3(0.0);
   axis.direction[index] = 1.0;
+  axis.given = axis.direction;
   return axis;
 }
 
@@ -58,6 +59,7 @@ std::optional<Axis> Axis::from_vector(const glm::dvec3& v) {
   Axis axis;
   axis.index = -1;
   axis.direction = v / length;
+  axis.given = v;
   return axis;
 }
 

@@ -144,7 +144,8 @@ void read_channel(Problems& p, const Json& value, const std::string& pointer, Jo
       p.add(child(pointer, "value"), "a zero quaternion is not a rotation");
       return;
     }
-    for (int i = 0; i < 4; ++i) channel.quat[i] = (*q)[i] / norm;
+    // Kept as written (writers reproduce it); the builder normalises.
+    for (int i = 0; i < 4; ++i) channel.quat[i] = (*q)[i];
   } else {
     const auto x = p.number(value["value"], child(pointer, "value"));
     if (!x) return;

@@ -1,21 +1,10 @@
 // World-matrix CSV: the header, RFC 4180 quoting of joint names, numbers via append_number.
 #include "posec/world_csv.hpp"
 
+#include "io/csv_text.hpp"
 #include "posec/number_format.hpp"
 
 namespace posec {
-
-namespace {
-std::string quote_csv(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-}  // namespace
 
 WorldCsvWriter::WorldCsvWriter(OutputFile& out, const Skeleton& skeleton, double fps,
                                WorldCsvOptions options)

@@ -1,0 +1,69 @@
+// Options shared by `compile` and `convert`, mapped onto CompileOptions.
+#include "cli/pipeline_options.hpp"
+
+namespace posec::cli {
+
+void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& state,
+                          const GlobalOptions& global, Runner& run) {
+  PipelineState& s = *state;
+  cmd->add_option("inputs", s.inputs,
+                  "SKELETON (posec JSON or BVH), then zero or more POSE files (JSON or CSV); `-` "
+                  "reads standard input")
+      ->required();
+  cmd->add_option("-o,--output", s.options.write.output_path,
+                  "Output file (.csv world matrices, .bvh, .json skeleton); `-` for standard output")
+      ->required();
+  cmd->add_option("--to", s.options.write.output_format,
+                  "Output format when the file name does not say (needed with -o -)")
+      ->check(CLI::IsMember({"csv", "bvh", "json"}));
+  cmd->add_option("--csv", s.layout, "CSV layout: world matrices, or world positions only")
+      ->check(CLI::IsMember({"matrices", "positions"}))
+      ->default_str("matrices");
+  cmd->add_option("--precision", s.options.write.csv.precision,
+                  "Significant digits for numbers (default: shortest text that reads back exactly)")
+      ->check(CLI::Range(1, 17));
+  cmd->add_option("--poses", s.options.write.poses_path,
+                  "With a skeleton JSON output: also write the clip as a pose file (.csv or .json)");
+  cmd->add_option("--euler-order", s.options.write.bvh.euler_order,
+                  "BVH output: rotation channels for joints that are not already BVH channels, in "
+                  "CHANNELS order (default: the source's order, else zxy)")
+      ->check(CLI::IsMember({"xyz", "xzy", "yxz", "yzx", "zxy", "zyx"}));
+  cmd->add_option("--limits", s.limits, "What to do with values outside a DoF's limits")
+      ->check(CLI::IsMember({"clamp", "warn", "error", "ignore"}))
+      ->default_str("clamp");
+  cmd->add_option("--fps", s.fps, "Frame rate, overriding the input's")->check(CLI::PositiveNumber);
+  cmd->add_option("--bvh-position", s.bvh_position,
+                  "BVH input: position channels replace OFFSET (Blender, assimp) or add to it "
+                  "(three.js)")
+      ->check(CLI::IsMember({"replace", "add"}))
+      ->default_str("replace");
+  cmd->add_option("--bvh-units", s.bvh_units, "BVH input: the unit of its lengths (BVH has none)")
+      ->check(CLI::IsMember({"cm", "m", "mm", "in", "ft"}))
+      ->default_str("cm");
+  cmd->add_flag("--no-end-sites", s.no_end_sites, "BVH input: drop End Sites (kept by default as <parent>_end)");
+  cmd->add_flag("--trust-frame-data", s.options.read.bvh.trust_frame_data,
+                "BVH input: take the motion lines as they are when Frames: disagrees (a warning)");
+  cmd->add_option("-j,--threads", s.options.write.threads,
+                  "Threads for forward kinematics (default 0: one per core); output is the same for any");
+
+  cmd->callback([state, &global, &run] {
+    run = [state, &global] {
+      PipelineState& s = *state;
+      CompileOptions& o = s.options;
+      o.skeleton_path = s.inputs.front();
+      o.pose_paths.assign(s.inputs.begin() + 1, s.inputs.end());
+      o.read.limits = *parse_limit_policy(s.limits);
+      o.read.bvh.position = s.bvh_position == "add" ? BvhPositionMode::Add : BvhPositionMode::Replace;
+      o.read.bvh.units = *parse_length_unit(s.bvh_units);
+      o.read.bvh.end_sites = !s.no_end_sites;
+      o.write.csv.layout = s.layout == "positions" ? CsvLayout::Positions : CsvLayout::Matrices;
+      o.write.bvh.precision = o.write.csv.precision;
+      if (s.fps > 0.0) o.read.pose.fps_override = s.fps;
+      o.read.warnings = stderr_warnings(global);
+      compile(o);
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace posec::cli

@@ -1,0 +1,26 @@
+// The options `compile` and `convert` share: how inputs are read and how the output is written.
+#pragma once
+
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "posec/compile.hpp"
+
+namespace posec::cli {
+
+struct PipelineState {
+  CompileOptions options;
+  std::vector<std::string> inputs;
+  std::string limits = "clamp";
+  std::string layout = "matrices";
+  std::string bvh_position = "replace";
+  std::string bvh_units = "cm";
+  bool no_end_sites = false;
+  double fps = 0.0;
+};
+
+// Declares the options on `command` and, when it is chosen, sets `run` to compile with them.
+void add_pipeline_options(CLI::App* command, const std::shared_ptr<PipelineState>& state,
+                          const GlobalOptions& global, Runner& run);
+
+}  // namespace posec::cli

@@ -1,0 +1,583 @@
+// BVH reader: HIERARCHY by a small tokenizer with an explicit stack (no recursion over the file's
+// depth), MOTION by one pass of fast_float over the buffer straight into the frames × channels array.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include <fast_float/fast_float.h>
+
+#include "core/suggest.hpp"
+#include "posec/bvh.hpp"
+#include "posec/number_format.hpp"
+
+namespace posec {
+
+namespace {
+
+enum class BvhChannel : std::uint8_t { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation };
+
+const std::vector<std::string> kChannelNames = {"Xposition", "Yposition", "Zposition",
+                                                "Xrotation", "Yrotation", "Zrotation"};
+const std::vector<std::string> kKeywords = {"HIERARCHY", "ROOT", "JOINT", "End", "OFFSET",
+                                            "CHANNELS", "MOTION", "{", "}"};
+
+std::optional<BvhChannel> parse_channel(std::string_view name) {
+  for (std::size_t i = 0; i < kChannelNames.size(); ++i) {
+    if (kChannelNames[i] == name) return static_cast<BvhChannel>(i);
+  }
+  return std::nullopt;
+}
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v'; }
+
+struct Token {
+  std::string_view text;
+  std::size_t line = 0;
+  std::size_t column = 0;
+};
+
+// Walks the text keeping line and column; the hierarchy's grammar is whitespace-separated tokens,
+// except names, which run to the end of their line.
+class Cursor {
+ public:
+  Cursor(std::string_view text, const std::string& source) : text_(text), source_(source) {
+    if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;  // a UTF-8 byte order mark
+  }
+
+  void skip_space() {
+    while (pos_ < text_.size() && is_space(text_[pos_])) advance();
+  }
+  [[nodiscard]] bool at_end() {
+    skip_space();
+    return pos_ >= text_.size();
+  }
+  Token next() {
+    skip_space();
+    Token token{{}, line_, column()};
+    const std::size_t start = pos_;
+    while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
+    token.text = text_.substr(start, pos_ - start);
+    return token;
+  }
+  Token peek() {
+    const std::size_t pos = pos_;
+    const std::size_t line = line_;
+    const std::size_t line_start = line_start_;
+    Token token = next();
+    pos_ = pos;
+    line_ = line;
+    line_start_ = line_start;
+    return token;
+  }
+  // The rest of the current line, trimmed: a joint name may hold spaces.
+  Token rest_of_line() {
+    while (pos_ < text_.size() && is_blank(text_[pos_])) ++pos_;
+    Token token{{}, line_, column()};
+    const std::size_t start = pos_;
+    while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r') ++pos_;
+    std::string_view name = text_.substr(start, pos_ - start);
+    while (!name.empty() && is_blank(name.back())) name.remove_suffix(1);
+    token.text = name;
+    return token;
+  }
+  double number(const char* what) {
+    const Token token = next();
+    if (token.text.empty()) fail(token, std::string("expected ") + what + ", got the end of the file");
+    double value = 0.0;
+    if (!parse_double(token.text, value)) {
+      fail(token, std::string("expected ") + what + ", got \"" + std::string(token.text) + "\"");
+    }
+    if (!std::isfinite(value)) fail(token, "\"" + std::string(token.text) + "\" is not a finite number");
+    return value;
+  }
+
+  [[noreturn]] void fail(const Token& token, std::string message) const {
+    throw InputError(at_position(source_, token.line, token.column, std::move(message)));
+  }
+  [[noreturn]] void fail_here(std::string message) {
+    throw InputError(at_position(source_, line_, column(), std::move(message)));
+  }
+
+  static bool parse_double(std::string_view text, double& value) {
+    if (text.size() > 1 && text[0] == '+' && text[1] != '-' && text[1] != '+') text.remove_prefix(1);
+    const auto result = fast_float::from_chars(text.data(), text.data() + text.size(), value);
+    return result.ec == std::errc() && result.ptr == text.data() + text.size();
+  }
+
+  [[nodiscard]] std::size_t position() const { return pos_; }
+  [[nodiscard]] std::size_t line() const { return line_; }
+  [[nodiscard]] std::size_t column() const { return pos_ - line_start_ + 1; }
+  [[nodiscard]] std::string_view text() const { return text_; }
+  [[nodiscard]] const std::string& source() const { return source_; }
+
+ private:
+  void advance() {
+    if (text_[pos_] == '\n') {
+      ++line_;
+      line_start_ = pos_ + 1;
+    } else if (text_[pos_] == '\r' && (pos_ + 1 >= text_.size() || text_[pos_ + 1] != '\n')) {
+      ++line_;  // a lone CR ends a line too
+      line_start_ = pos_ + 1;
+    }
+    ++pos_;
+  }
+
+  std::string_view text_;
+  const std::string& source_;
+  std::size_t pos_ = 0;
+  std::size_t line_ = 1;
+  std::size_t line_start_ = 0;
+};
+
+struct RawJoint {
+  std::string name;
+  int parent = -1;
+  bool end_site = false;
+  bool has_offset = false;
+  glm::dvec3 offset{0.0};
+  std::vector<BvhChannel> channels;
+  std::size_t line = 0;
+  std::size_t column = 0;
+};
+
+void expect(Cursor& cursor, std::string_view what, const char* context) {
+  const Token token = cursor.next();
+  if (token.text != what) {
+    cursor.fail(token, "expected \"" + std::string(what) + "\" " + context + ", got " +
+                           (token.text.empty() ? std::string("the end of the file")
+                                               : "\"" + std::string(token.text) + "\""));
+  }
+}
+
+void read_channels(Cursor& cursor, RawJoint& joint, const Token& keyword) {
+  if (!joint.channels.empty()) cursor.fail(keyword, "a second CHANNELS line for joint \"" + joint.name + "\"");
+  const Token count_token = cursor.next();
+  double count_value = 0.0;
+  if (!Cursor::parse_double(count_token.text, count_value) || count_value != std::floor(count_value) ||
+      count_value < 0 || count_value > 6) {
+    cursor.fail(count_token, "expected a channel count from 0 to 6, got \"" +
+                                 std::string(count_token.text) + "\"");
+  }
+  const auto count = static_cast<std::size_t>(count_value);
+  std::uint8_t seen = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Token name = cursor.peek();
+    const auto channel = parse_channel(name.text);
+    if (!channel) {
+      if (name.text.empty() || std::find(kKeywords.begin(), kKeywords.end(), name.text) != kKeywords.end()) {
+        cursor.fail(count_token, "CHANNELS declares " + std::to_string(count) + " channels but lists " +
+                                     std::to_string(i));
+      }
+      cursor.fail(name, "unknown channel \"" + std::string(name.text) + "\"" +
+                            suggestion_suffix(name.text, kChannelNames));
+    }
+    (void)cursor.next();
+    const auto bit = static_cast<std::uint8_t>(1u << static_cast<int>(*channel));
+    if ((seen & bit) != 0) cursor.fail(name, "channel " + std::string(name.text) + " is listed twice");
+    seen |= bit;
+    joint.channels.push_back(*channel);
+  }
+  const Token after = cursor.peek();
+  if (parse_channel(after.text)) {
+    cursor.fail(after, "CHANNELS declares " + std::to_string(count) +
+                           " channels but lists more (\"" + std::string(after.text) + "\")");
+  }
+}
+
+void read_offset(Cursor& cursor, RawJoint& joint, const Token& keyword) {
+  if (joint.has_offset) cursor.fail(keyword, "a second OFFSET for joint \"" + joint.name + "\"");
+  for (int i = 0; i < 3; ++i) joint.offset[i] = cursor.number("an OFFSET coordinate");
+  joint.has_offset = true;
+}
+
+// Reads HIERARCHY up to MOTION. Joints come out in file order (parents first).
+std::vector<RawJoint> read_hierarchy(Cursor& cursor) {
+  expect(cursor, "HIERARCHY", "at the start of a BVH file");
+  std::vector<RawJoint> joints;
+  std::vector<int> open;  // the joints whose braces are open, innermost last
+  auto missing_offset = [&](const RawJoint& joint) {
+    throw InputError(at_position(cursor.source(), joint.line, joint.column,
+                                 (joint.end_site ? std::string("End Site of \"") +
+                                                       joints[static_cast<std::size_t>(joint.parent)].name + "\""
+                                                 : "joint \"" + joint.name + "\"") +
+                                     " has no OFFSET"));
+  };
+  while (true) {
+    const Token token = cursor.next();
+    if (token.text.empty()) {
+      if (!open.empty()) {
+        const RawJoint& joint = joints[static_cast<std::size_t>(open.back())];
+        cursor.fail(token, "missing \"}\" for \"" + joint.name + "\" opened on line " +
+                               std::to_string(joint.line));
+      }
+      cursor.fail(token, joints.empty() ? "no ROOT in HIERARCHY" : "missing MOTION section");
+    }
+    const std::string_view word = token.text;
+    if (word == "ROOT" || word == "JOINT") {
+      if (word == "ROOT" && !open.empty()) cursor.fail(token, "ROOT inside another joint; use JOINT");
+      if (word == "JOINT" && open.empty()) cursor.fail(token, "JOINT outside any ROOT");
+      if (!open.empty()) {
+        RawJoint& parent = joints[static_cast<std::size_t>(open.back())];
+        if (parent.end_site) cursor.fail(token, "an End Site cannot have joints");
+        if (!parent.has_offset) missing_offset(parent);
+      }
+      RawJoint joint;
+      joint.line = token.line;
+      joint.column = token.column;
+      Token name = cursor.rest_of_line();
+      std::string_view text = name.text;
+      bool brace_on_line = false;
+      if (text.size() >= 1 && text.back() == '{') {  // "JOINT Hips {"
+        text.remove_suffix(1);
+        while (!text.empty() && is_blank(text.back())) text.remove_suffix(1);
+        brace_on_line = true;
+      }
+      if (text.empty()) cursor.fail(name, std::string(word) + " needs a name");
+      joint.name = std::string(text);
+      joint.parent = open.empty() ? -1 : open.back();
+      joints.push_back(std::move(joint));
+      if (!brace_on_line) expect(cursor, "{", ("after " + std::string(word) + " " + joints.back().name).c_str());
+      open.push_back(static_cast<int>(joints.size()) - 1);
+    } else if (word == "End") {
+      const Token site = cursor.next();
+      if (site.text != "Site") cursor.fail(site, "expected \"Site\" after \"End\"");
+      if (open.empty()) cursor.fail(token, "End Site outside any joint");
+      RawJoint& parent = joints[static_cast<std::size_t>(open.back())];
+      if (parent.end_site) cursor.fail(token, "an End Site cannot have an End Site");
+      if (!parent.has_offset) missing_offset(parent);
+      RawJoint joint;
+      joint.end_site = true;
+      joint.line = token.line;
+      joint.column = token.column;
+      joint.parent = open.back();
+      joints.push_back(std::move(joint));
+      expect(cursor, "{", "after End Site");
+      open.push_back(static_cast<int>(joints.size()) - 1);
+    } else if (word == "OFFSET" || word == "CHANNELS") {
+      if (open.empty()) cursor.fail(token, std::string(word) + " outside any joint");
+      RawJoint& joint = joints[static_cast<std::size_t>(open.back())];
+      if (word == "OFFSET") {
+        read_offset(cursor, joint, token);
+      } else {
+        if (joint.end_site) cursor.fail(token, "an End Site has no CHANNELS");
+        read_channels(cursor, joint, token);
+      }
+    } else if (word == "}") {
+      if (open.empty()) cursor.fail(token, "\"}\" without a matching \"{\"");
+      const RawJoint& joint = joints[static_cast<std::size_t>(open.back())];
+      if (!joint.has_offset) missing_offset(joint);
+      open.pop_back();
+    } else if (word == "MOTION") {
+      if (!open.empty()) {
+        const RawJoint& joint = joints[static_cast<std::size_t>(open.back())];
+        cursor.fail(token, "MOTION before the \"}\" that closes \"" +
+                               (joint.end_site ? std::string("End Site") : joint.name) +
+                               "\" opened on line " + std::to_string(joint.line));
+      }
+      if (joints.empty()) cursor.fail(token, "no ROOT in HIERARCHY");
+      return joints;
+    } else {
+      cursor.fail(token, "unknown keyword \"" + std::string(word) + "\"" +
+                             suggestion_suffix(word, kKeywords));
+    }
+  }
+}
+
+struct MotionHeader {
+  double declared_frames = 0;
+  std::size_t frames_line = 0;
+  double frame_time = 0;
+};
+
+MotionHeader read_motion_header(Cursor& cursor) {
+  MotionHeader header;
+  Token frames = cursor.next();
+  std::string_view count_text;
+  if (frames.text.starts_with("Frames:")) {
+    count_text = frames.text.substr(7);
+  } else {
+    cursor.fail(frames, "expected \"Frames:\" after MOTION, got \"" + std::string(frames.text) + "\"");
+  }
+  header.frames_line = frames.line;
+  Token count = frames;
+  if (count_text.empty()) {
+    count = cursor.next();
+    count_text = count.text;
+  }
+  double value = 0.0;
+  if (!Cursor::parse_double(count_text, value) || value < 0 || value != std::floor(value) ||
+      !std::isfinite(value)) {
+    cursor.fail(count, "expected a whole number of frames, got \"" + std::string(count_text) + "\"");
+  }
+  header.declared_frames = value;
+  const Token frame = cursor.next();
+  if (frame.text != "Frame") cursor.fail(frame, "expected \"Frame Time:\", got \"" + std::string(frame.text) + "\"");
+  const Token time = cursor.next();
+  std::string_view time_text;
+  if (time.text.starts_with("Time:")) {
+    time_text = time.text.substr(5);
+  } else {
+    cursor.fail(time, "expected \"Frame Time:\", got \"Frame " + std::string(time.text) + "\"");
+  }
+  Token number = time;
+  if (time_text.empty()) {
+    number = cursor.next();
+    time_text = number.text;
+  }
+  if (!Cursor::parse_double(time_text, header.frame_time) || !std::isfinite(header.frame_time)) {
+    cursor.fail(number, "expected a frame time in seconds, got \"" + std::string(time_text) + "\"");
+  }
+  if (!(header.frame_time > 0.0)) {
+    cursor.fail(number, "the frame time must be greater than 0, got " + std::string(time_text));
+  }
+  // The data starts on the line after "Frame Time:".
+  return header;
+}
+
+// Parses every motion line straight into values (frames × channels, Φ order via `column_to_dof`).
+std::size_t read_motion(std::string_view text, std::size_t start, std::size_t first_line,
+                        std::size_t channels, const std::vector<std::uint32_t>& column_to_dof,
+                        double declared_frames, const std::string& source, std::vector<double>& values,
+                        std::size_t& last_row_line, std::size_t& first_extra_line) {
+  const char* const begin = text.data();
+  const char* p = begin + start;
+  const char* const end = begin + text.size();
+  // Reserve what the data can hold at most (two bytes per number), never what the header claims.
+  const std::size_t bytes = static_cast<std::size_t>(end - p);
+  const double provable = channels == 0 ? 0.0 : static_cast<double>(bytes / (2 * channels) + 1);
+  values.reserve(static_cast<std::size_t>(std::min(declared_frames, provable)) * channels);
+  bool identity = true;
+  for (std::size_t k = 0; k < column_to_dof.size(); ++k) identity &= column_to_dof[k] == k;
+
+  std::size_t line = first_line;
+  std::size_t rows = 0;
+  first_extra_line = 0;
+  while (p < end) {
+    const char* line_start = p;
+    while (p < end && is_blank(*p)) ++p;
+    if (p < end && (*p == '\n' || *p == '\r')) {  // a blank line
+      p += (*p == '\r' && p + 1 < end && p[1] == '\n') ? 2 : 1;
+      ++line;
+      continue;
+    }
+    if (p >= end) break;
+    const std::size_t base = values.size();
+    values.resize(base + channels);
+    double* row = values.data() + base;
+    std::size_t k = 0;
+    while (true) {
+      while (p < end && is_blank(*p)) ++p;
+      if (p >= end || *p == '\n' || *p == '\r') break;
+      const char* number_start = p;
+      if (k == channels) {
+        throw InputError(at_position(source, line, static_cast<std::size_t>(p - line_start) + 1,
+                                     "more numbers on this motion line than the " +
+                                         std::to_string(channels) + " channels need"));
+      }
+      double value = 0.0;
+      const char* q = p;
+      if (*q == '+' && q + 1 < end && q[1] != '-' && q[1] != '+') ++q;
+      const auto result = fast_float::from_chars(q, end, value);
+      p = result.ptr;
+      if (result.ec != std::errc() || (p < end && !is_space(*p))) {
+        const char* token_end = number_start;
+        while (token_end < end && !is_space(*token_end)) ++token_end;
+        throw InputError(at_position(source, line, static_cast<std::size_t>(number_start - line_start) + 1,
+                                     "expected a number, got \"" +
+                                         std::string(number_start, token_end) + "\""));
+      }
+      if (!std::isfinite(value)) {
+        throw InputError(at_position(source, line, static_cast<std::size_t>(number_start - line_start) + 1,
+                                     "\"" + std::string(number_start, p) + "\" is not a finite number"));
+      }
+      row[identity ? k : column_to_dof[k]] = value;
+      ++k;
+    }
+    if (k != channels) {
+      throw InputError(at_position(source, line, static_cast<std::size_t>(p - line_start) + 1,
+                                   "this motion line has " + std::to_string(k) + " numbers; the " +
+                                       std::to_string(channels) + " channels need " +
+                                       std::to_string(channels)));
+    }
+    ++rows;
+    last_row_line = line;
+    if (first_extra_line == 0 && static_cast<double>(rows) > declared_frames) first_extra_line = line;
+    if (p < end) {
+      p += (*p == '\r' && p + 1 < end && p[1] == '\n') ? 2 : 1;
+      ++line;
+    }
+  }
+  return rows;
+}
+
+std::string unique_end_name(const std::string& parent, std::set<std::string>& taken) {
+  std::string name = parent + "_end";
+  for (int n = 2; taken.contains(name); ++n) name = parent + "_end" + std::to_string(n);
+  taken.insert(name);
+  return name;
+}
+
+}  // namespace
+
+BvhDocument read_bvh(std::string_view text, const std::string& source, const BvhReadOptions& options,
+                     const Warnings& warnings) {
+  Cursor cursor(text, source);
+  std::vector<RawJoint> raw = read_hierarchy(cursor);
+  const MotionHeader header = read_motion_header(cursor);
+
+  // Joints, end sites and their names. Real joints keep their names; an End Site takes
+  // <parent>_end, or _end2, _end3, … when that is taken.
+  std::set<std::string> taken;
+  for (const RawJoint& joint : raw) {
+    if (joint.end_site) continue;
+    if (!taken.insert(joint.name).second) {
+      throw InputError(at_position(source, joint.line, joint.column,
+                                   "duplicate joint name \"" + joint.name + "\""));
+    }
+  }
+  std::vector<JointSpec> specs;
+  std::vector<int> spec_of_raw(raw.size(), -1);
+  std::vector<std::uint32_t> column_to_dof;  // file column → Φ index
+  std::map<std::string, int> order_votes;
+  std::size_t channel_count = 0;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    const RawJoint& joint = raw[i];
+    if (joint.end_site && !options.end_sites) continue;
+    JointSpec spec;
+    spec.name = joint.end_site ? unique_end_name(raw[static_cast<std::size_t>(joint.parent)].name, taken)
+                               : joint.name;
+    if (joint.parent >= 0) spec.parent = specs[static_cast<std::size_t>(spec_of_raw[static_cast<std::size_t>(joint.parent)])].name;
+    spec.offset = joint.offset;
+    // Position channels are the joint's translation, so they come first in the product; rotations
+    // multiply in the listed order. Φ follows the product's order.
+    std::vector<std::size_t> order;
+    for (std::size_t k = 0; k < joint.channels.size(); ++k) {
+      if (joint.channels[k] <= BvhChannel::Zposition) order.push_back(k);
+    }
+    std::string rotation_letters;
+    for (std::size_t k = 0; k < joint.channels.size(); ++k) {
+      if (joint.channels[k] >= BvhChannel::Xrotation) {
+        order.push_back(k);
+        rotation_letters += static_cast<char>('x' + (static_cast<int>(joint.channels[k]) - 3));
+      }
+    }
+    if (rotation_letters.size() == 3) ++order_votes[rotation_letters];
+    std::vector<std::uint32_t> local_dof(joint.channels.size());
+    for (std::size_t d = 0; d < order.size(); ++d) {
+      const std::size_t k = order[d];
+      const int c = static_cast<int>(joint.channels[k]);
+      const bool position = c < 3;
+      const int axis = position ? c : c - 3;
+      ChannelSpec channel;
+      channel.op = position ? ChannelOp::Translate : ChannelOp::Rotate;
+      channel.axis = Axis::coordinate(axis);
+      channel.name = std::string(1, position ? 't' : 'r') + static_cast<char>('x' + axis);
+      spec.channels.push_back(channel);
+      if (position && options.position == BvhPositionMode::Replace) {
+        spec.rest[channel.name] = joint.offset[axis];
+        spec.offset[axis] = 0.0;
+      }
+      local_dof[k] = static_cast<std::uint32_t>(d);
+    }
+    spec.type = spec.channels.empty() ? JointType::Fixed : JointType::Custom;
+    for (std::size_t k = 0; k < joint.channels.size(); ++k) {
+      column_to_dof.push_back(static_cast<std::uint32_t>(channel_count) + local_dof[k]);
+    }
+    channel_count += joint.channels.size();
+    spec_of_raw[i] = static_cast<int>(specs.size());
+    specs.push_back(std::move(spec));
+  }
+
+  BvhDocument document;
+  const auto problems = build_skeleton(specs, AngleUnit::Degree, document.skeleton);
+  if (!problems.empty()) {
+    // Names are the only thing a BVH file can get wrong here (e.g. a joint named like an end site).
+    std::size_t raw_index = 0;
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      if (spec_of_raw[i] == static_cast<int>(problems.front().joint)) raw_index = i;
+    }
+    throw InputError(at_position(source, raw[raw_index].line, raw[raw_index].column,
+                                 problems.front().message));
+  }
+  document.skeleton.length_unit = options.units;
+  {
+    std::string name = source;
+    const auto slash = name.find_last_of('/');
+    if (slash != std::string::npos) name = name.substr(slash + 1);
+    const auto dot = name.find_last_of('.');
+    document.skeleton.name = dot == std::string::npos ? name : name.substr(0, dot);
+  }
+  int best_votes = 0;
+  for (const auto& [order, votes] : order_votes) {
+    if (votes > best_votes) {
+      best_votes = votes;
+      document.euler_order = order;
+    }
+  }
+
+  // Motion: skip the rest of the "Frame Time:" line, then rows.
+  std::size_t pos = cursor.position();
+  std::size_t line = cursor.line();
+  while (pos < text.size() && text[pos] != '\n' && text[pos] != '\r') {
+    if (!is_blank(text[pos])) {
+      throw InputError(at_position(source, line, cursor.column() + (pos - cursor.position()),
+                                   "unexpected text after the frame time"));
+    }
+    ++pos;
+  }
+  if (pos < text.size()) {
+    pos += (text[pos] == '\r' && pos + 1 < text.size() && text[pos + 1] == '\n') ? 2 : 1;
+    ++line;
+  }
+  Clip& clip = document.clip;
+  clip.fps = 1.0 / header.frame_time;
+  clip.dof_count = channel_count;
+  std::size_t last_row_line = header.frames_line;
+  std::size_t first_extra_line = 0;
+  std::size_t rows = 0;
+  if (channel_count == 0) {
+    // Without channels every motion line is empty, so only the number of lines left can prove the
+    // declared count.
+    const std::size_t lines_left =
+        static_cast<std::size_t>(std::count(text.begin() + static_cast<std::ptrdiff_t>(pos), text.end(), '\n')) + 1;
+    rows = static_cast<std::size_t>(std::min(header.declared_frames, static_cast<double>(lines_left)));
+  } else {
+    rows = read_motion(text, pos, line, channel_count, column_to_dof, header.declared_frames, source,
+                       clip.values, last_row_line, first_extra_line);
+  }
+  clip.frames = channel_count == 0 ? 0 : rows;
+  if (static_cast<double>(rows) != header.declared_frames) {
+    const std::string message = "\"Frames: " + format_number(header.declared_frames) +
+                                "\" but the file has " + std::to_string(rows) + " motion line" +
+                                (rows == 1 ? "" : "s");
+    if (!options.trust_frame_data) {
+      const std::size_t at = first_extra_line != 0 ? first_extra_line : header.frames_line;
+      throw InputError(at_position(source, at, 1, message + " (--trust-frame-data takes the lines as they are)"));
+    }
+    warnings(source + ":" + std::to_string(header.frames_line) + ": " + message + "; using the " +
+             std::to_string(rows) + " lines present");
+  }
+  if (rows == 0 && channel_count != 0) {
+    // Zero frames is valid BVH when declared so; posec still needs a pose, so give the rest pose.
+    clip.append_frame(document.skeleton.rest_pose());
+    warnings(source + ": no motion frames; using the rest pose");
+  }
+  // Degrees to radians, in place.
+  const double to_radians = std::numbers::pi / 180.0;
+  std::vector<std::uint32_t> rotation_dofs;
+  for (std::uint32_t d = 0; d < document.skeleton.dofs.size(); ++d) {
+    if (document.skeleton.dofs[d].kind == DofKind::Angle) rotation_dofs.push_back(d);
+  }
+  for (std::size_t f = 0; f < clip.frames && clip.dof_count > 0; ++f) {
+    double* row = clip.values.data() + f * clip.dof_count;
+    for (std::uint32_t d : rotation_dofs) row[d] *= to_radians;
+  }
+  if (channel_count == 0) {
+    for (std::size_t f = 0; f < std::max<std::size_t>(rows, 1); ++f) clip.append_frame({});
+  }
+  return document;
+}
+
+}  // namespace posec
