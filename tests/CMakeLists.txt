@@ -6,6 +6,8 @@ add_executable(posec_unit_tests
   unit/reader_fixtures_test.cpp
   unit/pose_reader_test.cpp
   unit/output_test.cpp
+  unit/bvh_reader_test.cpp
+  unit/bvh_roundtrip_test.cpp
   unit/joint_types_test.cpp
   unit/fk_test.cpp
   unit/limits_test.cpp

@@ -1,5 +1,7 @@
 #include "unit/test_support.hpp"
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -14,6 +16,25 @@ std::string read_text(const std::filesystem::path& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+std::filesystem::path bvh_data_dir() {
+  const char* env = std::getenv("POSEC_TEST_DATA");
+  const std::filesystem::path dir = env != nullptr && *env != '\0'
+                                        ? std::filesystem::path(env)
+                                        : source_dir() / ".." / "shared" / "data" / "bvh";
+  return std::filesystem::is_directory(dir) ? dir : std::filesystem::path();
+}
+
+std::vector<std::filesystem::path> bvh_data_files() {
+  std::vector<std::filesystem::path> files;
+  const auto dir = bvh_data_dir();
+  if (dir.empty()) return files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() == ".bvh") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 }  // namespace posec::test
