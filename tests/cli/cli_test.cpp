@@ -310,4 +310,92 @@ TEST_F(Cli, ValidateReportsEveryFile) {
   EXPECT_EQ(run.status, 0) << run.err;
 }
 
+const char* kSmallBvh =
+    "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 90 0\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+    "\tJOINT Spine\n\t{\n\t\tOFFSET 0 10 0\n\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n"
+    "\t\tEnd Site\n\t\t{\n\t\t\tOFFSET 0 5 0\n\t\t}\n\t}\n}\n"
+    "MOTION\nFrames: 3\nFrame Time: 0.04\n"
+    "0 90 0 0 0 0 0 0 0\n1 91 2 10 20 30 90 0 0\n2 92 4 -10 0 45 0 -30 170\n";
+
+TEST_F(Cli, BvhCompilesItsOwnMotion) {
+  std::ofstream(dir_ / "clip.bvh") << kSmallBvh;
+  const Result run = posec({"compile", "clip.bvh", "-o", "-", "--to", "csv", "--csv", "positions"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto rows = parse_csv(run.out);
+  ASSERT_EQ(rows.size(), 1u + 3 * 3);
+  EXPECT_EQ(rows[3][2], "Spine_end");
+  // Frame 0: all rotations zero, root at (0, 90, 0): the end site is 15 above it.
+  EXPECT_EQ(rows[3][4], "105");
+  EXPECT_EQ(rows[4][1], "0.04");
+  const Result dropped = posec({"compile", "clip.bvh", "--no-end-sites", "-o", "-", "--to", "csv", "--csv", "positions"});
+  EXPECT_EQ(parse_csv(dropped.out).size(), 1u + 3 * 2);
+}
+
+TEST_F(Cli, BvhConvertsToPosecJsonAndBack) {
+  std::ofstream(dir_ / "clip.bvh") << kSmallBvh;
+  Result run = posec({"convert", "clip.bvh", "-o", "clip.skeleton.json", "--poses", "clip.pose.csv"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  run = posec({"convert", "clip.skeleton.json", "clip.pose.csv", "-o", "back.bvh"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  run = posec({"convert", "clip.bvh", "-o", "same.bvh"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const Result a = posec({"compile", "clip.bvh", "-o", "-", "--to", "csv"});
+  const Result b = posec({"compile", "back.bvh", "-o", "-", "--to", "csv"});
+  const Result c = posec({"compile", "same.bvh", "-o", "-", "--to", "csv"});
+  const Result d = posec({"compile", "clip.skeleton.json", "clip.pose.csv", "-o", "-", "--to", "csv"});
+  ASSERT_EQ(a.status, 0);
+  // The same world matrices whichever way the clip went.
+  for (const Result* other : {&b, &c, &d}) {
+    const auto x = parse_csv(a.out);
+    const auto y = parse_csv(other->out);
+    ASSERT_EQ(x.size(), y.size());
+    for (std::size_t r = 1; r < x.size(); ++r) {
+      for (std::size_t k = 3; k < x[r].size(); ++k) EXPECT_NEAR(std::stod(x[r][k]), std::stod(y[r][k]), 1e-9);
+    }
+  }
+  EXPECT_EQ(slurp(dir_ / "same.bvh").rfind("HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 90 0\n", 0), 0u);
+}
+
+TEST_F(Cli, OtherPosesOnABvhSkeleton) {
+  std::ofstream(dir_ / "clip.bvh") << kSmallBvh;
+  std::ofstream(dir_ / "bend.pose.csv") << "Spine.rz\n90\n";
+  const Result run = posec({"compile", "clip.bvh", "bend.pose.csv", "-o", "-", "--to", "csv", "--csv", "positions"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto rows = parse_csv(run.out);
+  ASSERT_EQ(rows.size(), 4u);
+  // Hips at the rest value of its position channels (OFFSET), Spine bent 90° about Z.
+  EXPECT_EQ(rows[1][4], "90");
+  EXPECT_NEAR(std::stod(rows[3][3]), -5.0, 1e-12);
+  EXPECT_NEAR(std::stod(rows[3][4]), 100.0, 1e-12);
+}
+
+TEST_F(Cli, BrokenBvhGivesLineAndColumn) {
+  std::string text = kSmallBvh;
+  text.replace(text.find("1 91 2"), 6, "1 9x 2");
+  std::ofstream(dir_ / "bad.bvh") << text;
+  const Result run = posec({"compile", "bad.bvh", "-o", "out.csv"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "posec: error: bad.bvh:20:3: expected a number, got \"9x\"\n");
+  EXPECT_FALSE(fs::exists(dir_ / "out.csv"));
+}
+
+TEST_F(Cli, FrameCountMismatchNeedsTrust) {
+  std::string text = kSmallBvh;
+  text.replace(text.find("Frames: 3"), 9, "Frames: 4");
+  std::ofstream(dir_ / "short.bvh") << text;
+  Result run = posec({"compile", "short.bvh", "-o", "out.csv"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("short.bvh:17:1: \"Frames: 4\" but the file has 3 motion lines"), std::string::npos) << run.err;
+  run = posec({"compile", "short.bvh", "--trust-frame-data", "-o", "out.csv"});
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.err.find("posec: warning: short.bvh:17: \"Frames: 4\" but the file has 3 motion lines"), std::string::npos) << run.err;
+}
+
+TEST_F(Cli, ScaleJointsCannotBeBvh) {
+  const Result run = posec({"convert", sample("showcase/showcase.skeleton.json"), sample("showcase/sweep.pose.json"), "-o", "s.bvh"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("joint \"stretch\" (scale) scales or shears, which BVH cannot represent"), std::string::npos) << run.err;
+  EXPECT_EQ(files(), std::vector<std::string>{});
+}
+
 }  // namespace
