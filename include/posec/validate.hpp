@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "posec/bvh.hpp"
 #include "posec/error.hpp"
 
 namespace posec {
@@ -11,6 +12,7 @@ namespace posec {
 struct ValidateOptions {
   std::vector<std::string> files;
   std::string skeleton_path;  // pose files are checked against it when set
+  BvhReadOptions bvh;         // how BVH files are read
   Warnings warnings;
 };
 
@@ -19,7 +21,8 @@ struct ValidateReport {
   std::size_t valid_files = 0;
 };
 
-// A JSON file is a skeleton or a pose file by its "format"; a CSV file is a pose file.
+// A JSON file is a skeleton or a pose file by its "format"; a .bvh file (or one that starts with
+// HIERARCHY) is BVH; anything else is a pose CSV.
 [[nodiscard]] ValidateReport validate_files(const ValidateOptions& options);
 
 }  // namespace posec

@@ -14,17 +14,21 @@ void add_info_command(CLI::App& app, const GlobalOptions& /*global*/, Runner& ru
     bool json = false;
   };
   auto state = std::make_shared<State>();
-  cmd->add_option("file", state->path, "Skeleton file (posec JSON); `-` reads standard input")
+  cmd->add_option("file", state->path, "Skeleton file (posec JSON or BVH); `-` reads standard input")
       ->required();
   cmd->add_flag("--json", state->json, "Print the description as JSON");
   cmd->footer(R"(Examples:
   posec info samples/arm/arm.skeleton.json
   posec info samples/showcase/showcase.skeleton.json --json
+  posec info samples/bvh/odd_forms.bvh
 
 Exit status: 0 success, 2 error.)");
   cmd->callback([state, &run] {
     run = [state] {
-      const Skeleton skeleton = load_skeleton(state->path);
+      ReadOptions read;
+      read.bvh.trust_frame_data = true;  // info describes the skeleton; the motion is not its business
+      read.limits = LimitPolicy::Ignore;
+      const Skeleton skeleton = load_scene(state->path, {}, read).skeleton;
       const std::string name = state->path == "-" ? "<stdin>" : state->path;
       const std::string text = state->json ? describe_skeleton_json(skeleton, name)
                                            : describe_skeleton_text(skeleton, name);

@@ -14,13 +14,14 @@ void add_validate_command(CLI::App& app, const GlobalOptions& global, Runner& ru
     std::string skeleton;
   };
   auto state = std::make_shared<State>();
-  cmd->add_option("files", state->files, "Skeleton (posec JSON) and pose (JSON, CSV) files")
+  cmd->add_option("files", state->files, "Skeleton (posec JSON), BVH and pose (JSON, CSV) files")
       ->required();
   cmd->add_option("-s,--skeleton", state->skeleton,
                   "Skeleton to check pose files against (without it, only their structure is checked)");
   cmd->footer(R"(Examples:
   posec validate samples/arm/arm.skeleton.json
   posec validate --skeleton arm.skeleton.json wave.pose.json wave.pose.csv
+  posec validate mocap/*.bvh
 
 Exit status: 0 every file is valid, 2 otherwise.)");
   cmd->callback([state, &global, &run] {

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "io/json_document.hpp"
+#include "posec/bvh.hpp"
 #include "posec/compile.hpp"
 #include "posec/input.hpp"
 #include "posec/pose_reader.hpp"
@@ -36,7 +37,9 @@ ValidateReport validate_files(const ValidateOptions& options) {
     try {
       const TextInput input = read_input(path);
       const PoseFormat format = detect_pose_format(path, input.text);
-      if (format == PoseFormat::Json && !declares_pose(input.text, input.display_name)) {
+      if (format == PoseFormat::Csv && detect_input_format(path, input.text) == InputFormat::Bvh) {
+        (void)read_bvh(input.text, input.display_name, options.bvh, options.warnings);
+      } else if (format == PoseFormat::Json && !declares_pose(input.text, input.display_name)) {
         (void)read_skeleton_json(input.text, input.display_name);
       } else if (skeleton) {
         (void)read_pose(format, input.text, input.display_name, *skeleton, PoseReadOptions{},
