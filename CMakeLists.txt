@@ -54,6 +54,9 @@ add_library(posec
   src/io/world_csv_writer.cpp
   src/core/compile.cpp
   src/core/euler.cpp
+  src/core/trs.cpp
+  src/io/gltf_writer.cpp
+  src/io/gltf_reader.cpp
   src/io/bvh_reader.cpp
   src/io/bvh_writer.cpp
   src/io/skeleton_json_writer.cpp
@@ -69,7 +72,7 @@ target_include_directories(posec
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(posec
   PUBLIC glm::glm
-  PRIVATE nlohmann_json::nlohmann_json FastFloat::fast_float Threads::Threads)
+  PRIVATE nlohmann_json::nlohmann_json FastFloat::fast_float TinyGLTF::TinyGLTF Threads::Threads)
 set_target_properties(posec PROPERTIES EXPORT_NAME posec POSITION_INDEPENDENT_CODE ON)
 
 add_executable(posec_cli

@@ -6,17 +6,19 @@
 
 #include "posec/bvh.hpp"
 #include "posec/error.hpp"
+#include "posec/gltf.hpp"
 #include "posec/limits.hpp"
 #include "posec/pose_reader.hpp"
 #include "posec/world_csv.hpp"
 
 namespace posec {
 
-enum class InputFormat { SkeletonJson, Bvh };
-enum class OutputFormat { WorldCsv, Bvh, SkeletonJson };
+enum class InputFormat { SkeletonJson, Bvh, Gltf };
+enum class OutputFormat { WorldCsv, Bvh, SkeletonJson, Glb, Gltf };
 
 struct ReadOptions {
   BvhReadOptions bvh;
+  GltfReadOptions gltf;
   PoseReadOptions pose;
   LimitPolicy limits = LimitPolicy::Clamp;
   Warnings warnings;
@@ -27,6 +29,7 @@ struct Scene {
   Skeleton skeleton;
   std::vector<Clip> clips;
   std::vector<std::string> clip_sources;  // the file each clip came from
+  std::vector<std::string> clip_names;    // a name for each clip: its file's name up to the first dot
   std::string euler_order;                // a BVH source's rotation order, else empty
   std::vector<std::string> files_read;
 };
@@ -39,9 +42,11 @@ struct Scene {
 
 struct WriteOptions {
   std::string output_path;    // "-" for standard output
-  std::string output_format;  // "csv", "bvh", "json"; empty: from the output's extension
+  std::string output_format;  // "csv", "bvh", "json", "glb", "gltf"; empty: from the extension
   WorldCsvOptions csv;
   BvhWriteOptions bvh;
+  GltfWriteOptions gltf;
+  std::string clip_name;      // glTF: the animation's name when there is one clip
   std::string poses_path;     // skeleton JSON output: also write the clip here (.csv or .json)
   unsigned threads = 0;
 };

@@ -7,15 +7,15 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
                           const GlobalOptions& global, Runner& run) {
   PipelineState& s = *state;
   cmd->add_option("inputs", s.inputs,
-                  "SKELETON (posec JSON or BVH), then zero or more POSE files (JSON or CSV); `-` "
+                  "SKELETON (posec JSON, BVH, glTF/GLB), then zero or more POSE files (JSON or CSV); `-` "
                   "reads standard input")
       ->required();
   cmd->add_option("-o,--output", s.options.write.output_path,
-                  "Output file (.csv world matrices, .bvh, .json skeleton); `-` for standard output")
+                  "Output file (.csv world matrices, .glb, .gltf, .bvh, .json skeleton); `-` for standard output")
       ->required();
   cmd->add_option("--to", s.options.write.output_format,
                   "Output format when the file name does not say (needed with -o -)")
-      ->check(CLI::IsMember({"csv", "bvh", "json"}));
+      ->check(CLI::IsMember({"csv", "bvh", "json", "glb", "gltf"}));
   cmd->add_option("--csv", s.layout, "CSV layout: world matrices, or world positions only")
       ->check(CLI::IsMember({"matrices", "positions"}))
       ->default_str("matrices");
@@ -28,6 +28,26 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
                   "BVH output: rotation channels for joints that are not already BVH channels, in "
                   "CHANNELS order (default: the source's order, else zxy)")
       ->check(CLI::IsMember({"xyz", "xzy", "yxz", "yzx", "zxy", "zyx"}));
+  cmd->add_option("--mesh", s.mesh, "glTF: a mesh that shows the skeleton: bones, the joints' boxes, or none")
+      ->check(CLI::IsMember({"bones", "boxes", "none"}))
+      ->default_str("bones");
+  cmd->add_option("--buffers", s.buffers, "glTF (.gltf): binary data in a .bin beside it, or embedded")
+      ->check(CLI::IsMember({"external", "embed"}))
+      ->default_str("external");
+  cmd->add_option("--bind-frame", s.bind_frame, "glTF: the frame (of the first clip) used as bind pose; default the rest pose")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--keep-constant", s.options.write.gltf.keep_constant,
+                "glTF: keep channels that stay at their rest value (left out by default)");
+  cmd->add_flag("--no-split", s.no_split,
+                "glTF: a joint that is not translation·rotation·scale is an error (default: written over two nodes)");
+  cmd->add_option("--scale", s.options.write.gltf.scale, "glTF: multiply lengths by this, on top of the conversion to metres")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--up", s.up, "glTF: the source's up axis; z turns a Z-up source into glTF's Y-up")
+      ->check(CLI::IsMember({"y", "z"}))
+      ->default_str("y");
+  cmd->add_option("--name", s.options.write.clip_name, "glTF: the animation's name (one clip); default the file's name");
+  cmd->add_option("--root", s.options.read.gltf.root, "glTF input: read the node tree under NODE instead of the first skin");
+  cmd->add_option("--animation", s.options.read.gltf.animation, "glTF input: the animation to read, by name or index (default the first)");
   cmd->add_option("--limits", s.limits, "What to do with values outside a DoF's limits")
       ->check(CLI::IsMember({"clamp", "warn", "error", "ignore"}))
       ->default_str("clamp");
@@ -58,6 +78,11 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
       o.read.bvh.end_sites = !s.no_end_sites;
       o.write.csv.layout = s.layout == "positions" ? CsvLayout::Positions : CsvLayout::Matrices;
       o.write.bvh.precision = o.write.csv.precision;
+      o.write.gltf.mesh = s.mesh == "boxes" ? GltfMesh::Boxes : s.mesh == "none" ? GltfMesh::None : GltfMesh::Bones;
+      o.write.gltf.buffers = s.buffers == "embed" ? GltfBuffers::Embed : GltfBuffers::External;
+      o.write.gltf.up = s.up == "z" ? UpAxis::Z : UpAxis::Y;
+      o.write.gltf.split = !s.no_split;
+      if (s.bind_frame >= 0) o.write.gltf.bind_frame = static_cast<std::size_t>(s.bind_frame);
       if (s.fps > 0.0) o.read.pose.fps_override = s.fps;
       o.read.warnings = stderr_warnings(global);
       compile(o);

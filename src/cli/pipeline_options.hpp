@@ -17,6 +17,11 @@ struct PipelineState {
   std::string bvh_units = "cm";
   bool no_end_sites = false;
   double fps = 0.0;
+  std::string mesh = "bones";
+  std::string buffers = "external";
+  std::string up = "y";
+  bool no_split = false;
+  long long bind_frame = -1;
 };
 
 // Declares the options on `command` and, when it is chosen, sets `run` to compile with them.

@@ -12,6 +12,14 @@
 namespace posec {
 
 namespace {
+std::string clip_name_of(const std::string& source) {
+  const auto slash = source.find_last_of('/');
+  std::string base = slash == std::string::npos ? source : source.substr(slash + 1);
+  const auto dot = base.find('.');
+  if (dot != std::string::npos && dot > 0) base = base.substr(0, dot);
+  return base == "<stdin>" ? "stdin" : base;
+}
+
 // Frames evaluated per pass: enough to keep both cores busy, small enough that memory does not grow
 // with the clip.
 constexpr std::size_t kChunkFrames = 2048;
@@ -57,6 +65,8 @@ InputFormat detect_input_format(const std::string& path, std::string_view text) 
   const std::string ext = lower_extension(path);
   if (ext == "bvh") return InputFormat::Bvh;
   if (ext == "json") return InputFormat::SkeletonJson;
+  if (ext == "glb" || ext == "gltf") return InputFormat::Gltf;
+  if (text.starts_with("glTF")) return InputFormat::Gltf;
   std::size_t i = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
   while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r' || text[i] == '\n')) ++i;
   return text.substr(i).starts_with("HIERARCHY") ? InputFormat::Bvh : InputFormat::SkeletonJson;
@@ -67,13 +77,15 @@ OutputFormat resolve_output_format(const std::string& path, const std::string& e
   if (format == "csv") return OutputFormat::WorldCsv;
   if (format == "bvh") return OutputFormat::Bvh;
   if (format == "json") return OutputFormat::SkeletonJson;
+  if (format == "glb") return OutputFormat::Glb;
+  if (format == "gltf") return OutputFormat::Gltf;
   if (format.empty()) {
-    throw InputError(in_file(path, path == "-" ? "writing to standard output needs --to FORMAT (csv, bvh, json)"
+    throw InputError(in_file(path, path == "-" ? "writing to standard output needs --to FORMAT (csv, bvh, json, glb)"
                                                : "cannot tell the output format from the file name; "
-                                                 "use a .csv, .bvh or .json extension, or --to"));
+                                                 "use a .csv, .bvh, .json, .glb or .gltf extension, or --to"));
   }
   throw InputError(in_file(path, "unknown output format \"" + format +
-                                     "\"; this posec writes csv, bvh and json"));
+                                     "\"; this posec writes csv, bvh, json, glb and gltf"));
 }
 
 Scene load_scene(const std::string& skeleton_path, const std::vector<std::string>& pose_paths,
@@ -91,6 +103,15 @@ Scene load_scene(const std::string& skeleton_path, const std::vector<std::string
     scene.euler_order = document.euler_order;
     if (pose_paths.empty()) {
       if (options.pose.fps_override) document.clip.fps = *options.pose.fps_override;
+      scene.clips.push_back(std::move(document.clip));
+      scene.clip_sources.push_back(input.display_name);
+    }
+  } else if (detect_input_format(skeleton_path, input.text) == InputFormat::Gltf) {
+    GltfReadOptions gltf = options.gltf;
+    if (options.pose.fps_override) gltf.fps = options.pose.fps_override;
+    GltfDocument document = read_gltf(input.text, input.display_name, gltf, options.warnings);
+    scene.skeleton = std::move(document.skeleton);
+    if (pose_paths.empty()) {
       scene.clips.push_back(std::move(document.clip));
       scene.clip_sources.push_back(input.display_name);
     }
@@ -113,6 +134,9 @@ Scene load_scene(const std::string& skeleton_path, const std::vector<std::string
     scene.clip_sources.push_back(pose.display_name);
   }
   for (std::size_t c = 0; c < scene.clips.size(); ++c) {
+    scene.clip_names.push_back(pose_paths.empty() && detect_input_format(skeleton_path, input.text) == InputFormat::SkeletonJson
+                                   ? std::string("rest")
+                                   : clip_name_of(scene.clip_sources[c]));
     apply_limits(scene.skeleton, scene.clips[c], options.limits, scene.clip_sources[c], options.warnings);
   }
   return scene;
@@ -120,6 +144,30 @@ Scene load_scene(const std::string& skeleton_path, const std::vector<std::string
 
 void write_scene(const Scene& scene, const WriteOptions& options) {
   const OutputFormat format = resolve_output_format(options.output_path, options.output_format);
+  if (format == OutputFormat::Glb || format == OutputFormat::Gltf) {
+    if (!options.poses_path.empty()) {
+      throw InputError(in_file(options.poses_path, "--poses goes with a skeleton JSON output"));
+    }
+    if (options.output_path == "-" && format == OutputFormat::Gltf &&
+        options.gltf.buffers == GltfBuffers::External) {
+      throw InputError(in_file("<stdout>", "a .gltf on standard output needs --buffers embed"));
+    }
+    std::vector<GltfClip> clips;
+    for (std::size_t c = 0; c < scene.clips.size(); ++c) {
+      clips.push_back({&scene.clips[c], scene.clip_names[c]});
+    }
+    if (!options.clip_name.empty()) {
+      if (clips.size() != 1) {
+        throw InputError(in_file(options.output_path, "--name names one clip; got " + std::to_string(clips.size())));
+      }
+      clips.front().name = options.clip_name;
+    }
+    GltfWriteOptions gltf = options.gltf;
+    gltf.binary = format == OutputFormat::Glb;
+    gltf.threads = options.threads;
+    write_gltf(options.output_path, scene.skeleton, clips, gltf);
+    return;
+  }
   if (scene.clips.size() > 1) {
     throw InputError(in_file(options.output_path,
                              "this output format holds one clip; got " +
@@ -145,6 +193,9 @@ void write_scene(const Scene& scene, const WriteOptions& options) {
       out.commit();
       break;
     }
+    case OutputFormat::Glb:
+    case OutputFormat::Gltf:
+      break;  // written above
     case OutputFormat::SkeletonJson: {
       // Both files are complete before either is renamed into place.
       OutputFile out(options.output_path);

@@ -1,0 +1,56 @@
+// glTF 2.0: a baked-animation writer (GLB or .gltf) and a reader of skins and TRS animations.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "posec/clip.hpp"
+#include "posec/error.hpp"
+#include "posec/skeleton.hpp"
+
+namespace posec {
+
+enum class GltfMesh { Bones, Boxes, None };
+enum class GltfBuffers { External, Embed };
+enum class UpAxis { Y, Z };
+
+struct GltfWriteOptions {
+  bool binary = true;                       // .glb; false: .gltf JSON
+  GltfBuffers buffers = GltfBuffers::External;  // .gltf only: a .bin beside it, or a data URI
+  std::optional<std::size_t> bind_frame;    // frame of the first clip used as bind pose (default rest)
+  bool keep_constant = false;               // keep channels that never leave the rest value
+  bool split = true;                        // false: a joint that is not T·R·S is an error
+  GltfMesh mesh = GltfMesh::Bones;
+  double scale = 1.0;                       // on top of the unit conversion to metres
+  UpAxis up = UpAxis::Y;                    // UpAxis::Z turns a Z-up source into glTF's Y-up
+  unsigned threads = 0;
+};
+
+struct GltfClip {
+  const Clip* clip = nullptr;
+  std::string name;
+};
+
+// Writes the skeleton and its clips (one animation each) to `path` (and, for an external .gltf,
+// `<stem>.bin` beside it). Throws InputError; writes nothing on error.
+void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<const GltfClip> clips,
+                const GltfWriteOptions& options);
+
+struct GltfReadOptions {
+  std::string root;                 // a node name: read that node tree instead of the first skin
+  std::string animation;            // name or index; default the first
+  std::optional<double> fps;        // resampling rate; default the keyframes' when uniform, else 30
+};
+
+struct GltfDocument {
+  Skeleton skeleton;
+  Clip clip;
+};
+
+// Reads a GLB or .gltf (external buffers are looked up beside `path`).
+[[nodiscard]] GltfDocument read_gltf(std::string_view bytes, const std::string& path,
+                                     const GltfReadOptions& options, const Warnings& warnings);
+
+}  // namespace posec

@@ -1,0 +1,56 @@
+// Translation–rotation–scale decomposition of affine matrices, and the two-node split that writes
+// any other matrix exactly (for formats that animate only T, R and S, such as glTF).
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "posec/fk.hpp"
+
+namespace posec {
+
+using Quat = std::array<double, 4>;  // x, y, z, w
+using Vec3 = std::array<double, 3>;
+
+struct Trs {
+  Vec3 translation{0, 0, 0};
+  Quat rotation{0, 0, 0, 1};
+  Vec3 scale{1, 1, 1};
+};
+
+// The unit quaternion of a rotation matrix's linear part (Shepperd's method, stable everywhere).
+[[nodiscard]] Quat quaternion_from_rotation(const double r[9]);
+
+// m = T·R·S with S diagonal, when the columns of m's linear part are orthogonal within `tolerance`
+// (relative to their lengths). A negative determinant is carried by a negative x scale.
+[[nodiscard]] std::optional<Trs> decompose_trs(const Affine& m, double tolerance = 1e-9);
+
+// How far m's linear part is from R·S: the largest |cos| of the angle between two of its columns.
+[[nodiscard]] double trs_residual(const Affine& m);
+
+// Singular value decomposition of a 3×3 matrix (row-major): a = u · diag(sigma) · vᵀ, with u and v
+// rotations (det +1); a negative determinant shows as a negative last singular value.
+struct Svd3 {
+  double u[9];
+  Vec3 sigma;
+  double v[9];
+};
+[[nodiscard]] Svd3 svd3(const double a[9]);
+
+// The split of m into outer = T·U·Σ (a TRS) and inner = Vᵀ (a rotation), outer · inner = m.
+// `previous`, when given, is the split of the frame before: singular vectors are reordered and
+// their signs chosen to follow it, so that both nodes move smoothly from frame to frame.
+struct Split {
+  Trs outer;
+  Quat inner{0, 0, 0, 1};
+  Svd3 svd;
+};
+[[nodiscard]] Split split_matrix(const Affine& m, const Split* previous);
+
+// q or −q, whichever is closer to `previous` (so that interpolation never takes the long way).
+[[nodiscard]] Quat continuous(const Quat& q, const Quat& previous);
+
+// The affine matrix of a TRS.
+[[nodiscard]] Affine trs_matrix(const Trs& trs);
+
+}  // namespace posec

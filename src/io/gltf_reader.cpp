@@ -1,0 +1,502 @@
+// glTF reader (through tinygltf): a skin's joints (or a node tree) become posec joints whose channels
+// are the T·R·S of every node between a joint and its parent joint, and the chosen animation is
+// resampled at a fixed frame rate into a clip.
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <set>
+
+#include "core/trs.hpp"
+#include "posec/gltf.hpp"
+#include "posec/number_format.hpp"
+
+namespace posec {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& message) {
+  throw InputError(in_file(path, message));
+}
+
+// An accessor's elements as doubles, after checking that they lie inside their buffer.
+std::vector<double> read_accessor(const tinygltf::Model& model, int index, const std::string& path,
+                                  const std::string& what) {
+  const std::string where = what + " (accessor " + std::to_string(index) + ")";
+  if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) fail(path, where + " does not exist");
+  const tinygltf::Accessor& accessor = model.accessors[static_cast<std::size_t>(index)];
+  const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
+  const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(accessor.componentType));
+  if (components <= 0 || size <= 0) fail(path, where + " has an unknown type");
+  if (accessor.bufferView < 0 || static_cast<std::size_t>(accessor.bufferView) >= model.bufferViews.size()) {
+    fail(path, where + " has no buffer view (sparse accessors are not read)");
+  }
+  const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(accessor.bufferView)];
+  if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) {
+    fail(path, where + " points to a missing buffer");
+  }
+  const auto& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
+  const std::size_t element = static_cast<std::size_t>(components) * static_cast<std::size_t>(size);
+  const std::size_t stride = view.byteStride != 0 ? view.byteStride : element;
+  const std::size_t count = accessor.count;
+  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) {
+    fail(path, where + ": its buffer view lies outside its buffer");
+  }
+  if (count > 0 && (accessor.byteOffset > view.byteLength ||
+                    (count - 1) > (view.byteLength - accessor.byteOffset - std::min(element, view.byteLength - accessor.byteOffset)) / stride ||
+                    accessor.byteOffset + (count - 1) * stride + element > view.byteLength)) {
+    fail(path, where + ": " + std::to_string(count) + " elements do not fit in its buffer view");
+  }
+  std::vector<double> out;
+  out.reserve(count * static_cast<std::size_t>(components));
+  const unsigned char* base = data.data() + view.byteOffset + accessor.byteOffset;
+  for (std::size_t i = 0; i < count; ++i) {
+    const unsigned char* p = base + i * stride;
+    for (int c = 0; c < components; ++c) {
+      const unsigned char* q = p + static_cast<std::size_t>(c * size);
+      double v = 0.0;
+      switch (accessor.componentType) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+          float f;
+          std::memcpy(&f, q, 4);
+          v = f;
+          break;
+        }
+        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+          const auto x = static_cast<std::int8_t>(*q);
+          v = accessor.normalized ? std::max(x / 127.0, -1.0) : x;
+          break;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = accessor.normalized ? *q / 255.0 : *q; break;
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+          std::int16_t x;
+          std::memcpy(&x, q, 2);
+          v = accessor.normalized ? std::max(x / 32767.0, -1.0) : x;
+          break;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+          std::uint16_t x;
+          std::memcpy(&x, q, 2);
+          v = accessor.normalized ? x / 65535.0 : x;
+          break;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+          std::uint32_t x;
+          std::memcpy(&x, q, 4);
+          v = x;
+          break;
+        }
+        default: fail(path, where + " has an unsupported component type");
+      }
+      if (!std::isfinite(v)) fail(path, where + " holds a value that is not finite (element " + std::to_string(i) + ")");
+      out.push_back(v);
+    }
+  }
+  return out;
+}
+
+// One animation sampler, read and ready to evaluate at any time.
+struct Sampler {
+  std::vector<double> times;
+  std::vector<double> values;  // keys × width (× 3 for CUBICSPLINE: in-tangent, value, out-tangent)
+  int width = 0;
+  std::string interpolation = "LINEAR";
+  bool rotation = false;
+
+  void sample(double t, double* out) const {
+    const std::size_t keys = times.size();
+    const bool cubic = interpolation == "CUBICSPLINE";
+    auto value = [&](std::size_t k) { return values.data() + (cubic ? (3 * k + 1) : k) * static_cast<std::size_t>(width); };
+    if (keys == 1 || t <= times.front()) {
+      std::copy_n(value(0), width, out);
+      return;
+    }
+    if (t >= times.back()) {
+      std::copy_n(value(keys - 1), width, out);
+      return;
+    }
+    const std::size_t k = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
+    const double dt = times[k + 1] - times[k];
+    const double s = dt > 0 ? (t - times[k]) / dt : 0.0;
+    const double* a = value(k);
+    const double* b = value(k + 1);
+    if (interpolation == "STEP") {
+      std::copy_n(a, width, out);
+    } else if (cubic) {
+      const double* out_tangent = values.data() + (3 * k + 2) * static_cast<std::size_t>(width);
+      const double* in_tangent = values.data() + (3 * (k + 1)) * static_cast<std::size_t>(width);
+      const double s2 = s * s;
+      const double s3 = s2 * s;
+      for (int i = 0; i < width; ++i) {
+        out[i] = (2 * s3 - 3 * s2 + 1) * a[i] + (s3 - 2 * s2 + s) * dt * out_tangent[i] + (-2 * s3 + 3 * s2) * b[i] +
+                 (s3 - s2) * dt * in_tangent[i];
+      }
+    } else if (rotation) {
+      // Spherical linear interpolation, the shorter way.
+      double d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+      double sign = 1.0;
+      if (d < 0) {
+        d = -d;
+        sign = -1.0;
+      }
+      double wa = 1.0 - s;
+      double wb = s;
+      if (d < 0.9995) {
+        const double theta = std::acos(std::min(d, 1.0));
+        wa = std::sin((1.0 - s) * theta) / std::sin(theta);
+        wb = std::sin(s * theta) / std::sin(theta);
+      }
+      for (int i = 0; i < 4; ++i) out[i] = wa * a[i] + sign * wb * b[i];
+    } else {
+      for (int i = 0; i < width; ++i) out[i] = a[i] + s * (b[i] - a[i]);
+    }
+    if (rotation) {
+      const double n = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3]);
+      if (n > 0) {
+        for (int i = 0; i < 4; ++i) out[i] /= n;
+      }
+    }
+  }
+};
+
+struct NodeTrs {
+  Trs trs;
+  bool matrix = false;  // the node has a matrix instead of TRS
+  Affine m;
+};
+
+NodeTrs node_transform(const tinygltf::Node& node) {
+  NodeTrs out;
+  if (node.matrix.size() == 16) {
+    out.matrix = true;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 4; ++c) out.m(r, c) = node.matrix[static_cast<std::size_t>(c * 4 + r)];
+    }
+    return out;
+  }
+  if (node.translation.size() == 3) out.trs.translation = {node.translation[0], node.translation[1], node.translation[2]};
+  if (node.rotation.size() == 4) out.trs.rotation = {node.rotation[0], node.rotation[1], node.rotation[2], node.rotation[3]};
+  if (node.scale.size() == 3) out.trs.scale = {node.scale[0], node.scale[1], node.scale[2]};
+  return out;
+}
+
+bool load_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+  return true;  // posec reads no images
+}
+
+}  // namespace
+
+GltfDocument read_gltf(std::string_view bytes, const std::string& path, const GltfReadOptions& options,
+                       const Warnings& warnings) {
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(&load_image, nullptr);
+  tinygltf::Model model;
+  std::string error;
+  std::string warning;
+  const auto slash = path.find_last_of('/');
+  const std::string base_dir = slash == std::string::npos ? "." : path.substr(0, slash);
+  const bool binary = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning,
+                                                       reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                       static_cast<unsigned int>(bytes.size()), base_dir)
+                         : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
+                                                      static_cast<unsigned int>(bytes.size()), base_dir);
+  if (!ok) {
+    while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
+    fail(path, "not a readable glTF: " + (error.empty() ? std::string("unknown error") : error));
+  }
+  const std::size_t node_count = model.nodes.size();
+  std::vector<int> parent(node_count, -1);
+  for (std::size_t i = 0; i < node_count; ++i) {
+    for (int c : model.nodes[i].children) {
+      if (c < 0 || static_cast<std::size_t>(c) >= node_count || parent[static_cast<std::size_t>(c)] != -1 ||
+          static_cast<std::size_t>(c) == i) {
+        fail(path, "node " + std::to_string(i) + " has an invalid child " + std::to_string(c));
+      }
+      parent[static_cast<std::size_t>(c)] = static_cast<int>(i);
+    }
+  }
+  // Depth-first order of the whole forest, parents first, without recursion.
+  std::vector<int> order;
+  {
+    std::vector<int> stack;
+    for (std::size_t i = node_count; i-- > 0;) {
+      if (parent[i] < 0) stack.push_back(static_cast<int>(i));
+    }
+    while (!stack.empty()) {
+      const int n = stack.back();
+      stack.pop_back();
+      order.push_back(n);
+      const auto& children = model.nodes[static_cast<std::size_t>(n)].children;
+      for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
+    }
+    if (order.size() != node_count) fail(path, "the node hierarchy has a cycle");
+  }
+
+  // The joints: the first skin's, or the tree under --root.
+  std::vector<bool> is_joint(node_count, false);
+  if (!options.root.empty()) {
+    int root = -1;
+    for (std::size_t i = 0; i < node_count; ++i) {
+      if (model.nodes[i].name == options.root) root = static_cast<int>(i);
+    }
+    if (root < 0) fail(path, "no node named \"" + options.root + "\"");
+    for (int n : order) {
+      for (int a = n; a >= 0; a = parent[static_cast<std::size_t>(a)]) {
+        if (a == root) {
+          is_joint[static_cast<std::size_t>(n)] = true;
+          break;
+        }
+      }
+    }
+  } else {
+    if (model.skins.empty()) fail(path, "no skin to read; name the node tree to read with --root NODE");
+    for (int j : model.skins.front().joints) {
+      if (j < 0 || static_cast<std::size_t>(j) >= node_count) fail(path, "skin 0 names a missing node " + std::to_string(j));
+      is_joint[static_cast<std::size_t>(j)] = true;
+    }
+  }
+
+  // The animation.
+  const tinygltf::Animation* animation = nullptr;
+  if (!model.animations.empty()) {
+    if (options.animation.empty()) {
+      animation = &model.animations.front();
+    } else {
+      for (const auto& a : model.animations) {
+        if (a.name == options.animation) animation = &a;
+      }
+      if (animation == nullptr && !options.animation.empty() &&
+          std::all_of(options.animation.begin(), options.animation.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+        const std::size_t index = std::stoul(options.animation);
+        if (index < model.animations.size()) animation = &model.animations[index];
+      }
+      if (animation == nullptr) fail(path, "no animation \"" + options.animation + "\"");
+    }
+  } else if (!options.animation.empty()) {
+    fail(path, "the file has no animations");
+  }
+  // (node, path) → sampler
+  std::map<std::pair<int, std::string>, Sampler> samplers;
+  if (animation != nullptr) {
+    for (const auto& channel : animation->channels) {
+      if (channel.target_path != "translation" && channel.target_path != "rotation" && channel.target_path != "scale") {
+        continue;  // morph weights move no joint
+      }
+      if (channel.sampler < 0 || static_cast<std::size_t>(channel.sampler) >= animation->samplers.size()) {
+        fail(path, "an animation channel names a missing sampler");
+      }
+      const auto& s = animation->samplers[static_cast<std::size_t>(channel.sampler)];
+      Sampler sampler;
+      sampler.rotation = channel.target_path == "rotation";
+      sampler.width = sampler.rotation ? 4 : 3;
+      sampler.interpolation = s.interpolation.empty() ? "LINEAR" : s.interpolation;
+      sampler.times = read_accessor(model, s.input, path, "animation input");
+      sampler.values = read_accessor(model, s.output, path, "animation output");
+      const std::size_t per_key = static_cast<std::size_t>(sampler.width) * (sampler.interpolation == "CUBICSPLINE" ? 3 : 1);
+      if (sampler.times.empty() || sampler.values.size() != sampler.times.size() * per_key) {
+        fail(path, "an animation sampler's input and output disagree in length");
+      }
+      for (std::size_t k = 1; k < sampler.times.size(); ++k) {
+        if (!(sampler.times[k] > sampler.times[k - 1])) fail(path, "animation times must increase");
+      }
+      samplers[{channel.target_node, channel.target_path}] = std::move(sampler);
+    }
+  }
+
+  // Joints: each carries the T·R·S of every node from below its parent joint down to itself.
+  std::vector<JointSpec> specs;
+  struct Source {
+    int node;
+    const char* path;  // "translation", "rotation", "scale"
+    std::size_t first_dof;
+  };
+  std::vector<Source> sources;  // animated DoF groups, in Φ order
+  std::size_t dof_cursor = 0;
+  std::vector<int> joint_of_node(node_count, -1);
+  std::set<std::string> names;
+  for (int n : order) {
+    if (!is_joint[static_cast<std::size_t>(n)]) continue;
+    const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(n)];
+    JointSpec spec;
+    spec.type = JointType::Custom;
+    spec.name = node.name.empty() ? "node" + std::to_string(n) : node.name;
+    for (int k = 2; names.contains(spec.name); ++k) spec.name = (node.name.empty() ? "node" + std::to_string(n) : node.name) + "_" + std::to_string(k);
+    names.insert(spec.name);
+    std::vector<int> chain;
+    int a = n;
+    for (; a >= 0 && (a == n || !is_joint[static_cast<std::size_t>(a)]); a = parent[static_cast<std::size_t>(a)]) chain.push_back(a);
+    if (a >= 0) spec.parent = specs[static_cast<std::size_t>(joint_of_node[static_cast<std::size_t>(a)])].name;
+    std::reverse(chain.begin(), chain.end());
+    for (int c : chain) {
+      const tinygltf::Node& link = model.nodes[static_cast<std::size_t>(c)];
+      const std::string prefix = c == n ? "" : (link.name.empty() ? "node" + std::to_string(c) : link.name) + ":";
+      const NodeTrs t = node_transform(link);
+      const bool animated_t = samplers.contains({c, "translation"});
+      const bool animated_r = samplers.contains({c, "rotation"});
+      const bool animated_s = samplers.contains({c, "scale"});
+      if (t.matrix && (animated_t || animated_r || animated_s)) {
+        fail(path, "node " + std::to_string(c) + " has a matrix and is animated, which glTF forbids");
+      }
+      auto constant = [&](ChannelOp op, int axis, double value) {
+        ChannelSpec ch;
+        ch.op = op;
+        ch.axis = Axis::coordinate(axis);
+        ch.value = value;
+        spec.channels.push_back(ch);
+      };
+      auto constant_quat = [&](const Quat& q) {
+        if (q == Quat{0, 0, 0, 1}) return;
+        ChannelSpec ch;
+        ch.op = ChannelOp::Quaternion;
+        ch.quat = q;
+        spec.channels.push_back(ch);
+      };
+      if (t.matrix) {
+        // A static matrix, written exactly as constants: T · U · Σ · Vᵀ.
+        const Split s = split_matrix(t.m, nullptr);
+        for (int i = 0; i < 3; ++i) {
+          if (s.outer.translation[static_cast<std::size_t>(i)] != 0) constant(ChannelOp::Translate, i, s.outer.translation[static_cast<std::size_t>(i)]);
+        }
+        constant_quat(s.outer.rotation);
+        for (int i = 0; i < 3; ++i) {
+          if (s.outer.scale[static_cast<std::size_t>(i)] != 1) constant(ChannelOp::Scale, i, s.outer.scale[static_cast<std::size_t>(i)]);
+        }
+        constant_quat(s.inner);
+        continue;
+      }
+      auto dof_channels = [&](ChannelOp op, const char* letters, const double* rest, const char* target) {
+        sources.push_back({c, target, dof_cursor});
+        for (int i = 0; i < 3; ++i) {
+          ChannelSpec ch;
+          ch.op = op;
+          ch.axis = Axis::coordinate(i);
+          ch.name = prefix + letters[0] + static_cast<char>('x' + i);
+          spec.rest[ch.name] = rest[i];
+          spec.channels.push_back(ch);
+        }
+        dof_cursor += 3;
+      };
+      if (animated_t) {
+        dof_channels(ChannelOp::Translate, "t", t.trs.translation.data(), "translation");
+      } else if (c == chain.front() && prefix.empty()) {
+        spec.offset = {t.trs.translation[0], t.trs.translation[1], t.trs.translation[2]};
+      } else if (c == chain.front()) {
+        spec.offset = {t.trs.translation[0], t.trs.translation[1], t.trs.translation[2]};
+      } else {
+        for (int i = 0; i < 3; ++i) {
+          if (t.trs.translation[static_cast<std::size_t>(i)] != 0) constant(ChannelOp::Translate, i, t.trs.translation[static_cast<std::size_t>(i)]);
+        }
+      }
+      if (animated_r) {
+        sources.push_back({c, "rotation", dof_cursor});
+        ChannelSpec ch;
+        ch.op = ChannelOp::Quaternion;
+        ch.name = prefix + "q";
+        spec.rest[ch.name + "x"] = t.trs.rotation[0];
+        spec.rest[ch.name + "y"] = t.trs.rotation[1];
+        spec.rest[ch.name + "z"] = t.trs.rotation[2];
+        spec.rest[ch.name + "w"] = t.trs.rotation[3];
+        spec.channels.push_back(ch);
+        dof_cursor += 4;
+      } else {
+        constant_quat(t.trs.rotation);
+      }
+      if (animated_s) {
+        dof_channels(ChannelOp::Scale, "s", t.trs.scale.data(), "scale");
+      } else {
+        for (int i = 0; i < 3; ++i) {
+          if (t.trs.scale[static_cast<std::size_t>(i)] != 1) constant(ChannelOp::Scale, i, t.trs.scale[static_cast<std::size_t>(i)]);
+        }
+      }
+    }
+    if (spec.channels.empty()) spec.type = JointType::Fixed;
+    joint_of_node[static_cast<std::size_t>(n)] = static_cast<int>(specs.size());
+    specs.push_back(std::move(spec));
+  }
+  if (specs.empty()) fail(path, "no joints to read");
+
+  GltfDocument document;
+  const auto problems = build_skeleton(specs, AngleUnit::Radian, document.skeleton);
+  if (!problems.empty()) {
+    fail(path, "joint \"" + specs[problems.front().joint].name + "\": " + problems.front().message);
+  }
+  document.skeleton.length_unit = LengthUnit::Metre;
+  document.skeleton.angle_unit = AngleUnit::Degree;  // for files written from it; no angle DoFs here
+  {
+    const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+    const auto dot = base.find('.');
+    document.skeleton.name = dot == std::string::npos ? base : base.substr(0, dot);
+  }
+
+  // Resampling: the keyframe times when every sampler shares the same evenly spaced ones.
+  Clip& clip = document.clip;
+  clip.dof_count = document.skeleton.dof_count();
+  double start = 0.0;
+  double end = 0.0;
+  bool any = false;
+  bool uniform = true;
+  const std::vector<double>* reference = nullptr;
+  for (const Source& source : sources) {
+    const Sampler& s = samplers.at({source.node, source.path});
+    start = any ? std::min(start, s.times.front()) : s.times.front();
+    end = any ? std::max(end, s.times.back()) : s.times.back();
+    any = true;
+    if (reference == nullptr) {
+      reference = &s.times;
+    } else if (s.times != *reference) {
+      uniform = false;
+    }
+  }
+  double fps = 30.0;
+  std::size_t frames = 1;
+  if (reference != nullptr && reference->size() > 1 && uniform) {
+    const auto& t = *reference;
+    const double spacing = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+    for (std::size_t k = 0; k < t.size() && uniform; ++k) {
+      uniform = std::abs(t[k] - (t.front() + spacing * static_cast<double>(k))) <= 1e-4 * spacing;
+    }
+    if (uniform) {
+      fps = 1.0 / spacing;
+      if (std::abs(fps - std::round(fps)) <= 1e-3) fps = std::round(fps);
+    }
+  } else {
+    uniform = false;
+  }
+  if (options.fps) {
+    fps = *options.fps;
+    uniform = false;
+  }
+  if (any) {
+    frames = uniform ? reference->size()
+                     : static_cast<std::size_t>(std::floor((end - start) * fps + 1e-6)) + 1;
+    if (!uniform && reference == nullptr) frames = 1;
+  }
+  clip.fps = fps;
+  const std::vector<double> rest = document.skeleton.rest_pose();
+  for (std::size_t f = 0; f < frames; ++f) {
+    const double t = uniform ? (*reference)[f] : start + static_cast<double>(f) / fps;
+    std::span<double> phi = clip.append_frame(rest);
+    for (const Source& source : sources) {
+      samplers.at({source.node, source.path}).sample(t, phi.data() + source.first_dof);
+    }
+    (void)warnings;
+  }
+  for (std::uint32_t q : document.skeleton.quaternion_dofs) {
+    for (std::size_t f = 0; f < frames; ++f) {
+      double* v = clip.values.data() + f * clip.dof_count + q;
+      const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+      if (!(n > 0)) fail(path, "a zero rotation quaternion in the animation at frame " + std::to_string(f));
+      for (int i = 0; i < 4; ++i) v[i] /= n;
+    }
+  }
+  if (!warning.empty() && warnings.sink != nullptr) {
+    while (!warning.empty() && warning.back() == '\n') warning.pop_back();
+    warnings(path + ": " + warning);
+  }
+  return document;
+}
+
+}  // namespace posec
