@@ -8,11 +8,13 @@ add_executable(posec_unit_tests
   unit/output_test.cpp
   unit/bvh_reader_test.cpp
   unit/bvh_roundtrip_test.cpp
+  unit/trs_test.cpp
+  unit/gltf_reader_test.cpp
   unit/joint_types_test.cpp
   unit/fk_test.cpp
   unit/limits_test.cpp
 )
-target_link_libraries(posec_unit_tests PRIVATE posec GTest::gtest GTest::gtest_main)
+target_link_libraries(posec_unit_tests PRIVATE posec nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_include_directories(posec_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(posec_unit_tests PRIVATE
   POSEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
