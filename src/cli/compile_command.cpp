@@ -12,6 +12,8 @@ void add_compile_command(CLI::App& app, const GlobalOptions& global, Runner& run
   posec compile arm.skeleton.json -o rest.csv                  # the rest pose, one frame
   posec compile clip.bvh -o clip.csv                           # a BVH's own motion
   posec compile clip.bvh other.pose.csv -o other.csv           # other poses on a BVH's skeleton
+  posec compile clip.bvh -o clip.glb                           # baked glTF animation
+  posec compile sk.skeleton.json walk.csv run.csv -o anims.glb # one animation per pose file
   posec compile arm.skeleton.json wave.pose.json -o - --to csv --csv positions
   cat wave.pose.csv | posec compile arm.skeleton.json - -o arm.csv --limits error
 
@@ -20,13 +22,14 @@ Exit status: 0 success, 2 error (nothing is written on error).)");
 
 void add_convert_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
   CLI::App* cmd = app.add_subcommand(
-      "convert", "Convert between formats: BVH, posec skeleton JSON + pose file, world CSV");
+      "convert", "Convert between formats: BVH, glTF, posec skeleton JSON + pose file, world CSV");
   add_pipeline_options(cmd, std::make_shared<PipelineState>(), global, run);
   cmd->footer(R"(Examples:
   posec convert clip.bvh -o clip.skeleton.json --poses clip.pose.csv   # BVH → posec JSON
   posec convert clip.skeleton.json clip.pose.csv -o clip.bvh           # posec JSON → BVH
   posec convert clip.bvh -o clean.bvh --euler-order zxy                # BVH → BVH
   posec convert clip.bvh -o - --to csv --csv positions | head          # BVH → world CSV
+  posec convert character.glb -o character.bvh                         # glTF → BVH
 
 Exit status: 0 success, 2 error (nothing is written on error).)");
 }
