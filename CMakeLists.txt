@@ -62,6 +62,8 @@ add_library(posec
   src/io/skeleton_json_writer.cpp
   src/io/pose_writer.cpp
   src/core/validate.cpp
+  src/core/diff.cpp
+  src/io/world_csv_reader.cpp
 )
 add_library(posec::posec ALIAS posec)
 target_include_directories(posec
@@ -81,6 +83,7 @@ add_executable(posec_cli
   src/cli/pipeline_options.cpp
   src/cli/compile_command.cpp
   src/cli/info_command.cpp
+  src/cli/diff_command.cpp
   src/cli/validate_command.cpp
 )
 target_link_libraries(posec_cli PRIVATE posec CLI11::CLI11)

@@ -29,6 +29,7 @@ using Runner = std::function<int()>;
 
 void add_compile_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_convert_command(CLI::App& app, const GlobalOptions& global, Runner& run);
+void add_diff_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_info_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_validate_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 

@@ -27,6 +27,7 @@ Run `posec COMMAND --help` for a command's options. File formats: docs/formats.m
   Runner run;
   add_compile_command(app, global, run);
   add_convert_command(app, global, run);
+  add_diff_command(app, global, run);
   add_info_command(app, global, run);
   add_validate_command(app, global, run);
 
