@@ -63,6 +63,7 @@ add_library(posec
   src/io/pose_writer.cpp
   src/core/validate.cpp
   src/core/diff.cpp
+  src/core/batch.cpp
   src/io/world_csv_reader.cpp
 )
 add_library(posec::posec ALIAS posec)
@@ -81,6 +82,7 @@ add_executable(posec_cli
   src/cli/main.cpp
   src/cli/common_options.cpp
   src/cli/pipeline_options.cpp
+  src/cli/progress.cpp
   src/cli/compile_command.cpp
   src/cli/info_command.cpp
   src/cli/diff_command.cpp

@@ -5,6 +5,7 @@
 // the joint's local translation, applied before the rotations.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -43,6 +44,7 @@ struct BvhWriteOptions {
   // writes "Zrotation Xrotation Yrotation" (R = Rz·Rx·Ry). Empty: "zxy".
   std::string euler_order;
   int precision = 0;  // significant digits; 0: shortest round-trip
+  std::function<void(std::size_t, std::size_t)> progress;  // frames done, frames in all
 };
 
 // Writes skeleton and clip as BVH. Throws InputError naming the joint when a joint cannot be

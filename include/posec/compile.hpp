@@ -1,6 +1,7 @@
 // The pipeline as library calls: read (skeleton, clips) → FK → write, for `compile` and `convert`.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,8 @@ struct WriteOptions {
   std::string clip_name;      // glTF: the animation's name when there is one clip
   std::string poses_path;     // skeleton JSON output: also write the clip here (.csv or .json)
   unsigned threads = 0;
+  // Called now and then while a long clip is written: frames done, frames in all.
+  std::function<void(std::size_t, std::size_t)> progress;
 };
 
 // Writes the scene's clip in the chosen format. Throws InputError; writes nothing on error.
@@ -59,10 +62,18 @@ struct CompileOptions {
   std::vector<std::string> pose_paths;
   ReadOptions read;
   WriteOptions write;
+  std::string depfile;  // a Make/Ninja depfile: the outputs depend on every file the run read
 };
 
-// load_scene then write_scene, after refusing any output that is also an input.
+// load_scene then write_scene, after refusing any output that is also an input; then the depfile.
 void compile(const CompileOptions& options);
+
+// The files write_scene writes for these options (the output, a .gltf's .bin, --poses).
+[[nodiscard]] std::vector<std::string> output_files(const WriteOptions& options);
+
+// A Make/Ninja depfile rule: "targets: prerequisites", with the escapes both tools read.
+[[nodiscard]] std::string depfile_text(const std::vector<std::string>& targets,
+                                       const std::vector<std::string>& prerequisites);
 
 // Loads a skeleton file (posec JSON) by path ("-": standard input).
 [[nodiscard]] Skeleton load_skeleton(const std::string& path);

@@ -1,6 +1,7 @@
 // glTF 2.0: a baked-animation writer (GLB or .gltf) and a reader of skins and TRS animations.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -26,6 +27,7 @@ struct GltfWriteOptions {
   double scale = 1.0;                       // on top of the unit conversion to metres
   UpAxis up = UpAxis::Y;                    // UpAxis::Z turns a Z-up source into glTF's Y-up
   unsigned threads = 0;
+  std::function<void(std::size_t, std::size_t)> progress;  // frames done, frames in all
 };
 
 struct GltfClip {
@@ -47,6 +49,7 @@ struct GltfReadOptions {
 struct GltfDocument {
   Skeleton skeleton;
   Clip clip;
+  std::vector<std::string> external_files;  // buffers read from beside the file
 };
 
 // Reads a GLB or .gltf (external buffers are looked up beside `path`).

@@ -6,7 +6,7 @@ namespace posec::cli {
 void add_compile_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
   CLI::App* cmd = app.add_subcommand(
       "compile", "Evaluate a skeleton's poses with forward kinematics and write world matrices");
-  add_pipeline_options(cmd, std::make_shared<PipelineState>(), global, run);
+  add_pipeline_options(cmd, std::make_shared<PipelineState>(), global, run, true);
   cmd->footer(R"(Examples:
   posec compile arm.skeleton.json wave.pose.csv -o arm.csv
   posec compile arm.skeleton.json -o rest.csv                  # the rest pose, one frame
@@ -16,22 +16,24 @@ void add_compile_command(CLI::App& app, const GlobalOptions& global, Runner& run
   posec compile sk.skeleton.json walk.csv run.csv -o anims.glb # one animation per pose file
   posec compile arm.skeleton.json wave.pose.json -o - --to csv --csv positions
   cat wave.pose.csv | posec compile arm.skeleton.json - -o arm.csv --limits error
+  posec compile sk.skeleton.json poses/*.csv --out-dir baked --to glb -j 4   # batch
 
-Exit status: 0 success, 2 error (nothing is written on error).)");
+Exit status: 0 success, 2 error (nothing is written on error; in a batch, 2 if any input failed).)");
 }
 
 void add_convert_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
   CLI::App* cmd = app.add_subcommand(
       "convert", "Convert between formats: BVH, glTF, posec skeleton JSON + pose file, world CSV");
-  add_pipeline_options(cmd, std::make_shared<PipelineState>(), global, run);
+  add_pipeline_options(cmd, std::make_shared<PipelineState>(), global, run, false);
   cmd->footer(R"(Examples:
   posec convert clip.bvh -o clip.skeleton.json --poses clip.pose.csv   # BVH → posec JSON
   posec convert clip.skeleton.json clip.pose.csv -o clip.bvh           # posec JSON → BVH
   posec convert clip.bvh -o clean.bvh --euler-order zxy                # BVH → BVH
   posec convert clip.bvh -o - --to csv --csv positions | head          # BVH → world CSV
   posec convert character.glb -o character.bvh                         # glTF → BVH
+  posec convert mocap/*.bvh --out-dir baked --to glb --depfile          # batch, with depfiles
 
-Exit status: 0 success, 2 error (nothing is written on error).)");
+Exit status: 0 success, 2 error (nothing is written on error; in a batch, 2 if any input failed).)");
 }
 
 }  // namespace posec::cli

@@ -1,18 +1,76 @@
 // Options shared by `compile` and `convert`, mapped onto CompileOptions.
 #include "cli/pipeline_options.hpp"
 
+#include <cstdio>
+#include <filesystem>
+
+#include "cli/progress.hpp"
+#include "posec/batch.hpp"
+
 namespace posec::cli {
 
+namespace {
+
+// A batch: one job per input, progress on a terminal, one summary line, exit 2 if any failed.
+int run_batch_command(PipelineState& s, const GlobalOptions& global, bool shared_skeleton) {
+  CompileOptions& o = s.options;
+  if (!o.write.output_path.empty()) throw InputError(in_file(o.write.output_path, "-o and --out-dir exclude each other"));
+  std::string format = o.write.output_format;
+  if (format.empty() && shared_skeleton) format = "csv";
+  if (format.empty()) throw InputError(in_file(s.out_dir, "a batch needs --to FORMAT (csv, glb, gltf, bvh, json)"));
+  if (shared_skeleton && s.inputs.size() < 2) throw InputError(in_file(s.out_dir, "a batch needs a skeleton and at least one pose file"));
+  if (!o.write.poses_path.empty()) throw InputError(in_file(o.write.poses_path, "--poses names one file; a batch writes many"));
+  if (!o.depfile.empty() && o.depfile != "-") {
+    throw InputError(in_file(o.depfile, "in a batch every output gets its own OUTPUT.d: give --depfile without a file"));
+  }
+  std::vector<BatchJob> jobs = batch_jobs(o, s.inputs, shared_skeleton, s.out_dir, format);
+  std::error_code error;
+  std::filesystem::create_directories(s.out_dir, error);
+  if (error) throw InputError(in_file(s.out_dir, "cannot create the output folder: " + error.message()));
+  BatchOptions batch;
+  batch.workers = o.write.threads;
+  batch.fail_fast = s.fail_fast;
+  ProgressBar progress(global.quiet);
+  std::size_t failed = 0;
+  batch.on_result = [&](const BatchResult& result, std::size_t done, std::size_t total) {
+    progress.clear();
+    if (!global.quiet) {
+      for (const std::string& w : result.warnings) std::fprintf(stderr, "posec: warning: %s\n", w.c_str());
+    }
+    for (const Diagnostic& d : result.errors) std::fprintf(stderr, "posec: error: %s\n", d.to_string().c_str());
+    failed += result.ok ? 0 : 1;
+    progress.update(done, total, result.label);
+  };
+  const std::vector<BatchResult> results = run_batch(std::move(jobs), batch);
+  progress.clear();
+  const std::size_t total = shared_skeleton ? s.inputs.size() - 1 : s.inputs.size();
+  const std::size_t skipped = total - results.size();
+  if (!global.quiet || failed > 0) {
+    std::fprintf(stderr, "posec: %zu of %zu written to %s, %zu failed%s\n", results.size() - failed, total,
+                 s.out_dir.c_str(), failed, skipped > 0 ? (", " + std::to_string(skipped) + " not started (--fail-fast)").c_str() : "");
+  }
+  return failed == 0 ? kExitOk : kExitError;
+}
+
+}  // namespace
+
 void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& state,
-                          const GlobalOptions& global, Runner& run) {
+                          const GlobalOptions& global, Runner& run, bool shared_skeleton) {
   PipelineState& s = *state;
   cmd->add_option("inputs", s.inputs,
                   "SKELETON (posec JSON, BVH, glTF/GLB), then zero or more POSE files (JSON or CSV); `-` "
                   "reads standard input")
       ->required();
   cmd->add_option("-o,--output", s.options.write.output_path,
-                  "Output file (.csv world matrices, .glb, .gltf, .bvh, .json skeleton); `-` for standard output")
-      ->required();
+                  "Output file (.csv world matrices, .glb, .gltf, .bvh, .json skeleton); `-` for standard output");
+  cmd->add_option("--out-dir", s.out_dir,
+                  shared_skeleton ? "Batch: one output per pose file in DIR (name kept, extension from --to, default csv)"
+                                  : "Batch: one output per input in DIR (name kept, extension from --to)");
+  cmd->add_flag("--fail-fast", s.fail_fast, "Batch: stop at the first input that fails");
+  cmd->add_option("--depfile", s.options.depfile,
+                  "Write a Make/Ninja depfile of every file read (default FILE: OUTPUT.d; in a batch, each OUTPUT.d)")
+      ->expected(0, 1)
+      ->default_str("-");
   cmd->add_option("--to", s.options.write.output_format,
                   "Output format when the file name does not say (needed with -o -)")
       ->check(CLI::IsMember({"csv", "bvh", "json", "glb", "gltf"}));
@@ -64,10 +122,11 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
   cmd->add_flag("--trust-frame-data", s.options.read.bvh.trust_frame_data,
                 "BVH input: take the motion lines as they are when Frames: disagrees (a warning)");
   cmd->add_option("-j,--threads", s.options.write.threads,
-                  "Threads for forward kinematics (default 0: one per core); output is the same for any");
+                  "Workers for a batch, threads for forward kinematics otherwise (default 0: one per core); "
+                  "the output is the same for any number");
 
-  cmd->callback([state, &global, &run] {
-    run = [state, &global] {
+  cmd->callback([state, &global, &run, shared_skeleton] {
+    run = [state, &global, shared_skeleton] {
       PipelineState& s = *state;
       CompileOptions& o = s.options;
       o.skeleton_path = s.inputs.front();
@@ -85,6 +144,15 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
       if (s.bind_frame >= 0) o.write.gltf.bind_frame = static_cast<std::size_t>(s.bind_frame);
       if (s.fps > 0.0) o.read.pose.fps_override = s.fps;
       o.read.warnings = stderr_warnings(global);
+      if (!s.out_dir.empty()) return run_batch_command(s, global, shared_skeleton);
+      if (o.write.output_path.empty()) throw InputError(in_file("posec", "an output is required: -o FILE, -o -, or --out-dir DIR"));
+      if (o.depfile == "-") o.depfile = o.write.output_path + ".d";
+      ProgressBar progress(global.quiet);
+      if (progress.enabled()) {
+        o.write.progress = [&progress, &o](std::size_t done, std::size_t total) {
+          if (total >= 20000) progress.update(done, total, o.write.output_path);
+        };
+      }
       compile(o);
       return kExitOk;
     };

@@ -22,10 +22,13 @@ struct PipelineState {
   std::string up = "y";
   bool no_split = false;
   long long bind_frame = -1;
+  std::string out_dir;
+  bool fail_fast = false;
 };
 
 // Declares the options on `command` and, when it is chosen, sets `run` to compile with them.
+// `shared_skeleton`: batch inputs are SKELETON POSE… (compile) rather than one source each (convert).
 void add_pipeline_options(CLI::App* command, const std::shared_ptr<PipelineState>& state,
-                          const GlobalOptions& global, Runner& run);
+                          const GlobalOptions& global, Runner& run, bool shared_skeleton);
 
 }  // namespace posec::cli

@@ -44,6 +44,7 @@ void write_world_csv(const Skeleton& skeleton, const Clip& clip, OutputFile& out
     const std::span<Affine> chunk(world.data(), count * skeleton.joint_count());
     evaluate_clip(skeleton, clip, first, count, chunk, options.threads);
     writer.write_frames(first, count, chunk);
+    if (options.progress) options.progress(first + count, frames);
   }
 }
 
@@ -111,6 +112,7 @@ Scene load_scene(const std::string& skeleton_path, const std::vector<std::string
     if (options.pose.fps_override) gltf.fps = options.pose.fps_override;
     GltfDocument document = read_gltf(input.text, input.display_name, gltf, options.warnings);
     scene.skeleton = std::move(document.skeleton);
+    for (const std::string& file : document.external_files) scene.files_read.push_back(file);
     if (pose_paths.empty()) {
       scene.clips.push_back(std::move(document.clip));
       scene.clip_sources.push_back(input.display_name);
@@ -165,6 +167,7 @@ void write_scene(const Scene& scene, const WriteOptions& options) {
     GltfWriteOptions gltf = options.gltf;
     gltf.binary = format == OutputFormat::Glb;
     gltf.threads = options.threads;
+    gltf.progress = options.progress;
     write_gltf(options.output_path, scene.skeleton, clips, gltf);
     return;
   }
@@ -188,6 +191,7 @@ void write_scene(const Scene& scene, const WriteOptions& options) {
     case OutputFormat::Bvh: {
       BvhWriteOptions bvh = options.bvh;
       if (bvh.euler_order.empty()) bvh.euler_order = scene.euler_order;
+      bvh.progress = options.progress;
       OutputFile out(options.output_path);
       write_bvh(out, scene.skeleton, clip, bvh);
       out.commit();
@@ -224,8 +228,51 @@ void compile(const CompileOptions& options) {
   // Refuse before reading anything, so an input is never replaced by its own output.
   refuse_overwrite(inputs, options.write.output_path);
   if (!options.write.poses_path.empty()) refuse_overwrite(inputs, options.write.poses_path);
+  if (!options.depfile.empty() && options.write.output_path == "-") {
+    throw InputError(in_file(options.depfile, "a depfile names its output; -o - has none"));
+  }
   const Scene scene = load_scene(options.skeleton_path, options.pose_paths, options.read);
   write_scene(scene, options.write);
+  if (!options.depfile.empty()) {
+    OutputFile depfile(options.depfile);
+    depfile.write(depfile_text(output_files(options.write), scene.files_read));
+    depfile.commit();
+  }
+}
+
+std::vector<std::string> output_files(const WriteOptions& options) {
+  std::vector<std::string> files = {options.output_path};
+  if (resolve_output_format(options.output_path, options.output_format) == OutputFormat::Gltf &&
+      options.gltf.buffers == GltfBuffers::External) {
+    const std::string& path = options.output_path;
+    const auto slash = path.find_last_of('/');
+    const auto dot = path.find_last_of('.');
+    const std::string stem = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? path : path.substr(0, dot);
+    files.push_back(stem + ".bin");
+  }
+  if (!options.poses_path.empty()) files.push_back(options.poses_path);
+  return files;
+}
+
+std::string depfile_text(const std::vector<std::string>& targets, const std::vector<std::string>& prerequisites) {
+  // Make and Ninja both read "\ " for a space and "$$" for a dollar in depfiles.
+  auto escape = [](const std::string& path) {
+    std::string out;
+    for (char c : path) {
+      if (c == ' ' || c == '#' || c == '\\') out += '\\';
+      if (c == '$') out += '$';
+      out += c;
+    }
+    return out;
+  };
+  std::string text;
+  for (std::size_t i = 0; i < targets.size(); ++i) text += (i > 0 ? " " : "") + escape(targets[i]);
+  text += ":";
+  for (const std::string& p : prerequisites) {
+    if (p == "-") continue;
+    text += " \\\n  " + escape(p);
+  }
+  return text + "\n";
 }
 
 }  // namespace posec

@@ -140,7 +140,8 @@ std::optional<Trs> decompose_trs(const Affine& m, double tolerance) {
     const Vec3 c = column(a, k);
     const double n = norm(c);
     if (n == 0.0) return std::nullopt;  // a zero scale has no rotation to speak of
-    trs.scale[k] = n;
+    // A rotation's columns have length 1 up to rounding: say 1, so that rest scales read as none.
+    trs.scale[k] = std::abs(n - 1.0) <= 4e-16 * 4 ? 1.0 : n;
     set_column(r, k, scaled(c, 1.0 / n));
   }
   if (det3(r) < 0.0) {

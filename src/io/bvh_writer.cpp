@@ -224,6 +224,7 @@ void write_bvh(OutputFile& out, const Skeleton& skeleton, const Clip& clip,
     }
     text += '\n';
     out.write(text);
+    if (options.progress && (f + 1) % 4096 == 0) options.progress(f + 1, frames);
   }
 }
 

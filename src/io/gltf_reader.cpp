@@ -207,6 +207,10 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
     while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
     fail(path, "not a readable glTF: " + (error.empty() ? std::string("unknown error") : error));
   }
+  GltfDocument document;
+  for (const auto& buffer : model.buffers) {
+    if (!buffer.uri.empty() && !buffer.uri.starts_with("data:")) document.external_files.push_back(base_dir + "/" + buffer.uri);
+  }
   const std::size_t node_count = model.nodes.size();
   std::vector<int> parent(node_count, -1);
   for (std::size_t i = 0; i < node_count; ++i) {
@@ -418,7 +422,6 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   }
   if (specs.empty()) fail(path, "no joints to read");
 
-  GltfDocument document;
   const auto problems = build_skeleton(specs, AngleUnit::Radian, document.skeleton);
   if (!problems.empty()) {
     fail(path, "joint \"" + specs[problems.front().joint].name + "\": " + problems.front().message);
@@ -455,8 +458,10 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   if (reference != nullptr && reference->size() > 1 && uniform) {
     const auto& t = *reference;
     const double spacing = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+    // Keyframe times are float32: allow their rounding (a few steps of 2^-24 of the time) as well.
     for (std::size_t k = 0; k < t.size() && uniform; ++k) {
-      uniform = std::abs(t[k] - (t.front() + spacing * static_cast<double>(k))) <= 1e-4 * spacing;
+      const double expected = t.front() + spacing * static_cast<double>(k);
+      uniform = std::abs(t[k] - expected) <= std::max(1e-4 * spacing, 8 * std::ldexp(std::abs(expected), -24));
     }
     if (uniform) {
       fps = 1.0 / spacing;
@@ -468,6 +473,9 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   if (options.fps) {
     fps = *options.fps;
     uniform = false;
+  } else if (!uniform && reference != nullptr && reference->size() > 1) {
+    warnings(path + ": the keyframes are not evenly spaced or differ between channels; resampled at 30 fps "
+                    "(--fps sets another rate)");
   }
   if (any) {
     frames = uniform ? reference->size()

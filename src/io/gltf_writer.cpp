@@ -445,6 +445,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
     std::vector<Split> previous_split = rest_split;
     times[a].resize(frames);
     for (std::size_t f = 0; f < frames; ++f) {
+      if (options.progress && f % 4096 == 0) options.progress(f, frames);
       times[a][f] = static_cast<float>(static_cast<double>(f) / clip.fps);
       const auto phi = clip.frame(f);
       for (std::size_t j = 0; j < n; ++j) {

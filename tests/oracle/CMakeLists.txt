@@ -6,3 +6,16 @@
 add_test(NAME oracle.three_bvh
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/oracle/three_bvh_check.sh $<TARGET_FILE:posec_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(oracle.three_bvh PROPERTIES SKIP_RETURN_CODE 77 LABELS oracle TIMEOUT 600)
+
+# oracle.gltf: posec's glTF/GLB output for the samples (arm, humanoid, showcase with every joint
+# type and its split nodes, samples/**/*.bvh) and every BVH clip in ../shared/data/bvh (or
+# $POSEC_TEST_DATA): the Khronos glTF-Validator must report 0 errors and 0 warnings on every file
+# written (validate_gltf.mjs); three.js's GLTFLoader + AnimationMixer must give every skin joint's
+# world position within 1e-5 x skeleton height of `posec compile … --csv positions` in metres
+# (three_gltf_positions.mjs, compare_positions.mjs); and posec's reader must give the same positions
+# back, directly and through BVH (GLB → BVH → positions). Skipped (exit code 77) when node,
+# tests/oracle/node_modules (three, gltf-validator: run `npm ci` in tests/oracle) or the data
+# folder is missing.
+add_test(NAME oracle.gltf
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/oracle/gltf_check.sh $<TARGET_FILE:posec_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(oracle.gltf PROPERTIES SKIP_RETURN_CODE 77 LABELS oracle TIMEOUT 900)

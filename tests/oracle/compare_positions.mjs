@@ -18,6 +18,10 @@
 import { createReadStream } from "node:fs";
 
 let tol = 1e-5;
+// --float32: a point within a few float32 steps of its own coordinates also passes. glTF stores
+// keyframes as float32, so a joint far from the origin (a root that travelled) cannot be closer
+// than that, however small the skeleton.
+let float32 = false;
 const files = [];
 const argv = process.argv.slice(2);
 for (let i = 0; i < argv.length; i++) {
@@ -26,6 +30,8 @@ for (let i = 0; i < argv.length; i++) {
     const v = a === "--tol" ? argv[++i] : a.slice(6);
     tol = Number(v);
     if (v === undefined || v === "" || !(tol >= 0)) usage(`bad --tol value "${v}"`);
+  } else if (a === "--float32") {
+    float32 = true;
   } else if (a.startsWith("--") && a !== "--") {
     usage(`unknown option ${a}`);
   } else {
@@ -189,6 +195,8 @@ let rowsB = 0;
 let matched = 0;
 let max = 0;
 let where = null;
+let float32Exceeded = 0;  // points beyond both tol·H and the float32 floor (checked once H is known)
+const pending = [];
 await readPositions(fileB, (r, ln) => {
   rowsB++;
   const k = key(r.frame, r.joint);
@@ -205,6 +213,10 @@ await readPositions(fileB, (r, ln) => {
   }
   matched++;
   const d = Math.hypot(pa[0] - r.p[0], pa[1] - r.p[1], pa[2] - r.p[2]);
+  if (float32) {
+    const floor = 4 * Math.pow(2, -24) * Math.hypot(pa[0], pa[1], pa[2]);
+    if (d > floor) pending.push(d);
+  }
   if (d > max || where === null) {
     max = d;
     where = { frame: r.frame, joint: r.joint, pa, pb: r.p };
@@ -243,8 +255,14 @@ if (where) {
 const ratio = max === 0 ? 0 : H > 0 ? max / H : Infinity;
 out.push(`skeleton height H (bounding-box diagonal of frame ${firstFrame === Infinity ? 0 : firstFrame} of A) = ${H}`);
 const missing = missingInBCount + missingInACount;
-const ok = missing === 0 && duplicates.length === 0 && matched > 0 && ratio <= tol;
-out.push(`max/H = ${ratio} ${ratio <= tol ? "<=" : ">"} tol ${tol}` +
+for (const d of pending) if (d > tol * H) float32Exceeded++;
+const within = float32 ? float32Exceeded === 0 : ratio <= tol;
+const ok = missing === 0 && duplicates.length === 0 && matched > 0 && within;
+if (float32 && ratio > tol) {
+  out.push(`max/H is above tol, but every point is within tol·H or 4 float32 steps of its coordinates` +
+           (float32Exceeded ? ` except ${float32Exceeded}` : ""));
+}
+out.push(`max/H = ${ratio} ${ratio <= tol ? "<=" : ">"} tol ${tol}` + (float32 ? " (--float32)" : "") +
          (matched === 0 ? "; no (frame, joint) pairs to compare" : "") +
          (missing ? `; ${missing} (frame, joint) missing` : "") +
          (duplicates.length ? `; ${duplicates.length} duplicates` : ""));

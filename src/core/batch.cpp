@@ -1,0 +1,108 @@
+// Batch runs over a pool of threads. Each job is the same call as a single-file run, so its output
+// is byte for byte what that run writes, whatever the number of workers.
+#include "posec/batch.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+namespace posec {
+
+namespace {
+std::string output_name(const std::string& input, const std::string& format) {
+  const auto slash = input.find_last_of('/');
+  std::string name = slash == std::string::npos ? input : input.substr(slash + 1);
+  const auto dot = name.find_last_of('.');
+  if (dot != std::string::npos && dot > 0) name = name.substr(0, dot);
+  return name + "." + format;
+}
+
+void collect_warning(void* context, const std::string& message) {
+  static_cast<std::vector<std::string>*>(context)->push_back(message);
+}
+}  // namespace
+
+std::vector<BatchJob> batch_jobs(const CompileOptions& base, const std::vector<std::string>& inputs,
+                                 bool shared_skeleton, const std::string& out_dir, const std::string& format) {
+  std::vector<BatchJob> jobs;
+  const std::string dir = out_dir.empty() || out_dir.back() == '/' ? out_dir : out_dir + "/";
+  for (std::size_t i = shared_skeleton ? 1 : 0; i < inputs.size(); ++i) {
+    BatchJob job;
+    job.options = base;
+    job.label = inputs[i];
+    if (inputs[i] == "-") throw InputError(in_file("<stdin>", "a batch reads files, not standard input"));
+    if (shared_skeleton) {
+      job.options.skeleton_path = inputs.front();
+      job.options.pose_paths = {inputs[i]};
+    } else {
+      job.options.skeleton_path = inputs[i];
+      job.options.pose_paths.clear();
+    }
+    job.options.write.output_path = dir + output_name(inputs[i], format);
+    job.options.write.output_format = format;
+    if (!base.depfile.empty()) job.options.depfile = job.options.write.output_path + ".d";
+    jobs.push_back(std::move(job));
+  }
+  // Two inputs with the same name would race for one output.
+  std::vector<std::string> outputs;
+  for (const BatchJob& job : jobs) outputs.push_back(job.options.write.output_path);
+  std::sort(outputs.begin(), outputs.end());
+  const auto twin = std::adjacent_find(outputs.begin(), outputs.end());
+  if (twin != outputs.end()) throw InputError(in_file(*twin, "two inputs would write this same output"));
+  return jobs;
+}
+
+std::vector<BatchResult> run_batch(std::vector<BatchJob> jobs, const BatchOptions& options) {
+  const std::size_t total = jobs.size();
+  std::vector<BatchResult> results(total);
+  std::vector<bool> finished(total, false);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;
+  std::size_t reported = 0;
+
+  unsigned workers = options.workers == 0 ? std::max(1u, std::thread::hardware_concurrency()) : options.workers;
+  workers = static_cast<unsigned>(std::min<std::size_t>(workers, std::max<std::size_t>(total, 1)));
+  auto work = [&] {
+    while (true) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= total || stop.load()) break;
+      BatchResult& result = results[i];
+      result.label = jobs[i].label;
+      CompileOptions o = jobs[i].options;
+      // The workers already use the cores; each job's FK stays on its worker's thread.
+      if (workers > 1 && o.write.threads == 0) o.write.threads = 1;
+      o.read.warnings = Warnings{&collect_warning, &result.warnings};
+      try {
+        compile(o);
+      } catch (const InputError& e) {
+        result.ok = false;
+        result.errors = e.diagnostics();
+      } catch (const std::exception& e) {
+        result.ok = false;
+        result.errors.push_back(in_file(jobs[i].label, e.what()));
+      }
+      if (!result.ok && options.fail_fast) stop.store(true);
+      std::lock_guard lock(mutex);
+      finished[i] = true;
+      // Report in input order: everything finished up to the first job still running.
+      while (reported < total && finished[reported]) {
+        if (options.on_result) options.on_result(results[reported], reported + 1, total);
+        ++reported;
+      }
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
+    work();
+  }
+  // Jobs never started (after --fail-fast) are dropped; so are those after them.
+  std::size_t kept = 0;
+  while (kept < total && finished[kept]) ++kept;
+  results.resize(kept);
+  return results;
+}
+
+}  // namespace posec
