@@ -95,7 +95,12 @@ set_target_properties(posec_cli PROPERTIES OUTPUT_NAME posec)
 install(TARGETS posec EXPORT posecTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS posec_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS posec_cli EXPORT posecToolTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set_target_properties(posec_cli PROPERTIES EXPORT_NAME tool)
+install(EXPORT posecToolTargets NAMESPACE posec:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/posec)
+install(FILES cmake/posecBake.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/posec)
+install(FILES tools/posec-completion.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+  RENAME posec)
 install(DIRECTORY include/posec DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/generated/posec/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/posec)

@@ -1,0 +1,51 @@
+# bash completion for posec (installed as share/bash-completion/completions/posec).
+_posec() {
+  local cur prev words cword
+  _init_completion 2>/dev/null || {
+    cur=${COMP_WORDS[COMP_CWORD]}
+    prev=${COMP_WORDS[COMP_CWORD-1]}
+    cword=$COMP_CWORD
+    words=("${COMP_WORDS[@]}")
+  }
+  local commands="compile convert diff info validate"
+  local command=""
+  local i
+  for ((i = 1; i < cword; i++)); do
+    case ${words[i]} in
+      compile|convert|diff|info|validate) command=${words[i]}; break ;;
+    esac
+  done
+  local pipeline="-o --output --to --csv --precision --poses --euler-order --mesh --buffers --bind-frame
+    --keep-constant --no-split --scale --up --name --root --animation --limits --fps --bvh-position
+    --bvh-units --no-end-sites --trust-frame-data --out-dir --fail-fast --depfile -j --threads --help"
+  case $prev in
+    --to) COMPREPLY=($(compgen -W "csv glb gltf bvh json" -- "$cur")); return ;;
+    --csv) COMPREPLY=($(compgen -W "matrices positions" -- "$cur")); return ;;
+    --limits) COMPREPLY=($(compgen -W "clamp warn error ignore" -- "$cur")); return ;;
+    --mesh) COMPREPLY=($(compgen -W "bones boxes none" -- "$cur")); return ;;
+    --buffers) COMPREPLY=($(compgen -W "external embed" -- "$cur")); return ;;
+    --up) COMPREPLY=($(compgen -W "y z" -- "$cur")); return ;;
+    --bvh-position) COMPREPLY=($(compgen -W "replace add" -- "$cur")); return ;;
+    --bvh-units) COMPREPLY=($(compgen -W "cm m mm in ft" -- "$cur")); return ;;
+    --euler-order) COMPREPLY=($(compgen -W "xyz xzy yxz yzx zxy zyx" -- "$cur")); return ;;
+    --out-dir) COMPREPLY=($(compgen -d -- "$cur")); return ;;
+    -o|--output|--poses|--depfile|--pose-a|--pose-b|-s|--skeleton) COMPREPLY=($(compgen -f -- "$cur")); return ;;
+  esac
+  if [[ -z $command ]]; then
+    COMPREPLY=($(compgen -W "$commands --help --version --quiet" -- "$cur"))
+    return
+  fi
+  if [[ $cur == -* ]]; then
+    local options
+    case $command in
+      compile|convert) options=$pipeline ;;
+      diff) options="--pose-a --pose-b --pos-tol --rot-tol --scale-tol --max-report --json --bvh-units --trust-frame-data --help" ;;
+      info) options="--json --help" ;;
+      validate) options="--skeleton --help" ;;
+    esac
+    COMPREPLY=($(compgen -W "$options" -- "$cur"))
+    return
+  fi
+  COMPREPLY=($(compgen -f -- "$cur"))
+}
+complete -o filenames -F _posec posec
