@@ -398,4 +398,130 @@ TEST_F(Cli, ScaleJointsCannotBeBvh) {
   EXPECT_EQ(files(), std::vector<std::string>{});
 }
 
+TEST_F(Cli, DiffExitsZeroOneTwo) {
+  const std::string golden = (kSource / "tests/expected/arm_wave.world.csv").string();
+  Result run = posec({"diff", golden, (kSource / "tests/expected/arm_wave.world.csv").string()});
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out.rfind("same: 12 frames, 4 joints", 0), 0u) << run.out;
+  // A skeleton and its poses against the golden CSV, and the output of compile through stdin.
+  run = posec({"diff", sample("arm/arm.skeleton.json"), golden, "--pose-a", sample("arm/wave.pose.json")});
+  EXPECT_EQ(run.status, 0) << run.out << run.err;
+  std::string csv = slurp(kSource / "tests/expected/arm_wave.world.csv");
+  run = posec({"diff", golden, "-"}, csv);
+  EXPECT_EQ(run.status, 0) << run.err;
+  // One joint moved in one frame.
+  const auto at = csv.find("\n5,");
+  const auto row_end = csv.find('\n', at + 1);
+  std::string row = csv.substr(at + 1, row_end - at - 1);
+  const auto last_comma = row.rfind(",0,0,0,1");
+  const auto m23 = row.rfind(',', last_comma - 1);
+  row = row.substr(0, m23 + 1) + "9" + row.substr(last_comma);
+  csv.replace(at + 1, row_end - at - 1, row);
+  std::ofstream(dir_ / "moved.csv") << csv;
+  run = posec({"diff", golden, "moved.csv"});
+  EXPECT_EQ(run.status, 1) << run.err;
+  EXPECT_EQ(run.out.rfind("different: 1 of 12 frames and 1 of 4 joints differ", 0), 0u) << run.out;
+  EXPECT_NE(run.out.find("  shoulder  frame 5  position"), std::string::npos) << run.out;
+  run = posec({"diff", golden, "moved.csv", "--json"});
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.out.find("\"same\": false"), std::string::npos) << run.out;
+  run = posec({"diff", golden, "moved.csv", "--pos-tol", "100"});
+  EXPECT_EQ(run.status, 0) << run.out;
+  run = posec({"diff", golden, "no-such-file.csv"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("posec: error: no-such-file.csv: cannot open"), std::string::npos) << run.err;
+}
+
+TEST_F(Cli, DiffListsJointsOnOneSide) {
+  std::ofstream(dir_ / "clip.bvh") << kSmallBvh;
+  const Result run = posec({"diff", "clip.bvh", "clip.bvh", "--pos-tol", "0"});
+  EXPECT_EQ(run.status, 0) << run.out << run.err;
+  std::ofstream(dir_ / "a.bvh") << kSmallBvh;
+  const Result dropped = posec({"compile", "a.bvh", "--no-end-sites", "-o", "b.csv"});
+  ASSERT_EQ(dropped.status, 0);
+  const Result diff = posec({"diff", "a.bvh", "b.csv"});
+  EXPECT_EQ(diff.status, 1);
+  EXPECT_NE(diff.out.find("only in A: Spine_end"), std::string::npos) << diff.out;
+}
+
+TEST_F(Cli, BatchWritesWhatSingleRunsWrite) {
+  std::ofstream(dir_ / "a.bvh") << kSmallBvh;
+  std::string broken = kSmallBvh;
+  broken.replace(broken.find("MOTION"), 6, "MOTIO");
+  std::ofstream(dir_ / "b.bvh") << broken;
+  std::ofstream(dir_ / "c.bvh") << kSmallBvh;
+  Result run = posec({"convert", "a.bvh", "b.bvh", "c.bvh", "--out-dir", "out", "--to", "glb", "-j", "2"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("posec: error: b.bvh:"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("posec: 2 of 3 written to out, 1 failed"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find('\r'), std::string::npos) << "no progress bar on a pipe";
+  EXPECT_TRUE(fs::exists(dir_ / "out/a.glb"));
+  EXPECT_FALSE(fs::exists(dir_ / "out/b.glb"));
+  EXPECT_TRUE(fs::exists(dir_ / "out/c.glb"));
+  ASSERT_EQ(posec({"convert", "a.bvh", "-o", "single.glb"}).status, 0);
+  EXPECT_EQ(slurp(dir_ / "single.glb"), slurp(dir_ / "out/a.glb"));
+  run = posec({"convert", "b.bvh", "a.bvh", "--out-dir", "ff", "--to", "csv", "-j", "1", "--fail-fast"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "ff/a.csv"));
+  EXPECT_NE(run.err.find("1 not started (--fail-fast)"), std::string::npos) << run.err;
+  // compile SKELETON POSE… --out-dir: one output per pose file, CSV by default.
+  run = posec({"compile", sample("arm/arm.skeleton.json"), sample("arm/wave.pose.csv"), "--out-dir", "poses", "-q"});
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  expect_csv_near(slurp(dir_ / "poses/wave.pose.csv"), kSource / "tests/expected/arm_wave.world.csv", kTolerance);
+}
+
+TEST_F(Cli, DepfileListsEveryFileRead) {
+  std::ofstream(dir_ / "a b.bvh") << kSmallBvh;
+  Result run = posec({"convert", "a b.bvh", "-o", "out.glb", "--depfile", "out.d"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(slurp(dir_ / "out.d"), "out.glb: \\\n  a\\ b.bvh\n");
+  run = posec({"compile", sample("arm/arm.skeleton.json"), sample("arm/wave.pose.csv"), "-o", "w.gltf", "--depfile"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(slurp(dir_ / "w.gltf.d"), "w.gltf w.bin: \\\n  " + sample("arm/arm.skeleton.json") + " \\\n  " +
+                                          sample("arm/wave.pose.csv") + "\n");
+  // A .gltf's external buffer is read too.
+  run = posec({"convert", "w.gltf", "-o", "back.csv", "--depfile"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(slurp(dir_ / "back.csv.d").find("w.bin"), std::string::npos) << slurp(dir_ / "back.csv.d");
+}
+
+TEST_F(Cli, ProgressBarOnlyOnATerminal) {
+  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "script(1) not installed";
+  std::ofstream(dir_ / "a.bvh") << kSmallBvh;
+  std::ofstream(dir_ / "b.bvh") << kSmallBvh;
+  const std::string command = "cd " + quote(dir_.string()) + " && script -qec " +
+                              quote(quote(POSEC_BINARY) + " convert a.bvh b.bvh --out-dir tty --to csv") +
+                              " /dev/null > tty.txt 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const std::string screen = slurp(dir_ / "tty.txt");
+  EXPECT_NE(screen.find("2/2"), std::string::npos) << screen;
+  EXPECT_NE(screen.find("\r"), std::string::npos) << screen;
+  const std::string quiet = "cd " + quote(dir_.string()) + " && script -qec " +
+                            quote(quote(POSEC_BINARY) + " -q convert a.bvh b.bvh --out-dir tty2 --to csv") +
+                            " /dev/null > tty2.txt 2>&1";
+  ASSERT_EQ(std::system(quiet.c_str()), 0);
+  EXPECT_EQ(slurp(dir_ / "tty2.txt"), "");
+}
+
+TEST_F(Cli, GltfOutputs) {
+  Result run = posec({"compile", sample("humanoid/humanoid.skeleton.json"), sample("humanoid/walk.pose.json"),
+                      sample("humanoid/walk.pose.csv"), "-o", "walks.glb"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string glb = slurp(dir_ / "walks.glb");
+  EXPECT_EQ(glb.substr(0, 4), "glTF");
+  EXPECT_NE(glb.find("\"generator\":\"posec "), std::string::npos);
+  run = posec({"compile", sample("arm/arm.skeleton.json"), sample("arm/wave.pose.json"), "-o", "-", "--to", "gltf",
+               "--buffers", "embed", "--name", "Wave"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("\"name\": \"Wave\""), std::string::npos);
+  EXPECT_NE(run.out.find("data:application/octet-stream;base64,"), std::string::npos);
+  run = posec({"compile", sample("showcase/showcase.skeleton.json"), sample("showcase/sweep.pose.json"), "-o", "s.glb",
+               "--no-split"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("joint \"stretch\" is not translation·rotation·scale at frame 1 of sweep"), std::string::npos)
+      << run.err;
+  EXPECT_FALSE(fs::exists(dir_ / "s.glb"));
+}
+
 }  // namespace
