@@ -3,7 +3,9 @@
 // The binary data is laid out first, then the JSON names it, then both are written in one pass.
 #include <cmath>
 #include <cstring>
+#include <mutex>
 #include <set>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -110,22 +112,21 @@ bool trs_by_construction(const Skeleton& skeleton, const Joint& joint) {
   return true;
 }
 
+// One animated property of a node; `varying` once it has left the rest value (or always, with
+// --keep-constant), and only then are its values stored.
+struct Track {
+  bool varying = false;
+  std::vector<float> values;
+};
+
 struct NodeTracks {
-  std::vector<float> translation;  // frames × 3
-  std::vector<float> rotation;     // frames × 4
-  std::vector<float> scale;        // frames × 3
+  Track translation;  // frames × 3
+  Track rotation;     // frames × 4
+  Track scale;        // frames × 3
 };
 
 void push(std::vector<float>& out, const double* v, int n) {
   for (int i = 0; i < n; ++i) out.push_back(static_cast<float>(v[i]));
-}
-
-// True when every frame equals the rest value as float32 stores it.
-bool constant_at(const std::vector<float>& values, const double* rest, int n) {
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (values[i] != static_cast<float>(rest[i % static_cast<std::size_t>(n)])) return false;
-  }
-  return true;
 }
 
 Affine inverse(const Affine& m, bool& ok) {
@@ -426,55 +427,80 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
                                                           {"mode", 4}}})}});
   }
 
-  // Animations: every node's channels sampled at every frame.
+  // Animations: every node's channels sampled at every frame. A track stores nothing while it stays
+  // at its node's rest value; the first frame that leaves it fills in the frames before. So memory
+  // goes to the channels that are written, and nothing else.
   std::vector<std::vector<NodeTracks>> tracks(clips.size());
   std::vector<std::vector<float>> times(clips.size());
   ordered_json animations = ordered_json::array();
+  unsigned workers = options.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : options.threads;
+  workers = static_cast<unsigned>(std::min<std::size_t>(workers, n));
+  std::mutex progress_mutex;
   for (std::size_t a = 0; a < clips.size(); ++a) {
     const Clip& clip = *clips[a].clip;
     const std::size_t frames = clip.frame_count();
     auto& node_tracks = tracks[a];
     node_tracks.resize(node_count);
-    for (auto& t : node_tracks) {
-      t.translation.reserve(frames * 3);
-      t.rotation.reserve(frames * 4);
-      t.scale.reserve(frames * 3);
-    }
-    std::vector<Quat> previous(node_count);
-    for (std::size_t i = 0; i < node_count; ++i) previous[i] = rest[i].rotation;
-    std::vector<Split> previous_split = rest_split;
-    times[a].resize(frames);
-    for (std::size_t f = 0; f < frames; ++f) {
-      if (options.progress && f % 4096 == 0) options.progress(f, frames);
-      times[a][f] = static_cast<float>(static_cast<double>(f) / clip.fps);
-      const auto phi = clip.frame(f);
-      for (std::size_t j = 0; j < n; ++j) {
-        const Affine m = local(j, phi);
+    auto record = [&](Track& track, const double* v, int width, const double* rest_value, std::size_t f) {
+      if (!track.varying) {
+        bool same = !options.keep_constant;
+        for (int i = 0; i < width && same; ++i) same = static_cast<float>(v[i]) == static_cast<float>(rest_value[i]);
+        if (same) return;
+        track.varying = true;
+        track.values.reserve(frames * static_cast<std::size_t>(width));
+        for (std::size_t k = 0; k < f; ++k) push(track.values, rest_value, width);
+      }
+      push(track.values, v, width);
+    };
+    // Joints are independent of each other over a clip, so workers take joints; each joint's frames
+    // run in order, which continuity needs. The result does not depend on the number of workers.
+    std::size_t joints_done = 0;
+    auto animate_joint = [&](std::size_t j) {
+      static const double zero[3] = {0, 0, 0};
+      static const double one[3] = {1, 1, 1};
+      Split previous_split = rest_split[j];
+      const std::size_t node = static_cast<std::size_t>(joint_node[j]);
+      Quat previous = rest[node].rotation;
+      NodeTracks& own = node_tracks[node];
+      for (std::size_t f = 0; f < frames; ++f) {
+        const Affine m = local(j, clip.frame(f));
         if (split[j]) {
-          const Split s = split_matrix(m, &previous_split[j]);
-          previous_split[j] = s;
+          const Split s = split_matrix(m, &previous_split);
+          previous_split = s;
+          const Trs& outer_rest = rest[static_cast<std::size_t>(outer_node[j])];
           NodeTracks& outer = node_tracks[static_cast<std::size_t>(outer_node[j])];
-          push(outer.translation, s.outer.translation.data(), 3);
-          push(outer.rotation, s.outer.rotation.data(), 4);
-          push(outer.scale, s.outer.scale.data(), 3);
-          NodeTracks& inner = node_tracks[static_cast<std::size_t>(joint_node[j])];
-          static const double zero[3] = {0, 0, 0};
-          static const double one[3] = {1, 1, 1};
-          push(inner.translation, zero, 3);
-          push(inner.rotation, s.inner.data(), 4);
-          push(inner.scale, one, 3);
+          record(outer.translation, s.outer.translation.data(), 3, outer_rest.translation.data(), f);
+          record(outer.rotation, s.outer.rotation.data(), 4, outer_rest.rotation.data(), f);
+          record(outer.scale, s.outer.scale.data(), 3, outer_rest.scale.data(), f);
+          record(own.translation, zero, 3, zero, f);
+          record(own.rotation, s.inner.data(), 4, rest[node].rotation.data(), f);
+          record(own.scale, one, 3, one, f);
           continue;
         }
-        const std::size_t node = static_cast<std::size_t>(joint_node[j]);
         Trs trs = *decompose_trs(m, 1.0);
-        trs.rotation = continuous(trs.rotation, previous[node]);
-        previous[node] = trs.rotation;
-        NodeTracks& t = node_tracks[node];
-        push(t.translation, trs.translation.data(), 3);
-        push(t.rotation, trs.rotation.data(), 4);
-        push(t.scale, trs.scale.data(), 3);
+        trs.rotation = continuous(trs.rotation, previous);
+        previous = trs.rotation;
+        record(own.translation, trs.translation.data(), 3, rest[node].translation.data(), f);
+        record(own.rotation, trs.rotation.data(), 4, rest[node].rotation.data(), f);
+        record(own.scale, trs.scale.data(), 3, rest[node].scale.data(), f);
       }
+      if (options.progress) {
+        std::lock_guard lock(progress_mutex);
+        ++joints_done;
+        options.progress(joints_done * frames, n * frames);
+      }
+    };
+    {
+      std::vector<std::jthread> pool;
+      for (unsigned w = 1; w < workers; ++w) {
+        pool.emplace_back([&, w] {
+          for (std::size_t j = w; j < n; j += workers) animate_joint(j);
+        });
+      }
+      for (std::size_t j = 0; j < n; j += workers) animate_joint(j);
     }
+    times[a].resize(frames);
+    for (std::size_t f = 0; f < frames; ++f) times[a][f] = static_cast<float>(static_cast<double>(f) / clip.fps);
     std::vector<float> tmin = {times[a].front()}, tmax = {times[a].back()};
     const int input = add_accessor(accessors, layout.add(times[a].data(), frames * 4, 0, views), kFloat, frames,
                                    "SCALAR", &tmin, &tmax);
@@ -489,21 +515,16 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
     for (std::size_t node = 0; node < node_count; ++node) {
       if (static_cast<int>(node) == common_root) continue;
       const NodeTracks& t = node_tracks[node];
-      const Trs& r = rest[node];
-      if (options.keep_constant || !constant_at(t.translation, r.translation.data(), 3)) {
-        add_channel(node, "translation", t.translation, "VEC3");
-      }
-      if (options.keep_constant || !constant_at(t.rotation, r.rotation.data(), 4)) {
-        add_channel(node, "rotation", t.rotation, "VEC4");
-      }
-      if (options.keep_constant || !constant_at(t.scale, r.scale.data(), 3)) {
-        add_channel(node, "scale", t.scale, "VEC3");
-      }
+      if (t.translation.varying) add_channel(node, "translation", t.translation.values, "VEC3");
+      if (t.rotation.varying) add_channel(node, "rotation", t.rotation.values, "VEC4");
+      if (t.scale.varying) add_channel(node, "scale", t.scale.values, "VEC3");
     }
     if (channels.empty()) {
       // A glTF animation needs a channel: keep the first joint's rotation, constant as it is.
       const std::size_t node = static_cast<std::size_t>(joint_node[0]);
-      add_channel(node, "rotation", node_tracks[node].rotation, "VEC4");
+      Track& track = node_tracks[node].rotation;
+      for (std::size_t f = 0; f < frames; ++f) push(track.values, rest[node].rotation.data(), 4);
+      add_channel(node, "rotation", track.values, "VEC4");
     }
     animations.push_back({{"name", clips[a].name}, {"channels", channels}, {"samplers", samplers}});
   }
