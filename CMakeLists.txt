@@ -64,6 +64,7 @@ add_library(posec
   src/core/validate.cpp
   src/core/diff.cpp
   src/core/batch.cpp
+  src/core/length_units.cpp
   src/io/world_csv_reader.cpp
 )
 add_library(posec::posec ALIAS posec)

@@ -17,7 +17,7 @@ _posec() {
   done
   local pipeline="-o --output --to --csv --precision --poses --euler-order --mesh --buffers --bind-frame
     --keep-constant --no-split --scale --up --name --root --animation --limits --fps --bvh-position
-    --bvh-units --no-end-sites --trust-frame-data --out-dir --fail-fast --depfile -j --threads --help"
+    --length-unit --bvh-units --no-end-sites --trust-frame-data --out-dir --fail-fast --depfile -j --threads --help"
   case $prev in
     --to) COMPREPLY=($(compgen -W "csv glb gltf bvh json" -- "$cur")); return ;;
     --csv) COMPREPLY=($(compgen -W "matrices positions" -- "$cur")); return ;;
@@ -26,7 +26,7 @@ _posec() {
     --buffers) COMPREPLY=($(compgen -W "external embed" -- "$cur")); return ;;
     --up) COMPREPLY=($(compgen -W "y z" -- "$cur")); return ;;
     --bvh-position) COMPREPLY=($(compgen -W "replace add" -- "$cur")); return ;;
-    --bvh-units) COMPREPLY=($(compgen -W "cm m mm in ft" -- "$cur")); return ;;
+    --bvh-units|--length-unit) COMPREPLY=($(compgen -W "cm m mm in ft" -- "$cur")); return ;;
     --euler-order) COMPREPLY=($(compgen -W "xyz xzy yxz yzx zxy zyx" -- "$cur")); return ;;
     --out-dir) COMPREPLY=($(compgen -d -- "$cur")); return ;;
     -o|--output|--poses|--depfile|--pose-a|--pose-b|-s|--skeleton) COMPREPLY=($(compgen -f -- "$cur")); return ;;

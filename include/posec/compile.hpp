@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,7 @@ struct WriteOptions {
   std::string clip_name;      // glTF: the animation's name when there is one clip
   std::string poses_path;     // skeleton JSON output: also write the clip here (.csv or .json)
   unsigned threads = 0;
+  std::optional<LengthUnit> length_unit;  // convert lengths to this unit before writing
   // Called now and then while a long clip is written: frames done, frames in all.
   std::function<void(std::size_t, std::size_t)> progress;
 };

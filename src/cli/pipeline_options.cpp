@@ -86,6 +86,10 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
                   "BVH output: rotation channels for joints that are not already BVH channels, in "
                   "CHANNELS order (default: the source's order, else zxy)")
       ->check(CLI::IsMember({"xyz", "xzy", "yxz", "yzx", "zxy", "zyx"}));
+  cmd->add_option("--length-unit", s.length_unit,
+                  "Convert lengths to this unit before writing (CSV, BVH and JSON keep the source's otherwise; "
+                  "glTF is always metres)")
+      ->check(CLI::IsMember({"m", "cm", "mm", "in", "ft"}));
   cmd->add_option("--mesh", s.mesh, "glTF: a mesh that shows the skeleton: bones, the joints' boxes, or none")
       ->check(CLI::IsMember({"bones", "boxes", "none"}))
       ->default_str("bones");
@@ -141,6 +145,7 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
       o.write.gltf.buffers = s.buffers == "embed" ? GltfBuffers::Embed : GltfBuffers::External;
       o.write.gltf.up = s.up == "z" ? UpAxis::Z : UpAxis::Y;
       o.write.gltf.split = !s.no_split;
+      if (!s.length_unit.empty()) o.write.length_unit = parse_length_unit(s.length_unit);
       if (s.bind_frame >= 0) o.write.gltf.bind_frame = static_cast<std::size_t>(s.bind_frame);
       if (s.fps > 0.0) o.read.pose.fps_override = s.fps;
       o.read.warnings = stderr_warnings(global);

@@ -23,6 +23,7 @@ struct PipelineState {
   bool no_split = false;
   long long bind_frame = -1;
   std::string out_dir;
+  std::string length_unit;
   bool fail_fast = false;
 };
 

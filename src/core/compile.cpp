@@ -6,6 +6,7 @@
 
 #include "posec/fk.hpp"
 #include "posec/input.hpp"
+#include "posec/length_units.hpp"
 #include "posec/output_file.hpp"
 #include "posec/skeleton_json.hpp"
 
@@ -144,7 +145,14 @@ Scene load_scene(const std::string& skeleton_path, const std::vector<std::string
   return scene;
 }
 
-void write_scene(const Scene& scene, const WriteOptions& options) {
+void write_scene(const Scene& original, const WriteOptions& options) {
+  // Only a conversion of units needs a copy of the scene.
+  Scene converted;
+  if (options.length_unit && *options.length_unit != original.skeleton.length_unit) {
+    converted = original;
+    convert_lengths(converted.skeleton, converted.clips, *options.length_unit);
+  }
+  const Scene& scene = converted.clips.empty() ? original : converted;
   const OutputFormat format = resolve_output_format(options.output_path, options.output_format);
   if (format == OutputFormat::Glb || format == OutputFormat::Gltf) {
     if (!options.poses_path.empty()) {

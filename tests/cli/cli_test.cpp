@@ -524,4 +524,32 @@ TEST_F(Cli, GltfOutputs) {
   EXPECT_FALSE(fs::exists(dir_ / "s.glb"));
 }
 
+TEST_F(Cli, LengthUnitConvertsOnOutput) {
+  std::ofstream(dir_ / "clip.bvh") << kSmallBvh;
+  const Result cm = posec({"compile", "clip.bvh", "-o", "-", "--to", "csv", "--csv", "positions"});
+  const Result m = posec({"compile", "clip.bvh", "-o", "-", "--to", "csv", "--csv", "positions", "--length-unit", "m"});
+  ASSERT_EQ(m.status, 0) << m.err;
+  const auto a = parse_csv(cm.out);
+  const auto b = parse_csv(m.out);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t r = 1; r < a.size(); ++r) {
+    for (std::size_t k = 3; k < 6; ++k) EXPECT_NEAR(std::stod(b[r][k]), std::stod(a[r][k]) * 0.01, 1e-12);
+  }
+  // The same through a BVH written in metres and a skeleton file that says so.
+  ASSERT_EQ(posec({"convert", "clip.bvh", "-o", "m.skeleton.json", "--poses", "m.pose.json", "--length-unit", "m"}).status, 0);
+  EXPECT_NE(slurp(dir_ / "m.skeleton.json").find("\"length\": \"m\""), std::string::npos);
+  const Result back = posec({"diff", "clip.bvh", "m.skeleton.json", "--pose-b", "m.pose.json"});
+  EXPECT_EQ(back.status, 0) << back.out << back.err;
+}
+
+TEST_F(Cli, GltfBytesDoNotDependOnThreads) {
+  const std::string skeleton = sample("showcase/showcase.skeleton.json");
+  const std::string pose = sample("showcase/sweep.pose.json");
+  ASSERT_EQ(posec({"compile", skeleton, pose, "-o", "1.glb", "-j", "1"}).status, 0);
+  ASSERT_EQ(posec({"compile", skeleton, pose, "-o", "2.glb", "-j", "2"}).status, 0);
+  ASSERT_EQ(posec({"compile", skeleton, pose, "-o", "7.glb", "-j", "7"}).status, 0);
+  EXPECT_EQ(slurp(dir_ / "1.glb"), slurp(dir_ / "2.glb"));
+  EXPECT_EQ(slurp(dir_ / "1.glb"), slurp(dir_ / "7.glb"));
+}
+
 }  // namespace

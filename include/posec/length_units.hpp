@@ -1,0 +1,15 @@
+// Converting a skeleton and its clips to another length unit, for writers told to (`--length-unit`).
+#pragma once
+
+#include <span>
+
+#include "posec/clip.hpp"
+#include "posec/skeleton.hpp"
+
+namespace posec {
+
+// Scales every length (offsets, boxes, translation DoFs with their rest values and limits, constant
+// translations, screw pitches) by the ratio of the units; the skeleton then says `to`.
+void convert_lengths(Skeleton& skeleton, std::span<Clip> clips, LengthUnit to);
+
+}  // namespace posec
