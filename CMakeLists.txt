@@ -13,6 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(POSEC_BUILD_TESTS "Build the test suite" ON)
 option(POSEC_BUILD_BENCH "Build the benchmarks in bench/ (needs Google Benchmark)" ON)
+option(POSEC_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 option(POSEC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 include(GNUInstallDirs)
@@ -120,6 +121,9 @@ install(FILES ${PROJECT_BINARY_DIR}/posecConfig.cmake ${PROJECT_BINARY_DIR}/pose
 if(POSEC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(POSEC_BUILD_FUZZ AND EXISTS ${PROJECT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
+  add_subdirectory(tests/fuzz)
 endif()
 if(POSEC_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

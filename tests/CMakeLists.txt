@@ -35,3 +35,6 @@ gtest_discover_tests(posec_cli_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME install.consumer
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install.consumer PROPERTIES LABELS install)
+
+add_test(NAME cli.nothing_lost COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/nothing_lost.sh $<TARGET_FILE:posec_cli>)
+set_tests_properties(cli.nothing_lost PROPERTIES TIMEOUT 300)

@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "cli/commands.hpp"
+#include "posec/output_file.hpp"
 #include "posec/version.hpp"
 
 int main(int argc, char** argv) {
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
 Exit status: 0 success, 2 error (bad input, bad options, failed write).
 Run `posec COMMAND --help` for a command's options. File formats: docs/formats.md.)");
 
+  posec::remove_temporaries_on_interrupt();
   Runner run;
   add_compile_command(app, global, run);
   add_convert_command(app, global, run);

@@ -11,6 +11,8 @@ namespace posec {
 
 namespace {
 
+constexpr std::size_t kSuggestedProblems = 20;
+
 struct LocalDof {
   std::string name;
   DofKind kind;
@@ -283,6 +285,8 @@ std::vector<SpecProblem> build_skeleton(const std::vector<JointSpec>& specs, Ang
   skeleton.joint_index.clear();
   skeleton.dof_index.clear();
   if (specs.empty()) problems.push_back({0, "", "a skeleton needs at least one joint"});
+  std::set<std::string, std::less<>> all_names;
+  for (const JointSpec& spec : specs) all_names.insert(spec.name);
 
   for (std::size_t j = 0; j < specs.size(); ++j) {
     const JointSpec& spec = specs[j];
@@ -306,16 +310,18 @@ std::vector<SpecProblem> build_skeleton(const std::vector<JointSpec>& specs, Ang
       } else if (parent) {
         problem("/parent", "parent \"" + spec.parent + "\" is this joint itself");
       } else {
-        bool later = false;
-        for (std::size_t k = j + 1; k < specs.size(); ++k) later |= specs[k].name == spec.parent;
-        if (later) {
+        if (all_names.contains(spec.parent)) {
           problem("/parent", "parent \"" + spec.parent +
                                  "\" is declared after this joint; declare parents first");
-        } else {
+        } else if (problems.size() < kSuggestedProblems) {
+          // Suggestions cost a pass over every name: only for the first few problems, so that a
+          // file with a hundred thousand bad parents stays linear.
           std::vector<std::string> candidates;
           for (std::size_t k = 0; k < j; ++k) candidates.push_back(specs[k].name);
           problem("/parent", "unknown parent \"" + spec.parent + "\"" +
                                  suggestion_suffix(spec.parent, candidates));
+        } else {
+          problem("/parent", "unknown parent \"" + spec.parent + "\"");
         }
       }
     }

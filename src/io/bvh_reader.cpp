@@ -29,6 +29,42 @@ std::optional<BvhChannel> parse_channel(std::string_view name) {
   return std::nullopt;
 }
 
+// Whether text is well-formed UTF-8 (no overlong forms, no surrogates, nothing past U+10FFFF);
+// returns the offset of the first bad byte, or npos.
+std::size_t invalid_utf8_at(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t length = 0;
+    std::uint32_t code = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      length = 2;
+      code = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      length = 3;
+      code = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      length = 4;
+      code = c & 0x07;
+    } else {
+      return i;
+    }
+    if (i + length > text.size()) return i;
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto d = static_cast<unsigned char>(text[i + k]);
+      if ((d & 0xC0) != 0x80) return i;
+      code = (code << 6) | (d & 0x3F);
+    }
+    static const std::uint32_t smallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (code < smallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return i;
+    i += length;
+  }
+  return std::string_view::npos;
+}
+
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v'; }
 
@@ -235,6 +271,9 @@ std::vector<RawJoint> read_hierarchy(Cursor& cursor) {
         brace_on_line = true;
       }
       if (text.empty()) cursor.fail(name, std::string(word) + " needs a name");
+      if (const auto bad = invalid_utf8_at(text); bad != std::string_view::npos) {
+        cursor.fail({text, name.line, name.column + bad}, "the joint name is not valid UTF-8");
+      }
       joint.name = std::string(text);
       joint.parent = open.empty() ? -1 : open.back();
       joints.push_back(std::move(joint));

@@ -173,7 +173,13 @@ std::string type_name(const Json& value) {
 }
 
 void Problems::add(const std::string& pointer, std::string message) {
-  diagnostics_.push_back(at_pointer(source_, pointer, std::move(message)));
+  // A file wrong everywhere would otherwise print a line per value.
+  constexpr std::size_t kMaxProblems = 100;
+  if (diagnostics_.size() < kMaxProblems) {
+    diagnostics_.push_back(at_pointer(source_, pointer, std::move(message)));
+  } else if (diagnostics_.size() == kMaxProblems) {
+    diagnostics_.push_back(in_file(source_, "more problems follow; fix these first"));
+  }
 }
 
 void Problems::throw_if_any() const {
