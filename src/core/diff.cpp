@@ -15,8 +15,10 @@ namespace posec {
 
 namespace {
 
+// A .csv file is a world CSV (whose reader then says what is wrong with it); standard input is one
+// when it starts like one.
 bool is_world_csv(const std::string& path, std::string_view text) {
-  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0) return text.starts_with("frame,time,joint,");
+  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0) return true;
   return text.starts_with("frame,time,joint,");
 }
 

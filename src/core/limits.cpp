@@ -42,10 +42,11 @@ void apply_limits(const Skeleton& skeleton, Clip& clip, LimitPolicy policy,
       double& value = clip.values[f * clip.dof_count + d];
       if (value >= lo && value <= hi) continue;
       if (policy == LimitPolicy::Error) {
-        throw InputError(in_file(source, dof.full_name + " = " + in_user_units(skeleton, dof, value) +
-                                             " at frame " + std::to_string(f) +
-                                             " is outside its limits " +
-                                             limits_text(skeleton, dof)));
+        const std::string message = dof.full_name + " = " + in_user_units(skeleton, dof, value) + " at frame " +
+                                    std::to_string(f) + " is outside its limits " + limits_text(skeleton, dof);
+        if (f < clip.frame_lines.size()) throw InputError(at_position(source, clip.frame_lines[f], 1, message));
+        if (clip.json_frames) throw InputError(at_pointer(source, "/frames/" + std::to_string(f), message));
+        throw InputError(in_file(source, message));
       }
       ++outside;
       if (policy == LimitPolicy::Clamp) value = std::clamp(value, lo, hi);

@@ -245,8 +245,10 @@ std::vector<RawJoint> read_hierarchy(Cursor& cursor) {
     if (token.text.empty()) {
       if (!open.empty()) {
         const RawJoint& joint = joints[static_cast<std::size_t>(open.back())];
-        cursor.fail(token, "missing \"}\" for \"" + joint.name + "\" opened on line " +
-                               std::to_string(joint.line));
+        const std::string what = joint.end_site
+                                     ? "the End Site of \"" + joints[static_cast<std::size_t>(joint.parent)].name + "\""
+                                     : "\"" + joint.name + "\"";
+        cursor.fail(token, "missing \"}\" for " + what + " opened on line " + std::to_string(joint.line));
       }
       cursor.fail(token, joints.empty() ? "no ROOT in HIERARCHY" : "missing MOTION section");
     }
@@ -370,6 +372,10 @@ MotionHeader read_motion_header(Cursor& cursor) {
   }
   if (!(header.frame_time > 0.0)) {
     cursor.fail(number, "the frame time must be greater than 0, got " + std::string(time_text));
+  }
+  if (header.frame_time < 1e-6 || header.frame_time > 1e6) {
+    cursor.fail(number, "the frame time " + std::string(time_text) +
+                            " s is outside 1e-6 to 1e6 s (a frame rate no clip has)");
   }
   // The data starts on the line after "Frame Time:".
   return header;
@@ -580,7 +586,8 @@ BvhDocument read_bvh(std::string_view text, const std::string& source, const Bvh
     // Without channels every motion line is empty, so only the number of lines left can prove the
     // declared count.
     const std::size_t lines_left =
-        static_cast<std::size_t>(std::count(text.begin() + static_cast<std::ptrdiff_t>(pos), text.end(), '\n')) + 1;
+        static_cast<std::size_t>(std::count(text.begin() + static_cast<std::ptrdiff_t>(pos), text.end(), '\n')) +
+        (pos < text.size() && text.back() != '\n' ? 1 : 0);
     rows = static_cast<std::size_t>(std::min(header.declared_frames, static_cast<double>(lines_left)));
   } else {
     rows = read_motion(text, pos, line, channel_count, column_to_dof, header.declared_frames, source,

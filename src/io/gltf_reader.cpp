@@ -203,6 +203,11 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
                                                        static_cast<unsigned int>(bytes.size()), base_dir)
                          : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
                                                       static_cast<unsigned int>(bytes.size()), base_dir);
+  if (ok && binary && bytes.size() >= 8) {
+    std::uint32_t version = 0;
+    std::memcpy(&version, bytes.data() + 4, 4);
+    if (version != 2) fail(path, "GLB version " + std::to_string(version) + "; glTF 2.0 files say 2");
+  }
   if (!ok) {
     while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
     fail(path, "not a readable glTF: " + (error.empty() ? std::string("unknown error") : error));
@@ -292,7 +297,14 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
       if (channel.sampler < 0 || static_cast<std::size_t>(channel.sampler) >= animation->samplers.size()) {
         fail(path, "an animation channel names a missing sampler");
       }
+      if (channel.target_node < 0 || static_cast<std::size_t>(channel.target_node) >= model.nodes.size()) {
+        fail(path, "an animation channel targets node " + std::to_string(channel.target_node) + ", which does not exist");
+      }
       const auto& s = animation->samplers[static_cast<std::size_t>(channel.sampler)];
+      if (!s.interpolation.empty() && s.interpolation != "LINEAR" && s.interpolation != "STEP" &&
+          s.interpolation != "CUBICSPLINE") {
+        fail(path, "unknown interpolation \"" + s.interpolation + "\"; glTF has LINEAR, STEP and CUBICSPLINE");
+      }
       Sampler sampler;
       sampler.rotation = channel.target_path == "rotation";
       sampler.width = sampler.rotation ? 4 : 3;
@@ -481,6 +493,15 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
     frames = uniform ? reference->size()
                      : static_cast<std::size_t>(std::floor((end - start) * fps + 1e-6)) + 1;
     if (!uniform && reference == nullptr) frames = 1;
+  }
+  // Resampling must not make more frames than the data can justify.
+  std::size_t keyframes = 0;
+  for (const auto& [key, sampler] : samplers) keyframes += sampler.times.size();
+  const double limit = std::max(1e6, 100.0 * static_cast<double>(keyframes));
+  if (!uniform && any && (end - start) * fps > limit) {
+    fail(path, "resampling " + format_number(end - start) + " s at " + format_number(fps) + " fps would make " +
+                   format_number((end - start) * fps, 3) + " frames from " + std::to_string(keyframes) +
+                   " keyframes; give a lower --fps");
   }
   clip.fps = fps;
   const std::vector<double> rest = document.skeleton.rest_pose();

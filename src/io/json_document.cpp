@@ -48,6 +48,33 @@ std::size_t token_start(std::string_view text, std::size_t last) {
   return i;
 }
 
+// Where `token` stands as a number: outside strings, not inside a longer token.
+std::size_t find_number(std::string_view text, std::string_view token) {
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        in_string = false;
+      }
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+      continue;
+    }
+    if (text.compare(i, token.size(), token) == 0) {
+      const bool starts = i == 0 || std::string_view(" \t\r\n,:[").find(text[i - 1]) != std::string_view::npos;
+      const std::size_t end = i + token.size();
+      const bool ends = end >= text.size() || std::string_view(" \t\r\n,]}").find(text[end]) != std::string_view::npos;
+      if (starts && ends) return i;
+    }
+  }
+  return std::string_view::npos;
+}
+
 // nlohmann's message without its "[json.exception…] parse error at line…:" prefix.
 std::string plain_message(const std::string& what) {
   const auto syntax = what.find("syntax error");
@@ -56,35 +83,37 @@ std::string plain_message(const std::string& what) {
   return bracket == std::string::npos ? what : what.substr(bracket + 2);
 }
 
-// Tracks where the parser is, to name duplicate keys by pointer.
-class DuplicateKeyCheck {
+// A SAX pass that only looks for duplicate keys, naming them by pointer. (nlohmann's callback
+// parser would do it in the same pass, but its end_object scans the parent array each time,
+// which is quadratic in the number of frames.)
+class DuplicateKeyCheck final : public nlohmann::json_sax<Json> {
  public:
   explicit DuplicateKeyCheck(std::vector<std::string>& duplicates) : duplicates_(duplicates) {}
 
-  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
-    switch (event) {
-      case Json::parse_event_t::object_start:
-      case Json::parse_event_t::array_start:
-        frames_.push_back({event == Json::parse_event_t::object_start, {}, 0, {},
-                           frames_.empty() ? std::string() : here()});
-        break;
-      case Json::parse_event_t::key: {
-        Frame& top = frames_.back();
-        top.key = parsed.get<std::string>();
-        if (!top.keys.insert(top.key).second) duplicates_.push_back(here());
-        break;
-      }
-      case Json::parse_event_t::value:
-        if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
-        break;
-      case Json::parse_event_t::object_end:
-      case Json::parse_event_t::array_end:
-        frames_.pop_back();
-        if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
-        break;
-    }
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override {
+    frames_.push_back({true, {}, 0, {}});
     return true;
   }
+  bool key(string_t& key) override {
+    Frame& top = frames_.back();
+    top.key = key;
+    if (!top.keys.insert(key).second && duplicates_.size() < 100) duplicates_.push_back(here());
+    return true;
+  }
+  bool end_object() override { return end(); }
+  bool start_array(std::size_t) override {
+    frames_.push_back({false, {}, 0, {}});
+    return true;
+  }
+  bool end_array() override { return end(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
 
  private:
   struct Frame {
@@ -92,12 +121,23 @@ class DuplicateKeyCheck {
     std::set<std::string> keys;
     std::size_t index;
     std::string key;
-    std::string pointer;  // of this container
   };
-  // Pointer of the value being read in the innermost container.
+  bool value() {
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+    return true;
+  }
+  bool end() {
+    frames_.pop_back();
+    return value();
+  }
+  // Pointer of the value being read: built only when a duplicate needs it, so that deep nesting
+  // costs memory in proportion to its depth, not its square.
   [[nodiscard]] std::string here() const {
-    const Frame& top = frames_.back();
-    return top.object ? child(top.pointer, top.key) : child(top.pointer, top.index);
+    std::string pointer;
+    for (const Frame& frame : frames_) {
+      pointer = frame.object ? child(pointer, frame.key) : child(pointer, frame.index);
+    }
+    return pointer;
   }
 
   std::vector<Frame> frames_;
@@ -110,7 +150,7 @@ Json parse_document(std::string_view text, const std::string& source) {
   std::vector<std::string> duplicates;
   Json document;
   try {
-    document = Json::parse(text.begin(), text.end(), DuplicateKeyCheck(duplicates));
+    document = Json::parse(text.begin(), text.end());
   } catch (const Json::parse_error& e) {
     const auto [line, column] =
         line_column(text, e.byte == 0 ? 0 : token_start(text, e.byte - 1));
@@ -122,7 +162,7 @@ Json parse_document(std::string_view text, const std::string& source) {
     if (quote != std::string::npos) {
       const auto end = message.find('\'', quote + 1);
       const std::string token = message.substr(quote + 1, end - quote - 1);
-      const auto at = token.empty() ? std::string_view::npos : text.find(token);
+      const auto at = token.empty() ? std::string_view::npos : find_number(text, token);
       if (at != std::string_view::npos) {
         const auto [line, column] = line_column(text, at);
         throw InputError(at_position(source, line, column,
@@ -131,6 +171,9 @@ Json parse_document(std::string_view text, const std::string& source) {
     }
     throw InputError(in_file(source, message));
   }
+  // The document is well formed, so this second pass only looks at keys.
+  DuplicateKeyCheck check(duplicates);
+  Json::sax_parse(text.begin(), text.end(), &check);
   if (!duplicates.empty()) {
     std::vector<Diagnostic> diagnostics;
     for (const std::string& pointer : duplicates) {

@@ -258,6 +258,10 @@ double check_index(const ParsedCsv& parsed, const std::string& source, double fp
       }
     }
     fps = 1.0 / spacing;
+    if (!(fps >= 1e-6 && fps <= 1e6)) {
+      throw InputError(at_position(source, parsed.row_lines[1], 1,
+                                   "times " + format_number(spacing) + " s apart make a frame rate outside 1e-6 to 1e6"));
+    }
     if (std::abs(fps - std::round(fps)) <= 1e-4) fps = std::round(fps);
   }
   return fps;
@@ -275,6 +279,7 @@ Clip read_pose_csv(std::string_view text, const std::string& source, const Skele
   Clip clip;
   const ParsedCsv parsed = parse(text, source, &skeleton, rest, clip);
   clip.fps = check_index(parsed, source, options.default_fps);
+  clip.frame_lines = parsed.row_lines;
   if (options.fps_override) clip.fps = *options.fps_override;
   finish_clip(skeleton, clip, angle_factor,
               [&](std::size_t frame, std::string message) {

@@ -2,6 +2,7 @@
 #include "core/suggest.hpp"
 #include "io/json_document.hpp"
 #include "io/pose_finish.hpp"
+#include "posec/number_format.hpp"
 #include "posec/pose_reader.hpp"
 
 namespace posec {
@@ -34,10 +35,12 @@ Header read_header(Problems& p, const Json& document, const Skeleton* skeleton,
   p.check_keys(document, "", {"format", "version", "fps", "units", "dofs", "frames"});
   p.check_header(document, "posec-pose", 1);
   if (auto fps = p.number_at(document, "", "fps", false)) {
-    if (*fps > 0.0) {
-      header.fps = *fps;
-    } else {
+    if (!(*fps > 0.0)) {
       p.add("/fps", "fps must be greater than 0");
+    } else if (*fps < 1e-6 || *fps > 1e6) {
+      p.add("/fps", "fps " + format_number(*fps) + " is outside 1e-6 to 1e6");
+    } else {
+      header.fps = *fps;
     }
   }
   if (const auto it = document.find("units"); it != document.end() && p.expect_object(*it, "/units")) {
@@ -168,6 +171,7 @@ Clip read(std::string_view text, const std::string& source, const Skeleton* skel
   const Header header = read_header(p, document, skeleton, options);
   Clip clip;
   clip.fps = header.fps;
+  clip.json_frames = true;
   const double angle_factor = radians_per(header.angle_unit);
   std::vector<double> rest;
   if (skeleton != nullptr) {

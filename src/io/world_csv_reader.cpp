@@ -72,6 +72,7 @@ WorldSeries read_world_csv(std::string_view text, const std::string& source) {
   std::vector<std::string> fields;
   std::vector<std::pair<std::size_t, Affine>> rows;  // (joint, matrix) in file order
   std::vector<std::size_t> row_frames;
+  std::vector<std::size_t> row_lines;
   double last_time = 0.0;
   std::size_t max_frame = 0;
   while (next_line(line)) {
@@ -98,7 +99,18 @@ WorldSeries read_world_csv(std::string_view text, const std::string& source) {
     if (values[0] < 0 || values[0] != std::floor(values[0])) {
       throw InputError(at_position(source, line_number, 1, "frame must be a whole number"));
     }
+    // Frames come in order, each at most one past the last: a frame number far ahead would claim
+    // memory for frames the file does not have.
+    const double next = rows.empty() ? 0.0 : static_cast<double>(max_frame) + 1.0;
+    if (values[0] > next) {
+      throw InputError(at_position(source, line_number, 1, "frame " + fields[0] + " follows frame " +
+                                                               (rows.empty() ? std::string("none") : std::to_string(max_frame)) +
+                                                               "; frames must come in order without gaps"));
+    }
     const auto frame = static_cast<std::size_t>(values[0]);
+    if (fields[2].empty()) {
+      throw InputError(at_position(source, line_number, fields[0].size() + fields[1].size() + 3, "empty joint name"));
+    }
     auto [it, inserted] = joint_index.emplace(fields[2], series.joints.size());
     if (inserted) series.joints.push_back(fields[2]);
     Affine m;
@@ -111,6 +123,7 @@ WorldSeries read_world_csv(std::string_view text, const std::string& source) {
     }
     rows.emplace_back(it->second, m);
     row_frames.push_back(frame);
+    row_lines.push_back(line_number);
     max_frame = std::max(max_frame, frame);
     if (frame == 1) last_time = values[1];
   }
@@ -127,8 +140,8 @@ WorldSeries read_world_csv(std::string_view text, const std::string& source) {
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const std::size_t slot = row_frames[r] * n + rows[r].first;
     if (seen[slot]) {
-      throw InputError(in_file(source, "joint \"" + series.joints[rows[r].first] + "\" appears twice in frame " +
-                                           std::to_string(row_frames[r])));
+      throw InputError(at_position(source, row_lines[r], 1, "joint \"" + series.joints[rows[r].first] +
+                                                                "\" appears twice in frame " + std::to_string(row_frames[r])));
     }
     seen[slot] = true;
     series.world[slot] = rows[r].second;
