@@ -23,6 +23,7 @@ gtest_discover_tests(posec_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(schema)
 add_subdirectory(oracle)
+add_subdirectory(malformed)
 
 add_executable(posec_cli_tests cli/cli_test.cpp)
 target_link_libraries(posec_cli_tests PRIVATE GTest::gtest GTest::gtest_main)

@@ -1,10 +1,24 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds posec and its tests (Release), installs the pinned test oracles
-# from the npm registry, and runs the whole test suite through ctest.
+# Installs what is missing, builds posec and its tests, installs the pinned test oracles from the
+# npm registry, and runs the whole test suite through ctest: once in Release, once built with
+# AddressSanitizer and UndefinedBehaviorSanitizer, then every libFuzzer target for a bounded time.
+#   POSEC_FUZZ_SECONDS   seconds per fuzz target (default 40; 0 skips fuzzing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh --tests
 (cd tests/oracle && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+
 cmake --preset release >/dev/null
 cmake --build --preset release
 ctest --preset release --output-on-failure
+
+# The same tests under the sanitizers. The consumer project of install.consumer is built without
+# them, so it cannot link this library; the glTF oracle spends its time in Node, already run above.
+cmake --preset sanitize >/dev/null
+cmake --build --preset sanitize
+ctest --preset sanitize --output-on-failure -LE 'install' -E 'oracle.gltf'
+
+seconds=${POSEC_FUZZ_SECONDS:-40}
+if [[ $seconds -gt 0 ]]; then
+  POSEC_FUZZ_NO_BUILD=1 bash tools/fuzz.sh "$seconds"
+fi

@@ -477,7 +477,7 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
     }
     if (uniform) {
       fps = 1.0 / spacing;
-      if (std::abs(fps - std::round(fps)) <= 1e-3) fps = std::round(fps);
+      if (fps >= 0.5 && std::abs(fps - std::round(fps)) <= 1e-3) fps = std::round(fps);  // never to 0
     }
   } else {
     uniform = false;
@@ -489,19 +489,19 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
     warnings(path + ": the keyframes are not evenly spaced or differ between channels; resampled at 30 fps "
                     "(--fps sets another rate)");
   }
+  // Resampling must not make more frames than the data can justify (and the count must fit).
+  std::size_t keyframes = 0;
+  for (const auto& [key, sampler] : samplers) keyframes += sampler.times.size();
+  const double limit = std::max(1e6, 100.0 * static_cast<double>(keyframes));
+  if (!uniform && any && !((end - start) * fps <= limit)) {
+    fail(path, "resampling " + format_number(end - start) + " s at " + format_number(fps) + " fps would make " +
+                   format_number((end - start) * fps, 3) + " frames from " + std::to_string(keyframes) +
+                   " keyframes; give a lower --fps");
+  }
   if (any) {
     frames = uniform ? reference->size()
                      : static_cast<std::size_t>(std::floor((end - start) * fps + 1e-6)) + 1;
     if (!uniform && reference == nullptr) frames = 1;
-  }
-  // Resampling must not make more frames than the data can justify.
-  std::size_t keyframes = 0;
-  for (const auto& [key, sampler] : samplers) keyframes += sampler.times.size();
-  const double limit = std::max(1e6, 100.0 * static_cast<double>(keyframes));
-  if (!uniform && any && (end - start) * fps > limit) {
-    fail(path, "resampling " + format_number(end - start) + " s at " + format_number(fps) + " fps would make " +
-                   format_number((end - start) * fps, 3) + " frames from " + std::to_string(keyframes) +
-                   " keyframes; give a lower --fps");
   }
   clip.fps = fps;
   const std::vector<double> rest = document.skeleton.rest_pose();

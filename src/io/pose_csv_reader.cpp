@@ -262,7 +262,7 @@ double check_index(const ParsedCsv& parsed, const std::string& source, double fp
       throw InputError(at_position(source, parsed.row_lines[1], 1,
                                    "times " + format_number(spacing) + " s apart make a frame rate outside 1e-6 to 1e6"));
     }
-    if (std::abs(fps - std::round(fps)) <= 1e-4) fps = std::round(fps);
+    if (fps >= 0.5 && std::abs(fps - std::round(fps)) <= 1e-4) fps = std::round(fps);  // never to 0
   }
   return fps;
 }

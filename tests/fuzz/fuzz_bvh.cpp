@@ -1,0 +1,28 @@
+// libFuzzer target: posec::read_bvh, with the default options and with every option flipped.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "fuzz_common.hpp"
+#include "posec/bvh.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text = posec_fuzz::as_text(data, size);
+  posec_fuzz::WarningCounter counter;
+
+  posec::BvhReadOptions defaults;
+  posec::BvhReadOptions flipped;
+  flipped.position = posec::BvhPositionMode::Add;
+  flipped.end_sites = false;
+  flipped.units = posec::LengthUnit::Metre;
+  flipped.trust_frame_data = true;
+
+  for (const posec::BvhReadOptions* options : {&defaults, &flipped}) {
+    posec_fuzz::expect_success_or_input_error([&] {
+      const posec::BvhDocument document = posec::read_bvh(text, "fuzz.bvh", *options, counter.warnings());
+      posec_fuzz::check_skeleton(document.skeleton);
+      posec_fuzz::check_clip(document.skeleton, document.clip);
+    });
+  }
+  return 0;
+}
