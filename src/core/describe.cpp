@@ -1,6 +1,8 @@
 // `posec info`: the joint tree, the Φ layout and each joint's local product, in words or JSON.
 #include "posec/describe.hpp"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "posec/number_format.hpp"
@@ -152,7 +154,10 @@ std::string describe_skeleton_text(const Skeleton& skeleton, const std::string& 
   const auto depth = depths(skeleton);
   for (std::size_t j : tree_order(skeleton)) {
     const Joint& joint = skeleton.joints[j];
-    out += std::string(2 + 2 * depth[j], ' ') + joint.name + "  " + joint_type_words(joint.spec) +
+    // Deeper than 32 levels the indentation stops growing and the depth is written instead.
+    const std::size_t shown = std::min<std::size_t>(depth[j], 32);
+    out += std::string(2 + 2 * shown, ' ') + (depth[j] > shown ? "(depth " + std::to_string(depth[j]) + ") " : "") +
+           joint.name + "  " + joint_type_words(joint.spec) +
            "  offset " + vec_text(joint.offset) + "\n";
   }
   out += "\npose vector (Φ):\n  index  name  kind  rest  limits\n";

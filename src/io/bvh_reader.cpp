@@ -8,6 +8,7 @@
 #include <fast_float/fast_float.h>
 
 #include "core/suggest.hpp"
+#include "io/shown_text.hpp"
 #include "posec/bvh.hpp"
 #include "posec/number_format.hpp"
 
@@ -123,9 +124,9 @@ class Cursor {
     if (token.text.empty()) fail(token, std::string("expected ") + what + ", got the end of the file");
     double value = 0.0;
     if (!parse_double(token.text, value)) {
-      fail(token, std::string("expected ") + what + ", got \"" + std::string(token.text) + "\"");
+      fail(token, std::string("expected ") + what + ", got \"" + shown(token.text) + "\"");
     }
-    if (!std::isfinite(value)) fail(token, "\"" + std::string(token.text) + "\" is not a finite number");
+    if (!std::isfinite(value)) fail(token, "\"" + shown(token.text) + "\" is not a finite number");
     return value;
   }
 
@@ -181,9 +182,9 @@ struct RawJoint {
 void expect(Cursor& cursor, std::string_view what, const char* context) {
   const Token token = cursor.next();
   if (token.text != what) {
-    cursor.fail(token, "expected \"" + std::string(what) + "\" " + context + ", got " +
+    cursor.fail(token, "expected \"" + shown(what) + "\" " + context + ", got " +
                            (token.text.empty() ? std::string("the end of the file")
-                                               : "\"" + std::string(token.text) + "\""));
+                                               : "\"" + shown(token.text) + "\""));
   }
 }
 
@@ -194,7 +195,7 @@ void read_channels(Cursor& cursor, RawJoint& joint, const Token& keyword) {
   if (!Cursor::parse_double(count_token.text, count_value) || count_value != std::floor(count_value) ||
       count_value < 0 || count_value > 6) {
     cursor.fail(count_token, "expected a channel count from 0 to 6, got \"" +
-                                 std::string(count_token.text) + "\"");
+                                 shown(count_token.text) + "\"");
   }
   const auto count = static_cast<std::size_t>(count_value);
   std::uint8_t seen = 0;
@@ -206,19 +207,19 @@ void read_channels(Cursor& cursor, RawJoint& joint, const Token& keyword) {
         cursor.fail(count_token, "CHANNELS declares " + std::to_string(count) + " channels but lists " +
                                      std::to_string(i));
       }
-      cursor.fail(name, "unknown channel \"" + std::string(name.text) + "\"" +
+      cursor.fail(name, "unknown channel \"" + shown(name.text) + "\"" +
                             suggestion_suffix(name.text, kChannelNames));
     }
     (void)cursor.next();
     const auto bit = static_cast<std::uint8_t>(1u << static_cast<int>(*channel));
-    if ((seen & bit) != 0) cursor.fail(name, "channel " + std::string(name.text) + " is listed twice");
+    if ((seen & bit) != 0) cursor.fail(name, "channel " + shown(name.text) + " is listed twice");
     seen |= bit;
     joint.channels.push_back(*channel);
   }
   const Token after = cursor.peek();
   if (parse_channel(after.text)) {
     cursor.fail(after, "CHANNELS declares " + std::to_string(count) +
-                           " channels but lists more (\"" + std::string(after.text) + "\")");
+                           " channels but lists more (\"" + shown(after.text) + "\")");
   }
 }
 
@@ -272,14 +273,14 @@ std::vector<RawJoint> read_hierarchy(Cursor& cursor) {
         while (!text.empty() && is_blank(text.back())) text.remove_suffix(1);
         brace_on_line = true;
       }
-      if (text.empty()) cursor.fail(name, std::string(word) + " needs a name");
+      if (text.empty()) cursor.fail(name, shown(word) + " needs a name");
       if (const auto bad = invalid_utf8_at(text); bad != std::string_view::npos) {
         cursor.fail({text, name.line, name.column + bad}, "the joint name is not valid UTF-8");
       }
       joint.name = std::string(text);
       joint.parent = open.empty() ? -1 : open.back();
       joints.push_back(std::move(joint));
-      if (!brace_on_line) expect(cursor, "{", ("after " + std::string(word) + " " + joints.back().name).c_str());
+      if (!brace_on_line) expect(cursor, "{", ("after " + shown(word) + " " + joints.back().name).c_str());
       open.push_back(static_cast<int>(joints.size()) - 1);
     } else if (word == "End") {
       const Token site = cursor.next();
@@ -297,7 +298,7 @@ std::vector<RawJoint> read_hierarchy(Cursor& cursor) {
       expect(cursor, "{", "after End Site");
       open.push_back(static_cast<int>(joints.size()) - 1);
     } else if (word == "OFFSET" || word == "CHANNELS") {
-      if (open.empty()) cursor.fail(token, std::string(word) + " outside any joint");
+      if (open.empty()) cursor.fail(token, shown(word) + " outside any joint");
       RawJoint& joint = joints[static_cast<std::size_t>(open.back())];
       if (word == "OFFSET") {
         read_offset(cursor, joint, token);
@@ -320,7 +321,7 @@ std::vector<RawJoint> read_hierarchy(Cursor& cursor) {
       if (joints.empty()) cursor.fail(token, "no ROOT in HIERARCHY");
       return joints;
     } else {
-      cursor.fail(token, "unknown keyword \"" + std::string(word) + "\"" +
+      cursor.fail(token, "unknown keyword \"" + shown(word) + "\"" +
                              suggestion_suffix(word, kKeywords));
     }
   }
@@ -339,7 +340,7 @@ MotionHeader read_motion_header(Cursor& cursor) {
   if (frames.text.starts_with("Frames:")) {
     count_text = frames.text.substr(7);
   } else {
-    cursor.fail(frames, "expected \"Frames:\" after MOTION, got \"" + std::string(frames.text) + "\"");
+    cursor.fail(frames, "expected \"Frames:\" after MOTION, got \"" + shown(frames.text) + "\"");
   }
   header.frames_line = frames.line;
   Token count = frames;
@@ -350,17 +351,17 @@ MotionHeader read_motion_header(Cursor& cursor) {
   double value = 0.0;
   if (!Cursor::parse_double(count_text, value) || value < 0 || value != std::floor(value) ||
       !std::isfinite(value)) {
-    cursor.fail(count, "expected a whole number of frames, got \"" + std::string(count_text) + "\"");
+    cursor.fail(count, "expected a whole number of frames, got \"" + shown(count_text) + "\"");
   }
   header.declared_frames = value;
   const Token frame = cursor.next();
-  if (frame.text != "Frame") cursor.fail(frame, "expected \"Frame Time:\", got \"" + std::string(frame.text) + "\"");
+  if (frame.text != "Frame") cursor.fail(frame, "expected \"Frame Time:\", got \"" + shown(frame.text) + "\"");
   const Token time = cursor.next();
   std::string_view time_text;
   if (time.text.starts_with("Time:")) {
     time_text = time.text.substr(5);
   } else {
-    cursor.fail(time, "expected \"Frame Time:\", got \"Frame " + std::string(time.text) + "\"");
+    cursor.fail(time, "expected \"Frame Time:\", got \"Frame " + shown(time.text) + "\"");
   }
   Token number = time;
   if (time_text.empty()) {
@@ -368,13 +369,13 @@ MotionHeader read_motion_header(Cursor& cursor) {
     time_text = number.text;
   }
   if (!Cursor::parse_double(time_text, header.frame_time) || !std::isfinite(header.frame_time)) {
-    cursor.fail(number, "expected a frame time in seconds, got \"" + std::string(time_text) + "\"");
+    cursor.fail(number, "expected a frame time in seconds, got \"" + shown(time_text) + "\"");
   }
   if (!(header.frame_time > 0.0)) {
-    cursor.fail(number, "the frame time must be greater than 0, got " + std::string(time_text));
+    cursor.fail(number, "the frame time must be greater than 0, got " + shown(time_text));
   }
   if (header.frame_time < 1e-6 || header.frame_time > 1e6) {
-    cursor.fail(number, "the frame time " + std::string(time_text) +
+    cursor.fail(number, "the frame time " + shown(time_text) +
                             " s is outside 1e-6 to 1e6 s (a frame rate no clip has)");
   }
   // The data starts on the line after "Frame Time:".
@@ -431,11 +432,11 @@ std::size_t read_motion(std::string_view text, std::size_t start, std::size_t fi
         while (token_end < end && !is_space(*token_end)) ++token_end;
         throw InputError(at_position(source, line, static_cast<std::size_t>(number_start - line_start) + 1,
                                      "expected a number, got \"" +
-                                         std::string(number_start, token_end) + "\""));
+                                         shown(std::string_view(number_start, static_cast<std::size_t>(token_end - number_start))) + "\""));
       }
       if (!std::isfinite(value)) {
         throw InputError(at_position(source, line, static_cast<std::size_t>(number_start - line_start) + 1,
-                                     "\"" + std::string(number_start, p) + "\" is not a finite number"));
+                                     "\"" + shown(std::string_view(number_start, static_cast<std::size_t>(p - number_start))) + "\" is not a finite number"));
       }
       row[identity ? k : column_to_dof[k]] = value;
       ++k;

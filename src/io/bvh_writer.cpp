@@ -2,6 +2,7 @@
 // rotations, each driven by one DoF) is written as is; any other rigid joint is written from its
 // local matrices per frame, as positions and Euler angles in the chosen order. Scale, shear and
 // volume have no BVH form.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -16,6 +17,7 @@ namespace {
 
 constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+constexpr std::size_t kMaxIndent = 32;
 
 struct JointPlan {
   bool end_site = false;
@@ -143,7 +145,9 @@ void write_bvh(OutputFile& out, const Skeleton& skeleton, const Clip& clip,
     while (!stack.empty()) {
       Frame& top = stack.back();
       const std::size_t j = top.joint;
-      const std::string indent(stack.size() - 1, '\t');
+      // Indentation shows nesting; past a depth nobody reads it would only make a deep file's
+      // size grow with the square of its depth.
+      const std::string indent(std::min<std::size_t>(stack.size() - 1, kMaxIndent), '\t');
       if (!opened) {
         const JointPlan& plan = plans[j];
         if (plan.end_site) {

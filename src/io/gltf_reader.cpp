@@ -10,6 +10,7 @@
 #include <set>
 
 #include "core/trs.hpp"
+#include "io/shown_text.hpp"
 #include "posec/gltf.hpp"
 #include "posec/number_format.hpp"
 
@@ -210,7 +211,7 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   }
   if (!ok) {
     while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
-    fail(path, "not a readable glTF: " + (error.empty() ? std::string("unknown error") : error));
+    fail(path, "not a readable glTF: " + (error.empty() ? std::string("unknown error") : shown(error, 300)));
   }
   GltfDocument document;
   for (const auto& buffer : model.buffers) {

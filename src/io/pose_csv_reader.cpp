@@ -5,6 +5,7 @@
 
 #include "core/suggest.hpp"
 #include "io/pose_finish.hpp"
+#include "io/shown_text.hpp"
 #include "posec/number_format.hpp"
 #include "posec/pose_reader.hpp"
 
@@ -132,15 +133,15 @@ double parse_number(const Field& field, const Line& line, const std::string& sou
   if (result.ec != std::errc() || result.ptr != digits.data() + digits.size()) {
     if (result.ec == std::errc::result_out_of_range) {
       throw InputError(at_position(source, line.number, field.column,
-                                   "number \"" + std::string(text) + "\" is out of range of a double"));
+                                   "number \"" + shown(text) + "\" is out of range of a double"));
     }
     throw InputError(at_position(source, line.number, field.column,
-                                 "expected a number, got \"" + std::string(text) + "\""));
+                                 "expected a number, got \"" + shown(text) + "\""));
   }
   if (!std::isfinite(value)) {
     const bool spelled = text.find_first_of("nNiI") != std::string_view::npos;
     throw InputError(at_position(source, line.number, field.column,
-                                 "\"" + std::string(text) + "\" " +
+                                 "\"" + shown(text) + "\" " +
                                      (spelled ? "is not a finite number"
                                               : "is out of range of a double")));
   }
@@ -189,11 +190,11 @@ ParsedCsv parse(std::string_view text, const std::string& source, const Skeleton
         hint = " (a leading index column is named \"time\" or \"frame\")";
       }
       throw InputError(at_position(source, line.number, header[c].column,
-                                   "unknown DoF \"" + name + "\"" + hint));
+                                   "unknown DoF \"" + shown(name) + "\"" + hint));
     }
     if (used[*index]) {
       throw InputError(at_position(source, line.number, header[c].column,
-                                   "DoF \"" + name + "\" is listed twice"));
+                                   "DoF \"" + shown(name) + "\" is listed twice"));
     }
     used[*index] = true;
     parsed.columns.push_back(static_cast<std::int64_t>(*index));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "io/shown_text.hpp"
 #include "posec/diff.hpp"
 
 namespace posec {
@@ -92,7 +93,7 @@ WorldSeries read_world_csv(std::string_view text, const std::string& source) {
       const std::string& f = fields[k];
       const auto r = fast_float::from_chars(f.data(), f.data() + f.size(), values[k]);
       if (r.ec != std::errc() || r.ptr != f.data() + f.size() || !std::isfinite(values[k])) {
-        throw InputError(at_position(source, line_number, column, "expected a finite number, got \"" + f + "\""));
+        throw InputError(at_position(source, line_number, column, "expected a finite number, got \"" + shown(f) + "\""));
       }
       column += f.size() + 1;
     }
