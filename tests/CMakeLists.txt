@@ -33,8 +33,11 @@ target_compile_definitions(posec_cli_tests PRIVATE
 add_dependencies(posec_cli_tests posec_cli)
 gtest_discover_tests(posec_cli_tests DISCOVERY_TIMEOUT 60)
 
+# The consumer projects are built with this build's compiler and flags, so that they link its
+# library (a sanitizer build included).
 add_test(NAME install.consumer
-  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}")
 set_tests_properties(install.consumer PROPERTIES LABELS install)
 
 add_test(NAME cli.nothing_lost COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/nothing_lost.sh $<TARGET_FILE:posec_cli>)

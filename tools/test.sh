@@ -12,11 +12,11 @@ cmake --preset release >/dev/null
 cmake --build --preset release
 ctest --preset release --output-on-failure
 
-# The same tests under the sanitizers. The consumer project of install.consumer is built without
-# them, so it cannot link this library; the glTF oracle spends its time in Node, already run above.
+# The same tests under the sanitizers; the glTF oracle spends its time in Node and in the validator,
+# both run above, so it is left out here.
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
-ctest --preset sanitize --output-on-failure -LE 'install' -E 'oracle.gltf'
+ctest --preset sanitize --output-on-failure -E 'oracle.gltf'
 
 seconds=${POSEC_FUZZ_SECONDS:-40}
 if [[ $seconds -gt 0 ]]; then

@@ -4,13 +4,15 @@
 # assets, then re-bakes exactly the one whose pose file was touched (depfiles at work).
 set -euo pipefail
 build_dir=$1 source_dir=$2
+compiler=${3:-c++} cxx_flags=${4:-} linker_flags=${5:-}
+consumer_flags=(-DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_CXX_FLAGS="$cxx_flags" -DCMAKE_EXE_LINKER_FLAGS="$linker_flags")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
 "$work/prefix/bin/posec" --version
 test -f "$work/prefix/share/bash-completion/completions/posec"
 
-cmake -S "$source_dir/tests/install/consumer" -B "$work/consumer" -G Ninja \
+cmake -S "$source_dir/tests/install/consumer" -B "$work/consumer" -G Ninja "${consumer_flags[@]}" \
   -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/consumer" >/dev/null
 out=$("$work/consumer/consumer" "$source_dir/samples/arm/arm.skeleton.json")
@@ -24,7 +26,7 @@ mkdir -p "$assets"
 cp "$source_dir/samples/arm/arm.skeleton.json" "$source_dir/samples/arm/wave.pose.csv" "$assets/"
 cp "$source_dir/samples/arm/wave.pose.json" "$assets/reach.pose.json"
 cp "$source_dir/samples/bvh/odd_forms.bvh" "$assets/"
-cmake -S "$source_dir/tests/install/bake" -B "$work/bake" -G Ninja \
+cmake -S "$source_dir/tests/install/bake" -B "$work/bake" -G Ninja "${consumer_flags[@]}" \
   -DCMAKE_PREFIX_PATH="$work/prefix" -DASSET_DIR="$assets" >/dev/null
 baked() { cmake --build "$work/bake" | sed -n 's/.*posec: baking \(.*\)$/\1/p' | sort | tr '\n' ' '; }
 first=$(baked)
