@@ -209,10 +209,18 @@ for target in $targets; do
   seed_count=$(find "$dir/seeds" -type f | wc -l)
   make_dict "$target" "$dir/dict"
 
+  # Past findings seed the run too: one that is not fixed yet is found again at once (and reported as
+  # known), and the fixed ones are good starting points near code that was wrong once.
+  regression_seeds=()
+  if [[ -d $root/tests/fuzz/regressions/$target ]]; then
+    regression_seeds=("$root/tests/fuzz/regressions/$target")
+  fi
+
   start=$(date +%s)
   (cd "$dir" && "$binary" -fork="$jobs" -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
       -max_total_time="$seconds" "${libfuzzer_flags[@]}" -dict="$dir/dict" \
-      -artifact_prefix="$dir/artifacts/" -print_final_stats=1 "$corpus" "$dir/seeds") > "$dir/fuzz.log" 2>&1
+      -artifact_prefix="$dir/artifacts/" -print_final_stats=1 "$corpus" "$dir/seeds" \
+      "${regression_seeds[@]}") > "$dir/fuzz.log" 2>&1
   status=$?
   elapsed=$(( $(date +%s) - start ))
   stats=$(grep -E '^#[0-9]+: cov: ' "$dir/fuzz.log" | tail -n 1)
