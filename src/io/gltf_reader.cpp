@@ -493,8 +493,11 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   // Resampling must not make more frames than the data can justify (and the count must fit).
   std::size_t keyframes = 0;
   for (const auto& [key, sampler] : samplers) keyframes += sampler.times.size();
-  const double limit = std::max(1e6, 100.0 * static_cast<double>(keyframes));
-  if (!uniform && any && !((end - start) * fps <= limit)) {
+  // The bound is on the values resampling makes (frames × animated channels), against the
+  // keyframes the file holds.
+  const double limit = std::max(1e6, 100.0 * static_cast<double>(keyframes)) /
+                       static_cast<double>(std::max<std::size_t>(sources.size(), 1));
+  if (!uniform && any && !((end - start) * fps <= std::max(limit, 1.0))) {
     fail(path, "resampling " + format_number(end - start) + " s at " + format_number(fps) + " fps would make " +
                    format_number((end - start) * fps, 3) + " frames from " + std::to_string(keyframes) +
                    " keyframes; give a lower --fps");
@@ -506,13 +509,13 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   }
   clip.fps = fps;
   const std::vector<double> rest = document.skeleton.rest_pose();
+  std::vector<const Sampler*> source_samplers;
+  for (const Source& source : sources) source_samplers.push_back(&samplers.at({source.node, source.path}));
+  clip.values.reserve(frames * clip.dof_count);
   for (std::size_t f = 0; f < frames; ++f) {
     const double t = uniform ? (*reference)[f] : start + static_cast<double>(f) / fps;
     std::span<double> phi = clip.append_frame(rest);
-    for (const Source& source : sources) {
-      samplers.at({source.node, source.path}).sample(t, phi.data() + source.first_dof);
-    }
-    (void)warnings;
+    for (std::size_t k = 0; k < sources.size(); ++k) source_samplers[k]->sample(t, phi.data() + sources[k].first_dof);
   }
   for (std::uint32_t q : document.skeleton.quaternion_dofs) {
     for (std::size_t f = 0; f < frames; ++f) {
