@@ -23,7 +23,9 @@ build=${POSEC_BUILD_DIR:-$root/build/release}
 reps=${POSEC_BENCH_REPETITIONS:-3}
 min_mb=${POSEC_BENCH_MIN_MB:-100}
 
-die() { echo "bvh_reader.sh: $*" >&2; exit 2; }
+bench_name=bvh_reader.sh
+# shellcheck source=bench/common.sh
+source "$here/common.sh"
 
 # --- what must be installed (nothing is installed here) ---------------------------------------
 missing=()
@@ -43,22 +45,13 @@ if ! compgen -G "/usr/lib/*/cmake/benchmark/benchmarkConfig.cmake" >/dev/null &&
    [[ ! -x $build/bench/posec_bench ]]; then
   missing+=("Google Benchmark (Debian package: libbenchmark-dev)")
 fi
-if ((${#missing[@]})); then
-  echo "bvh_reader.sh: missing; install, then rerun:" >&2
-  printf '  %s\n' "${missing[@]}" >&2
-  echo "  e.g. sudo apt-get install libbenchmark-dev time jq" >&2
-  exit 3
-fi
+require_tools "e.g. sudo apt-get install libbenchmark-dev time jq"
 
 # --- build ------------------------------------------------------------------------------------
-if [[ ! -f $build/build.ninja ]] || ! grep -q 'posec_bench' "$build/build.ninja"; then
-  if [[ $build == "$root/build/release" ]]; then
-    (cd "$root" && cmake --preset release >/dev/null) || die "cmake --preset release failed"
-  else
-    die "$build is not configured with bench/ (run cmake there first)"
-  fi
+if [[ -f $build/build.ninja ]] && ! grep -q 'posec_bench' "$build/build.ninja"; then
+  die "$build is configured without bench/ (configure it with -DPOSEC_BUILD_BENCH=ON)"
 fi
-cmake --build "$build" --target posec_bench posec_cli >/dev/null ||
+build_posec "$build" posec_bench posec_cli >/dev/null ||
   die "build failed: cmake --build $build --target posec_bench posec_cli"
 bench=$build/bench/posec_bench
 posec=$build/posec
@@ -66,20 +59,11 @@ posec=$build/posec
 # --- input ------------------------------------------------------------------------------------
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/posec_bvh_bench.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-if [[ -n ${POSEC_BENCH_BVH:-} ]]; then
-  [[ -r $POSEC_BENCH_BVH ]] || die "POSEC_BENCH_BVH: cannot read $POSEC_BENCH_BVH"
-  file=$POSEC_BENCH_BVH
-else
-  file=$tmp/large.bvh
-  data=${POSEC_TEST_DATA:-$root/../shared/data/bvh}
-  "$here/make_large_bvh.sh" "${POSEC_BENCH_SRC:-$data/cmu_12_01_walk.bvh}" "$file" "$min_mb" >&2
-fi
+file=$(make_input "$tmp/large.bvh" "$min_mb")
 bytes=$(stat -L -c %s "$file")
 
 # --- cat, from the page cache -----------------------------------------------------------------
-now() { date +%s.%N; }
-cat "$file" >/dev/null
-cat "$file" >/dev/null
+warm "$file"
 cat_s=
 for _ in 1 2 3; do
   t0=$(now); cat "$file" >/dev/null; t1=$(now)
@@ -124,9 +108,8 @@ convert_ok=yes
 /usr/bin/time -v -o "$tmp/time.txt" "$posec" convert "$file" -o "$tmp/out.bvh" -j 1 \
   >"$tmp/convert.txt" 2>&1 || convert_ok=no
 if [[ $convert_ok == yes ]]; then
-  rss_kb=$(awk -F: '/Maximum resident set size/ { gsub(/ /, "", $2); print $2 }' "$tmp/time.txt")
-  wall=$(awk '/Elapsed \(wall clock\)/ { print $NF }' "$tmp/time.txt")  # [h:]m:ss.cc
-  convert_s=$(awk -v w="$wall" 'BEGIN { n = split(w, p, ":"); s = 0; for (i = 1; i <= n; i++) s = s * 60 + p[i]; print s }')
+  rss_kb=$(time_rss_kb "$tmp/time.txt")
+  convert_s=$(time_wall_s "$tmp/time.txt")
   out_bytes=$(stat -c %s "$tmp/out.bvh")
 else
   sed 's/^/  /' "$tmp/convert.txt" >&2

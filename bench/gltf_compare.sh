@@ -55,8 +55,9 @@ do_build=${POSEC_BENCH_BUILD:-1}
 profile_mb=${POSEC_BENCH_PROFILE_MB:-0}
 oracle=$root/tests/oracle
 
-die() { echo "gltf_compare.sh: $*" >&2; exit 2; }
-note() { echo "gltf_compare.sh: $*" >&2; }
+bench_name=gltf_compare.sh
+# shellcheck source=bench/common.sh
+source "$here/common.sh"
 [[ $reps =~ ^[1-9][0-9]*$ ]] || die "POSEC_BENCH_REPETITIONS must be a positive whole number"
 [[ $timeout_s =~ ^[1-9][0-9]*$ ]] || die "TIMEOUT must be a positive whole number of seconds"
 [[ $profile_mb =~ ^[0-9]+$ ]] || die "POSEC_BENCH_PROFILE_MB must be a whole number"
@@ -72,37 +73,19 @@ if ((do_build)); then
   command -v cmake >/dev/null || missing+=("cmake (Debian package: cmake)")
   command -v ninja >/dev/null || missing+=("ninja (Debian package: ninja-build)")
 fi
-if ((${#missing[@]})); then
-  echo "gltf_compare.sh: missing; install, then rerun:" >&2
-  printf '  %s\n' "${missing[@]}" >&2
-  exit 3
-fi
+require_tools ""
 
-assimp_note=
-if ! command -v assimp >/dev/null; then
-  if [[ $(id -u) == 0 ]] && command -v apt-get >/dev/null; then
-    note "assimp missing: apt-get install assimp-utils …"
-    if ! DEBIAN_FRONTEND=noninteractive apt-get install -y -qq assimp-utils >/dev/null 2>&1; then
-      DEBIAN_FRONTEND=noninteractive apt-get update -qq >/dev/null 2>&1 || true
-      DEBIAN_FRONTEND=noninteractive apt-get install -y -qq assimp-utils >/dev/null 2>&1 || true
-    fi
-  fi
-  command -v assimp >/dev/null ||
-    assimp_note="assimp not installed (Debian package assimp-utils: sudo apt-get install assimp-utils); posec measured alone"
-fi
+ensure_assimp
+[[ -z $assimp_note ]] || assimp_note+="; posec measured alone"
 [[ -n $assimp_note ]] && note "$assimp_note"
 
 # --- build, and wait for the GLB writer --------------------------------------------------------
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/posec_gltf_bench.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 
-build_posec() {
+build_if_asked() {
   ((do_build)) || return 0
-  if [[ ! -f $build/build.ninja ]]; then
-    [[ $build == "$root/build/release" ]] || die "$build is not configured (run cmake there first)"
-    (cd "$root" && cmake --preset release >/dev/null) || return 1
-  fi
-  cmake --build "$build" --target posec_cli >"$tmp/build.txt" 2>&1
+  build_posec "$build" posec_cli >"$tmp/build.txt" 2>&1
 }
 writes_glb() {
   [[ -x $posec ]] && "$posec" compile "$root/samples/arm/arm.skeleton.json" -o "$tmp/probe.glb" \
@@ -111,7 +94,7 @@ writes_glb() {
 deadline=$(($(date +%s) + wait_s))
 while :; do
   built=yes
-  build_posec || built=no
+  build_if_asked || built=no
   if [[ $built == yes ]] && writes_glb; then break; fi
   if (($(date +%s) >= deadline)); then
     if [[ $built == no ]]; then
@@ -127,19 +110,11 @@ done
 posec_version=$("$posec" --version 2>/dev/null | head -1 || echo "?")
 
 # --- input ------------------------------------------------------------------------------------
-data=${POSEC_TEST_DATA:-$root/../shared/data/bvh}
-if [[ -n ${POSEC_BENCH_BVH:-} ]]; then
-  [[ -r $POSEC_BENCH_BVH ]] || die "POSEC_BENCH_BVH: cannot read $POSEC_BENCH_BVH"
-  file=$POSEC_BENCH_BVH
-else
-  file=$tmp/large.bvh
-  "$here/make_large_bvh.sh" "${POSEC_BENCH_SRC:-$data/cmu_12_01_walk.bvh}" "$file" "$min_mb" >&2
-fi
+file=$(make_input "$tmp/large.bvh" "$min_mb")
 bytes=$(stat -L -c %s "$file")
 bvh_frames=$(grep -m1 -a -E '^[[:space:]]*Frames:' "$file" | tr -dc '0-9')
 bvh_frame_time=$(grep -m1 -a -E '^[[:space:]]*Frame[[:space:]]+Time:' "$file" | sed -E 's/.*Time:[[:space:]]*//' | tr -d '\r')
-cat "$file" >/dev/null
-cat "$file" >/dev/null
+warm "$file"
 load_before=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo "?")
 
 # --- checks of an output ------------------------------------------------------------------------
@@ -231,12 +206,11 @@ elif ((validate)); then
 fi
 
 # --- runs -------------------------------------------------------------------------------------
-now() { date +%s.%N; }
 rows=()      # "label|form|status|wall_s|rss_kb|out_bytes|check"
 details=()   # per-row check lines
 measure() {  # LABEL FORM OUTNAME CMD...   (the command writes into $tmp/out/OUTNAME)
   local label=$1 form=$2 outname=$3; shift 3
-  local best= rss=0 status=ok r t0 t1 rc out_bytes=0 line
+  local best='' rss=0 status=ok r t0 t1 rc out_bytes=0 line
   for ((r = 1; r <= reps; r++)); do
     rm -rf "$tmp/out" && mkdir "$tmp/out"
     t0=$(now)
@@ -251,7 +225,7 @@ measure() {  # LABEL FORM OUTNAME CMD...   (the command writes into $tmp/out/OUT
       break
     fi
     best=$(awk -v a="$t0" -v b="$t1" -v best="$best" 'BEGIN { d = b - a; if (best == "" || d < best) best = d; printf "%.4f", best }')
-    line=$(awk -F: '/Maximum resident set size/ { gsub(/ /, "", $2); print $2 }' "$tmp/time.txt")
+    line=$(time_rss_kb "$tmp/time.txt")
     ((line > rss)) && rss=$line
     note "$label run $r/$reps: $(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }') s, $((line / 1024)) MiB"
   done
@@ -331,7 +305,7 @@ if ((profile_mb > 0)); then
   if ! command -v perf >/dev/null; then
     note "perf not found (Debian package linux-perf); no profile"
   else
-    "$here/make_large_bvh.sh" "${POSEC_BENCH_SRC:-$data/cmu_12_01_walk.bvh}" "$tmp/profile.bvh" "$profile_mb" >&2
+    "$here/make_large_bvh.sh" "${POSEC_BENCH_SRC:-$bench_data/cmu_12_01_walk.bvh}" "$tmp/profile.bvh" "$profile_mb" >&2
     cat "$tmp/profile.bvh" >/dev/null
     # DWARF call graphs: the release build keeps no frame pointers. The report's trailing empty
     # columns are cut, and long symbols shortened, so the lines fit a terminal.
