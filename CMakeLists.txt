@@ -58,6 +58,8 @@ add_library(posec
   src/core/trs.cpp
   src/io/gltf_writer.cpp
   src/io/gltf_reader.cpp
+  src/io/gltf_input.cpp
+  src/io/gltf_files.cpp
   src/io/bvh_reader.cpp
   src/io/bvh_writer.cpp
   src/io/skeleton_json_writer.cpp

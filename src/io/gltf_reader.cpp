@@ -1,4 +1,4 @@
-// glTF reader (through tinygltf): a skin's joints (or a node tree) become posec joints whose channels
+// glTF reader (through tinygltf, after gltf_input.hpp's checks): a skin's joints (or a node tree) become posec joints whose channels
 // are the T·R·S of every node between a joint and its parent joint, and the chosen animation is
 // resampled at a fixed frame rate into a clip.
 #include <tiny_gltf.h>
@@ -7,9 +7,11 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "core/trs.hpp"
+#include "io/gltf_input.hpp"
 #include "io/shown_text.hpp"
 #include "posec/gltf.hpp"
 #include "posec/number_format.hpp"
@@ -22,33 +24,72 @@ namespace {
   throw InputError(in_file(path, message));
 }
 
-// An accessor's elements as doubles, after checking that they lie inside their buffer.
+// A fault at the JSON pointer of the offending value.
+[[noreturn]] void fail_at(const std::string& path, const std::string& pointer, const std::string& message) {
+  throw InputError(at_pointer(path, pointer, message));
+}
+
+std::string item(const char* array, std::size_t index) { return std::string("/") + array + "/" + std::to_string(index); }
+
+// a + b·c, or nothing when it passes 2^64.
+std::optional<std::size_t> reach(std::size_t a, std::size_t b, std::size_t c) {
+  std::size_t product = 0;
+  std::size_t sum = 0;
+  if (__builtin_mul_overflow(b, c, &product) || __builtin_add_overflow(a, product, &sum)) return std::nullopt;
+  return sum;
+}
+
+std::string byte_text(const std::optional<std::size_t>& at) { return at ? "byte " + std::to_string(*at) : "past byte 2^64"; }
+
+// An accessor's elements as doubles, after checking that they lie inside their buffer. `reference`
+// is the pointer of the value that names the accessor.
 std::vector<double> read_accessor(const tinygltf::Model& model, int index, const std::string& path,
-                                  const std::string& what) {
-  const std::string where = what + " (accessor " + std::to_string(index) + ")";
-  if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) fail(path, where + " does not exist");
+                                  const std::string& what, const std::string& reference) {
+  if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
+    fail_at(path, reference, what + ": accessor " + std::to_string(index) + " does not exist");
+  }
+  const std::string at = item("accessors", static_cast<std::size_t>(index));
+  const std::string where = "accessor " + std::to_string(index) + " (" + what + ")";
   const tinygltf::Accessor& accessor = model.accessors[static_cast<std::size_t>(index)];
   const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
   const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(accessor.componentType));
-  if (components <= 0 || size <= 0) fail(path, where + " has an unknown type");
+  if (components <= 0) fail_at(path, at + "/type", where + " has an unknown type");
+  if (size <= 0) fail_at(path, at + "/componentType", where + " has an unknown component type");
+  if (accessor.sparse.isSparse) fail_at(path, at + "/sparse", where + " is sparse, and posec reads no sparse accessor");
   if (accessor.bufferView < 0 || static_cast<std::size_t>(accessor.bufferView) >= model.bufferViews.size()) {
-    fail(path, where + " has no buffer view (sparse accessors are not read)");
+    fail_at(path, at, where + " has no buffer view (sparse accessors are not read)");
   }
-  const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(accessor.bufferView)];
+  const auto view_index = static_cast<std::size_t>(accessor.bufferView);
+  const std::string view_at = item("bufferViews", view_index);
+  const tinygltf::BufferView& view = model.bufferViews[view_index];
   if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) {
-    fail(path, where + " points to a missing buffer");
+    fail_at(path, view_at + "/buffer", where + ": its buffer view " + std::to_string(view_index) + " points to a missing buffer");
   }
   const auto& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
   const std::size_t element = static_cast<std::size_t>(components) * static_cast<std::size_t>(size);
   const std::size_t stride = view.byteStride != 0 ? view.byteStride : element;
   const std::size_t count = accessor.count;
   if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) {
-    fail(path, where + ": its buffer view lies outside its buffer");
+    fail_at(path, view_at + (view.byteLength <= data.size() ? "/byteOffset" : "/byteLength"),
+            where + ": its buffer view lies outside its buffer: buffer view " + std::to_string(view_index) + " reaches " +
+                byte_text(reach(view.byteOffset, 1, view.byteLength)) + " of buffer " + std::to_string(view.buffer) +
+                ", which has " + std::to_string(data.size()) + " bytes");
+  }
+  if (stride < element) {
+    fail_at(path, view_at + "/byteStride",
+            where + ": byteStride " + std::to_string(stride) + " is less than its " + std::to_string(element) + "-byte elements");
   }
   if (count > 0 && (accessor.byteOffset > view.byteLength ||
                     (count - 1) > (view.byteLength - accessor.byteOffset - std::min(element, view.byteLength - accessor.byteOffset)) / stride ||
                     accessor.byteOffset + (count - 1) * stride + element > view.byteLength)) {
-    fail(path, where + ": " + std::to_string(count) + " elements do not fit in its buffer view");
+    const auto end = reach(accessor.byteOffset, count - 1, stride);
+    // The offset is at fault when the elements would fit from byte 0 of the view, else the count.
+    const auto from_start = reach(0, count - 1, stride);
+    const bool fits_from_start = from_start && *from_start <= view.byteLength && element <= view.byteLength - *from_start;
+    fail_at(path, at + (fits_from_start ? "/byteOffset" : "/count"),
+            where + ": " + std::to_string(count) + " elements do not fit in its buffer view: they reach " +
+                byte_text(end ? reach(*end, 1, element) : end) + " of buffer view " + std::to_string(view_index) +
+                ", which has " + std::to_string(view.byteLength) + " bytes");
   }
   std::vector<double> out;
   out.reserve(count * static_cast<std::size_t>(components));
@@ -89,9 +130,9 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int index, const
           v = x;
           break;
         }
-        default: fail(path, where + " has an unsupported component type");
+        default: fail_at(path, at + "/componentType", where + " has a component type posec does not read");
       }
-      if (!std::isfinite(v)) fail(path, where + " holds a value that is not finite (element " + std::to_string(i) + ")");
+      if (!std::isfinite(v)) fail_at(path, at, where + " holds a value that is not finite (element " + std::to_string(i) + ")");
       out.push_back(v);
     }
   }
@@ -105,6 +146,8 @@ struct Sampler {
   int width = 0;
   std::string interpolation = "LINEAR";
   bool rotation = false;
+  std::string pointer;          // of the sampler
+  std::string channel_pointer;  // of the channel that uses it
 
   void sample(double t, double* out) const {
     const std::size_t keys = times.size();
@@ -191,39 +234,43 @@ bool load_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
 
 GltfDocument read_gltf(std::string_view bytes, const std::string& path, const GltfReadOptions& options,
                        const Warnings& warnings) {
+  // Container, JSON syntax and every value checked at its location, external buffers read safely;
+  // tinygltf then reads no file of its own (gltf_input.hpp).
+  gltf_input::Prepared prepared = gltf_input::prepare(bytes, path);
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&load_image, nullptr);
+  gltf_input::install_callbacks(loader, prepared);
   tinygltf::Model model;
   std::string error;
   std::string warning;
+  const std::string& base_dir = prepared.base_dir;
   const auto slash = path.find_last_of('/');
-  const std::string base_dir = slash == std::string::npos ? "." : path.substr(0, slash);
-  const bool binary = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning,
-                                                       reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                       static_cast<unsigned int>(bytes.size()), base_dir)
-                         : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
-                                                      static_cast<unsigned int>(bytes.size()), base_dir);
-  if (ok && binary && bytes.size() >= 8) {
-    std::uint32_t version = 0;
-    std::memcpy(&version, bytes.data() + 4, 4);
-    if (version != 2) fail(path, "GLB version " + std::to_string(version) + "; glTF 2.0 files say 2");
-  }
+  const bool ok = prepared.binary ? loader.LoadBinaryFromMemory(&model, &error, &warning,
+                                                                reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                                static_cast<unsigned int>(bytes.size()), base_dir)
+                                  : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
+                                                               static_cast<unsigned int>(bytes.size()), base_dir);
   if (!ok) {
+    // What the checks before did not foresee.
     while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
     fail(path, "not a readable glTF: " + (error.empty() ? std::string("unknown error") : shown(error, 300)));
   }
   GltfDocument document;
-  for (const auto& buffer : model.buffers) {
-    if (!buffer.uri.empty() && !buffer.uri.starts_with("data:")) document.external_files.push_back(base_dir + "/" + buffer.uri);
-  }
+  document.external_files = std::move(prepared.external_files);
   const std::size_t node_count = model.nodes.size();
   std::vector<int> parent(node_count, -1);
   for (std::size_t i = 0; i < node_count; ++i) {
-    for (int c : model.nodes[i].children) {
-      if (c < 0 || static_cast<std::size_t>(c) >= node_count || parent[static_cast<std::size_t>(c)] != -1 ||
-          static_cast<std::size_t>(c) == i) {
-        fail(path, "node " + std::to_string(i) + " has an invalid child " + std::to_string(c));
+    const auto& children = model.nodes[i].children;
+    for (std::size_t k = 0; k < children.size(); ++k) {
+      const int c = children[k];
+      const std::string at = item("nodes", i) + "/children/" + std::to_string(k);
+      if (c < 0 || static_cast<std::size_t>(c) >= node_count) {
+        fail_at(path, at, "node " + std::to_string(i) + " has an invalid child " + std::to_string(c));
+      }
+      if (static_cast<std::size_t>(c) == i) fail_at(path, at, "node " + std::to_string(i) + " is its own child");
+      if (parent[static_cast<std::size_t>(c)] != -1) {
+        fail_at(path, at, "node " + std::to_string(c) + " is already a child of node " +
+                              std::to_string(parent[static_cast<std::size_t>(c)]) + "; a node has one parent");
       }
       parent[static_cast<std::size_t>(c)] = static_cast<int>(i);
     }
@@ -242,7 +289,24 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
       const auto& children = model.nodes[static_cast<std::size_t>(n)].children;
       for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
     }
-    if (order.size() != node_count) fail(path, "the node hierarchy has a cycle");
+    if (order.size() != node_count) {
+      // Every node left out lies on a cycle or below one: name the child link that closes one.
+      std::vector<bool> reached(node_count, false);
+      for (int n : order) reached[static_cast<std::size_t>(n)] = true;
+      std::size_t n = 0;
+      while (reached[n]) ++n;
+      std::vector<bool> seen(node_count, false);
+      while (!seen[n]) {
+        seen[n] = true;
+        n = static_cast<std::size_t>(parent[n]);
+      }
+      const std::size_t p = static_cast<std::size_t>(parent[n]);
+      const auto& children = model.nodes[p].children;
+      const auto k = static_cast<std::size_t>(std::find(children.begin(), children.end(), static_cast<int>(n)) - children.begin());
+      fail_at(path, item("nodes", p) + "/children/" + std::to_string(k),
+              "the node hierarchy has a cycle: node " + std::to_string(n) + ", a child of node " + std::to_string(p) +
+                  ", is also its ancestor");
+    }
   }
 
   // The joints: the first skin's, or the tree under --root.
@@ -263,8 +327,12 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
     }
   } else {
     if (model.skins.empty()) fail(path, "no skin to read; name the node tree to read with --root NODE");
-    for (int j : model.skins.front().joints) {
-      if (j < 0 || static_cast<std::size_t>(j) >= node_count) fail(path, "skin 0 names a missing node " + std::to_string(j));
+    const auto& joints = model.skins.front().joints;
+    for (std::size_t k = 0; k < joints.size(); ++k) {
+      const int j = joints[k];
+      if (j < 0 || static_cast<std::size_t>(j) >= node_count) {
+        fail_at(path, "/skins/0/joints/" + std::to_string(k), "skin 0 names a missing node " + std::to_string(j));
+      }
       is_joint[static_cast<std::size_t>(j)] = true;
     }
   }
@@ -290,34 +358,56 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   }
   // (node, path) → sampler
   std::map<std::pair<int, std::string>, Sampler> samplers;
+  std::string animation_at;
   if (animation != nullptr) {
-    for (const auto& channel : animation->channels) {
+    const auto a = static_cast<std::size_t>(animation - model.animations.data());
+    animation_at = item("animations", a);
+    const std::vector<std::size_t>* kept = a < prepared.channels.size() ? &prepared.channels[a] : nullptr;
+    for (std::size_t k = 0; k < animation->channels.size(); ++k) {
+      const auto& channel = animation->channels[k];
+      // tinygltf drops channels without a target node: name the others by their JSON index.
+      const std::size_t json_k = kept != nullptr && kept->size() == animation->channels.size() ? (*kept)[k] : k;
+      const std::string channel_at = animation_at + "/channels/" + std::to_string(json_k);
       if (channel.target_path != "translation" && channel.target_path != "rotation" && channel.target_path != "scale") {
         continue;  // morph weights move no joint
       }
       if (channel.sampler < 0 || static_cast<std::size_t>(channel.sampler) >= animation->samplers.size()) {
-        fail(path, "an animation channel names a missing sampler");
+        fail_at(path, channel_at + "/sampler", "an animation channel names a missing sampler " + std::to_string(channel.sampler));
       }
       if (channel.target_node < 0 || static_cast<std::size_t>(channel.target_node) >= model.nodes.size()) {
-        fail(path, "an animation channel targets node " + std::to_string(channel.target_node) + ", which does not exist");
+        fail_at(path, channel_at + "/target/node",
+                "an animation channel targets node " + std::to_string(channel.target_node) + ", which does not exist");
       }
       const auto& s = animation->samplers[static_cast<std::size_t>(channel.sampler)];
+      const std::string sampler_at = animation_at + "/samplers/" + std::to_string(channel.sampler);
       if (!s.interpolation.empty() && s.interpolation != "LINEAR" && s.interpolation != "STEP" &&
           s.interpolation != "CUBICSPLINE") {
-        fail(path, "unknown interpolation \"" + s.interpolation + "\"; glTF has LINEAR, STEP and CUBICSPLINE");
+        fail_at(path, sampler_at + "/interpolation",
+                "unknown interpolation \"" + shown(s.interpolation) + "\"; glTF has LINEAR, STEP and CUBICSPLINE");
       }
       Sampler sampler;
+      sampler.pointer = sampler_at;
+      sampler.channel_pointer = channel_at;
       sampler.rotation = channel.target_path == "rotation";
       sampler.width = sampler.rotation ? 4 : 3;
       sampler.interpolation = s.interpolation.empty() ? "LINEAR" : s.interpolation;
-      sampler.times = read_accessor(model, s.input, path, "animation input");
-      sampler.values = read_accessor(model, s.output, path, "animation output");
+      sampler.times = read_accessor(model, s.input, path, "animation input", sampler_at + "/input");
+      sampler.values = read_accessor(model, s.output, path, "animation output", sampler_at + "/output");
       const std::size_t per_key = static_cast<std::size_t>(sampler.width) * (sampler.interpolation == "CUBICSPLINE" ? 3 : 1);
       if (sampler.times.empty() || sampler.values.size() != sampler.times.size() * per_key) {
-        fail(path, "an animation sampler's input and output disagree in length");
+        fail_at(path, sampler_at + "/output",
+                "an animation sampler's input and output disagree in length: " + std::to_string(sampler.times.size()) +
+                    " keyframes of " + channel.target_path + (sampler.interpolation == "CUBICSPLINE" ? " (CUBICSPLINE)" : "") +
+                    " need " + std::to_string(sampler.times.size() * per_key) + " numbers, accessor " +
+                    std::to_string(s.output) + " has " + std::to_string(sampler.values.size()));
       }
-      for (std::size_t k = 1; k < sampler.times.size(); ++k) {
-        if (!(sampler.times[k] > sampler.times[k - 1])) fail(path, "animation times must increase");
+      for (std::size_t t = 1; t < sampler.times.size(); ++t) {
+        if (!(sampler.times[t] > sampler.times[t - 1])) {
+          fail_at(path, sampler_at + "/input",
+                  "animation times must increase: keyframe " + std::to_string(t) + " of accessor " + std::to_string(s.input) +
+                      " is at " + format_number(sampler.times[t]) + " s, keyframe " + std::to_string(t - 1) + " at " +
+                      format_number(sampler.times[t - 1]) + " s");
+        }
       }
       samplers[{channel.target_node, channel.target_path}] = std::move(sampler);
     }
@@ -333,6 +423,7 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   std::vector<Source> sources;  // animated DoF groups, in Φ order
   std::size_t dof_cursor = 0;
   std::vector<int> joint_of_node(node_count, -1);
+  std::vector<std::size_t> spec_node;  // the node of each spec
   std::set<std::string> names;
   for (int n : order) {
     if (!is_joint[static_cast<std::size_t>(n)]) continue;
@@ -355,7 +446,10 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
       const bool animated_r = samplers.contains({c, "rotation"});
       const bool animated_s = samplers.contains({c, "scale"});
       if (t.matrix && (animated_t || animated_r || animated_s)) {
-        fail(path, "node " + std::to_string(c) + " has a matrix and is animated, which glTF forbids");
+        const char* animated_path = animated_t ? "translation" : animated_r ? "rotation" : "scale";
+        fail_at(path, item("nodes", static_cast<std::size_t>(c)) + "/matrix",
+                "node " + std::to_string(c) + " has a matrix and is animated (by " +
+                    samplers.at({c, animated_path}).channel_pointer + "), which glTF forbids");
       }
       auto constant = [&](ChannelOp op, int axis, double value) {
         ChannelSpec ch;
@@ -432,12 +526,14 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
     if (spec.channels.empty()) spec.type = JointType::Fixed;
     joint_of_node[static_cast<std::size_t>(n)] = static_cast<int>(specs.size());
     specs.push_back(std::move(spec));
+    spec_node.push_back(static_cast<std::size_t>(n));
   }
   if (specs.empty()) fail(path, "no joints to read");
 
   const auto problems = build_skeleton(specs, AngleUnit::Radian, document.skeleton);
   if (!problems.empty()) {
-    fail(path, "joint \"" + specs[problems.front().joint].name + "\": " + problems.front().message);
+    fail_at(path, item("nodes", spec_node[problems.front().joint]),
+            "joint \"" + specs[problems.front().joint].name + "\": " + problems.front().message);
   }
   document.skeleton.length_unit = LengthUnit::Metre;
   document.skeleton.angle_unit = AngleUnit::Degree;  // for files written from it; no angle DoFs here
@@ -498,7 +594,7 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   const double limit = std::max(1e6, 100.0 * static_cast<double>(keyframes)) /
                        static_cast<double>(std::max<std::size_t>(sources.size(), 1));
   if (!uniform && any && !((end - start) * fps <= std::max(limit, 1.0))) {
-    fail(path, "resampling " + format_number(end - start) + " s at " + format_number(fps) + " fps would make " +
+    fail_at(path, animation_at, "resampling " + format_number(end - start) + " s at " + format_number(fps) + " fps would make " +
                    format_number((end - start) * fps, 3) + " frames from " + std::to_string(keyframes) +
                    " keyframes; give a lower --fps");
   }
@@ -521,7 +617,13 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
     for (std::size_t f = 0; f < frames; ++f) {
       double* v = clip.values.data() + f * clip.dof_count + q;
       const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
-      if (!(n > 0)) fail(path, "a zero rotation quaternion in the animation at frame " + std::to_string(f));
+      if (!(n > 0)) {
+        const std::string message = "a zero rotation quaternion in the animation at frame " + std::to_string(f);
+        for (std::size_t k = 0; k < sources.size(); ++k) {
+          if (sources[k].first_dof == q) fail_at(path, source_samplers[k]->pointer + "/output", message);
+        }
+        fail(path, message);
+      }
       for (int i = 0; i < 4; ++i) v[i] /= n;
     }
   }

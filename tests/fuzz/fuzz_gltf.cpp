@@ -1,56 +1,45 @@
 // libFuzzer target: posec::read_gltf on the bytes as a GLB ("fuzz.glb") and, when they start with
 // '{', as a .gltf ("fuzz.gltf").
 //
-// No file-system access. read_gltf lets tinygltf load a buffer's (or image's) external URI from beside
-// the file with tinygltf's default file-system callbacks, and tinygltf 2.7 puts no bound on the URI:
-// "../../../../etc/shadow", "/proc/self/fd/0" (JoinPath(".", "/x") is ".//x", but ".." climbs), a FIFO
-// (fopen blocks: a hang), /proc/kcore or any large file (memory), a device. So this target defines the
-// callbacks' default functions itself: tinygltf::TinyGLTF's constructor is inline in tiny_gltf.h and
-// takes their addresses (&tinygltf::FileExists, …) inside posec's own gltf_reader.cpp, and a
-// definition in the executable takes precedence over libtinygltf.so's, so every lookup of an external
-// file made while fuzzing sees "no such file" and reads nothing. LLVMFuzzerInitialize checks that this
-// interposition is in force, and aborts if it is not (e.g. a tinygltf built into posec statically).
+// No file-system access. read_gltf never lets tinygltf touch the disk: it installs its own tinygltf
+// file-system callbacks, which serve only the buffers posec read before (and a dummy byte for each
+// image), and it reads external buffer files itself through one replaceable function
+// (src/io/gltf_input.hpp). This target replaces that function with one that reads nothing and counts
+// the lookups; LLVMFuzzerInitialize checks that a .gltf naming a real file beside it reaches the
+// replacement, and aborts if not, rather than fuzz a reader that can open files.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "fuzz_common.hpp"
 #include "posec/gltf.hpp"
 
+// From src/io/gltf_input.hpp (declared here so that the target also builds against the plain
+// posec::posec, whose interface does not include src/).
+namespace posec::gltf_input {
+using BufferFileReader = std::optional<std::string> (*)(const std::string& folder, const std::string& name,
+                                                        std::size_t length, std::vector<unsigned char>& out);
+void set_buffer_file_reader(BufferFileReader reader);
+}  // namespace posec::gltf_input
+
 namespace {
 std::size_t g_external_lookups = 0;
+
+std::optional<std::string> read_nothing(const std::string& /*folder*/, const std::string& name, std::size_t /*length*/,
+                                        std::vector<unsigned char>& /*out*/) {
+  ++g_external_lookups;
+  return "fuzzing reads no file: " + name;
+}
 }  // namespace
 
-namespace tinygltf {
-
-bool FileExists(const std::string& /*abs_filename*/, void* /*user_data*/) {
-  ++g_external_lookups;
-  return false;
-}
-
-std::string ExpandFilePath(const std::string& filepath, void* /*user_data*/) { return filepath; }
-
-bool ReadWholeFile(std::vector<unsigned char>* /*out*/, std::string* err, const std::string& filepath,
-                   void* /*user_data*/) {
-  ++g_external_lookups;
-  if (err != nullptr) *err += "fuzzing reads no file: " + filepath + "\n";
-  return false;
-}
-
-bool WriteWholeFile(std::string* err, const std::string& filepath,
-                    const std::vector<unsigned char>& /*contents*/, void* /*user_data*/) {
-  if (err != nullptr) *err += "fuzzing writes no file: " + filepath + "\n";
-  return false;
-}
-
-}  // namespace tinygltf
-
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  // A .gltf whose only buffer is external and really exists (this very executable's directory
-  // always holds "."): with tinygltf's own callbacks it would be found; here it must not be.
+  posec::gltf_input::set_buffer_file_reader(&read_nothing);
+  // A .gltf whose only buffer is external and names a file that exists wherever the fuzzer runs
+  // ("." is always there): with the default reader it would be opened; here it must not be.
   static const char probe[] =
       R"({"asset":{"version":"2.0"},"buffers":[{"uri":"fuzz_gltf_probe_that_must_not_be_read.bin","byteLength":4}]})";
   try {
@@ -59,7 +48,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   }
   if (g_external_lookups == 0) {
     std::fprintf(stderr,
-                 "posec fuzz: tinygltf's file-system callbacks are not the ones of fuzz_gltf.cpp; refusing "
+                 "posec fuzz: the glTF reader did not read external buffers through the replaced reader; refusing "
                  "to fuzz a reader that can open any file a glTF names\n");
     std::abort();
   }

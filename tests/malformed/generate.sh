@@ -111,3 +111,30 @@ awk 'BEGIN {
   for (i = 0; i <= n; i++) printf "%s%d", (i ? ", " : ""), i
   print "]}]}"
 }' > "$dir/gltf-deep-10000.gltf"
+
+# glTF buffers whose uri posec must not follow (each error is at /buffers/0/uri): a path climbing
+# out of the folder, absolute paths (a file, a device), a URL, a FIFO (reading it would block for
+# ever), a directory, symlinks to a file and a device outside the folder, a file shorter than the
+# buffer's byteLength of 8.
+uri_case() {
+  printf '{"asset": {"version": "2.0"}, "nodes": [{"name": "a"}], "skins": [{"joints": [0]}],\n"buffers": [{"byteLength": 8, "uri": "%s"}]}\n' "$2" > "$dir/$1"
+}
+uri_case gltf-uri-escape.gltf '../gltf-uri-escape.bin'
+uri_case gltf-uri-absolute.gltf '/etc/passwd'
+uri_case gltf-uri-dev-zero.gltf '/dev/zero'
+uri_case gltf-uri-url.gltf 'https://example.com/x.bin'
+uri_case gltf-uri-fifo.gltf 'gltf-uri-fifo.bin'
+uri_case gltf-uri-directory.gltf 'gltf-uri-directory.bin'
+uri_case gltf-uri-symlink-out.gltf 'gltf-uri-symlink-out.bin'
+uri_case gltf-uri-symlink-zero.gltf 'gltf-uri-symlink-zero.bin'
+uri_case gltf-uri-short.gltf 'gltf-uri-short.bin'
+rm -rf "$dir/gltf-uri-fifo.bin" "$dir/gltf-uri-directory.bin" "$dir/gltf-uri-symlink-out.bin" \
+  "$dir/gltf-uri-symlink-zero.bin"
+mkfifo "$dir/gltf-uri-fifo.bin"
+mkdir "$dir/gltf-uri-directory.bin"
+ln -s /etc/passwd "$dir/gltf-uri-symlink-out.bin"
+ln -s /dev/zero "$dir/gltf-uri-symlink-zero.bin"
+printf 'abcd' > "$dir/gltf-uri-short.bin"
+
+# A GLB whose 12-byte JSON chunk `{"asset": ,}` has a syntax error at its column 11: byte 30.
+printf 'glTF\002\000\000\000\040\000\000\000\014\000\000\000JSON{"asset": ,}' > "$dir/glb-json-syntax-error.glb"
