@@ -24,6 +24,8 @@ find_package(CLI11 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(FastFloat REQUIRED)
 find_package(Threads REQUIRED)
+# Highway (libhwy-dev): run-time dispatched SIMD and contrib/math's Sin and Cos for batched FK.
+find_package(hwy REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -40,6 +42,7 @@ add_library(posec
   src/core/skeleton.cpp
   src/core/joint_builder.cpp
   src/core/fk.cpp
+  src/core/fk_batch.cpp
   src/core/limits.cpp
   src/core/describe.cpp
   src/core/suggest.cpp
@@ -79,7 +82,8 @@ target_include_directories(posec
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(posec
   PUBLIC glm::glm
-  PRIVATE nlohmann_json::nlohmann_json FastFloat::fast_float TinyGLTF::TinyGLTF Threads::Threads)
+  PRIVATE nlohmann_json::nlohmann_json FastFloat::fast_float TinyGLTF::TinyGLTF Threads::Threads
+          hwy::hwy)
 set_target_properties(posec PROPERTIES EXPORT_NAME posec POSITION_INDEPENDENT_CODE ON)
 
 add_executable(posec_cli

@@ -11,7 +11,8 @@
 //
 //   build/release/bench/posec_bench --benchmark_filter='BM_Fk' --benchmark_repetitions=5
 //
-// "Small" because they need no input file (ctest bench.smoke runs them).
+// The threads:N rows are labelled with the instruction set the batched path chose ("AVX3" is
+// AVX-512). "Small" because they need no input file (ctest bench.smoke runs them).
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -144,6 +145,7 @@ void BM_FkClip_Small(benchmark::State& state) {
   state.counters["frames"] = static_cast<double>(frames);
   state.counters["threads"] = static_cast<double>(threads);
   state.counters["ns_per_joint_frame"] = clock.ns_per(state, static_cast<double>(frames * joints));
+  state.SetLabel(posec::fk_simd_target());  // the instruction set the batched path dispatched to
 }
 
 }  // namespace

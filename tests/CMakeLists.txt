@@ -12,9 +12,12 @@ add_executable(posec_unit_tests
   unit/gltf_reader_test.cpp
   unit/joint_types_test.cpp
   unit/fk_test.cpp
+  unit/fk_batch_test.cpp
   unit/limits_test.cpp
 )
-target_link_libraries(posec_unit_tests PRIVATE posec nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+# hwy: fk_batch_test runs the batched FK on every instruction set (hwy::SetSupportedTargetsForTest).
+target_link_libraries(posec_unit_tests PRIVATE posec nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main
+                      hwy::hwy)
 target_include_directories(posec_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(posec_unit_tests PRIVATE
   POSEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

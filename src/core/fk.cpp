@@ -1,11 +1,14 @@
 // Forward kinematics: each channel right-multiplies the joint's matrix in place, then
-// W_joint = W_parent · L_joint in one pass over joints in topological order.
+// W_joint = W_parent · L_joint in one pass over joints in topological order. This is the scalar
+// reference; whole clips go through the batched kernel in fk_batch.cpp.
 #include "posec/fk.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <thread>
 #include <vector>
+
+#include "core/fk_batch.hpp"
 
 namespace posec {
 
@@ -167,29 +170,55 @@ void evaluate_pose(const Skeleton& skeleton, std::span<const double> phi, std::s
   }
 }
 
+void evaluate_poses(const Skeleton& skeleton, std::span<const double> phis, std::span<Affine> world) {
+  const std::size_t dofs = skeleton.dofs.size();
+  const std::size_t joints = skeleton.joints.size();
+  if (joints == 0) return;
+  if (dofs == 0) {
+    // No Φ to read: every frame is the rest pose; the count comes from world.
+    const std::size_t frames = world.size() / joints;
+    static constexpr double kNone[1] = {0.0};
+    detail::evaluate_poses_batched(skeleton, kNone, 0, frames, world.data());
+    return;
+  }
+  detail::evaluate_poses_batched(skeleton, phis.data(), dofs, phis.size() / dofs, world.data());
+}
+
+const char* fk_simd_target() { return detail::batch_target_name(); }
+std::size_t fk_batch_frames() { return detail::batch_lanes(); }
+
 void evaluate_clip(const Skeleton& skeleton, const Clip& clip, std::size_t first_frame,
                    std::size_t frame_count, std::span<Affine> world, unsigned threads) {
   const std::size_t joints = skeleton.joints.size();
+  if (frame_count == 0 || joints == 0) return;
+  const std::size_t stride = clip.dof_count;
+  static constexpr double kNone[1] = {0.0};
+  const double* values = stride == 0 ? kNone : clip.values.data() + first_frame * stride;
   auto run = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t f = begin; f < end; ++f) {
-      evaluate_pose(skeleton, clip.frame(first_frame + f), world.subspan(f * joints, joints));
+    if (begin < end) {
+      detail::evaluate_poses_batched(skeleton, values + begin * stride, stride, end - begin,
+                                     world.data() + begin * joints);
     }
   };
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  // Small jobs are not worth a thread; each frame is independent, so the split cannot change results.
-  const std::size_t work = frame_count * std::max<std::size_t>(joints, 1);
+  // A worker is worth starting for a few tens of microseconds of work (≥ 16384 joint-frames at a
+  // few ns each). Frames are independent and each frame's result depends only on its own Φ, so the
+  // split cannot change the result.
+  const std::size_t work = frame_count * joints;
   const std::size_t workers =
-      std::min<std::size_t>({threads, frame_count, std::max<std::size_t>(1, work / 4096)});
+      std::min<std::size_t>({threads, frame_count, std::max<std::size_t>(1, work / 16384)});
   if (workers <= 1) {
     run(0, frame_count);
     return;
   }
+  // Ranges in whole batches (the widest is 8 frames), so that only the last one has a partial pass.
+  constexpr std::size_t kAlign = 8;
+  const std::size_t per = ((frame_count + workers - 1) / workers + kAlign - 1) / kAlign * kAlign;
   std::vector<std::jthread> pool;
-  const std::size_t per = (frame_count + workers - 1) / workers;
   for (std::size_t w = 1; w < workers; ++w) {
     const std::size_t begin = std::min(frame_count, w * per);
     const std::size_t end = std::min(frame_count, begin + per);
-    pool.emplace_back([&run, begin, end] { run(begin, end); });
+    if (begin < end) pool.emplace_back([&run, begin, end] { run(begin, end); });
   }
   run(0, std::min(frame_count, per));
 }

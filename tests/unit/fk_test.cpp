@@ -3,6 +3,7 @@
 // product written here, not from posec's own operator*.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -337,21 +338,31 @@ posec::Clip random_clip(const posec::Skeleton& skeleton, std::size_t frames) {
   return clip;
 }
 
-// Bit-for-bit comparison of a clip evaluation against evaluate_pose frame by frame.
+// A clip evaluation against evaluate_pose frame by frame. evaluate_clip takes the batched SIMD path
+// (vector sines and cosines, the product associated differently), so entries agree within a few
+// ulps of the matrix's scale per level of the chain, not bit for bit; fk_batch_test.cpp tests that
+// path in depth.
 void expect_clip_matches_poses(const posec::Skeleton& skeleton, const posec::Clip& clip,
                                std::size_t first_frame, std::size_t frame_count,
                                const std::vector<posec::Affine>& world) {
   const std::size_t joints = skeleton.joint_count();
   ASSERT_EQ(world.size(), frame_count * joints);
+  std::vector<int> depth(joints, 1);
+  for (std::size_t j = 0; j < joints; ++j) {
+    const auto parent = skeleton.joints[j].parent;
+    if (parent >= 0) depth[j] = depth[static_cast<std::size_t>(parent)] + 1;
+  }
   std::size_t mismatches = 0;
   std::vector<posec::Affine> expected(joints);
   for (std::size_t f = 0; f < frame_count; ++f) {
     posec::evaluate_pose(skeleton, clip.frame(first_frame + f), expected);
     for (std::size_t j = 0; j < joints; ++j) {
       const posec::Affine& got = world[f * joints + j];
+      double scale = 1.0;
+      for (double v : expected[j].m) scale = std::max(scale, std::fabs(v));
+      const double tolerance = 8.0 * depth[j] * 2.220446049250313e-16 * scale;
       for (std::size_t i = 0; i < 12; ++i) {
-        const bool same = got.m[i] == expected[j].m[i] &&
-                          std::memcmp(&got.m[i], &expected[j].m[i], sizeof(double)) == 0;
+        const bool same = std::fabs(got.m[i] - expected[j].m[i]) <= tolerance;
         if (!same && ++mismatches <= 10) {
           ADD_FAILURE() << std::setprecision(17) << "frame " << first_frame + f << ", joint "
                         << skeleton.joints[j].name << ", entry " << i << ": evaluate_clip "
@@ -363,7 +374,7 @@ void expect_clip_matches_poses(const posec::Skeleton& skeleton, const posec::Cli
   EXPECT_EQ(mismatches, 0U);
 }
 
-TEST(FkClip, SameBitsAsEvaluatePoseForAnyThreadCount) {
+TEST(FkClip, MatchesEvaluatePoseForAnyThreadCount) {
   const auto skeleton = make_skeleton(kMixed);
   const std::size_t frames = 200;
   const auto clip = random_clip(skeleton, frames);

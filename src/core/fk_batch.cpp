@@ -1,0 +1,444 @@
+// The batched forward-kinematics kernel: one SIMD lane per frame, several frames per pass, matrices
+// held as structure of arrays (12 vectors, entry-major). Compiled once per instruction set with
+// Highway's foreach_target (plain x86-64 as Highway's SCALAR target, one frame per pass; SSSE3 and
+// SSE4, 2 frames; AVX2, 4; AVX-512, 8) and chosen at run time by HWY_DYNAMIC_DISPATCH, so one
+// binary runs on any x86-64 and uses the best the processor has.
+//
+// It computes, per frame, W_j = W_parent · T(offset_j) · C1 · … · Cn: the channels right-multiply
+// the parent's world matrix directly instead of building L_j first and multiplying it in, the same
+// product associated differently (the scalar reference is evaluate_pose in fk.cpp). Sines and
+// cosines come from Highway's contrib/math (Sin, Cos: at most 3 ulp, valid for |x| ≤ 39000); lanes
+// outside that range, and NaN or infinite angles, are recomputed with std::sin and std::cos, and an
+// angle of exactly ±0 gives cos = 1 and sin = the angle, as std::cos and std::sin do. Lanes never
+// interact: a frame's result depends only on its own Φ, not on its neighbours in the batch or on
+// where the batch starts, so splitting a clip over threads cannot change any bit.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "core/fk_batch.cpp"
+#include "hwy/foreach_target.h"  // must precede highway.h
+
+#include "hwy/highway.h"
+#include "hwy/contrib/math/math-inl.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#include "core/fk_batch.hpp"
+#include "posec/fk.hpp"
+#include "posec/skeleton.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace posec {
+namespace HWY_NAMESPACE {
+namespace {
+
+namespace hn = hwy::HWY_NAMESPACE;
+using D = hn::ScalableTag<double>;
+using V = hn::Vec<D>;
+
+// Highway documents Sin and Cos on doubles as valid (≤ 3 ulp) for |x| ≤ 39000.
+constexpr double kSinCosLimit = 39000.0;
+constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(double);
+
+// The 12 entries of a 3×4 affine matrix, m[r * 4 + c], one frame per lane.
+struct Mat {
+  V m[12];
+};
+
+HWY_INLINE void sin_cos(D d, V x, V& s, V& c) {
+  s = hn::Sin(d, x);
+  c = hn::Cos(d, x);
+  // Le is false for NaN, so NaN and ±inf take the scalar path too.
+  const auto in_range = hn::Le(hn::Abs(x), hn::Set(d, kSinCosLimit));
+  if (HWY_UNLIKELY(!hn::AllTrue(d, in_range))) {
+    HWY_ALIGN double xs[kMaxLanes];
+    HWY_ALIGN double ss[kMaxLanes];
+    HWY_ALIGN double cs[kMaxLanes];
+    hn::Store(x, d, xs);
+    hn::Store(s, d, ss);
+    hn::Store(c, d, cs);
+    for (std::size_t i = 0; i < hn::Lanes(d); ++i) {
+      if (!(std::fabs(xs[i]) <= kSinCosLimit)) {
+        ss[i] = std::sin(xs[i]);
+        cs[i] = std::cos(xs[i]);
+      }
+    }
+    s = hn::Load(d, ss);
+    c = hn::Load(d, cs);
+  }
+  const auto zero = hn::Eq(x, hn::Zero(d));
+  s = hn::IfThenElse(zero, x, s);
+  c = hn::IfThenElse(zero, hn::Set(d, 1.0), c);
+}
+
+// M ← M · R about coordinate axis k, with p = (k + 1) % 3 and q = (k + 2) % 3: R[p][p] = c,
+// R[p][q] = -s, R[q][p] = s, R[q][q] = c.
+template <int P, int Q>
+HWY_INLINE void rotate_plane(Mat& a, V c, V s) {
+  for (int row = 0; row < 3; ++row) {
+    const V mp = a.m[row * 4 + P];
+    const V mq = a.m[row * 4 + Q];
+    a.m[row * 4 + P] = hn::MulAdd(mq, s, hn::Mul(mp, c));
+    a.m[row * 4 + Q] = hn::NegMulAdd(mp, s, hn::Mul(mq, c));
+  }
+}
+
+HWY_INLINE void rotate_coordinate(Mat& a, int k, V c, V s) {
+  switch (k) {
+    case 0: rotate_plane<1, 2>(a, c, s); break;
+    case 1: rotate_plane<2, 0>(a, c, s); break;
+    default: rotate_plane<0, 1>(a, c, s); break;
+  }
+}
+
+// M ← M · T(v).
+HWY_INLINE void translate(Mat& a, V vx, V vy, V vz) {
+  for (int row = 0; row < 3; ++row) {
+    a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4 + 2], vz,
+                                  hn::MulAdd(a.m[row * 4 + 1], vy,
+                                             hn::MulAdd(a.m[row * 4 + 0], vx, a.m[row * 4 + 3])));
+  }
+}
+
+// M ← M · R3 (row-major 3×3); the translation column is unchanged.
+HWY_INLINE void multiply_linear(Mat& a, const V r[9]) {
+  for (int row = 0; row < 3; ++row) {
+    const V a0 = a.m[row * 4 + 0];
+    const V a1 = a.m[row * 4 + 1];
+    const V a2 = a.m[row * 4 + 2];
+    for (int col = 0; col < 3; ++col) {
+      a.m[row * 4 + col] = hn::MulAdd(a2, r[6 + col], hn::MulAdd(a1, r[3 + col], hn::Mul(a0, r[col])));
+    }
+  }
+}
+
+HWY_INLINE void rotate_axis(D d, Mat& a, const glm::dvec3& axis, V c, V s) {
+  const V t = hn::Sub(hn::Set(d, 1.0), c);
+  const V x = hn::Set(d, axis.x);
+  const V y = hn::Set(d, axis.y);
+  const V z = hn::Set(d, axis.z);
+  const V xs = hn::Mul(x, s);
+  const V ys = hn::Mul(y, s);
+  const V zs = hn::Mul(z, s);
+  const V xyt = hn::Mul(hn::Set(d, axis.x * axis.y), t);
+  const V xzt = hn::Mul(hn::Set(d, axis.x * axis.z), t);
+  const V yzt = hn::Mul(hn::Set(d, axis.y * axis.z), t);
+  const V r[9] = {hn::MulAdd(hn::Set(d, axis.x * axis.x), t, c), hn::Sub(xyt, zs), hn::Add(xzt, ys),
+                  hn::Add(xyt, zs), hn::MulAdd(hn::Set(d, axis.y * axis.y), t, c), hn::Sub(yzt, xs),
+                  hn::Sub(xzt, ys), hn::Add(yzt, xs), hn::MulAdd(hn::Set(d, axis.z * axis.z), t, c)};
+  multiply_linear(a, r);
+}
+
+// M ← M · (k·I + (s − k)·a·aᵀ).
+HWY_INLINE void axial_scale(D d, Mat& a, const Axis& axis, V along, V across, bool unit_across) {
+  if (axis.index >= 0) {
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) {
+        if (col == axis.index) {
+          a.m[row * 4 + col] = hn::Mul(a.m[row * 4 + col], along);
+        } else if (!unit_across) {
+          a.m[row * 4 + col] = hn::Mul(a.m[row * 4 + col], across);
+        }
+      }
+    }
+    return;
+  }
+  const glm::dvec3& u = axis.direction;
+  const V dd = hn::Sub(along, across);
+  const double uu[9] = {u.x * u.x, u.x * u.y, u.x * u.z, u.y * u.x, u.y * u.y,
+                        u.y * u.z, u.z * u.x, u.z * u.y, u.z * u.z};
+  V r[9];
+  for (int i = 0; i < 9; ++i) {
+    const V term = hn::Mul(dd, hn::Set(d, uu[i]));
+    r[i] = i % 4 == 0 ? hn::Add(across, term) : term;
+  }
+  multiply_linear(a, r);
+}
+
+HWY_INLINE void quaternion(D d, Mat& a, V x, V y, V z, V w) {
+  const V norm = hn::Sqrt(hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)))));
+  // Readers reject zero quaternions; like the scalar path, leave M unchanged rather than divide.
+  const auto ok = hn::Gt(norm, hn::Zero(d));
+  const V safe = hn::IfThenElse(ok, norm, hn::Set(d, 1.0));
+  x = hn::Div(x, safe);
+  y = hn::Div(y, safe);
+  z = hn::Div(z, safe);
+  w = hn::Div(w, safe);
+  const V one = hn::Set(d, 1.0);
+  const V two = hn::Set(d, 2.0);
+  const V x2 = hn::Mul(two, x);
+  const V y2 = hn::Mul(two, y);
+  const V z2 = hn::Mul(two, z);
+  const V r[9] = {
+      hn::Sub(hn::Sub(one, hn::Mul(y2, y)), hn::Mul(z2, z)), hn::Sub(hn::Mul(x2, y), hn::Mul(hn::Mul(two, w), z)),
+      hn::Add(hn::Mul(x2, z), hn::Mul(hn::Mul(two, w), y)),  hn::Add(hn::Mul(x2, y), hn::Mul(hn::Mul(two, w), z)),
+      hn::Sub(hn::Sub(one, hn::Mul(x2, x)), hn::Mul(z2, z)), hn::Sub(hn::Mul(y2, z), hn::Mul(hn::Mul(two, w), x)),
+      hn::Sub(hn::Mul(x2, z), hn::Mul(hn::Mul(two, w), y)),  hn::Add(hn::Mul(y2, z), hn::Mul(hn::Mul(two, w), x)),
+      hn::Sub(hn::Sub(one, hn::Mul(x2, x)), hn::Mul(y2, y))};
+  Mat b = a;
+  multiply_linear(b, r);
+  for (int i = 0; i < 12; ++i) a.m[i] = hn::IfThenElse(ok, b.m[i], a.m[i]);
+}
+
+// Column `column` of M·H gains k times column `row` of M, for every term (rows and columns read
+// from the matrix as it was before the channel).
+HWY_INLINE void shear(Mat& a, const Channel& ch, const V* ks) {
+  V before[12];
+  V after[12];
+  for (int i = 0; i < 12; ++i) before[i] = after[i] = a.m[i];
+  for (int t = 0; t < ch.shear_term_count; ++t) {
+    const int row = ch.shear_terms[static_cast<std::size_t>(t)] / 3;
+    const int column = ch.shear_terms[static_cast<std::size_t>(t)] % 3;
+    for (int r = 0; r < 3; ++r) {
+      after[r * 4 + column] = hn::MulAdd(ks[t], before[r * 4 + row], after[r * 4 + column]);
+    }
+  }
+  for (int i = 0; i < 12; ++i) a.m[i] = after[i];
+}
+
+// Φ of one batch as structure of arrays: DoF k of lane i at soa[k * lanes + i]. Lane i holds frame
+// min(i, valid - 1) of the rows at `values` (stride doubles apart), so a partial batch repeats its
+// last frame. Copied with plain loads and stores: hardware gathers are slow on many processors.
+class PhiBatch {
+ public:
+  PhiBatch(const double* values, std::size_t stride, std::size_t valid, std::size_t lanes,
+           double* soa)
+      : soa_(soa), lanes_(lanes) {
+    const double* rows[kMaxLanes];
+    for (std::size_t i = 0; i < lanes; ++i) rows[i] = values + std::min(i, valid - 1) * stride;
+    for (std::size_t k = 0; k < stride; ++k) {
+      for (std::size_t i = 0; i < lanes; ++i) soa[k * lanes + i] = rows[i][k];
+    }
+  }
+  [[nodiscard]] HWY_INLINE V get(D d, std::int32_t dof) const {
+    return hn::Load(d, soa_ + static_cast<std::size_t>(dof) * lanes_);
+  }
+
+ private:
+  const double* soa_;
+  std::size_t lanes_;
+};
+
+HWY_INLINE V channel_value(D d, const Channel& ch, const PhiBatch& phi) {
+  return ch.dof >= 0 ? hn::Mul(hn::Set(d, ch.coefficient), phi.get(d, ch.dof)) : hn::Set(d, ch.constant);
+}
+
+HWY_INLINE void apply_channel(D d, Mat& a, const Channel& ch, const PhiBatch& phi) {
+  switch (ch.op) {
+    case ChannelOp::Translate: {
+      const V value = channel_value(d, ch, phi);
+      if (ch.axis.index >= 0) {
+        for (int row = 0; row < 3; ++row) {
+          a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4 + ch.axis.index], value, a.m[row * 4 + 3]);
+        }
+      } else {
+        const glm::dvec3& u = ch.axis.direction;
+        translate(a, hn::Mul(hn::Set(d, u.x), value), hn::Mul(hn::Set(d, u.y), value),
+                  hn::Mul(hn::Set(d, u.z), value));
+      }
+      break;
+    }
+    case ChannelOp::Rotate: {
+      V s;
+      V c;
+      if (ch.dof >= 0) {
+        sin_cos(d, channel_value(d, ch, phi), s, c);
+      } else {
+        s = hn::Set(d, std::sin(ch.constant));
+        c = hn::Set(d, std::cos(ch.constant));
+      }
+      if (ch.axis.index >= 0) {
+        rotate_coordinate(a, ch.axis.index, c, s);
+      } else {
+        rotate_axis(d, a, ch.axis.direction, c, s);
+      }
+      break;
+    }
+    case ChannelOp::Scale:
+      axial_scale(d, a, ch.axis, channel_value(d, ch, phi), hn::Set(d, 1.0), true);
+      break;
+    case ChannelOp::Volume: {
+      const V value = channel_value(d, ch, phi);
+      axial_scale(d, a, ch.axis, value, hn::Div(hn::Set(d, 1.0), hn::Sqrt(value)), false);
+      break;
+    }
+    case ChannelOp::Shear: {
+      V ks[6];
+      for (int t = 0; t < ch.shear_term_count; ++t) {
+        ks[t] = ch.dof >= 0 ? phi.get(d, ch.dof + t) : hn::Set(d, ch.constant);
+      }
+      shear(a, ch, ks);
+      break;
+    }
+    case ChannelOp::Quaternion:
+      if (ch.dof >= 0) {
+        quaternion(d, a, phi.get(d, ch.dof), phi.get(d, ch.dof + 1), phi.get(d, ch.dof + 2),
+                   phi.get(d, ch.dof + 3));
+      } else {
+        const auto& q = ch.constant_quat;
+        quaternion(d, a, hn::Set(d, q[0]), hn::Set(d, q[1]), hn::Set(d, q[2]), hn::Set(d, q[3]));
+      }
+      break;
+  }
+}
+
+}  // namespace
+
+// World matrices for `count` frames whose Φ rows start at `values`, `stride` doubles apart, into
+// world (count × joints, frame-major). `scratch` holds (joints × 12 + stride) × Lanes doubles,
+// aligned.
+void EvaluatePosesBatched(const detail::FkPlan* plan, const double* values, std::size_t stride,
+                          std::size_t count, Affine* world, double* scratch) {
+  const D d;
+  constexpr std::size_t kLanes = hn::MaxLanes(D());
+  const std::size_t lanes = hn::Lanes(d);
+  const std::size_t joints = plan->joints.size();
+  const detail::FkOp* ops = plan->ops.data();
+  for (std::size_t first = 0; first < count; first += lanes) {
+    const std::size_t valid = std::min(lanes, count - first);
+    const PhiBatch phi(values + first * stride, stride, valid, lanes, scratch + joints * 12 * lanes);
+    for (std::size_t j = 0; j < joints; ++j) {
+      const detail::FkJointPlan& joint = plan->joints[j];
+      Mat a;
+      const V ox = hn::Set(d, joint.offset[0]);
+      const V oy = hn::Set(d, joint.offset[1]);
+      const V oz = hn::Set(d, joint.offset[2]);
+      if (joint.parent < 0) {
+        const V zero = hn::Zero(d);
+        const V one = hn::Set(d, 1.0);
+        a = Mat{{one, zero, zero, ox, zero, one, zero, oy, zero, zero, one, oz}};
+      } else {
+        const double* p = scratch + static_cast<std::size_t>(joint.parent) * 12 * lanes;
+        for (int i = 0; i < 12; ++i) a.m[i] = hn::Load(d, p + static_cast<std::size_t>(i) * lanes);
+        translate(a, ox, oy, oz);
+      }
+      for (std::uint32_t k = 0; k < joint.op_count; ++k) {
+        const detail::FkOp& op = ops[joint.first_op + k];
+        if (op.kind == detail::FkOpKind::Other) {
+          apply_channel(d, a, *op.channel, phi);
+          continue;
+        }
+        const V value = hn::Mul(hn::Set(d, op.coefficient), phi.get(d, op.dof));
+        switch (op.kind) {
+          case detail::FkOpKind::RotateX:
+          case detail::FkOpKind::RotateY:
+          case detail::FkOpKind::RotateZ: {
+            V s;
+            V c;
+            sin_cos(d, value, s, c);
+            if (op.kind == detail::FkOpKind::RotateX) {
+              rotate_plane<1, 2>(a, c, s);
+            } else if (op.kind == detail::FkOpKind::RotateY) {
+              rotate_plane<2, 0>(a, c, s);
+            } else {
+              rotate_plane<0, 1>(a, c, s);
+            }
+            break;
+          }
+          case detail::FkOpKind::TranslateX:
+            for (int row = 0; row < 3; ++row) a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4], value, a.m[row * 4 + 3]);
+            break;
+          case detail::FkOpKind::TranslateY:
+            for (int row = 0; row < 3; ++row) a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4 + 1], value, a.m[row * 4 + 3]);
+            break;
+          case detail::FkOpKind::TranslateZ:
+            for (int row = 0; row < 3; ++row) a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4 + 2], value, a.m[row * 4 + 3]);
+            break;
+          case detail::FkOpKind::Other:
+            break;
+        }
+      }
+      double* out = scratch + j * 12 * lanes;
+      for (int i = 0; i < 12; ++i) hn::Store(a.m[i], d, out + static_cast<std::size_t>(i) * lanes);
+      // Structure of arrays back to one Affine per frame: row r of every frame, interleaved.
+      HWY_ALIGN double rows[3][4 * kMaxLanes];
+      for (int r = 0; r < 3; ++r) {
+        hn::StoreInterleaved4(a.m[r * 4], a.m[r * 4 + 1], a.m[r * 4 + 2], a.m[r * 4 + 3], d, rows[r]);
+      }
+      Affine* target = world + first * joints + j;
+      if (valid == kLanes) {
+        for (std::size_t i = 0; i < kLanes; ++i, target += joints) {
+          std::memcpy(target->m, rows[0] + 4 * i, 4 * sizeof(double));
+          std::memcpy(target->m + 4, rows[1] + 4 * i, 4 * sizeof(double));
+          std::memcpy(target->m + 8, rows[2] + 4 * i, 4 * sizeof(double));
+        }
+      } else {
+        for (std::size_t i = 0; i < valid; ++i, target += joints) {
+          std::memcpy(target->m, rows[0] + 4 * i, 4 * sizeof(double));
+          std::memcpy(target->m + 4, rows[1] + 4 * i, 4 * sizeof(double));
+          std::memcpy(target->m + 8, rows[2] + 4 * i, 4 * sizeof(double));
+        }
+      }
+    }
+  }
+}
+
+std::size_t BatchLanes() { return hn::Lanes(D()); }
+const char* BatchTargetName() { return hwy::TargetName(HWY_TARGET); }
+
+}  // namespace HWY_NAMESPACE
+}  // namespace posec
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+
+#include "hwy/aligned_allocator.h"
+#include "hwy/targets.h"
+
+namespace posec {
+
+HWY_EXPORT(EvaluatePosesBatched);
+HWY_EXPORT(BatchLanes);
+HWY_EXPORT(BatchTargetName);
+
+namespace detail {
+
+FkPlan make_fk_plan(const Skeleton& skeleton) {
+  FkPlan plan;
+  plan.joints.reserve(skeleton.joints.size());
+  plan.ops.reserve(skeleton.channels.size());
+  for (const Joint& joint : skeleton.joints) {
+    FkJointPlan& j = plan.joints.emplace_back();
+    j.parent = joint.parent;
+    j.first_op = static_cast<std::uint32_t>(plan.ops.size());
+    j.op_count = joint.channel_count;
+    j.offset[0] = joint.offset.x;
+    j.offset[1] = joint.offset.y;
+    j.offset[2] = joint.offset.z;
+    for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
+      const Channel& ch = skeleton.channels[joint.first_channel + c];
+      FkOp& op = plan.ops.emplace_back();
+      op.channel = &ch;
+      op.dof = ch.dof;
+      op.coefficient = ch.coefficient;
+      if (ch.dof >= 0 && ch.axis.index >= 0) {
+        const auto axis = static_cast<std::uint8_t>(ch.axis.index);
+        if (ch.op == ChannelOp::Rotate) {
+          op.kind = static_cast<FkOpKind>(static_cast<std::uint8_t>(FkOpKind::RotateX) + axis);
+        } else if (ch.op == ChannelOp::Translate) {
+          op.kind = static_cast<FkOpKind>(static_cast<std::uint8_t>(FkOpKind::TranslateX) + axis);
+        }
+      }
+    }
+  }
+  return plan;
+}
+
+void evaluate_poses_batched(const Skeleton& skeleton, const double* values, std::size_t stride,
+                            std::size_t count, Affine* world) {
+  if (count == 0 || skeleton.joints.empty()) return;
+  const FkPlan plan = make_fk_plan(skeleton);
+  const std::size_t lanes = HWY_DYNAMIC_DISPATCH(BatchLanes)();
+  auto scratch = hwy::AllocateAligned<double>((skeleton.joints.size() * 12 + stride) * lanes);
+  HWY_DYNAMIC_DISPATCH(EvaluatePosesBatched)(&plan, values, stride, count, world, scratch.get());
+}
+
+std::size_t batch_lanes() { return HWY_DYNAMIC_DISPATCH(BatchLanes)(); }
+const char* batch_target_name() { return HWY_DYNAMIC_DISPATCH(BatchTargetName)(); }
+
+}  // namespace detail
+}  // namespace posec
+
+#endif  // HWY_ONCE
