@@ -40,7 +40,8 @@ void evaluate_pose(const Skeleton& skeleton, std::span<const double> phi, std::s
 void evaluate_poses(const Skeleton& skeleton, std::span<const double> phis, std::span<Affine> world);
 
 // The batched path's instruction set on this processor (Highway's names: "AVX3" for AVX-512,
-// "AVX2", "SSE4", "SSSE3", "SCALAR" for plain x86-64) and its width in frames per pass.
+// "AVX2", "SSE4", "SSSE3", and for plain x86-64 "SCALAR" with GCC or "EMU128" with clang) and its
+// width in frames per pass.
 [[nodiscard]] const char* fk_simd_target();
 [[nodiscard]] std::size_t fk_batch_frames();
 

@@ -1,8 +1,8 @@
 // The batched forward-kinematics kernel: one SIMD lane per frame, several frames per pass, matrices
 // held as structure of arrays (12 vectors, entry-major). Compiled once per instruction set with
-// Highway's foreach_target (plain x86-64 as Highway's SCALAR target, one frame per pass; SSSE3 and
-// SSE4, 2 frames; AVX2, 4; AVX-512, 8) and chosen at run time by HWY_DYNAMIC_DISPATCH, so one
-// binary runs on any x86-64 and uses the best the processor has.
+// Highway's foreach_target (plain x86-64 as SCALAR, one frame per pass, or EMU128 with clang;
+// SSSE3 and SSE4, 2 frames; AVX2, 4; AVX-512, 8) and chosen at run time by HWY_DYNAMIC_DISPATCH,
+// so one binary runs on any x86-64 and uses the best the processor has.
 //
 // It computes, per frame, W_j = W_parent · T(offset_j) · C1 · … · Cn: the channels right-multiply
 // the parent's world matrix directly instead of building L_j first and multiplying it in, the same
@@ -48,10 +48,13 @@ struct Mat {
 };
 
 HWY_INLINE void sin_cos(D d, V x, V& s, V& c) {
-  s = hn::Sin(d, x);
-  c = hn::Cos(d, x);
-  // Le is false for NaN, so NaN and ±inf take the scalar path too.
+  // Le is false for NaN, so NaN and ±inf take the scalar path too. Out-of-range lanes are zeroed
+  // before Sin and Cos: their range reduction converts to int32, which for NaN or huge values is
+  // undefined in the portable (emulated) targets.
   const auto in_range = hn::Le(hn::Abs(x), hn::Set(d, kSinCosLimit));
+  const V safe = hn::IfThenElseZero(in_range, x);
+  s = hn::Sin(d, safe);
+  c = hn::Cos(d, safe);
   if (HWY_UNLIKELY(!hn::AllTrue(d, in_range))) {
     HWY_ALIGN double xs[kMaxLanes];
     HWY_ALIGN double ss[kMaxLanes];
