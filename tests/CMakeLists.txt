@@ -7,6 +7,7 @@ add_executable(posec_unit_tests
   unit/pose_reader_test.cpp
   unit/output_test.cpp
   unit/bvh_reader_test.cpp
+  unit/plain_decimal_test.cpp
   unit/bvh_roundtrip_test.cpp
   unit/trs_test.cpp
   unit/gltf_reader_test.cpp

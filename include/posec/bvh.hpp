@@ -6,11 +6,13 @@
 #pragma once
 
 #include <functional>
+#include <span>
 #include <string>
 #include <string_view>
 
 #include "posec/clip.hpp"
 #include "posec/error.hpp"
+#include "posec/input.hpp"
 #include "posec/output_file.hpp"
 #include "posec/skeleton.hpp"
 
@@ -37,6 +39,24 @@ struct BvhDocument {
 // Reads a whole BVH file. Throws InputError (FILE:LINE:COL) for broken files.
 [[nodiscard]] BvhDocument read_bvh(std::string_view text, const std::string& source,
                                    const BvhReadOptions& options, const Warnings& warnings);
+
+// Takes a BVH's motion while it is read, some whole frames at a time, so that a long clip need not be
+// held in memory.
+class BvhFrameSink {
+ public:
+  virtual ~BvhFrameSink() = default;
+  // Once, before any frame: the document's skeleton, euler_order, and its clip's fps and dof_count.
+  virtual void begin(const BvhDocument& document) = 0;
+  // The next `count` frames of the clip: count × dof_count values, Φ order, radians.
+  virtual void frames(std::span<const double> values, std::size_t count) = 0;
+};
+
+// Reads a BVH from a stream whose first bytes, `head`, have already been read from it, a piece at a
+// time: memory holds the motion array (or, with a sink, a piece of it), not the file's text. With
+// a sink, the frames go to it and the returned clip has none. The frame-count checks come at the
+// end, so a sink must discard what it made when this throws.
+[[nodiscard]] BvhDocument read_bvh(InputStream& input, std::string head, const BvhReadOptions& options,
+                                   const Warnings& warnings, BvhFrameSink* sink = nullptr);
 
 struct BvhWriteOptions {
   // Rotation channels for joints whose rotation is not already a list of BVH channels (ball

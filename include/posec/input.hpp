@@ -1,6 +1,9 @@
-// Reading an input file (or standard input, named "-") whole.
+// Reading an input file (or standard input, named "-"): whole, or in pieces for long clips.
 #pragma once
 
+#include <cstdint>
+#include <cstdio>
+#include <optional>
 #include <string>
 
 namespace posec {
@@ -11,7 +14,36 @@ struct TextInput {
   std::string text;
 };
 
-// Throws InputError when the file cannot be read.
+// An input read in pieces, so that a reader can parse a long file without holding all of it.
+class InputStream {
+ public:
+  // Opens path ("-": standard input). Throws InputError when it cannot be opened.
+  explicit InputStream(std::string path);
+  ~InputStream();
+  InputStream(const InputStream&) = delete;
+  InputStream& operator=(const InputStream&) = delete;
+
+  // Appends up to `max` more bytes to `buffer`; returns false, appending nothing, at the end of the
+  // input. Throws InputError when reading fails.
+  bool read_more(std::string& buffer, std::size_t max);
+  // Appends everything left.
+  void read_rest(std::string& buffer);
+
+  [[nodiscard]] const std::string& path() const { return path_; }
+  [[nodiscard]] const std::string& display_name() const { return display_name_; }
+  // The size of a regular file when opened; unknown for pipes and terminals.
+  [[nodiscard]] std::optional<std::uint64_t> size() const { return size_; }
+
+ private:
+  std::string path_;
+  std::string display_name_;
+  std::FILE* file_ = nullptr;
+  bool owned_ = false;
+  bool ended_ = false;
+  std::optional<std::uint64_t> size_;
+};
+
+// Reads all of an input. Throws InputError when the file cannot be read.
 [[nodiscard]] TextInput read_input(const std::string& path);
 
 }  // namespace posec

@@ -25,6 +25,9 @@ std::string clip_name_of(const std::string& source) {
 // with the clip.
 constexpr std::size_t kChunkFrames = 2048;
 
+// Enough of an input to tell its format from its first bytes.
+constexpr std::size_t kSniffBytes = std::size_t{1} << 16;
+
 std::string lower_extension(const std::string& path) {
   const auto slash = path.find_last_of('/');
   const auto dot = path.find_last_of('.');
@@ -97,10 +100,15 @@ Scene load_scene(const std::string& skeleton_path, const std::vector<std::string
   if (stdin_uses > 1) throw InputError(in_file("<stdin>", "standard input can be read only once"));
 
   Scene scene;
-  const TextInput input = read_input(skeleton_path);
+  // A BVH is parsed as it is read, so its text is never held whole; other formats are read whole.
+  InputStream stream(skeleton_path);
+  TextInput input{stream.path(), stream.display_name(), {}};
+  (void)stream.read_more(input.text, kSniffBytes);
   scene.files_read.push_back(skeleton_path);
-  if (detect_input_format(skeleton_path, input.text) == InputFormat::Bvh) {
-    BvhDocument document = read_bvh(input.text, input.display_name, options.bvh, options.warnings);
+  const InputFormat format = detect_input_format(skeleton_path, input.text);
+  if (format != InputFormat::Bvh) stream.read_rest(input.text);
+  if (format == InputFormat::Bvh) {
+    BvhDocument document = read_bvh(stream, std::move(input.text), options.bvh, options.warnings);
     scene.skeleton = std::move(document.skeleton);
     scene.euler_order = document.euler_order;
     if (pose_paths.empty()) {
@@ -108,7 +116,7 @@ Scene load_scene(const std::string& skeleton_path, const std::vector<std::string
       scene.clips.push_back(std::move(document.clip));
       scene.clip_sources.push_back(input.display_name);
     }
-  } else if (detect_input_format(skeleton_path, input.text) == InputFormat::Gltf) {
+  } else if (format == InputFormat::Gltf) {
     GltfReadOptions gltf = options.gltf;
     if (options.pose.fps_override) gltf.fps = options.pose.fps_override;
     GltfDocument document = read_gltf(input.text, input.display_name, gltf, options.warnings);
@@ -137,7 +145,7 @@ Scene load_scene(const std::string& skeleton_path, const std::vector<std::string
     scene.clip_sources.push_back(pose.display_name);
   }
   for (std::size_t c = 0; c < scene.clips.size(); ++c) {
-    scene.clip_names.push_back(pose_paths.empty() && detect_input_format(skeleton_path, input.text) == InputFormat::SkeletonJson
+    scene.clip_names.push_back(pose_paths.empty() && format == InputFormat::SkeletonJson
                                    ? std::string("rest")
                                    : clip_name_of(scene.clip_sources[c]));
     apply_limits(scene.skeleton, scene.clips[c], options.limits, scene.clip_sources[c], options.warnings);

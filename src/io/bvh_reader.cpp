@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <set>
 
 #include <fast_float/fast_float.h>
 
+#include "core/huge_pages.hpp"
 #include "core/suggest.hpp"
+#include "io/plain_decimal.hpp"
 #include "io/shown_text.hpp"
 #include "posec/bvh.hpp"
 #include "posec/number_format.hpp"
@@ -66,6 +69,9 @@ std::size_t invalid_utf8_at(std::string_view text) {
   return std::string_view::npos;
 }
 
+// Thrown when the hierarchy runs past the text read so far: read more and parse again.
+struct NeedMoreText {};
+
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v'; }
 
@@ -79,12 +85,15 @@ struct Token {
 // except names, which run to the end of their line.
 class Cursor {
  public:
-  Cursor(std::string_view text, const std::string& source) : text_(text), source_(source) {
+  // `complete`: text is the whole input; otherwise reaching its end throws NeedMoreText.
+  Cursor(std::string_view text, const std::string& source, bool complete)
+      : text_(text), source_(source), complete_(complete) {
     if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;  // a UTF-8 byte order mark
   }
 
   void skip_space() {
     while (pos_ < text_.size() && is_space(text_[pos_])) advance();
+    need_more_at_end();
   }
   [[nodiscard]] bool at_end() {
     skip_space();
@@ -95,6 +104,7 @@ class Cursor {
     Token token{{}, line_, column()};
     const std::size_t start = pos_;
     while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
+    need_more_at_end();
     token.text = text_.substr(start, pos_ - start);
     return token;
   }
@@ -114,6 +124,7 @@ class Cursor {
     Token token{{}, line_, column()};
     const std::size_t start = pos_;
     while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r') ++pos_;
+    need_more_at_end();
     std::string_view name = text_.substr(start, pos_ - start);
     while (!name.empty() && is_blank(name.back())) name.remove_suffix(1);
     token.text = name;
@@ -150,6 +161,9 @@ class Cursor {
   [[nodiscard]] const std::string& source() const { return source_; }
 
  private:
+  void need_more_at_end() const {
+    if (!complete_ && pos_ >= text_.size()) throw NeedMoreText{};
+  }
   void advance() {
     if (text_[pos_] == '\n') {
       ++line_;
@@ -163,6 +177,7 @@ class Cursor {
 
   std::string_view text_;
   const std::string& source_;
+  bool complete_ = true;
   std::size_t pos_ = 0;
   std::size_t line_ = 1;
   std::size_t line_start_ = 0;
@@ -382,81 +397,188 @@ MotionHeader read_motion_header(Cursor& cursor) {
   return header;
 }
 
-// Parses every motion line straight into values (frames × channels, Φ order via `column_to_dof`).
-std::size_t read_motion(std::string_view text, std::size_t start, std::size_t first_line,
-                        std::size_t channels, const std::vector<std::uint32_t>& column_to_dof,
-                        double declared_frames, const std::string& source, std::vector<double>& values,
-                        std::size_t& last_row_line, std::size_t& first_extra_line) {
-  const char* const begin = text.data();
-  const char* p = begin + start;
-  const char* const end = begin + text.size();
-  // Reserve what the data can hold at most (two bytes per number), never what the header claims.
-  const std::size_t bytes = static_cast<std::size_t>(end - p);
-  const double provable = channels == 0 ? 0.0 : static_cast<double>(bytes / (2 * channels) + 1);
-  values.reserve(static_cast<std::size_t>(std::min(declared_frames, provable)) * channels);
-  bool identity = true;
-  for (std::size_t k = 0; k < column_to_dof.size(); ++k) identity &= column_to_dof[k] == k;
+// Where the reader's text comes from: all of it, already in memory, or a window onto a stream that
+// is refilled as the motion is parsed, so that a long clip never needs its whole text in memory.
+class BvhText {
+ public:
+  explicit BvhText(std::string_view whole) : whole_(whole) {}
+  BvhText(InputStream& stream, std::string head) : stream_(&stream), buffer_(std::move(head)) {}
 
-  std::size_t line = first_line;
-  std::size_t rows = 0;
-  first_extra_line = 0;
-  while (p < end) {
-    const char* line_start = p;
-    while (p < end && is_blank(*p)) ++p;
-    if (p < end && (*p == '\n' || *p == '\r')) {  // a blank line
-      p += (*p == '\r' && p + 1 < end && p[1] == '\n') ? 2 : 1;
-      ++line;
-      continue;
+  [[nodiscard]] std::string_view view() const {
+    return stream_ == nullptr ? whole_.substr(offset_) : std::string_view(buffer_);
+  }
+  [[nodiscard]] bool complete() const { return stream_ == nullptr || ended_; }
+  // Reads at least as much again as is held, so re-parsing a growing hierarchy stays linear.
+  void read_more() {
+    if (complete()) return;
+    if (!stream_->read_more(buffer_, std::max<std::size_t>(kChunk, buffer_.size()))) ended_ = true;
+  }
+  // Drops the first `bytes` of view(), which have been parsed.
+  void consume(std::size_t bytes) {
+    consumed_ += bytes;
+    if (stream_ == nullptr) {
+      offset_ += bytes;
+    } else {
+      buffer_.erase(0, bytes);
     }
-    if (p >= end) break;
-    const std::size_t base = values.size();
-    values.resize(base + channels);
-    double* row = values.data() + base;
+  }
+  // Bytes not yet consumed, when known.
+  [[nodiscard]] std::optional<std::uint64_t> remaining() const {
+    if (stream_ == nullptr) return whole_.size() - offset_;
+    if (!stream_->size() || *stream_->size() < consumed_) return std::nullopt;
+    return *stream_->size() - consumed_;
+  }
+
+ private:
+  static constexpr std::size_t kChunk = std::size_t{1} << 20;
+  std::string_view whole_;
+  std::size_t offset_ = 0;
+  InputStream* stream_ = nullptr;
+  std::string buffer_;
+  bool ended_ = false;
+  std::uint64_t consumed_ = 0;
+};
+
+// Parses motion lines straight into frames × channels values: Φ order (via column_to_dof), angles
+// in radians (via column_scale), as many whole lines at a time as have been read.
+class MotionParser {
+ public:
+  MotionParser(std::size_t first_line, std::vector<std::uint32_t> column_to_dof,
+               std::vector<double> column_scale, double declared_frames, const std::string& source)
+      : column_to_dof_(std::move(column_to_dof)),
+        column_scale_(std::move(column_scale)),
+        declared_frames_(declared_frames),
+        source_(source),
+        line_(first_line) {}
+
+  // Parses the whole lines of [p, end), or all of it when `final`, appending one row of values per
+  // motion line; returns where the unparsed rest begins.
+  const char* parse(const char* p, const char* end, bool final, std::vector<double>& values) {
+    if (column_to_dof_.empty()) return count_lines(p, end);
+    const char* const limit = final ? end : after_last_line_break(p, end);
+    while (p < limit) p = parse_line(p, limit, values);
+    return limit;
+  }
+
+  // The values parsed so far fill values[0, parsed_values()); the rest is room for more.
+  [[nodiscard]] std::size_t parsed_values() const { return used_; }
+  // Parsing goes on from values[0]: the rows so far have been taken.
+  void restart_values() { used_ = 0; }
+
+  [[nodiscard]] std::size_t rows() const { return rows_; }
+  [[nodiscard]] std::size_t last_row_line() const { return last_row_line_; }
+  [[nodiscard]] std::size_t first_extra_line() const { return first_extra_line_; }
+  // Without channels every motion line is empty, so only the lines left can prove a frame count.
+  [[nodiscard]] std::size_t lines_left() const { return newlines_ + (text_after_newline_ ? 1 : 0); }
+
+ private:
+  // A CR at the very end may be the first half of a CRLF, so its line is not whole yet.
+  static const char* after_last_line_break(const char* p, const char* end) {
+    for (const char* q = end; q > p; --q) {
+      if (q[-1] == '\n' || (q[-1] == '\r' && q != end)) return q;
+    }
+    return p;
+  }
+
+  const char* count_lines(const char* p, const char* end) {
+    for (const char* q = p; q < end; ++q) newlines_ += *q == '\n' ? 1 : 0;
+    if (p < end) text_after_newline_ = end[-1] != '\n';
+    return end;
+  }
+
+  [[noreturn]] void fail(const char* line_start, const char* at, std::string message) const {
+    throw InputError(at_position(source_, line_, static_cast<std::size_t>(at - line_start) + 1,
+                                 std::move(message)));
+  }
+
+  const char* parse_line(const char* p, const char* end, std::vector<double>& values) {
+    const std::size_t channels = column_to_dof_.size();
+    const char* const line_start = p;
+    while (p < end && is_blank(*p)) ++p;
+    if (p >= end || *p == '\n' || *p == '\r') {  // a blank line
+      if (p < end) {
+        p += (*p == '\r' && p + 1 < end && p[1] == '\n') ? 2 : 1;
+        ++line_;
+      }
+      return p;
+    }
+    // The array grows a block of rows at a time (up to what was reserved, when that is more), not
+    // a row at a time, and shrinks to the rows parsed when the motion ends.
+    if (used_ + channels > values.size()) {
+      std::size_t size = used_ + channels * kRowsPerBlock;
+      if (values.capacity() >= used_ + channels) size = std::min(size, values.capacity());
+      values.resize(size);
+    }
+    double* row = values.data() + used_;
+    used_ += channels;
     std::size_t k = 0;
     while (true) {
+      p += p < end && *p == ' ' ? 1 : 0;  // the usual one space, without a loop
       while (p < end && is_blank(*p)) ++p;
       if (p >= end || *p == '\n' || *p == '\r') break;
       const char* number_start = p;
       if (k == channels) {
-        throw InputError(at_position(source, line, static_cast<std::size_t>(p - line_start) + 1,
-                                     "more numbers on this motion line than the " +
-                                         std::to_string(channels) + " channels need"));
+        fail(line_start, p, "more numbers on this motion line than the " + std::to_string(channels) +
+                                " channels need");
       }
       double value = 0.0;
-      const char* q = p;
-      if (*q == '+' && q + 1 < end && q[1] != '-' && q[1] != '+') ++q;
-      const auto result = fast_float::from_chars(q, end, value);
-      p = result.ptr;
-      if (result.ec != std::errc() || (p < end && !is_space(*p))) {
-        const char* token_end = number_start;
-        while (token_end < end && !is_space(*token_end)) ++token_end;
-        throw InputError(at_position(source, line, static_cast<std::size_t>(number_start - line_start) + 1,
-                                     "expected a number, got \"" +
-                                         shown(std::string_view(number_start, static_cast<std::size_t>(token_end - number_start))) + "\""));
+      if (const char* after = parse_plain_decimal(p, end, value); after != nullptr) {
+        p = after;
+      } else {
+        p = parse_general_number(line_start, number_start, end, value);
       }
-      if (!std::isfinite(value)) {
-        throw InputError(at_position(source, line, static_cast<std::size_t>(number_start - line_start) + 1,
-                                     "\"" + shown(std::string_view(number_start, static_cast<std::size_t>(p - number_start))) + "\" is not a finite number"));
-      }
-      row[identity ? k : column_to_dof[k]] = value;
+      row[column_to_dof_[k]] = value * column_scale_[k];
       ++k;
     }
     if (k != channels) {
-      throw InputError(at_position(source, line, static_cast<std::size_t>(p - line_start) + 1,
-                                   "this motion line has " + std::to_string(k) + " numbers; the " +
-                                       std::to_string(channels) + " channels need " +
-                                       std::to_string(channels)));
+      fail(line_start, p, "this motion line has " + std::to_string(k) + " numbers; the " +
+                              std::to_string(channels) + " channels need " + std::to_string(channels));
     }
-    ++rows;
-    last_row_line = line;
-    if (first_extra_line == 0 && static_cast<double>(rows) > declared_frames) first_extra_line = line;
+    ++rows_;
+    last_row_line_ = line_;
+    if (first_extra_line_ == 0 && static_cast<double>(rows_) > declared_frames_) first_extra_line_ = line_;
     if (p < end) {
       p += (*p == '\r' && p + 1 < end && p[1] == '\n') ? 2 : 1;
-      ++line;
+      ++line_;
     }
+    return p;
   }
-  return rows;
-}
+
+  // Any number fast_float reads (exponents, many digits, a leading '+'), with the errors.
+  const char* parse_general_number(const char* line_start, const char* start, const char* end,
+                                   double& value) const {
+    const char* q = start;
+    if (*q == '+' && q + 1 < end && q[1] != '-' && q[1] != '+') ++q;
+    const auto result = fast_float::from_chars(q, end, value);
+    const char* p = result.ptr;
+    if (result.ec != std::errc() || (p < end && !is_space(*p))) {
+      const char* token_end = start;
+      while (token_end < end && !is_space(*token_end)) ++token_end;
+      fail(line_start, start,
+           "expected a number, got \"" +
+               shown(std::string_view(start, static_cast<std::size_t>(token_end - start))) + "\"");
+    }
+    if (!std::isfinite(value)) {
+      fail(line_start, start,
+           "\"" + shown(std::string_view(start, static_cast<std::size_t>(p - start))) +
+               "\" is not a finite number");
+    }
+    return p;
+  }
+
+  static constexpr std::size_t kRowsPerBlock = 1024;
+  std::vector<std::uint32_t> column_to_dof_;
+  std::vector<double> column_scale_;
+  std::size_t used_ = 0;  // values.size() up to here are parsed rows
+  double declared_frames_;
+  const std::string& source_;
+  std::size_t line_;
+  std::size_t rows_ = 0;
+  std::size_t last_row_line_ = 0;
+  std::size_t first_extra_line_ = 0;
+  std::size_t newlines_ = 0;
+  bool text_after_newline_ = false;
+};
 
 std::string unique_end_name(const std::string& parent, std::set<std::string>& taken) {
   std::string name = parent + "_end";
@@ -465,14 +587,48 @@ std::string unique_end_name(const std::string& parent, std::set<std::string>& ta
   return name;
 }
 
-}  // namespace
+// The hierarchy and the MOTION header, up to the first motion line.
+struct BvhHeader {
+  std::vector<RawJoint> joints;
+  MotionHeader motion;
+  std::size_t motion_start = 0;  // offset of the first motion line in the text
+  std::size_t motion_line = 0;   // its line number
+};
 
-BvhDocument read_bvh(std::string_view text, const std::string& source, const BvhReadOptions& options,
-                     const Warnings& warnings) {
-  Cursor cursor(text, source);
-  std::vector<RawJoint> raw = read_hierarchy(cursor);
-  const MotionHeader header = read_motion_header(cursor);
+BvhHeader read_header(std::string_view text, bool complete, const std::string& source) {
+  Cursor cursor(text, source, complete);
+  BvhHeader header;
+  header.joints = read_hierarchy(cursor);
+  header.motion = read_motion_header(cursor);
+  // The motion starts on the line after "Frame Time:"; nothing else may follow the time.
+  std::size_t pos = cursor.position();
+  std::size_t line = cursor.line();
+  while (pos < text.size() && text[pos] != '\n' && text[pos] != '\r') {
+    if (!is_blank(text[pos])) {
+      throw InputError(at_position(source, line, cursor.column() + (pos - cursor.position()),
+                                   "unexpected text after the frame time"));
+    }
+    ++pos;
+  }
+  // The line break must be whole: a CR may be the first half of a CRLF.
+  if (!complete && pos + 1 >= text.size()) throw NeedMoreText{};
+  if (pos < text.size()) {
+    pos += (text[pos] == '\r' && pos + 1 < text.size() && text[pos + 1] == '\n') ? 2 : 1;
+    ++line;
+  }
+  header.motion_start = pos;
+  header.motion_line = line;
+  return header;
+}
 
+// The joints of the hierarchy as a posec skeleton, and the Φ index of each motion column.
+struct BvhLayout {
+  std::vector<std::uint32_t> column_to_dof;
+  std::size_t channel_count = 0;
+};
+
+BvhLayout build_document(const std::vector<RawJoint>& raw, const std::string& source,
+                         const BvhReadOptions& options, BvhDocument& document) {
   // Joints, end sites and their names. Real joints keep their names; an End Site takes
   // <parent>_end, or _end2, _end3, … when that is taken.
   std::set<std::string> taken;
@@ -536,7 +692,6 @@ BvhDocument read_bvh(std::string_view text, const std::string& source, const Bvh
     specs.push_back(std::move(spec));
   }
 
-  BvhDocument document;
   const auto problems = build_skeleton(specs, AngleUnit::Degree, document.skeleton);
   if (!problems.empty()) {
     // Names are the only thing a BVH file can get wrong here (e.g. a joint named like an end site).
@@ -563,68 +718,106 @@ BvhDocument read_bvh(std::string_view text, const std::string& source, const Bvh
     }
   }
 
-  // Motion: skip the rest of the "Frame Time:" line, then rows.
-  std::size_t pos = cursor.position();
-  std::size_t line = cursor.line();
-  while (pos < text.size() && text[pos] != '\n' && text[pos] != '\r') {
-    if (!is_blank(text[pos])) {
-      throw InputError(at_position(source, line, cursor.column() + (pos - cursor.position()),
-                                   "unexpected text after the frame time"));
+  return {std::move(column_to_dof), channel_count};
+}
+
+BvhDocument read_bvh_text(BvhText& text, const std::string& source, const BvhReadOptions& options,
+                          const Warnings& warnings, BvhFrameSink* sink) {
+  BvhHeader header;
+  while (true) {
+    try {
+      header = read_header(text.view(), text.complete(), source);
+      break;
+    } catch (const NeedMoreText&) {
+      text.read_more();
     }
-    ++pos;
   }
-  if (pos < text.size()) {
-    pos += (text[pos] == '\r' && pos + 1 < text.size() && text[pos + 1] == '\n') ? 2 : 1;
-    ++line;
-  }
+  BvhDocument document;
+  const auto [column_to_dof, channel_count] = build_document(header.joints, source, options, document);
   Clip& clip = document.clip;
-  clip.fps = 1.0 / header.frame_time;
+  clip.fps = 1.0 / header.motion.frame_time;
   clip.dof_count = channel_count;
-  std::size_t last_row_line = header.frames_line;
-  std::size_t first_extra_line = 0;
-  std::size_t rows = 0;
-  if (channel_count == 0) {
-    // Without channels every motion line is empty, so only the number of lines left can prove the
-    // declared count.
-    const std::size_t lines_left =
-        static_cast<std::size_t>(std::count(text.begin() + static_cast<std::ptrdiff_t>(pos), text.end(), '\n')) +
-        (pos < text.size() && text.back() != '\n' ? 1 : 0);
-    rows = static_cast<std::size_t>(std::min(header.declared_frames, static_cast<double>(lines_left)));
-  } else {
-    rows = read_motion(text, pos, line, channel_count, column_to_dof, header.declared_frames, source,
-                       clip.values, last_row_line, first_extra_line);
+  if (sink != nullptr) sink->begin(document);
+
+  // Degrees become radians as they are read: one multiplication, as a separate pass would do.
+  const double to_radians = std::numbers::pi / 180.0;
+  std::vector<double> column_scale(column_to_dof.size(), 1.0);
+  for (std::size_t k = 0; k < column_to_dof.size(); ++k) {
+    if (document.skeleton.dofs[column_to_dof[k]].kind == DofKind::Angle) column_scale[k] = to_radians;
   }
-  clip.frames = channel_count == 0 ? 0 : rows;
-  if (static_cast<double>(rows) != header.declared_frames) {
-    const std::string message = "\"Frames: " + format_number(header.declared_frames) +
+  MotionParser parser(header.motion_line, column_to_dof, std::move(column_scale),
+                      header.motion.declared_frames, source);
+  text.consume(header.motion_start);
+  if (sink == nullptr && channel_count > 0) {
+    // Reserve what the data can hold at most (two bytes per number), never what the header claims.
+    if (const auto bytes = text.remaining()) {
+      const double provable = static_cast<double>(*bytes / (2 * channel_count) + 1);
+      clip.values.reserve(static_cast<std::size_t>(std::min(header.motion.declared_frames, provable)) *
+                          channel_count);
+      advise_huge_pages(clip.values.data(), clip.values.capacity() * sizeof(double));
+    }
+  }
+  while (true) {
+    const std::string_view view = text.view();
+    const char* rest = parser.parse(view.data(), view.data() + view.size(), text.complete(), clip.values);
+    if (sink != nullptr && parser.parsed_values() > 0) {
+      sink->frames({clip.values.data(), parser.parsed_values()}, parser.parsed_values() / channel_count);
+      parser.restart_values();
+    }
+    if (text.complete()) break;
+    text.consume(static_cast<std::size_t>(rest - view.data()));
+    text.read_more();
+  }
+
+  const std::size_t rows =
+      channel_count == 0
+          ? static_cast<std::size_t>(std::min(header.motion.declared_frames, static_cast<double>(parser.lines_left())))
+          : parser.rows();
+  if (static_cast<double>(rows) != header.motion.declared_frames) {
+    const std::string message = "\"Frames: " + format_number(header.motion.declared_frames) +
                                 "\" but the file has " + std::to_string(rows) + " motion line" +
                                 (rows == 1 ? "" : "s");
     if (!options.trust_frame_data) {
-      const std::size_t at = first_extra_line != 0 ? first_extra_line : header.frames_line;
+      const std::size_t at = parser.first_extra_line() != 0 ? parser.first_extra_line() : header.motion.frames_line;
       throw InputError(at_position(source, at, 1, message + " (--trust-frame-data takes the lines as they are)"));
     }
-    warnings(source + ":" + std::to_string(header.frames_line) + ": " + message + "; using the " +
+    warnings(source + ":" + std::to_string(header.motion.frames_line) + ": " + message + "; using the " +
              std::to_string(rows) + " lines present");
   }
+  // Frames that are not motion lines: the rest pose for a clip of none (posec needs a pose), and
+  // empty frames for a skeleton without channels.
+  std::vector<double> extra;
+  std::size_t extra_frames = 0;
   if (rows == 0 && channel_count != 0) {
-    // Zero frames is valid BVH when declared so; posec still needs a pose, so give the rest pose.
-    clip.append_frame(document.skeleton.rest_pose());
     warnings(source + ": no motion frames; using the rest pose");
+    extra = document.skeleton.rest_pose();
+    extra_frames = 1;
+  } else if (channel_count == 0) {
+    extra_frames = std::max<std::size_t>(rows, 1);
   }
-  // Degrees to radians, in place.
-  const double to_radians = std::numbers::pi / 180.0;
-  std::vector<std::uint32_t> rotation_dofs;
-  for (std::uint32_t d = 0; d < document.skeleton.dofs.size(); ++d) {
-    if (document.skeleton.dofs[d].kind == DofKind::Angle) rotation_dofs.push_back(d);
-  }
-  for (std::size_t f = 0; f < clip.frames && clip.dof_count > 0; ++f) {
-    double* row = clip.values.data() + f * clip.dof_count;
-    for (std::uint32_t d : rotation_dofs) row[d] *= to_radians;
-  }
-  if (channel_count == 0) {
-    for (std::size_t f = 0; f < std::max<std::size_t>(rows, 1); ++f) clip.append_frame({});
+  if (sink != nullptr) {
+    clip.values = {};
+    if (extra_frames > 0) sink->frames(extra, extra_frames);
+  } else {
+    clip.values.resize(parser.parsed_values());
+    clip.frames = parser.rows();
+    for (std::size_t f = 0; f < extra_frames; ++f) clip.append_frame(extra);
   }
   return document;
+}
+
+}  // namespace
+
+BvhDocument read_bvh(std::string_view text, const std::string& source, const BvhReadOptions& options,
+                     const Warnings& warnings) {
+  BvhText whole(text);
+  return read_bvh_text(whole, source, options, warnings, nullptr);
+}
+
+BvhDocument read_bvh(InputStream& input, std::string head, const BvhReadOptions& options,
+                     const Warnings& warnings, BvhFrameSink* sink) {
+  BvhText streamed(input, std::move(head));
+  return read_bvh_text(streamed, input.display_name(), options, warnings, sink);
 }
 
 }  // namespace posec

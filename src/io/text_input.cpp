@@ -1,8 +1,7 @@
-// Whole-file input from a path or standard input.
+// Input from a path or standard input, whole or in pieces.
 #include <sys/stat.h>
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 
 #include "posec/error.hpp"
@@ -10,32 +9,52 @@
 
 namespace posec {
 
-TextInput read_input(const std::string& path) {
-  TextInput input;
-  input.path = path;
-  const bool from_stdin = path == "-";
-  input.display_name = from_stdin ? "<stdin>" : path;
-  std::FILE* file = from_stdin ? stdin : std::fopen(path.c_str(), "rb");
-  if (file == nullptr) {
-    throw InputError(in_file(path, std::string("cannot open: ") + std::strerror(errno)));
+InputStream::InputStream(std::string path) : path_(std::move(path)) {
+  const bool from_stdin = path_ == "-";
+  display_name_ = from_stdin ? "<stdin>" : path_;
+  file_ = from_stdin ? stdin : std::fopen(path_.c_str(), "rb");
+  if (file_ == nullptr) {
+    throw InputError(in_file(path_, std::string("cannot open: ") + std::strerror(errno)));
   }
-  // A regular file is read in one piece into a buffer of its size, so a large clip costs its size
-  // once, not the doubling of a growing string.
+  owned_ = !from_stdin;
   struct stat info {};
-  if (!from_stdin && ::fstat(fileno(file), &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0) {
-    input.text.resize(static_cast<std::size_t>(info.st_size));
-    const std::size_t got = std::fread(input.text.data(), 1, input.text.size(), file);
-    input.text.resize(got);
+  if (owned_ && ::fstat(fileno(file_), &info) == 0 && S_ISREG(info.st_mode)) {
+    size_ = static_cast<std::uint64_t>(info.st_size);
   }
-  char chunk[1 << 16];
-  std::size_t n = 0;
-  while ((n = std::fread(chunk, 1, sizeof chunk, file)) > 0) input.text.append(chunk, n);
-  const bool failed = std::ferror(file) != 0;
-  const int error = errno;
-  if (!from_stdin) std::fclose(file);
-  if (failed) {
-    throw InputError(in_file(input.display_name, std::string("cannot read: ") + std::strerror(error)));
+}
+
+InputStream::~InputStream() {
+  if (owned_) std::fclose(file_);
+}
+
+bool InputStream::read_more(std::string& buffer, std::size_t max) {
+  if (ended_ || max == 0) return !ended_;
+  const std::size_t before = buffer.size();
+  buffer.resize(before + max);
+  const std::size_t got = std::fread(buffer.data() + before, 1, max, file_);
+  buffer.resize(before + got);
+  if (got == 0) {
+    if (std::ferror(file_) != 0) {
+      throw InputError(in_file(display_name_, std::string("cannot read: ") + std::strerror(errno)));
+    }
+    ended_ = true;
+    return false;
   }
+  return true;
+}
+
+void InputStream::read_rest(std::string& buffer) {
+  // A regular file is read in one piece of its size, so a large file costs its size once, not the
+  // doubling of a growing string.
+  if (size_ && *size_ > buffer.size()) buffer.reserve(static_cast<std::size_t>(*size_) + 1);
+  while (read_more(buffer, std::max<std::size_t>(1 << 16, buffer.capacity() - buffer.size()))) {
+  }
+}
+
+TextInput read_input(const std::string& path) {
+  InputStream stream(path);
+  TextInput input{stream.path(), stream.display_name(), {}};
+  stream.read_rest(input.text);
   return input;
 }
 
