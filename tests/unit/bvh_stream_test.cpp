@@ -1,0 +1,162 @@
+// The BVH reader fed a piece at a time from a file must read exactly what it reads from the whole
+// text: the same values to the bit and the same errors at the same places, wherever the pieces
+// break the text (inside a number, between the CR and LF of a line break, inside the header).
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "posec/bvh.hpp"
+#include "posec/input.hpp"
+
+namespace posec {
+namespace {
+
+// A two-joint BVH whose motion lines end in LF, CRLF or a lone CR, with blank lines between, and
+// runs past several of the reader's one-megabyte pieces.
+std::string long_bvh_text(std::size_t frames) {
+  std::string text =
+      "HIERARCHY\r\nROOT Hips\r\n{\r\n  OFFSET 1 2 3\r\n"
+      "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\r\n"
+      "  JOINT Spine\r\n  {\r\n    OFFSET 0 10 0\r\n    CHANNELS 3 Zrotation Xrotation Yrotation\r\n"
+      "    End Site\r\n    {\r\n      OFFSET 0 5 0\r\n    }\r\n  }\r\n}\r\nMOTION\r\nFrames: " +
+      std::to_string(frames) + "\r\nFrame Time: 0.0333333\r\n";
+  std::mt19937 random(7);
+  const char* endings[] = {"\n", "\r\n", "\r", "\r\n\r\n", " \n"};
+  for (std::size_t f = 0; f < frames; ++f) {
+    for (int k = 0; k < 9; ++k) {
+      if (k > 0) text += random() % 7 == 0 ? "\t" : " ";
+      const int shape = static_cast<int>(random() % 8);
+      const double value = (static_cast<double>(random()) / 4294967296.0 - 0.5) * 720.0;
+      char buffer[64];
+      if (shape == 0) {
+        std::snprintf(buffer, sizeof buffer, "%.6e", value);  // fast_float's path
+      } else if (shape == 1) {
+        std::snprintf(buffer, sizeof buffer, "%.17g", value);
+      } else {
+        std::snprintf(buffer, sizeof buffer, "%.*f", shape - 2, value);
+      }
+      text += buffer;
+    }
+    text += endings[random() % 5];
+  }
+  return text;
+}
+
+class BvhStream : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = std::filesystem::temp_directory_path() /
+            ("posec_bvh_stream_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".bvh");
+  }
+  void TearDown() override { std::filesystem::remove(path_); }
+
+  void write(const std::string& text) const {
+    std::ofstream(path_, std::ios::binary) << text;
+  }
+  // Reads the file with `head` bytes read up front, so the pieces break the text at head + k MiB.
+  BvhDocument read_streamed(std::size_t head_bytes, BvhReadOptions options = {}) const {
+    InputStream input(path_.string());
+    std::string head;
+    (void)input.read_more(head, head_bytes);
+    return read_bvh(input, std::move(head), options, {});
+  }
+
+  std::filesystem::path path_;
+};
+
+void expect_same_clip(const Clip& a, const Clip& b) {
+  ASSERT_EQ(a.frames, b.frames);
+  ASSERT_EQ(a.values.size(), b.values.size());
+  for (std::size_t i = 0; i < a.values.size(); ++i) {
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(a.values[i]), std::bit_cast<std::uint64_t>(b.values[i])) << "value " << i;
+  }
+}
+
+TEST_F(BvhStream, ReadsWhatTheWholeTextReadsWhereverThePiecesBreak) {
+  const std::string text = long_bvh_text(30000);
+  ASSERT_GT(text.size(), 2u << 20);
+  write(text);
+  const BvhDocument whole = read_bvh(text, path_.string(), {}, {});
+  // The heads put piece boundaries everywhere within a line over the test's runs, and on the header.
+  for (const std::size_t head : {std::size_t{1}, std::size_t{17}, std::size_t{100}, std::size_t{65536},
+                                 std::size_t{65537}, std::size_t{1000003}}) {
+    SCOPED_TRACE(head);
+    const BvhDocument streamed = read_streamed(head);
+    EXPECT_EQ(streamed.skeleton.joint_count(), whole.skeleton.joint_count());
+    EXPECT_EQ(streamed.clip.fps, whole.clip.fps);
+    expect_same_clip(streamed.clip, whole.clip);
+  }
+}
+
+TEST_F(BvhStream, SplitsNoCrlfInTwo) {
+  // A CRLF whose CR is the last byte of a piece must count as one line break, or every line number
+  // after it would be one too high.
+  std::string text = long_bvh_text(4000);
+  text += "1 2 3 4 5 6 7 8 x\r\n";
+  write(text);
+  Diagnostic expected;
+  try {
+    (void)read_bvh(text, path_.string(), {}, {});
+  } catch (const InputError& e) {
+    expected = e.diagnostics().front();
+  }
+  ASSERT_GT(expected.line, 4000u);
+  std::size_t crlfs_tried = 0;
+  for (std::size_t cr = text.find("\r\n", text.find("Frame Time")); cr != std::string::npos && crlfs_tried < 40;
+       cr = text.find("\r\n", cr + 2)) {
+    if (cr % 97 != 0 && crlfs_tried > 3) continue;  // a sample of the CRLFs, the first ones always
+    ++crlfs_tried;
+    SCOPED_TRACE(cr);
+    try {
+      (void)read_streamed(cr + 1);  // the piece ends just after the CR
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.diagnostics().front().to_string(), expected.to_string());
+    }
+  }
+  EXPECT_GT(crlfs_tried, 10u);
+}
+
+TEST_F(BvhStream, GivesTheSinkEveryFrameAndHoldsNone) {
+  const std::string text = long_bvh_text(30000);
+  write(text);
+  const BvhDocument whole = read_bvh(text, path_.string(), {}, {});
+  struct Collect final : BvhFrameSink {
+    std::size_t dofs = 0;
+    Clip clip;
+    void begin(const BvhDocument& document) override { dofs = document.clip.dof_count; }
+    void frames(std::span<const double> values, std::size_t count) override {
+      ASSERT_EQ(values.size(), count * dofs);
+      clip.values.insert(clip.values.end(), values.begin(), values.end());
+      clip.frames += count;
+    }
+  } sink;
+  InputStream input(path_.string());
+  const BvhDocument streamed = read_bvh(input, {}, {}, {}, &sink);
+  EXPECT_EQ(streamed.clip.frames, 0u);
+  EXPECT_TRUE(streamed.clip.values.empty());
+  expect_same_clip(sink.clip, whole.clip);
+}
+
+TEST_F(BvhStream, FindsAFrameCountThatLiesAfterTheLastPiece) {
+  std::string text = long_bvh_text(20000);
+  text.replace(text.find("Frames: 20000"), 13, "Frames: 19999");
+  write(text);
+  try {
+    (void)read_streamed(65536);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.diagnostics().front().message.find("\"Frames: 19999\" but the file has 20000 motion lines"),
+              std::string::npos)
+        << e.diagnostics().front().message;
+  }
+}
+
+}  // namespace
+}  // namespace posec
