@@ -34,6 +34,7 @@ struct BvhDocument {
   Skeleton skeleton;
   Clip clip;                 // the MOTION block, internal units (radians)
   std::string euler_order;   // the rotation order most joints use, e.g. "zxy" (empty: none)
+  double declared_frames = 0;  // the "Frames:" line's count
 };
 
 // Reads a whole BVH file. Throws InputError (FILE:LINE:COL) for broken files.

@@ -9,6 +9,7 @@
 #include "posec/bvh.hpp"
 #include "posec/error.hpp"
 #include "posec/gltf.hpp"
+#include "posec/input.hpp"
 #include "posec/limits.hpp"
 #include "posec/pose_reader.hpp"
 #include "posec/world_csv.hpp"
@@ -58,6 +59,17 @@ struct WriteOptions {
 
 // Writes the scene's clip in the chosen format. Throws InputError; writes nothing on error.
 void write_scene(const Scene& scene, const WriteOptions& options);
+
+// The same, for a skeleton input already opened, whose first bytes `head` have been read from it
+// (to tell its format, say).
+[[nodiscard]] Scene load_scene(InputStream& skeleton, std::string head,
+                               const std::vector<std::string>& pose_paths, const ReadOptions& options);
+
+// BVH → world CSV without holding the clip: the motion goes through FK to the output as it is read,
+// so memory stays the same for any clip length, and the bytes are those write_scene writes. `input`
+// is a BVH whose first bytes `head` have been read from it. Throws InputError, writing nothing.
+void stream_bvh_to_world_csv(InputStream& input, std::string head, const ReadOptions& read,
+                             const WriteOptions& write);
 
 struct CompileOptions {
   std::string skeleton_path;

@@ -16,6 +16,7 @@ enum class CsvLayout { Matrices, Positions };
 struct WorldCsvOptions {
   CsvLayout layout = CsvLayout::Matrices;
   int precision = 0;  // significant digits; 0: shortest round-trip
+  unsigned threads = 1;  // frames are turned into text on this many threads (0: one per core)
 };
 
 // Streams frames of world matrices as CSV to an output; frames arrive in chunks, in order.
@@ -27,11 +28,15 @@ class WorldCsvWriter {
                     std::span<const Affine> world);
 
  private:
+  void format_frames(std::size_t first_frame, std::size_t frame_count, std::span<const Affine> world,
+                     std::string& text) const;
+
   OutputFile& out_;
   const Skeleton& skeleton_;
   double fps_;
   WorldCsvOptions options_;
   std::vector<std::string> quoted_names_;
+  std::vector<std::string> texts_;  // one per thread, kept between calls for their capacity
 };
 
 }  // namespace posec

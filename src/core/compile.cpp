@@ -2,6 +2,7 @@
 #include "posec/compile.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include "posec/fk.hpp"
@@ -40,7 +41,9 @@ std::string lower_extension(const std::string& path) {
 
 void write_world_csv(const Skeleton& skeleton, const Clip& clip, OutputFile& out,
                      const WriteOptions& options) {
-  WorldCsvWriter writer(out, skeleton, clip.fps, options.csv);
+  WorldCsvOptions csv = options.csv;
+  csv.threads = options.threads;
+  WorldCsvWriter writer(out, skeleton, clip.fps, csv);
   const std::size_t frames = clip.frame_count();
   std::vector<Affine> world(std::min(frames, kChunkFrames) * skeleton.joint_count());
   for (std::size_t first = 0; first < frames; first += kChunkFrames) {
@@ -51,6 +54,69 @@ void write_world_csv(const Skeleton& skeleton, const Clip& clip, OutputFile& out
     if (options.progress) options.progress(first + count, frames);
   }
 }
+
+// BVH → world CSV a piece at a time: frames go from the reader through FK to the writer as they are
+// parsed, so memory does not grow with the clip. Every step is the one the whole-clip path takes, in
+// the same order, so the bytes are the same.
+class StreamedWorldCsv final : public BvhFrameSink {
+ public:
+  StreamedWorldCsv(const WriteOptions& options, std::optional<double> fps) : options_(options), fps_(fps) {}
+
+  void begin(const BvhDocument& document) override {
+    skeleton_ = document.skeleton;
+    source_unit_ = skeleton_.length_unit;
+    if (options_.length_unit) convert_lengths(skeleton_, {}, *options_.length_unit);
+    chunk_.dof_count = document.clip.dof_count;
+    chunk_.fps = fps_.value_or(document.clip.fps);
+    declared_frames_ = static_cast<std::size_t>(std::min(document.declared_frames, 1e15));
+    out_.emplace(options_.output_path);
+    WorldCsvOptions csv = options_.csv;
+    csv.threads = options_.threads;
+    writer_.emplace(*out_, skeleton_, chunk_.fps, csv);
+  }
+
+  void frames(std::span<const double> values, std::size_t count) override {
+    const std::size_t dofs = chunk_.dof_count;
+    for (std::size_t f = 0; f < count; ++f) {
+      if (dofs == 0) {
+        ++chunk_.frames;
+      } else {
+        (void)chunk_.append_frame(values.subspan(f * dofs, dofs));
+      }
+      if (chunk_.frames == kChunkFrames) flush();
+    }
+  }
+
+  void finish() {
+    flush();
+    out_->commit();
+  }
+
+ private:
+  void flush() {
+    if (chunk_.frames == 0) return;
+    if (options_.length_unit) convert_clip_lengths(skeleton_, chunk_, source_unit_, *options_.length_unit);
+    const std::size_t count = chunk_.frames;
+    world_.resize(count * skeleton_.joint_count());
+    evaluate_clip(skeleton_, chunk_, 0, count, world_, options_.threads);
+    writer_->write_frames(written_, count, world_);
+    written_ += count;
+    if (options_.progress) options_.progress(written_, std::max(written_, declared_frames_));
+    chunk_.frames = 0;
+    chunk_.values.clear();
+  }
+
+  const WriteOptions& options_;
+  std::optional<double> fps_;
+  Skeleton skeleton_;
+  LengthUnit source_unit_ = LengthUnit::Metre;
+  Clip chunk_;
+  std::vector<Affine> world_;
+  std::size_t written_ = 0;
+  std::size_t declared_frames_ = 0;
+  std::optional<OutputFile> out_;
+  std::optional<WorldCsvWriter> writer_;
+};
 
 void refuse_overwrite(const std::vector<std::string>& inputs, const std::string& output) {
   for (const std::string& input : inputs) {
@@ -95,15 +161,22 @@ OutputFormat resolve_output_format(const std::string& path, const std::string& e
 
 Scene load_scene(const std::string& skeleton_path, const std::vector<std::string>& pose_paths,
                  const ReadOptions& options) {
+  InputStream input(skeleton_path);
+  std::string head;
+  (void)input.read_more(head, kSniffBytes);
+  return load_scene(input, std::move(head), pose_paths, options);
+}
+
+Scene load_scene(InputStream& stream, std::string head, const std::vector<std::string>& pose_paths,
+                 const ReadOptions& options) {
+  const std::string& skeleton_path = stream.path();
   std::size_t stdin_uses = skeleton_path == "-" ? 1 : 0;
   for (const std::string& pose : pose_paths) stdin_uses += pose == "-" ? 1 : 0;
   if (stdin_uses > 1) throw InputError(in_file("<stdin>", "standard input can be read only once"));
 
   Scene scene;
   // A BVH is parsed as it is read, so its text is never held whole; other formats are read whole.
-  InputStream stream(skeleton_path);
-  TextInput input{stream.path(), stream.display_name(), {}};
-  (void)stream.read_more(input.text, kSniffBytes);
+  TextInput input{stream.path(), stream.display_name(), std::move(head)};
   scene.files_read.push_back(skeleton_path);
   const InputFormat format = detect_input_format(skeleton_path, input.text);
   if (format != InputFormat::Bvh) stream.read_rest(input.text);
@@ -151,6 +224,14 @@ Scene load_scene(const std::string& skeleton_path, const std::vector<std::string
     apply_limits(scene.skeleton, scene.clips[c], options.limits, scene.clip_sources[c], options.warnings);
   }
   return scene;
+}
+
+void stream_bvh_to_world_csv(InputStream& input, std::string head, const ReadOptions& read,
+                             const WriteOptions& write) {
+  // A BVH skeleton has no DoF limits, so the limit policy has nothing to do here.
+  StreamedWorldCsv sink(write, read.pose.fps_override);
+  (void)read_bvh(input, std::move(head), read.bvh, read.warnings, &sink);
+  sink.finish();
 }
 
 void write_scene(const Scene& original, const WriteOptions& options) {
@@ -247,11 +328,22 @@ void compile(const CompileOptions& options) {
   if (!options.depfile.empty() && options.write.output_path == "-") {
     throw InputError(in_file(options.depfile, "a depfile names its output; -o - has none"));
   }
-  const Scene scene = load_scene(options.skeleton_path, options.pose_paths, options.read);
-  write_scene(scene, options.write);
+  std::vector<std::string> files_read;
+  InputStream input(options.skeleton_path);
+  std::string head;
+  (void)input.read_more(head, kSniffBytes);
+  if (options.pose_paths.empty() && detect_input_format(options.skeleton_path, head) == InputFormat::Bvh &&
+      resolve_output_format(options.write.output_path, options.write.output_format) == OutputFormat::WorldCsv) {
+    stream_bvh_to_world_csv(input, std::move(head), options.read, options.write);
+    files_read.push_back(options.skeleton_path);
+  } else {
+    const Scene scene = load_scene(input, std::move(head), options.pose_paths, options.read);
+    write_scene(scene, options.write);
+    files_read = scene.files_read;
+  }
   if (!options.depfile.empty()) {
     OutputFile depfile(options.depfile);
-    depfile.write(depfile_text(output_files(options.write), scene.files_read));
+    depfile.write(depfile_text(output_files(options.write), files_read));
     depfile.commit();
   }
 }

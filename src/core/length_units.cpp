@@ -3,7 +3,19 @@
 
 namespace posec {
 
+void convert_clip_lengths(const Skeleton& skeleton, Clip& clip, LengthUnit from, LengthUnit to) {
+  const double k = metres_per(from) / metres_per(to);
+  if (k == 1.0) return;
+  for (std::size_t f = 0; f < clip.frame_count(); ++f) {
+    std::span<double> phi = clip.frame(f);
+    for (std::size_t d = 0; d < skeleton.dofs.size(); ++d) {
+      if (skeleton.dofs[d].kind == DofKind::Length) phi[d] *= k;
+    }
+  }
+}
+
 void convert_lengths(Skeleton& skeleton, std::span<Clip> clips, LengthUnit to) {
+  for (Clip& clip : clips) convert_clip_lengths(skeleton, clip, skeleton.length_unit, to);
   const double k = metres_per(skeleton.length_unit) / metres_per(to);
   skeleton.length_unit = to;
   if (k == 1.0) return;
@@ -42,14 +54,6 @@ void convert_lengths(Skeleton& skeleton, std::span<Clip> clips, LengthUnit to) {
       if (auto it = spec.limits.find(dof.name); it != spec.limits.end()) {
         it->second.min *= k;
         it->second.max *= k;
-      }
-    }
-  }
-  for (Clip& clip : clips) {
-    for (std::size_t f = 0; f < clip.frame_count(); ++f) {
-      std::span<double> phi = clip.frame(f);
-      for (std::size_t d = 0; d < skeleton.dofs.size(); ++d) {
-        if (skeleton.dofs[d].kind == DofKind::Length) phi[d] *= k;
       }
     }
   }

@@ -734,6 +734,7 @@ BvhDocument read_bvh_text(BvhText& text, const std::string& source, const BvhRea
   }
   BvhDocument document;
   const auto [column_to_dof, channel_count] = build_document(header.joints, source, options, document);
+  document.declared_frames = header.motion.declared_frames;
   Clip& clip = document.clip;
   clip.fps = 1.0 / header.motion.frame_time;
   clip.dof_count = channel_count;

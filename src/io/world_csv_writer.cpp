@@ -1,6 +1,10 @@
 // World-matrix CSV: the header, RFC 4180 quoting of joint names, numbers via append_number.
 #include "posec/world_csv.hpp"
 
+#include <algorithm>
+#include <thread>
+#include <vector>
+
 #include "io/csv_text.hpp"
 #include "posec/number_format.hpp"
 
@@ -18,13 +22,39 @@ WorldCsvWriter::WorldCsvWriter(OutputFile& out, const Skeleton& skeleton, double
 
 void WorldCsvWriter::write_frames(std::size_t first_frame, std::size_t frame_count,
                                   std::span<const Affine> world) {
+  // Number formatting is most of the cost of a CSV, so frames are formatted on several threads,
+  // each into its own text, and written in order: the bytes do not depend on the thread count.
+  const std::size_t joints = skeleton_.joints.size();
+  const unsigned threads = options_.threads == 0 ? std::max(1u, std::thread::hardware_concurrency())
+                                                 : options_.threads;
+  const std::size_t rows = frame_count * std::max<std::size_t>(joints, 1);
+  const std::size_t workers = std::min<std::size_t>({threads, frame_count, std::max<std::size_t>(1, rows / 2048)});
+  if (texts_.size() < workers) texts_.resize(workers);
+  const std::size_t per = workers == 0 ? 0 : (frame_count + workers - 1) / workers;
+  auto run = [&](std::size_t w) {
+    const std::size_t begin = std::min(frame_count, w * per);
+    const std::size_t end = std::min(frame_count, begin + per);
+    texts_[w].clear();
+    format_frames(first_frame + begin, end - begin, world.subspan(begin * joints, (end - begin) * joints), texts_[w]);
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(run, w);
+    if (workers > 0) run(0);
+  }
+  for (std::size_t w = 0; w < workers; ++w) out_.write(texts_[w]);
+}
+
+void WorldCsvWriter::format_frames(std::size_t first_frame, std::size_t frame_count,
+                                   std::span<const Affine> world, std::string& text) const {
   const std::size_t joints = skeleton_.joints.size();
   const int precision = options_.precision;
-  std::string text;
-  text.reserve(joints * (options_.layout == CsvLayout::Matrices ? 220 : 80));
+  text.reserve(frame_count * joints * (options_.layout == CsvLayout::Matrices ? 220 : 80));
+  std::string prefix;
   for (std::size_t f = 0; f < frame_count; ++f) {
     const std::size_t frame = first_frame + f;
-    std::string prefix = std::to_string(frame) + ",";
+    prefix = std::to_string(frame);
+    prefix += ',';
     append_number(prefix, static_cast<double>(frame) / fps_, precision);
     prefix += ',';
     for (std::size_t j = 0; j < joints; ++j) {
@@ -45,8 +75,6 @@ void WorldCsvWriter::write_frames(std::size_t first_frame, std::size_t frame_cou
         text += '\n';
       }
     }
-    out_.write(text);
-    text.clear();
   }
 }
 
