@@ -262,6 +262,89 @@ Split split_matrix(const Affine& m, const Split* previous) {
   return split;
 }
 
+bool trs_by_construction(const Skeleton& skeleton, const Joint& joint) {
+  int stage = 0;  // 0 translations, 1 rotations, 2 axis scales
+  for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
+    const Channel& ch = skeleton.channels[joint.first_channel + c];
+    int needed = 0;
+    switch (ch.op) {
+      case ChannelOp::Translate: needed = 0; break;
+      case ChannelOp::Rotate:
+      case ChannelOp::Quaternion: needed = 1; break;
+      case ChannelOp::Scale:
+      case ChannelOp::Volume:
+        if (ch.axis.index < 0) return false;
+        needed = 2;
+        break;
+      case ChannelOp::Shear: return false;
+    }
+    if (needed < stage) return false;
+    stage = needed;
+  }
+  return true;
+}
+
+namespace {
+
+// a ⊗ b: the rotation a·b.
+Quat multiply(const Quat& a, const Quat& b) {
+  return {a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
+          a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
+          a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
+          a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2]};
+}
+
+}  // namespace
+
+Trs local_trs(const Skeleton& skeleton, std::size_t joint_index, std::span<const double> phi) {
+  const Joint& joint = skeleton.joints[joint_index];
+  Trs trs;
+  trs.translation = {joint.offset.x, joint.offset.y, joint.offset.z};
+  bool rotated = false;
+  for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
+    const Channel& ch = skeleton.channels[joint.first_channel + c];
+    const double value = ch.dof >= 0 ? ch.coefficient * phi[static_cast<std::size_t>(ch.dof)] : ch.constant;
+    switch (ch.op) {
+      case ChannelOp::Translate:
+        for (int i = 0; i < 3; ++i) trs.translation[static_cast<std::size_t>(i)] += ch.axis.direction[i] * value;
+        break;
+      case ChannelOp::Rotate: {
+        const double s = std::sin(0.5 * value);
+        const Quat q = {ch.axis.direction.x * s, ch.axis.direction.y * s, ch.axis.direction.z * s, std::cos(0.5 * value)};
+        trs.rotation = rotated ? multiply(trs.rotation, q) : q;
+        rotated = true;
+        break;
+      }
+      case ChannelOp::Quaternion: {
+        Quat q = ch.constant_quat;
+        if (ch.dof >= 0) {
+          const auto d = static_cast<std::size_t>(ch.dof);
+          q = {phi[d], phi[d + 1], phi[d + 2], phi[d + 3]};
+        }
+        const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        if (!(norm > 0.0)) break;  // as local_matrix: a zero quaternion leaves the matrix alone
+        trs.rotation = rotated ? multiply(trs.rotation, q) : q;
+        rotated = true;
+        break;
+      }
+      case ChannelOp::Scale:
+        trs.scale[static_cast<std::size_t>(ch.axis.index)] *= value;
+        break;
+      case ChannelOp::Volume: {
+        const double across = 1.0 / std::sqrt(value);
+        for (std::size_t i = 0; i < 3; ++i) trs.scale[i] *= static_cast<int>(i) == ch.axis.index ? value : across;
+        break;
+      }
+      case ChannelOp::Shear:
+        break;  // not T·R·S: trs_by_construction keeps such joints away
+    }
+  }
+  const double norm = std::sqrt(trs.rotation[0] * trs.rotation[0] + trs.rotation[1] * trs.rotation[1] +
+                                trs.rotation[2] * trs.rotation[2] + trs.rotation[3] * trs.rotation[3]);
+  for (double& x : trs.rotation) x /= norm;
+  return trs;
+}
+
 Quat continuous(const Quat& q, const Quat& previous) {
   const double d = q[0] * previous[0] + q[1] * previous[1] + q[2] * previous[2] + q[3] * previous[3];
   return d < 0.0 ? Quat{-q[0], -q[1], -q[2], -q[3]} : q;

@@ -5,7 +5,10 @@
 #include <array>
 #include <optional>
 
+#include <span>
+
 #include "posec/fk.hpp"
+#include "posec/skeleton.hpp"
 
 namespace posec {
 
@@ -49,6 +52,17 @@ struct Split {
 
 // q or −q, whichever is closer to `previous` (so that interpolation never takes the long way).
 [[nodiscard]] Quat continuous(const Quat& q, const Quat& previous);
+
+// Whether a joint's local matrix is T·R·S whatever its DoFs: its channels are translations, then
+// rotations (about any axis, or quaternions), then scales along its own X, Y or Z (BVH joints,
+// hinges, balls, free joints, scale joints).
+[[nodiscard]] bool trs_by_construction(const Skeleton& skeleton, const Joint& joint);
+
+// For such a joint, its local transform for pose phi as T·R·S straight from the channels, without
+// forming and decomposing the matrix: the translation is the offset plus the translations, the
+// rotation the product of the channels' unit quaternions (normalised), the scale the product of the
+// scales. trs_matrix of it equals local_matrix to rounding.
+[[nodiscard]] Trs local_trs(const Skeleton& skeleton, std::size_t joint, std::span<const double> phi);
 
 // The affine matrix of a TRS.
 [[nodiscard]] Affine trs_matrix(const Trs& trs);

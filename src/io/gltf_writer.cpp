@@ -45,6 +45,17 @@ struct SceneTransform {
     c.m[10] = 0;
     return c * m;
   }
+  // The same for a local transform already split into T·R·S.
+  [[nodiscard]] Trs apply(Trs trs, bool root) const {
+    for (double& t : trs.translation) t *= length;
+    if (!root || !z_up) return trs;
+    // The −90° turn about X as a quaternion, applied on the left.
+    const double h = std::sqrt(0.5);
+    const Quat& q = trs.rotation;
+    trs.translation = {trs.translation[0], trs.translation[2], -trs.translation[1]};
+    trs.rotation = {h * q[0] - h * q[3], h * q[1] + h * q[2], h * q[2] - h * q[1], h * q[3] + h * q[0]};
+    return trs;
+  }
 };
 
 // Binary data: pieces appended in order, each padded to 4 bytes; bufferViews point into it.
@@ -90,28 +101,6 @@ int add_accessor(ordered_json& accessors, int view, int component, std::size_t c
 
 // Whether a joint's local matrix is T·R·S by its channels alone: translations, then rotations, then
 // scales along coordinate axes. Other joints are checked frame by frame.
-bool trs_by_construction(const Skeleton& skeleton, const Joint& joint) {
-  int stage = 0;  // 0 translations, 1 rotations, 2 axis scales
-  for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
-    const Channel& ch = skeleton.channels[joint.first_channel + c];
-    int needed = 0;
-    switch (ch.op) {
-      case ChannelOp::Translate: needed = 0; break;
-      case ChannelOp::Rotate:
-      case ChannelOp::Quaternion: needed = 1; break;
-      case ChannelOp::Scale:
-      case ChannelOp::Volume:
-        if (ch.axis.index < 0) return false;
-        needed = 2;
-        break;
-      case ChannelOp::Shear: return false;
-    }
-    if (needed < stage) return false;
-    stage = needed;
-  }
-  return true;
-}
-
 // One animated property of a node; `varying` once it has left the rest value (or always, with
 // --keep-constant), and only then are its values stored.
 struct Track {
@@ -286,6 +275,14 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
   auto local = [&](std::size_t j, std::span<const double> phi) {
     return space.apply(local_matrix(skeleton, j, phi), skeleton.joints[j].parent < 0);
   };
+  // A joint that is T·R·S by construction gets its TRS from its channels, without the matrix and its
+  // decomposition: most of the cost of a long clip.
+  std::vector<bool> direct(n);
+  for (std::size_t j = 0; j < n; ++j) direct[j] = trs_by_construction(skeleton, skeleton.joints[j]);
+  auto local_node_trs = [&](std::size_t j, std::span<const double> phi) {
+    return direct[j] ? space.apply(local_trs(skeleton, j, phi), skeleton.joints[j].parent < 0)
+                     : *decompose_trs(local(j, phi), 1.0);
+  };
 
   // The bind pose: the rest pose, or a frame of the first clip.
   std::vector<double> bind_phi = skeleton.rest_pose();
@@ -301,7 +298,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
   // Which joints need a helper node: those whose local matrix is not T·R·S at some frame.
   std::vector<bool> split(n, false);
   for (std::size_t j = 0; j < n; ++j) {
-    if (trs_by_construction(skeleton, skeleton.joints[j])) continue;
+    if (direct[j]) continue;
     auto check = [&](std::span<const double> phi, const std::string& where) {
       const Affine m = local(j, phi);
       const double residual = trs_residual(m);
@@ -359,13 +356,12 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
   std::vector<Trs> rest(node_count);
   std::vector<Split> rest_split(n);
   for (std::size_t j = 0; j < n; ++j) {
-    const Affine m = local(j, bind_phi);
     if (split[j]) {
-      rest_split[j] = split_matrix(m, nullptr);
+      rest_split[j] = split_matrix(local(j, bind_phi), nullptr);
       rest[static_cast<std::size_t>(outer_node[j])] = rest_split[j].outer;
       rest[static_cast<std::size_t>(joint_node[j])].rotation = rest_split[j].inner;
     } else {
-      rest[static_cast<std::size_t>(joint_node[j])] = *decompose_trs(m, 1.0);
+      rest[static_cast<std::size_t>(joint_node[j])] = local_node_trs(j, bind_phi);
     }
   }
   // World matrices of the bind pose in glTF space, from the same local matrices as the nodes.
@@ -453,20 +449,24 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
       push(track.values, v, width);
     };
     // Joints are independent of each other over a clip, so workers take joints; each joint's frames
-    // run in order, which continuity needs. The result does not depend on the number of workers.
-    std::size_t joints_done = 0;
-    auto animate_joint = [&](std::size_t j) {
+    // run in order, which continuity needs. A worker goes through the clip a block of frames at a
+    // time, doing all its joints on each block while the block is in cache: going joint by joint
+    // over the whole clip would read the whole motion array once per joint. The result does not
+    // depend on the number of workers.
+    constexpr std::size_t kBlockFrames = 256;
+    std::size_t joint_frames_done = 0;
+    std::vector<Split> previous_split(rest_split.begin(), rest_split.end());
+    std::vector<Quat> previous(n);
+    for (std::size_t j = 0; j < n; ++j) previous[j] = rest[static_cast<std::size_t>(joint_node[j])].rotation;
+    auto animate_joint = [&](std::size_t j, std::size_t begin, std::size_t end) {
       static const double zero[3] = {0, 0, 0};
       static const double one[3] = {1, 1, 1};
-      Split previous_split = rest_split[j];
       const std::size_t node = static_cast<std::size_t>(joint_node[j]);
-      Quat previous = rest[node].rotation;
       NodeTracks& own = node_tracks[node];
-      for (std::size_t f = 0; f < frames; ++f) {
-        const Affine m = local(j, clip.frame(f));
+      for (std::size_t f = begin; f < end; ++f) {
         if (split[j]) {
-          const Split s = split_matrix(m, &previous_split);
-          previous_split = s;
+          const Split s = split_matrix(local(j, clip.frame(f)), &previous_split[j]);
+          previous_split[j] = s;
           const Trs& outer_rest = rest[static_cast<std::size_t>(outer_node[j])];
           NodeTracks& outer = node_tracks[static_cast<std::size_t>(outer_node[j])];
           record(outer.translation, s.outer.translation.data(), 3, outer_rest.translation.data(), f);
@@ -477,27 +477,33 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
           record(own.scale, one, 3, one, f);
           continue;
         }
-        Trs trs = *decompose_trs(m, 1.0);
-        trs.rotation = continuous(trs.rotation, previous);
-        previous = trs.rotation;
+        Trs trs = local_node_trs(j, clip.frame(f));
+        trs.rotation = continuous(trs.rotation, previous[j]);
+        previous[j] = trs.rotation;
         record(own.translation, trs.translation.data(), 3, rest[node].translation.data(), f);
         record(own.rotation, trs.rotation.data(), 4, rest[node].rotation.data(), f);
         record(own.scale, trs.scale.data(), 3, rest[node].scale.data(), f);
       }
-      if (options.progress) {
-        std::lock_guard lock(progress_mutex);
-        ++joints_done;
-        options.progress(joints_done * frames, n * frames);
+    };
+    auto work = [&](unsigned w) {
+      for (std::size_t begin = 0; begin < frames; begin += kBlockFrames) {
+        const std::size_t end = std::min(frames, begin + kBlockFrames);
+        std::size_t done = 0;
+        for (std::size_t j = w; j < n; j += workers) {
+          animate_joint(j, begin, end);
+          done += end - begin;
+        }
+        if (options.progress) {
+          std::lock_guard lock(progress_mutex);
+          joint_frames_done += done;
+          options.progress(joint_frames_done, n * frames);
+        }
       }
     };
     {
       std::vector<std::jthread> pool;
-      for (unsigned w = 1; w < workers; ++w) {
-        pool.emplace_back([&, w] {
-          for (std::size_t j = w; j < n; j += workers) animate_joint(j);
-        });
-      }
-      for (std::size_t j = 0; j < n; j += workers) animate_joint(j);
+      for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
+      work(0);
     }
     times[a].resize(frames);
     for (std::size_t f = 0; f < frames; ++f) times[a][f] = static_cast<float>(static_cast<double>(f) / clip.fps);

@@ -12,8 +12,8 @@
 #   ref     posec compile IN --csv positions -o - --to csv, times metres per unit of the source
 #           (posec info --json: units.length; BVH cm unless --bvh-units) and --scale: the truth
 #   write   posec compile IN -o out.glb, -o out.gltf (external out.bin); for the samples also
-#           --buffers embed (embed.gltf), --mesh none (none.glb), --mesh boxes (boxes.glb, skeleton
-#           JSON only); for arm, two pose files (clips.glb: wave.pose.json and a copy of
+#           --buffers embed (embed.gltf), --mesh none (none.glb), --up z (zup.glb, compared with
+#           ref turned (x, y, z) → (x, z, −y)), --mesh boxes (boxes.glb, skeleton JSON only); for arm, two pose files (clips.glb: wave.pose.json and a copy of
 #           wave.pose.csv, two animations, both checked); for samples/bvh/odd_forms.bvh,
 #           --bvh-units in --scale 2 (units.glb, compared with ref x 0.0254 x 2)
 #   valid   node validate_gltf.mjs on every file written: 0 errors and 0 warnings
@@ -104,6 +104,13 @@ scale_csv() {
       head = substr($0, 1, RSTART - 1); split(substr($0, RSTART + 1), v, ",")
       printf "%s,%.17g,%.17g,%.17g\n", head, v[1] * s, v[2] * s, v[3] * s }'
 }
+# Turns Z-up positions into glTF's Y-up, as --up z does at the roots: (x, y, z) → (x, z, −y).
+zup_csv() {
+  awk 'NR == 1 { print; next }
+    { if (!match($0, /,[^,]*,[^,]*,[^,]*$/)) { print; next }
+      head = substr($0, 1, RSTART - 1); split(substr($0, RSTART + 1), v, ",")
+      printf "%s,%.17g,%.17g,%.17g\n", head, v[1], v[3], -v[2] }'
+}
 # The lines of a file, indented, at most $2 (default 24) of them.
 indent() { sed -e 's/\r$//' -e "s|$work/case/||g" -e 's/^/      /' "$1" | head -n "${2:-24}"; }
 first_line() { sed -n "1{s/^posec: //;s|$dir/||g;p;q}" "$1"; }
@@ -190,8 +197,9 @@ for c in "${cases[@]}"; do
   # write: the glTF files (NAME<TAB>options; several pose files for clips.glb).
   writes=("out.glb" "out.gltf")
   case $kind in
-    json) writes+=("embed.gltf"$'\t'"--buffers embed" "none.glb"$'\t'"--mesh none" "boxes.glb"$'\t'"--mesh boxes") ;;
-    sample-bvh) writes+=("embed.gltf"$'\t'"--buffers embed" "none.glb"$'\t'"--mesh none") ;;
+    json) writes+=("embed.gltf"$'\t'"--buffers embed" "none.glb"$'\t'"--mesh none" "boxes.glb"$'\t'"--mesh boxes"
+                   "zup.glb"$'\t'"--up z") ;;
+    sample-bvh) writes+=("embed.gltf"$'\t'"--buffers embed" "none.glb"$'\t'"--mesh none" "zup.glb"$'\t'"--up z") ;;
   esac
   [ "$name" = samples/arm ] && writes+=("clips.glb"$'\t'"@clips")
   [ "$name" = samples/bvh/odd_forms.bvh ] && writes+=("units.glb"$'\t'"--bvh-units in --scale 2")
@@ -254,6 +262,9 @@ for c in "${cases[@]}"; do
         if [ "$out" = units.glb ]; then
           scale_csv "$(awk -v a="$(metres_per in)" 'BEGIN { printf "%.17g", a * 2 }')" < "$dir/src.csv" > "$dir/ref.units.csv"
           ref="$dir/ref.units.csv"
+        elif [ "$out" = zup.glb ]; then
+          zup_csv < "$dir/ref.csv" > "$dir/ref.zup.csv"
+          ref="$dir/ref.zup.csv"
         fi
         "$node" "$here/three_gltf_positions.mjs" "$dir/$out" "$anim" > "$dir/three.$out.$anim.csv" 2> "$dir/three.$out.$anim.err"
         trc=$?
