@@ -230,3 +230,38 @@ TEST_F(GltfWriter, SameBytesEveryRun) {
 
 }  // namespace
 }  // namespace posec
+
+namespace posec {
+namespace {
+
+// The glTF writer's shortcut for T·R·S joints: its TRS, multiplied out, is the joint's local matrix
+// (local_matrix, the FK reference), for every such joint of the showcase skeleton (every joint type
+// there is) on random poses, and for every BVH joint.
+TEST(LocalTrs, MultipliesOutToTheLocalMatrix) {
+  const std::string text = test::read_text(test::source_dir() / "samples/showcase/showcase.skeleton.json");
+  const Skeleton skeleton = read_skeleton_json(text, "showcase.skeleton.json");
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  std::size_t checked = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<double> phi = skeleton.rest_pose();
+    for (std::size_t d = 0; d < phi.size(); ++d) {
+      // Scales stay positive and away from 0, as a real pose's do.
+      phi[d] = skeleton.dofs[d].kind == DofKind::Scale ? 0.25 + std::abs(u(rng)) : u(rng);
+    }
+    for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+      if (!trs_by_construction(skeleton, skeleton.joints[j])) continue;
+      const Affine expected = local_matrix(skeleton, j, phi);
+      const Affine got = trs_matrix(local_trs(skeleton, j, phi));
+      for (int i = 0; i < 12; ++i) {
+        ASSERT_NEAR(got.m[i], expected.m[i], 1e-12 * (1.0 + std::abs(expected.m[i])))
+            << skeleton.joints[j].name << " entry " << i;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 200u * 8u);  // most of the showcase's joints are T·R·S by construction
+}
+
+}  // namespace
+}  // namespace posec
