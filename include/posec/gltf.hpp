@@ -30,13 +30,28 @@ struct GltfWriteOptions {
   std::function<void(std::size_t, std::size_t)> progress;  // frames done, frames in all
 };
 
+// A clip's frames arriving in order, some at a time, for a clip too long to hold whole (a BVH read
+// as it is parsed).
+class FrameFeed {
+ public:
+  virtual ~FrameFeed() = default;
+  // Replaces `values` with the next frames (count × dof_count values) and returns the count; 0 at
+  // the end. Throws InputError when the input turns out broken.
+  virtual std::size_t next(std::vector<double>& values) = 0;
+};
+
 struct GltfClip {
-  const Clip* clip = nullptr;
+  const Clip* clip = nullptr;  // the frames; or, when null, `feed` gives them (fps from `fps`)
   std::string name;
+  FrameFeed* feed = nullptr;
+  double fps = 30.0;
+  std::size_t expected_frames = 0;  // a feed's likely length, to size the tracks once (0: unknown)
 };
 
 // Writes the skeleton and its clips (one animation each) to `path` (and, for an external .gltf,
-// `<stem>.bin` beside it). Throws InputError; writes nothing on error.
+// `<stem>.bin` beside it). Throws InputError; writes nothing on error. A clip given by a feed is
+// read once, in order, and never held whole: the skeleton's joints must then all be T·R·S by
+// construction (no helper nodes to decide beforehand), and --bind-frame cannot refer to it.
 void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<const GltfClip> clips,
                 const GltfWriteOptions& options);
 

@@ -1,6 +1,8 @@
 // glTF 2.0 writer: nodes for joints (and `.split` helpers for joints that are not T·R·S), a skin, a
 // mesh that shows the skeleton, and one animation per clip with every channel sampled per frame.
 // The binary data is laid out first, then the JSON names it, then both are written in one pass.
+#include <barrier>
+#include <exception>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -287,6 +289,9 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
   // The bind pose: the rest pose, or a frame of the first clip.
   std::vector<double> bind_phi = skeleton.rest_pose();
   if (options.bind_frame) {
+    if (!clips.empty() && clips.front().clip == nullptr) {
+      throw InputError(in_file(path, "--bind-frame needs the whole clip; this one is streamed"));
+    }
     if (clips.empty() || *options.bind_frame >= clips.front().clip->frame_count()) {
       throw InputError(in_file(path, "--bind-frame " + std::to_string(*options.bind_frame) +
                                          " is past the first clip's last frame"));
@@ -312,6 +317,10 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
     };
     check(bind_phi, "the bind pose");
     for (const GltfClip& c : clips) {
+      if (c.clip == nullptr) {
+        throw InputError(in_file(path, "joint \"" + skeleton.joints[j].name +
+                                           "\" is not T·R·S by construction, so its clip cannot be streamed"));
+      }
       for (std::size_t f = 0; f < c.clip->frame_count() && !split[j]; ++f) {
         check(c.clip->frame(f), "frame " + std::to_string(f) + " of " + c.name);
       }
@@ -431,10 +440,10 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
   ordered_json animations = ordered_json::array();
   unsigned workers = options.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : options.threads;
   workers = static_cast<unsigned>(std::min<std::size_t>(workers, n));
-  std::mutex progress_mutex;
   for (std::size_t a = 0; a < clips.size(); ++a) {
-    const Clip& clip = *clips[a].clip;
-    const std::size_t frames = clip.frame_count();
+    const Clip* const whole = clips[a].clip;
+    const double fps = whole != nullptr ? whole->fps : clips[a].fps;
+    const std::size_t expected = whole != nullptr ? whole->frame_count() : clips[a].expected_frames;
     auto& node_tracks = tracks[a];
     node_tracks.resize(node_count);
     auto record = [&](Track& track, const double* v, int width, const double* rest_value, std::size_t f) {
@@ -443,7 +452,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
         for (int i = 0; i < width && same; ++i) same = static_cast<float>(v[i]) == static_cast<float>(rest_value[i]);
         if (same) return;
         track.varying = true;
-        track.values.reserve(frames * static_cast<std::size_t>(width));
+        track.values.reserve(std::max(expected, f + 1) * static_cast<std::size_t>(width));
         for (std::size_t k = 0; k < f; ++k) push(track.values, rest_value, width);
       }
       push(track.values, v, width);
@@ -454,18 +463,24 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
     // over the whole clip would read the whole motion array once per joint. The result does not
     // depend on the number of workers.
     constexpr std::size_t kBlockFrames = 256;
-    std::size_t joint_frames_done = 0;
     std::vector<Split> previous_split(rest_split.begin(), rest_split.end());
     std::vector<Quat> previous(n);
     for (std::size_t j = 0; j < n; ++j) previous[j] = rest[static_cast<std::size_t>(joint_node[j])].rotation;
-    auto animate_joint = [&](std::size_t j, std::size_t begin, std::size_t end) {
+    // The block in hand: frames [block_first, block_first + block_count), Φ rows from block_values.
+    const double* block_values = nullptr;
+    std::size_t block_first = 0;
+    std::size_t block_count = 0;
+    const std::size_t dofs = skeleton.dof_count();
+    auto animate_joint = [&](std::size_t j) {
       static const double zero[3] = {0, 0, 0};
       static const double one[3] = {1, 1, 1};
       const std::size_t node = static_cast<std::size_t>(joint_node[j]);
       NodeTracks& own = node_tracks[node];
-      for (std::size_t f = begin; f < end; ++f) {
+      for (std::size_t i = 0; i < block_count; ++i) {
+        const std::size_t f = block_first + i;
+        const std::span<const double> phi(block_values + i * dofs, dofs);
         if (split[j]) {
-          const Split s = split_matrix(local(j, clip.frame(f)), &previous_split[j]);
+          const Split s = split_matrix(local(j, phi), &previous_split[j]);
           previous_split[j] = s;
           const Trs& outer_rest = rest[static_cast<std::size_t>(outer_node[j])];
           NodeTracks& outer = node_tracks[static_cast<std::size_t>(outer_node[j])];
@@ -477,7 +492,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
           record(own.scale, one, 3, one, f);
           continue;
         }
-        Trs trs = local_node_trs(j, clip.frame(f));
+        Trs trs = local_node_trs(j, phi);
         trs.rotation = continuous(trs.rotation, previous[j]);
         previous[j] = trs.rotation;
         record(own.translation, trs.translation.data(), 3, rest[node].translation.data(), f);
@@ -485,28 +500,72 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
         record(own.scale, trs.scale.data(), 3, rest[node].scale.data(), f);
       }
     };
-    auto work = [&](unsigned w) {
-      for (std::size_t begin = 0; begin < frames; begin += kBlockFrames) {
-        const std::size_t end = std::min(frames, begin + kBlockFrames);
-        std::size_t done = 0;
-        for (std::size_t j = w; j < n; j += workers) {
-          animate_joint(j, begin, end);
-          done += end - begin;
-        }
-        if (options.progress) {
-          std::lock_guard lock(progress_mutex);
-          joint_frames_done += done;
-          options.progress(joint_frames_done, n * frames);
-        }
+    auto animate_block = [&](unsigned w) {
+      for (std::size_t j = w; j < n; j += workers) animate_joint(j);
+    };
+    // Blocks come one after another, each done by all workers together: a whole clip a cache-sized
+    // block at a time, or a feed as its frames arrive.
+    std::vector<double> fed;
+    auto next_block = [&]() -> bool {
+      block_first += block_count;
+      if (whole != nullptr) {
+        block_count = std::min(kBlockFrames, whole->frame_count() - block_first);
+        block_values = whole->values.data() + block_first * dofs;
+      } else {
+        block_count = clips[a].feed->next(fed);
+        block_values = fed.data();
       }
+      return block_count > 0;
     };
     {
-      std::vector<std::jthread> pool;
-      for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
-      work(0);
+      // Workers wait at the barrier for each block; `finished` tells them there is none left. An
+      // exception anywhere ends the loop only after every worker is out of it.
+      bool finished = false;
+      std::vector<std::exception_ptr> errors(workers);
+      std::barrier sync(static_cast<std::ptrdiff_t>(workers));
+      auto guarded_block = [&](unsigned w) {
+        try {
+          animate_block(w);
+        } catch (...) {
+          errors[w] = std::current_exception();
+        }
+      };
+      {
+        std::vector<std::jthread> pool;
+        for (unsigned w = 1; w < workers; ++w) {
+          pool.emplace_back([&, w] {
+            while (true) {
+              sync.arrive_and_wait();
+              if (finished) return;
+              guarded_block(w);
+              sync.arrive_and_wait();
+            }
+          });
+        }
+        while (true) {
+          bool more = false;
+          try {
+            more = next_block();
+          } catch (...) {
+            errors[0] = std::current_exception();
+          }
+          if (!more) break;
+          sync.arrive_and_wait();
+          guarded_block(0);
+          sync.arrive_and_wait();
+          if (std::any_of(errors.begin(), errors.end(), [](const auto& e) { return e != nullptr; })) break;
+          if (options.progress) options.progress(block_first + block_count, std::max(expected, block_first + block_count));
+        }
+        finished = true;
+        sync.arrive_and_wait();
+      }
+      for (const auto& error : errors) {
+        if (error) std::rethrow_exception(error);
+      }
     }
+    const std::size_t frames = block_first;
     times[a].resize(frames);
-    for (std::size_t f = 0; f < frames; ++f) times[a][f] = static_cast<float>(static_cast<double>(f) / clip.fps);
+    for (std::size_t f = 0; f < frames; ++f) times[a][f] = static_cast<float>(static_cast<double>(f) / fps);
     std::vector<float> tmin = {times[a].front()}, tmax = {times[a].back()};
     const int input = add_accessor(accessors, layout.add(times[a].data(), frames * 4, 0, views), kFloat, frames,
                                    "SCALAR", &tmin, &tmax);
