@@ -71,6 +71,12 @@ void write_scene(const Scene& scene, const WriteOptions& options);
 void stream_bvh_to_world_csv(InputStream& input, std::string head, const ReadOptions& read,
                              const WriteOptions& write);
 
+// BVH → glTF/GLB with the motion never held whole: the reader runs a few pieces ahead of the
+// writer, which keeps only the tracks it writes. The bytes are those write_scene writes. Needs the
+// rest pose as bind pose (no --bind-frame).
+void stream_bvh_to_gltf(InputStream& input, std::string head, const ReadOptions& read,
+                        const WriteOptions& write);
+
 struct CompileOptions {
   std::string skeleton_path;
   std::vector<std::string> pose_paths;

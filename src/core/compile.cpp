@@ -2,7 +2,13 @@
 #include "posec/compile.hpp"
 
 #include <algorithm>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
 #include <optional>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "posec/fk.hpp"
@@ -116,6 +122,89 @@ class StreamedWorldCsv final : public BvhFrameSink {
   std::size_t declared_frames_ = 0;
   std::optional<OutputFile> out_;
   std::optional<WorldCsvWriter> writer_;
+};
+
+// A BVH's motion as a FrameFeed for the glTF writer: the reader runs on its own thread, a few pieces
+// ahead of the writer, so parsing and the writer's work overlap and the motion is never held whole.
+class BvhFeed final : public FrameFeed, public BvhFrameSink {
+ public:
+  BvhFeed(InputStream& input, std::string head, const ReadOptions& options) {
+    reader_ = std::jthread([this, &input, head = std::move(head), &options]() mutable {
+      try {
+        (void)read_bvh(input, std::move(head), options.bvh, options.warnings, this);
+      } catch (const Cancelled&) {
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        error_ = std::current_exception();
+      }
+      std::lock_guard lock(mutex_);
+      ended_ = true;
+      changed_.notify_all();
+    });
+  }
+  ~BvhFeed() override {
+    {
+      std::lock_guard lock(mutex_);
+      cancelled_ = true;
+      changed_.notify_all();
+    }
+    reader_.join();
+  }
+  BvhFeed(const BvhFeed&) = delete;
+  BvhFeed& operator=(const BvhFeed&) = delete;
+
+  // The document without its frames, once the header is read; throws what the reader threw.
+  const BvhDocument& document() {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return document_ || ended_; });
+    if (!document_) rethrow_or_fail();
+    return *document_;
+  }
+
+  std::size_t next(std::vector<double>& values) override {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return !pieces_.empty() || ended_; });
+    if (pieces_.empty()) {
+      if (error_) std::rethrow_exception(error_);
+      return 0;
+    }
+    values = std::move(pieces_.front().first);
+    const std::size_t count = pieces_.front().second;
+    pieces_.pop_front();
+    changed_.notify_all();
+    return count;
+  }
+
+ private:
+  struct Cancelled {};
+  static constexpr std::size_t kPiecesAhead = 3;
+
+  void begin(const BvhDocument& document) override {
+    std::lock_guard lock(mutex_);
+    document_ = document;
+    changed_.notify_all();
+  }
+  void frames(std::span<const double> values, std::size_t count) override {
+    std::vector<double> piece(values.begin(), values.end());
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return pieces_.size() < kPiecesAhead || cancelled_; });
+    if (cancelled_) throw Cancelled{};
+    pieces_.emplace_back(std::move(piece), count);
+    changed_.notify_all();
+  }
+  [[noreturn]] void rethrow_or_fail() {
+    if (error_) std::rethrow_exception(error_);
+    throw InputError(in_file("<bvh>", "the BVH reader ended without a header"));
+  }
+
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::optional<BvhDocument> document_;
+  std::deque<std::pair<std::vector<double>, std::size_t>> pieces_;
+  std::exception_ptr error_;
+  bool ended_ = false;
+  bool cancelled_ = false;
+  std::jthread reader_;  // last: joined before the members it uses go
 };
 
 void refuse_overwrite(const std::vector<std::string>& inputs, const std::string& output) {
@@ -234,6 +323,49 @@ void stream_bvh_to_world_csv(InputStream& input, std::string head, const ReadOpt
   sink.finish();
 }
 
+void stream_bvh_to_gltf(InputStream& input, std::string head, const ReadOptions& read,
+                        const WriteOptions& write) {
+  BvhFeed feed(input, std::move(head), read);
+  Skeleton skeleton = feed.document().skeleton;
+  GltfClip clip;
+  clip.name = write.clip_name.empty() ? clip_name_of(input.display_name()) : write.clip_name;
+  clip.fps = read.pose.fps_override.value_or(feed.document().clip.fps);
+  clip.feed = &feed;
+  // The reader reserves nothing here, so the tracks are sized from the Frames: line, bounded by what
+  // the file's size can hold (two bytes a number), never by the claim alone.
+  const std::size_t dofs = std::max<std::size_t>(skeleton.dof_count(), 1);
+  const double provable = input.size() ? static_cast<double>(*input.size() / (2 * dofs) + 1) : 0.0;
+  clip.expected_frames = static_cast<std::size_t>(std::min(feed.document().declared_frames, provable));
+  // Lengths go through the unit asked for first, as write_scene converts them, for the same bytes.
+  struct ConvertedFeed final : FrameFeed {
+    FrameFeed* source = nullptr;
+    const Skeleton* skeleton = nullptr;
+    LengthUnit from = LengthUnit::Metre;
+    LengthUnit to = LengthUnit::Metre;
+    std::size_t next(std::vector<double>& values) override {
+      Clip piece;
+      piece.dof_count = skeleton->dof_count();
+      piece.frames = source->next(piece.values);
+      convert_clip_lengths(*skeleton, piece, from, to);
+      values = std::move(piece.values);
+      return piece.frames;
+    }
+  } converted;
+  if (write.length_unit && *write.length_unit != skeleton.length_unit) {
+    converted.source = &feed;
+    converted.skeleton = &skeleton;
+    converted.from = skeleton.length_unit;
+    converted.to = *write.length_unit;
+    convert_lengths(skeleton, {}, *write.length_unit);
+    clip.feed = &converted;
+  }
+  GltfWriteOptions gltf = write.gltf;
+  gltf.binary = resolve_output_format(write.output_path, write.output_format) == OutputFormat::Glb;
+  gltf.threads = write.threads;
+  gltf.progress = write.progress;
+  write_gltf(write.output_path, skeleton, std::span<const GltfClip>(&clip, 1), gltf);
+}
+
 void write_scene(const Scene& original, const WriteOptions& options) {
   // Only a conversion of units needs a copy of the scene.
   Scene converted;
@@ -332,9 +464,17 @@ void compile(const CompileOptions& options) {
   InputStream input(options.skeleton_path);
   std::string head;
   (void)input.read_more(head, kSniffBytes);
-  if (options.pose_paths.empty() && detect_input_format(options.skeleton_path, head) == InputFormat::Bvh &&
-      resolve_output_format(options.write.output_path, options.write.output_format) == OutputFormat::WorldCsv) {
+  const OutputFormat format = resolve_output_format(options.write.output_path, options.write.output_format);
+  const bool streamable = options.pose_paths.empty() && options.write.poses_path.empty() &&
+                          detect_input_format(options.skeleton_path, head) == InputFormat::Bvh;
+  const bool gltf = format == OutputFormat::Glb || format == OutputFormat::Gltf;
+  if (streamable && format == OutputFormat::WorldCsv) {
     stream_bvh_to_world_csv(input, std::move(head), options.read, options.write);
+    files_read.push_back(options.skeleton_path);
+  } else if (streamable && gltf && !options.write.gltf.bind_frame &&
+             !(options.write.output_path == "-" && format == OutputFormat::Gltf &&
+               options.write.gltf.buffers == GltfBuffers::External)) {
+    stream_bvh_to_gltf(input, std::move(head), options.read, options.write);
     files_read.push_back(options.skeleton_path);
   } else {
     const Scene scene = load_scene(input, std::move(head), options.pose_paths, options.read);

@@ -3,6 +3,8 @@
 // break the text (inside a number, between the CR and LF of a line break, inside the header).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <bit>
 #include <cstdint>
 #include <filesystem>
@@ -11,7 +13,9 @@
 #include <string>
 
 #include "posec/bvh.hpp"
+#include "posec/compile.hpp"
 #include "posec/input.hpp"
+#include "unit/test_support.hpp"
 
 namespace posec {
 namespace {
@@ -156,6 +160,73 @@ TEST_F(BvhStream, FindsAFrameCountThatLiesAfterTheLastPiece) {
               std::string::npos)
         << e.diagnostics().front().message;
   }
+}
+
+// compile() streams a BVH to CSV and glTF (reader, FK and writer a piece at a time); load_scene and
+// write_scene hold the whole clip. Both must write the same bytes, for every option that touches the
+// streamed path.
+std::string bytes_of(const std::filesystem::path& path) { return test::read_text(path); }
+
+TEST_F(BvhStream, CompileWritesWhatTheWholeClipPathWrites) {
+  std::vector<std::filesystem::path> inputs = {test::source_dir() / "samples/bvh/odd_forms.bvh"};
+  for (const auto& file : test::bvh_data_files()) {
+    if (file.filename() != "assimp_Boxing_Toes.bvh") inputs.push_back(file);  // its Frames: line lies
+  }
+  write(long_bvh_text(5000));
+  inputs.push_back(path_);
+  struct Variant {
+    const char* name;
+    std::string extension;
+    void (*set)(CompileOptions&);
+  };
+  const Variant variants[] = {
+      {"csv matrices", ".csv", [](CompileOptions&) {}},
+      {"csv positions in mm at 17 digits", ".csv",
+       [](CompileOptions& o) {
+         o.write.csv.layout = CsvLayout::Positions;
+         o.write.csv.precision = 17;
+         o.write.length_unit = LengthUnit::Millimetre;
+       }},
+      {"glb", ".glb", [](CompileOptions&) {}},
+      {"glb in mm, z up, named, 24 fps, one thread", ".glb",
+       [](CompileOptions& o) {
+         o.write.length_unit = LengthUnit::Millimetre;
+         o.write.gltf.up = UpAxis::Z;
+         o.write.clip_name = "take";
+         o.read.pose.fps_override = 24.0;
+         o.write.threads = 1;
+       }},
+      {"gltf with its .bin, keeping constants, no end sites", ".gltf",
+       [](CompileOptions& o) {
+         o.write.gltf.keep_constant = true;
+         o.read.bvh.end_sites = false;
+       }},
+  };
+  const auto out = std::filesystem::temp_directory_path() / ("posec_stream_compare_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(out);
+  for (const auto& input : inputs) {
+    for (const Variant& variant : variants) {
+      SCOPED_TRACE(input.filename().string() + ": " + variant.name);
+      CompileOptions options;
+      options.skeleton_path = input.string();
+      variant.set(options);
+      options.write.output_path = (out / ("streamed" + variant.extension)).string();
+      compile(options);
+      WriteOptions whole = options.write;
+      whole.output_path = (out / ("whole" + variant.extension)).string();
+      write_scene(load_scene(options.skeleton_path, {}, options.read), whole);
+      std::string streamed = bytes_of(out / ("streamed" + variant.extension));
+      if (variant.extension == ".gltf") {
+        // Each .gltf names its own .bin; apart from that name, every byte must agree.
+        const auto uri = streamed.find("\"streamed.bin\"");
+        ASSERT_NE(uri, std::string::npos);
+        streamed.replace(uri, 14, "\"whole.bin\"");
+        ASSERT_TRUE(bytes_of(out / "streamed.bin") == bytes_of(out / "whole.bin"));
+      }
+      ASSERT_TRUE(streamed == bytes_of(out / ("whole" + variant.extension)));
+    }
+  }
+  std::filesystem::remove_all(out);
 }
 
 }  // namespace
