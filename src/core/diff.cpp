@@ -65,20 +65,19 @@ double height_of(const WorldSeries& s) {
 }  // namespace
 
 WorldSeries load_world_series(const std::string& path, const std::string& pose_path, const ReadOptions& options) {
-  {
-    const TextInput input = read_input(path);
-    if (is_world_csv(path, input.text)) {
-      if (!pose_path.empty()) throw InputError(in_file(pose_path, "a world CSV takes no pose file"));
-      return read_world_csv(input.text, input.display_name);
-    }
+  // The first bytes tell a world CSV from a skeleton; the input is opened once, so standard input
+  // works for either.
+  InputStream input(path);
+  std::string head;
+  (void)input.read_more(head, 64 * 1024);
+  if (is_world_csv(path, head)) {
+    if (!pose_path.empty()) throw InputError(in_file(pose_path, "a world CSV takes no pose file"));
+    input.read_rest(head);
+    return read_world_csv(head, input.display_name());
   }
-  // load_scene reads the file again: inputs are small next to the evaluation, and standard input
-  // cannot be read twice, so it is handled here.
-  Scene scene;
-  if (path == "-") {
-    throw InputError(in_file("<stdin>", "diff reads only world CSV from standard input"));
-  }
-  scene = load_scene(path, pose_path.empty() ? std::vector<std::string>{} : std::vector<std::string>{pose_path}, options);
+  const Scene scene = load_scene(input, std::move(head),
+                                 pose_path.empty() ? std::vector<std::string>{} : std::vector<std::string>{pose_path},
+                                 options);
   WorldSeries series;
   const Clip& clip = scene.clips.front();
   for (const Joint& joint : scene.skeleton.joints) series.joints.push_back(joint.name);

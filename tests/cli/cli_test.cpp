@@ -436,6 +436,9 @@ TEST_F(Cli, DiffListsJointsOnOneSide) {
   std::ofstream(dir_ / "clip.bvh") << kSmallBvh;
   const Result run = posec({"diff", "clip.bvh", "clip.bvh", "--pos-tol", "0"});
   EXPECT_EQ(run.status, 0) << run.out << run.err;
+  // A BVH, not only a world CSV, can come from standard input: the input is opened once.
+  const Result piped = posec({"diff", "-", "clip.bvh", "--pos-tol", "0"}, kSmallBvh);
+  EXPECT_EQ(piped.status, 0) << piped.out << piped.err;
   std::ofstream(dir_ / "a.bvh") << kSmallBvh;
   const Result dropped = posec({"compile", "a.bvh", "--no-end-sites", "-o", "b.csv"});
   ASSERT_EQ(dropped.status, 0);
