@@ -64,11 +64,11 @@ void write_world_csv(const Skeleton& skeleton, const Clip& clip, OutputFile& out
 // BVH → world CSV a piece at a time: frames go from the reader through FK to the writer as they are
 // parsed, so memory does not grow with the clip. Every step is the one the whole-clip path takes, in
 // the same order, so the bytes are the same.
-class StreamedWorldCsv final : public BvhFrameSink {
+class StreamedWorldCsv {
  public:
   StreamedWorldCsv(const WriteOptions& options, std::optional<double> fps) : options_(options), fps_(fps) {}
 
-  void begin(const BvhDocument& document) override {
+  void begin(const BvhDocument& document) {
     skeleton_ = document.skeleton;
     source_unit_ = skeleton_.length_unit;
     if (options_.length_unit) convert_lengths(skeleton_, {}, *options_.length_unit);
@@ -81,7 +81,7 @@ class StreamedWorldCsv final : public BvhFrameSink {
     writer_.emplace(*out_, skeleton_, chunk_.fps, csv);
   }
 
-  void frames(std::span<const double> values, std::size_t count) override {
+  void frames(std::span<const double> values, std::size_t count) {
     const std::size_t dofs = chunk_.dof_count;
     for (std::size_t f = 0; f < count; ++f) {
       if (dofs == 0) {
@@ -317,10 +317,14 @@ Scene load_scene(InputStream& stream, std::string head, const std::vector<std::s
 
 void stream_bvh_to_world_csv(InputStream& input, std::string head, const ReadOptions& read,
                              const WriteOptions& write) {
-  // A BVH skeleton has no DoF limits, so the limit policy has nothing to do here.
-  StreamedWorldCsv sink(write, read.pose.fps_override);
-  (void)read_bvh(input, std::move(head), read.bvh, read.warnings, &sink);
-  sink.finish();
+  // A BVH skeleton has no DoF limits, so the limit policy has nothing to do here. The reader runs on
+  // its own thread, so parsing overlaps FK and the writing of the text.
+  BvhFeed feed(input, std::move(head), read);
+  StreamedWorldCsv csv(write, read.pose.fps_override);
+  csv.begin(feed.document());
+  std::vector<double> values;
+  while (const std::size_t count = feed.next(values)) csv.frames(values, count);
+  csv.finish();
 }
 
 void stream_bvh_to_gltf(InputStream& input, std::string head, const ReadOptions& read,
