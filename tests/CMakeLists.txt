@@ -7,7 +7,6 @@ add_executable(posec_unit_tests
   unit/pose_reader_test.cpp
   unit/output_test.cpp
   unit/bvh_reader_test.cpp
-  unit/plain_decimal_test.cpp
   unit/bvh_stream_test.cpp
   unit/bvh_roundtrip_test.cpp
   unit/trs_test.cpp

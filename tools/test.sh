@@ -2,7 +2,7 @@
 # Installs what is missing, builds posec and its tests, installs the pinned test oracles from the
 # npm registry, and runs the whole test suite through ctest: once in Release, once built with
 # AddressSanitizer and UndefinedBehaviorSanitizer, then every libFuzzer target for a bounded time.
-#   POSEC_FUZZ_SECONDS   seconds per fuzz target (default 30; 0 skips fuzzing)
+#   POSEC_FUZZ_SECONDS   seconds per fuzz target (default 60; 0 skips fuzzing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh --tests
@@ -18,7 +18,7 @@ cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
 ctest --preset sanitize --output-on-failure -E 'oracle.gltf'
 
-seconds=${POSEC_FUZZ_SECONDS:-30}
+seconds=${POSEC_FUZZ_SECONDS:-60}
 if [[ $seconds -gt 0 ]]; then
   POSEC_FUZZ_NO_BUILD=1 bash tools/fuzz.sh "$seconds"
 fi

@@ -10,7 +10,6 @@
 
 #include "core/huge_pages.hpp"
 #include "core/suggest.hpp"
-#include "io/plain_decimal.hpp"
 #include "io/shown_text.hpp"
 #include "posec/bvh.hpp"
 #include "posec/number_format.hpp"
@@ -522,11 +521,7 @@ class MotionParser {
                                 " channels need");
       }
       double value = 0.0;
-      if (const char* after = parse_plain_decimal(p, end, value); after != nullptr) {
-        p = after;
-      } else {
-        p = parse_general_number(line_start, number_start, end, value);
-      }
+      p = parse_number(line_start, number_start, end, value);
       row[column_to_dof_[k]] = value * column_scale_[k];
       ++k;
     }
@@ -544,8 +539,11 @@ class MotionParser {
     return p;
   }
 
-  // Any number fast_float reads (exponents, many digits, a leading '+'), with the errors.
-  const char* parse_general_number(const char* line_start, const char* start, const char* end,
+  // Any number fast_float reads (exponents, many digits, a leading '+'), with the errors. A
+  // hand-made parser of the common "-12.3456" shape ran fewer instructions but was slower here:
+  // fast_float's byte loop lets the processor run ahead, eight-byte tricks chain every number on the
+  // one before.
+  const char* parse_number(const char* line_start, const char* start, const char* end,
                                    double& value) const {
     const char* q = start;
     if (*q == '+' && q + 1 < end && q[1] != '-' && q[1] != '+') ++q;

@@ -32,7 +32,9 @@ endif()
 # fuzzers would see the coverage of their few lines of glue and nothing of the readers. So by default
 # they link posec_fuzz_instrumented, the same sources, include directories, definitions and
 # dependencies as posec::posec, compiled with -fsanitize=fuzzer-no-link (SanitizerCoverage without
-# libFuzzer's main). posec::posec itself stays as the rest of the build uses it.
+# libFuzzer's main). posec::posec itself stays as the rest of the build uses it. The `sanitize`
+# preset instead compiles the whole build with -fsanitize=fuzzer-no-link and turns the copy off:
+# the same coverage, with each source compiled once.
 option(POSEC_FUZZ_INSTRUMENT_LIBRARY
        "Fuzz targets link a coverage-instrumented copy of posec::posec (else posec::posec itself)" ON)
 if(POSEC_FUZZ_INSTRUMENT_LIBRARY)
