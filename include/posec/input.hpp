@@ -1,6 +1,7 @@
 // Reading an input file (or standard input, named "-"): whole, or in pieces for long clips.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <optional>
@@ -13,6 +14,10 @@ struct TextInput {
   std::string display_name;  // for messages: the path, or "<stdin>"
   std::string text;
 };
+
+// How much of an input's start is read to tell its format (BVH, glTF, JSON, world CSV) before the
+// reader for that format takes the stream on.
+inline constexpr std::size_t kSniffBytes = std::size_t{1} << 16;
 
 // An input read in pieces, so that a reader can parse a long file without holding all of it.
 class InputStream {

@@ -32,8 +32,12 @@ std::string clip_name_of(const std::string& source) {
 // with the clip.
 constexpr std::size_t kChunkFrames = 2048;
 
-// Enough of an input to tell its format from its first bytes.
-constexpr std::size_t kSniffBytes = std::size_t{1} << 16;
+// The CSV writer formats on as many threads as FK runs on.
+WorldCsvOptions csv_options(const WriteOptions& options) {
+  WorldCsvOptions csv = options.csv;
+  csv.threads = options.threads;
+  return csv;
+}
 
 std::string lower_extension(const std::string& path) {
   const auto slash = path.find_last_of('/');
@@ -47,9 +51,7 @@ std::string lower_extension(const std::string& path) {
 
 void write_world_csv(const Skeleton& skeleton, const Clip& clip, OutputFile& out,
                      const WriteOptions& options) {
-  WorldCsvOptions csv = options.csv;
-  csv.threads = options.threads;
-  WorldCsvWriter writer(out, skeleton, clip.fps, csv);
+  WorldCsvWriter writer(out, skeleton, clip.fps, csv_options(options));
   const std::size_t frames = clip.frame_count();
   std::vector<Affine> world(std::min(frames, kChunkFrames) * skeleton.joint_count());
   for (std::size_t first = 0; first < frames; first += kChunkFrames) {
@@ -76,9 +78,7 @@ class StreamedWorldCsv {
     chunk_.fps = fps_.value_or(document.clip.fps);
     declared_frames_ = static_cast<std::size_t>(std::min(document.declared_frames, 1e15));
     out_.emplace(options_.output_path);
-    WorldCsvOptions csv = options_.csv;
-    csv.threads = options_.threads;
-    writer_.emplace(*out_, skeleton_, chunk_.fps, csv);
+    writer_.emplace(*out_, skeleton_, chunk_.fps, csv_options(options_));
   }
 
   void frames(std::span<const double> values, std::size_t count) {

@@ -69,7 +69,7 @@ WorldSeries load_world_series(const std::string& path, const std::string& pose_p
   // works for either.
   InputStream input(path);
   std::string head;
-  (void)input.read_more(head, 64 * 1024);
+  (void)input.read_more(head, kSniffBytes);
   if (is_world_csv(path, head)) {
     if (!pose_path.empty()) throw InputError(in_file(pose_path, "a world CSV takes no pose file"));
     input.read_rest(head);
