@@ -1,12 +1,15 @@
 // Pose files: Φ per frame, as posec-pose JSON or CSV; see docs/formats.md.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "posec/clip.hpp"
 #include "posec/error.hpp"
+#include "posec/input.hpp"
 #include "posec/skeleton.hpp"
 
 namespace posec {
@@ -34,6 +37,39 @@ struct PoseReadOptions {
 [[nodiscard]] Clip read_pose(PoseFormat format, std::string_view text, const std::string& source,
                              const Skeleton& skeleton, const PoseReadOptions& options,
                              const Warnings& warnings);
+
+// A pose file read a piece at a time, for a clip too long to hold whole: the frames come in file
+// order, as read_pose gives them (internal units, quaternions normalised). Errors surface where they
+// are found, and the checks that need every frame (a CSV's time or frame column) at the end.
+class PoseStream {
+ public:
+  virtual ~PoseStream() = default;
+  [[nodiscard]] virtual const std::string& source() const = 0;
+  // Replaces `values` with the next frames (count × DoFs) and returns the count; 0 at the end.
+  // Throws InputError for bad input.
+  virtual std::size_t next(std::vector<double>& values) = 0;
+  // The clip's frame rate. A CSV with a time column tells it only at its end: ask after next()
+  // has returned 0.
+  [[nodiscard]] virtual double fps() const = 0;
+  // An error about a frame already read, where the file holds it: its line, or its JSON pointer.
+  [[nodiscard]] virtual Diagnostic locate(std::size_t frame, std::string message) const = 0;
+  // Bytes of the input consumed so far, for estimates of the frames to come.
+  [[nodiscard]] virtual std::uint64_t bytes_read() const = 0;
+};
+
+// Opens a pose file whose first bytes `head` have been read from `input`; the format from the
+// file's name or its first character. Pose CSV is parsed as it is read. Pose JSON is read whole.
+[[nodiscard]] std::unique_ptr<PoseStream> open_pose_stream(InputStream& input, std::string head,
+                                                           const Skeleton& skeleton,
+                                                           const PoseReadOptions& options,
+                                                           const Warnings& warnings);
+[[nodiscard]] std::unique_ptr<PoseStream> open_pose_csv_stream(InputStream& input, std::string head,
+                                                               const Skeleton& skeleton,
+                                                               const PoseReadOptions& options,
+                                                               const Warnings& warnings);
+
+// All of a stream's frames as one clip.
+[[nodiscard]] Clip read_all(PoseStream& stream, std::size_t dof_count);
 
 // Checks a pose file's structure without a skeleton (DoF names are not resolved).
 void check_pose_structure(PoseFormat format, std::string_view text, const std::string& source);

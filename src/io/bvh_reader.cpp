@@ -11,6 +11,7 @@
 #include "core/huge_pages.hpp"
 #include "core/suggest.hpp"
 #include "io/shown_text.hpp"
+#include "io/text_window.hpp"
 #include "posec/bvh.hpp"
 #include "posec/number_format.hpp"
 
@@ -396,48 +397,6 @@ MotionHeader read_motion_header(Cursor& cursor) {
   return header;
 }
 
-// Where the reader's text comes from: all of it, already in memory, or a window onto a stream that
-// is refilled as the motion is parsed, so that a long clip never needs its whole text in memory.
-class BvhText {
- public:
-  explicit BvhText(std::string_view whole) : whole_(whole) {}
-  BvhText(InputStream& stream, std::string head) : stream_(&stream), buffer_(std::move(head)) {}
-
-  [[nodiscard]] std::string_view view() const {
-    return stream_ == nullptr ? whole_.substr(offset_) : std::string_view(buffer_);
-  }
-  [[nodiscard]] bool complete() const { return stream_ == nullptr || ended_; }
-  // Reads at least as much again as is held, so re-parsing a growing hierarchy stays linear.
-  void read_more() {
-    if (complete()) return;
-    if (!stream_->read_more(buffer_, std::max<std::size_t>(kChunk, buffer_.size()))) ended_ = true;
-  }
-  // Drops the first `bytes` of view(), which have been parsed.
-  void consume(std::size_t bytes) {
-    consumed_ += bytes;
-    if (stream_ == nullptr) {
-      offset_ += bytes;
-    } else {
-      buffer_.erase(0, bytes);
-    }
-  }
-  // Bytes not yet consumed, when known.
-  [[nodiscard]] std::optional<std::uint64_t> remaining() const {
-    if (stream_ == nullptr) return whole_.size() - offset_;
-    if (!stream_->size() || *stream_->size() < consumed_) return std::nullopt;
-    return *stream_->size() - consumed_;
-  }
-
- private:
-  static constexpr std::size_t kChunk = std::size_t{1} << 20;
-  std::string_view whole_;
-  std::size_t offset_ = 0;
-  InputStream* stream_ = nullptr;
-  std::string buffer_;
-  bool ended_ = false;
-  std::uint64_t consumed_ = 0;
-};
-
 // Parses motion lines straight into frames × channels values: Φ order (via column_to_dof), angles
 // in radians (via column_scale), as many whole lines at a time as have been read.
 class MotionParser {
@@ -719,7 +678,7 @@ BvhLayout build_document(const std::vector<RawJoint>& raw, const std::string& so
   return {std::move(column_to_dof), channel_count};
 }
 
-BvhDocument read_bvh_text(BvhText& text, const std::string& source, const BvhReadOptions& options,
+BvhDocument read_bvh_text(TextWindow& text, const std::string& source, const BvhReadOptions& options,
                           const Warnings& warnings, BvhFrameSink* sink) {
   BvhHeader header;
   while (true) {
@@ -809,13 +768,13 @@ BvhDocument read_bvh_text(BvhText& text, const std::string& source, const BvhRea
 
 BvhDocument read_bvh(std::string_view text, const std::string& source, const BvhReadOptions& options,
                      const Warnings& warnings) {
-  BvhText whole(text);
+  TextWindow whole(text);
   return read_bvh_text(whole, source, options, warnings, nullptr);
 }
 
 BvhDocument read_bvh(InputStream& input, std::string head, const BvhReadOptions& options,
                      const Warnings& warnings, BvhFrameSink* sink) {
-  BvhText streamed(input, std::move(head));
+  TextWindow streamed(input, std::move(head));
   return read_bvh_text(streamed, input.display_name(), options, warnings, sink);
 }
 

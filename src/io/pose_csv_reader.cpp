@@ -1,11 +1,14 @@
 // Reads pose CSV: a header of DoF names (optionally led by `time` or `frame`), one row per frame.
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <fast_float/fast_float.h>
 
 #include "core/suggest.hpp"
 #include "io/pose_finish.hpp"
 #include "io/shown_text.hpp"
+#include "io/text_window.hpp"
 #include "posec/number_format.hpp"
 #include "posec/pose_reader.hpp"
 
@@ -26,27 +29,6 @@ struct Line {
   std::size_t number = 0;
 };
 
-// Splits the text into lines (LF or CRLF), keeping line numbers.
-class LineReader {
- public:
-  explicit LineReader(std::string_view text) : text_(text) {}
-  bool next(Line& line) {
-    if (pos_ >= text_.size()) return false;
-    const auto end = text_.find('\n', pos_);
-    std::string_view raw = text_.substr(pos_, end == std::string_view::npos ? std::string_view::npos
-                                                                            : end - pos_);
-    pos_ = end == std::string_view::npos ? text_.size() : end + 1;
-    if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
-    line = {raw, ++number_};
-    return true;
-  }
-
- private:
-  std::string_view text_;
-  std::size_t pos_ = 0;
-  std::size_t number_ = 0;
-};
-
 bool is_blank(std::string_view s) {
   for (char c : s) {
     if (c != ' ' && c != '\t') return false;
@@ -64,8 +46,8 @@ std::string_view trim(std::string_view s, std::size_t& column) {
 }
 
 // RFC 4180 fields of one line. Quoted fields may hold commas and doubled quotes (not line breaks).
-std::vector<Field> split(const Line& line, const std::string& source) {
-  std::vector<Field> fields;
+void split(const Line& line, const std::string& source, std::vector<Field>& fields) {
+  fields.clear();
   const std::string_view s = line.text;
   std::size_t i = 0;
   while (true) {
@@ -110,7 +92,6 @@ std::vector<Field> split(const Line& line, const std::string& source) {
     if (i >= s.size()) break;
     ++i;  // the comma
   }
-  return fields;
 }
 
 enum class IndexColumn { None, Time, Frame };
@@ -148,89 +129,139 @@ double parse_number(const Field& field, const Line& line, const std::string& sou
   return value;
 }
 
-// Reads header and rows. `rest` (file units) fills empty cells; without a skeleton only the shape
-// and the numbers are checked.
-ParsedCsv parse(std::string_view text, const std::string& source, const Skeleton* skeleton,
-                const std::vector<double>& rest, Clip& clip) {
-  ParsedCsv parsed;
-  LineReader reader(text);
-  Line line;
-  bool have_header = false;
-  while (reader.next(line)) {
-    if (is_blank(line.text)) continue;
-    have_header = true;
-    break;
-  }
-  if (!have_header) throw InputError(in_file(source, "empty pose file: expected a header of DoF names"));
-  parsed.header_line = line.number;
-  const std::vector<Field> header = split(line, source);
-  std::size_t first = 0;
-  if (header[0].value() == "time" || header[0].value() == "frame") {
-    parsed.index = header[0].value() == "time" ? IndexColumn::Time : IndexColumn::Frame;
-    first = 1;
-  }
-  std::vector<std::string> names;
-  if (skeleton != nullptr) {
-    for (const Dof& dof : skeleton->dofs) names.push_back(dof.full_name);
-  }
-  std::vector<bool> used(skeleton ? skeleton->dofs.size() : 0, false);
-  for (std::size_t c = first; c < header.size(); ++c) {
-    const std::string name(header[c].value());
-    if (name.empty()) {
-      throw InputError(at_position(source, line.number, header[c].column, "empty column name"));
+// Reads the header, then the rows a piece at a time, as the text arrives. Values are in the file's
+// units; `rest` (file units) fills empty cells. Without a skeleton only the shape and the numbers
+// are checked.
+class PoseCsvReader {
+ public:
+  PoseCsvReader(TextWindow text, std::string source, const Skeleton* skeleton, std::vector<double> rest)
+      : text_(std::move(text)), source_(std::move(source)), rest_(std::move(rest)) {
+    Line line;
+    bool have_header = false;
+    while (next_line(line)) {
+      if (is_blank(line.text)) continue;
+      have_header = true;
+      break;
     }
-    if (skeleton == nullptr) {
-      parsed.columns.push_back(-1);
-      continue;
+    if (!have_header) throw InputError(in_file(source_, "empty pose file: expected a header of DoF names"));
+    parsed_.header_line = line.number;
+    std::vector<Field> header;
+    split(line, source_, header);
+    columns_in_row_ = header.size();
+    if (header[0].value() == "time" || header[0].value() == "frame") {
+      parsed_.index = header[0].value() == "time" ? IndexColumn::Time : IndexColumn::Frame;
+      first_ = 1;
     }
-    const auto index = skeleton->find_dof(name);
-    if (!index) {
-      std::string hint = suggestion_suffix(name, names);
-      if (c == 0 && hint.empty() && (name == "Time" || name == "Frame" || name == "t")) {
-        hint = " (a leading index column is named \"time\" or \"frame\")";
+    std::vector<std::string> names;
+    if (skeleton != nullptr) {
+      for (const Dof& dof : skeleton->dofs) names.push_back(dof.full_name);
+    }
+    std::vector<bool> used(skeleton ? skeleton->dofs.size() : 0, false);
+    for (std::size_t c = first_; c < header.size(); ++c) {
+      const std::string name(header[c].value());
+      if (name.empty()) {
+        throw InputError(at_position(source_, line.number, header[c].column, "empty column name"));
       }
-      throw InputError(at_position(source, line.number, header[c].column,
-                                   "unknown DoF \"" + shown(name) + "\"" + hint));
-    }
-    if (used[*index]) {
-      throw InputError(at_position(source, line.number, header[c].column,
-                                   "DoF \"" + shown(name) + "\" is listed twice"));
-    }
-    used[*index] = true;
-    parsed.columns.push_back(static_cast<std::int64_t>(*index));
-  }
-  clip.dof_count = rest.size();
-  while (reader.next(line)) {
-    if (is_blank(line.text)) continue;
-    const std::vector<Field> fields = split(line, source);
-    if (fields.size() != header.size()) {
-      throw InputError(at_position(source, line.number, 1,
-                                   "expected " + std::to_string(header.size()) +
-                                       " fields as in the header, got " +
-                                       std::to_string(fields.size())));
-    }
-    const std::span<double> frame = clip.append_frame(rest);
-    if (parsed.index != IndexColumn::None) {
-      if (fields[0].value().empty()) {
-        throw InputError(at_position(source, line.number, fields[0].column,
-                                     std::string("missing ") +
-                                         (parsed.index == IndexColumn::Time ? "time" : "frame")));
+      if (skeleton == nullptr) {
+        parsed_.columns.push_back(-1);
+        continue;
       }
-      parsed.index_values.push_back(parse_number(fields[0], line, source));
+      const auto index = skeleton->find_dof(name);
+      if (!index) {
+        std::string hint = suggestion_suffix(name, names);
+        if (c == 0 && hint.empty() && (name == "Time" || name == "Frame" || name == "t")) {
+          hint = " (a leading index column is named \"time\" or \"frame\")";
+        }
+        throw InputError(at_position(source_, line.number, header[c].column,
+                                     "unknown DoF \"" + shown(name) + "\"" + hint));
+      }
+      if (used[*index]) {
+        throw InputError(at_position(source_, line.number, header[c].column,
+                                     "DoF \"" + shown(name) + "\" is listed twice"));
+      }
+      used[*index] = true;
+      parsed_.columns.push_back(static_cast<std::int64_t>(*index));
     }
-    for (std::size_t c = first; c < fields.size(); ++c) {
-      if (fields[c].value().empty()) continue;  // the DoF's rest value
-      const double value = parse_number(fields[c], line, source);
-      const std::int64_t dof = parsed.columns[c - first];
-      if (dof >= 0) frame[static_cast<std::size_t>(dof)] = value;
+  }
+
+  // Replaces `values` with up to kPieceFrames more rows and returns their count; 0 at the end, once
+  // the file has been found to hold at least one row.
+  std::size_t next(std::vector<double>& values) {
+    const std::size_t n = rest_.size();
+    values.resize(kPieceFrames * n);
+    std::size_t count = 0;
+    Line line;
+    while (count < kPieceFrames && next_line(line)) {
+      if (is_blank(line.text)) continue;
+      split(line, source_, fields_);
+      if (fields_.size() != columns_in_row_) {
+        throw InputError(at_position(source_, line.number, 1,
+                                     "expected " + std::to_string(columns_in_row_) +
+                                         " fields as in the header, got " + std::to_string(fields_.size())));
+      }
+      double* const frame = values.data() + count * n;
+      std::copy(rest_.begin(), rest_.end(), frame);
+      if (parsed_.index != IndexColumn::None) {
+        if (fields_[0].value().empty()) {
+          throw InputError(at_position(source_, line.number, fields_[0].column,
+                                       std::string("missing ") +
+                                           (parsed_.index == IndexColumn::Time ? "time" : "frame")));
+        }
+        parsed_.index_values.push_back(parse_number(fields_[0], line, source_));
+      }
+      for (std::size_t c = first_; c < fields_.size(); ++c) {
+        if (fields_[c].value().empty()) continue;  // the DoF's rest value
+        const double value = parse_number(fields_[c], line, source_);
+        const std::int64_t dof = parsed_.columns[c - first_];
+        if (dof >= 0) frame[static_cast<std::size_t>(dof)] = value;
+      }
+      parsed_.row_lines.push_back(line.number);
+      ++count;
     }
-    parsed.row_lines.push_back(line.number);
+    values.resize(count * n);
+    if (count == 0 && parsed_.row_lines.empty()) {
+      throw InputError(at_position(source_, parsed_.header_line, 1, "no frames after the header"));
+    }
+    return count;
   }
-  if (parsed.row_lines.empty()) {
-    throw InputError(at_position(source, parsed.header_line, 1, "no frames after the header"));
+
+  [[nodiscard]] const ParsedCsv& parsed() const { return parsed_; }
+  [[nodiscard]] const std::string& source() const { return source_; }
+  [[nodiscard]] std::uint64_t bytes_read() const { return text_.consumed() + position_; }
+
+ private:
+  static constexpr std::size_t kPieceFrames = 1024;
+
+  // The next line (LF or CRLF) of the text, read in as needed; its view lasts until the next call.
+  bool next_line(Line& line) {
+    while (true) {
+      const std::string_view rest = text_.view().substr(position_);
+      const auto end = rest.find('\n');
+      if (end == std::string_view::npos && !text_.complete()) {
+        text_.consume(position_);
+        position_ = 0;
+        text_.read_more();
+        continue;
+      }
+      if (rest.empty()) return false;
+      std::string_view raw = rest.substr(0, end);
+      position_ += end == std::string_view::npos ? rest.size() : end + 1;
+      if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
+      line = {raw, ++line_number_};
+      return true;
+    }
   }
-  return parsed;
-}
+
+  TextWindow text_;
+  std::string source_;
+  std::vector<double> rest_;
+  std::size_t position_ = 0;  // into text_.view()
+  std::size_t line_number_ = 0;
+  ParsedCsv parsed_;
+  std::size_t first_ = 0;  // the first DoF column
+  std::size_t columns_in_row_ = 0;
+  std::vector<Field> fields_;
+};
 
 // Checks the index column and derives the frame rate from times.
 double check_index(const ParsedCsv& parsed, const std::string& source, double fps) {
@@ -268,32 +299,75 @@ double check_index(const ParsedCsv& parsed, const std::string& source, double fp
   return fps;
 }
 
-}  // namespace
-
-Clip read_pose_csv(std::string_view text, const std::string& source, const Skeleton& skeleton,
-                   const PoseReadOptions& options, const Warnings& warnings) {
+// The rest pose in the file's units (angles in the skeleton's).
+std::vector<double> rest_in_file_units(const Skeleton& skeleton) {
   const double angle_factor = radians_per(skeleton.angle_unit);
   std::vector<double> rest = skeleton.rest_pose();
   for (std::size_t d = 0; d < rest.size(); ++d) {
     if (skeleton.dofs[d].kind == DofKind::Angle) rest[d] /= angle_factor;
   }
-  Clip clip;
-  const ParsedCsv parsed = parse(text, source, &skeleton, rest, clip);
-  clip.fps = check_index(parsed, source, options.default_fps);
-  clip.frame_lines = parsed.row_lines;
-  if (options.fps_override) clip.fps = *options.fps_override;
-  finish_clip(skeleton, clip, angle_factor,
-              [&](std::size_t frame, std::string message) {
-                return at_position(source, parsed.row_lines[frame], 1, std::move(message));
-              },
-              source, warnings);
+  return rest;
+}
+
+class PoseCsvStream final : public PoseStream {
+ public:
+  PoseCsvStream(TextWindow text, std::string source, const Skeleton& skeleton, const PoseReadOptions& options,
+                const Warnings& warnings)
+      : reader_(std::move(text), source, &skeleton, rest_in_file_units(skeleton)),
+        finisher_(skeleton, radians_per(skeleton.angle_unit), std::move(source), warnings),
+        options_(options) {}
+
+  [[nodiscard]] const std::string& source() const override { return reader_.source(); }
+  std::size_t next(std::vector<double>& values) override {
+    const std::size_t count = reader_.next(values);
+    if (count == 0) {
+      fps_ = check_index(reader_.parsed(), reader_.source(), options_.default_fps);
+      if (options_.fps_override) fps_ = *options_.fps_override;
+      return 0;
+    }
+    finisher_.finish(values, frames_, [this](std::size_t frame, std::string message) {
+      return locate(frame, std::move(message));
+    });
+    frames_ += count;
+    return count;
+  }
+  [[nodiscard]] double fps() const override { return fps_; }
+  [[nodiscard]] Diagnostic locate(std::size_t frame, std::string message) const override {
+    return at_position(reader_.source(), reader_.parsed().row_lines.at(frame), 1, std::move(message));
+  }
+  [[nodiscard]] std::uint64_t bytes_read() const override { return reader_.bytes_read(); }
+  [[nodiscard]] const std::vector<std::size_t>& row_lines() const { return reader_.parsed().row_lines; }
+
+ private:
+  PoseCsvReader reader_;
+  FrameFinisher finisher_;
+  PoseReadOptions options_;
+  std::size_t frames_ = 0;
+  double fps_ = 30.0;
+};
+
+}  // namespace
+
+std::unique_ptr<PoseStream> open_pose_csv_stream(InputStream& input, std::string head, const Skeleton& skeleton,
+                                                 const PoseReadOptions& options, const Warnings& warnings) {
+  return std::make_unique<PoseCsvStream>(TextWindow(input, std::move(head)), input.display_name(), skeleton,
+                                         options, warnings);
+}
+
+Clip read_pose_csv(std::string_view text, const std::string& source, const Skeleton& skeleton,
+                   const PoseReadOptions& options, const Warnings& warnings) {
+  PoseCsvStream stream(TextWindow(text), source, skeleton, options, warnings);
+  Clip clip = read_all(stream, skeleton.dof_count());
+  clip.frame_lines = stream.row_lines();
   return clip;
 }
 
 void check_pose_csv_structure(std::string_view text, const std::string& source) {
-  Clip clip;
-  const ParsedCsv parsed = parse(text, source, nullptr, {}, clip);
-  (void)check_index(parsed, source, 30.0);
+  PoseCsvReader reader(TextWindow(text), source, nullptr, {});
+  std::vector<double> values;
+  while (reader.next(values) != 0) {
+  }
+  (void)check_index(reader.parsed(), source, 30.0);
 }
 
 }  // namespace posec

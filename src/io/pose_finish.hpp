@@ -2,25 +2,51 @@
 // values that no transform accepts rejected.
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <memory>
+#include <span>
+#include <vector>
 #include <string>
 #include <string_view>
 
 #include "posec/clip.hpp"
+#include "posec/pose_reader.hpp"
 #include "posec/error.hpp"
 #include "posec/skeleton.hpp"
 
 namespace posec {
 
-// `angle_factor` converts the file's angles to radians; `locate(frame, message)` builds the
-// diagnostic for a bad value in that frame (a line for CSV, a pointer for JSON).
-void finish_clip(const Skeleton& skeleton, Clip& clip, double angle_factor,
-                 const std::function<Diagnostic(std::size_t frame, std::string message)>& locate,
-                 const std::string& source, const Warnings& warnings);
+using FrameLocator = std::function<Diagnostic(std::size_t frame, std::string message)>;
+
+// Brings frames from the file's units to internal ones, a piece at a time, checking each frame as
+// it goes, so that the first bad frame in the file is the one reported. `angle_factor` converts the
+// file's angles to radians; `locate(frame, message)` builds the diagnostic for a bad value in that
+// frame (a line for CSV, a pointer for JSON).
+class FrameFinisher {
+ public:
+  FrameFinisher(const Skeleton& skeleton, double angle_factor, std::string source, Warnings warnings);
+  // Finishes `values`, whole frames of the skeleton's Φ, the first of them frame `first_frame`.
+  void finish(std::span<double> values, std::size_t first_frame, const FrameLocator& locate);
+
+ private:
+  const Skeleton& skeleton_;
+  double angle_factor_;
+  std::string source_;
+  Warnings warnings_;
+  std::vector<std::uint32_t> angles_;   // DoFs to convert
+  std::vector<std::uint32_t> volumes_;  // scales of volume joints, which must be > 0
+  bool warned_ = false;                 // a non-unit quaternion is reported once per file
+};
 
 }  // namespace posec
 
 namespace posec {
+// Pose JSON, parsed whole, as a stream of one piece.
+[[nodiscard]] std::unique_ptr<PoseStream> open_pose_json_stream(std::string text, const std::string& source,
+                                                                const Skeleton& skeleton,
+                                                                const PoseReadOptions& options,
+                                                                const Warnings& warnings);
 // Structure checks without a skeleton, for `posec validate`.
 void check_pose_json_structure(std::string_view text, const std::string& source);
 void check_pose_csv_structure(std::string_view text, const std::string& source);

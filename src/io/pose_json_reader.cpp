@@ -1,4 +1,6 @@
 // Reads posec-pose JSON (object rows or dense rows with named columns) into a clip.
+#include <memory>
+
 #include "core/suggest.hpp"
 #include "io/json_document.hpp"
 #include "io/pose_finish.hpp"
@@ -183,15 +185,46 @@ Clip read(std::string_view text, const std::string& source, const Skeleton* skel
   read_rows(p, document, skeleton, rest, clip);
   p.throw_if_any();
   if (skeleton == nullptr) return clip;
-  finish_clip(*skeleton, clip, angle_factor,
-              [&](std::size_t frame, std::string message) {
-                return at_pointer(source, child("/frames", frame), std::move(message));
-              },
-              source, warnings);
+  FrameFinisher(*skeleton, angle_factor, source, warnings)
+      .finish(clip.values, 0, [&](std::size_t frame, std::string message) {
+        return at_pointer(source, child("/frames", frame), std::move(message));
+      });
   return clip;
 }
 
+// Pose JSON is parsed whole, so the stream gives the clip in one piece.
+class PoseJsonStream final : public PoseStream {
+ public:
+  PoseJsonStream(std::string text, std::string source, const Skeleton& skeleton, const PoseReadOptions& options,
+                 const Warnings& warnings)
+      : source_(std::move(source)), clip_(read(text, source_, &skeleton, options, warnings)), size_(text.size()) {}
+  [[nodiscard]] const std::string& source() const override { return source_; }
+  std::size_t next(std::vector<double>& values) override {
+    if (taken_) return 0;
+    taken_ = true;
+    values = std::move(clip_.values);
+    return clip_.frames;
+  }
+  [[nodiscard]] double fps() const override { return clip_.fps; }
+  [[nodiscard]] Diagnostic locate(std::size_t frame, std::string message) const override {
+    return at_pointer(source_, child("/frames", frame), std::move(message));
+  }
+  [[nodiscard]] std::uint64_t bytes_read() const override { return size_; }
+
+ private:
+  std::string source_;
+  Clip clip_;
+  std::uint64_t size_ = 0;
+  bool taken_ = false;
+};
+
 }  // namespace
+
+std::unique_ptr<PoseStream> open_pose_json_stream(std::string text, const std::string& source,
+                                                  const Skeleton& skeleton, const PoseReadOptions& options,
+                                                  const Warnings& warnings) {
+  return std::make_unique<PoseJsonStream>(std::move(text), source, skeleton, options, warnings);
+}
 
 Clip read_pose_json(std::string_view text, const std::string& source, const Skeleton& skeleton,
                     const PoseReadOptions& options, const Warnings& warnings) {

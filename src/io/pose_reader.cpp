@@ -2,6 +2,7 @@
 #include "posec/pose_reader.hpp"
 
 #include <cmath>
+#include <memory>
 
 #include "io/pose_finish.hpp"
 #include "posec/number_format.hpp"
@@ -29,49 +30,76 @@ Clip read_pose(PoseFormat format, std::string_view text, const std::string& sour
                                     : read_pose_csv(text, source, skeleton, options, warnings);
 }
 
-void finish_clip(const Skeleton& skeleton, Clip& clip, double angle_factor,
-                 const std::function<Diagnostic(std::size_t, std::string)>& locate,
-                 const std::string& source, const Warnings& warnings) {
-  const std::size_t frames = clip.frame_count();
-  const std::size_t n = clip.dof_count;
-  for (std::size_t d = 0; d < n; ++d) {
+FrameFinisher::FrameFinisher(const Skeleton& skeleton, double angle_factor, std::string source,
+                             Warnings warnings)
+    : skeleton_(skeleton), angle_factor_(angle_factor), source_(std::move(source)), warnings_(std::move(warnings)) {
+  for (std::size_t d = 0; d < skeleton.dofs.size(); ++d) {
     const Dof& dof = skeleton.dofs[d];
-    if (dof.kind != DofKind::Angle || angle_factor == 1.0) continue;
-    for (std::size_t f = 0; f < frames; ++f) clip.values[f * n + d] *= angle_factor;
+    if (dof.kind == DofKind::Angle && angle_factor != 1.0) angles_.push_back(static_cast<std::uint32_t>(d));
+    if (dof.kind == DofKind::Scale && skeleton.joints[dof.joint].spec.type == JointType::Volume) {
+      volumes_.push_back(static_cast<std::uint32_t>(d));
+    }
   }
-  bool warned = false;
-  for (std::uint32_t q : skeleton.quaternion_dofs) {
-    for (std::size_t f = 0; f < frames; ++f) {
-      double* v = clip.values.data() + f * n + q;
+}
+
+void FrameFinisher::finish(std::span<double> values, std::size_t first_frame, const FrameLocator& locate) {
+  const std::size_t n = skeleton_.dofs.size();
+  const std::size_t frames = n == 0 ? 0 : values.size() / n;
+  for (std::size_t i = 0; i < frames; ++i) {
+    const std::size_t f = first_frame + i;
+    double* const row = values.data() + i * n;
+    for (std::uint32_t d : angles_) row[d] *= angle_factor_;
+    for (std::uint32_t q : skeleton_.quaternion_dofs) {
+      double* v = row + q;
       const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+      const std::string& name = skeleton_.dofs[q].full_name;
+      const std::string_view joint_name(name.data(), name.size() - 1);  // "<joint>.q" of ".qx"
       if (!(norm > 0.0) || !std::isfinite(norm)) {
-        const std::string name = skeleton.dofs[q].full_name;
-        throw InputError(locate(f, "the quaternion " + name.substr(0, name.size() - 1) +
-                                       "[xyzw] is zero in frame " + std::to_string(f)));
+        throw InputError(locate(f, "the quaternion " + std::string(joint_name) + "[xyzw] is zero in frame " +
+                                       std::to_string(f)));
       }
-      if (std::abs(norm - 1.0) > 1e-3 && !warned) {
-        warned = true;
-        warnings(source + ": quaternion " + skeleton.dofs[q].full_name.substr(
-                                                0, skeleton.dofs[q].full_name.size() - 1) +
-                 "[xyzw] has length " + format_number(norm, 6) + " in frame " + std::to_string(f) +
-                 "; non-unit quaternions are normalised (this warning is given once per file)");
+      if (std::abs(norm - 1.0) > 1e-3 && !warned_) {
+        warned_ = true;
+        warnings_(source_ + ": quaternion " + std::string(joint_name) + "[xyzw] has length " +
+                  format_number(norm, 6) + " in frame " + std::to_string(f) +
+                  "; non-unit quaternions are normalised (this warning is given once per file)");
       }
-      for (int i = 0; i < 4; ++i) v[i] /= norm;
+      for (int k = 0; k < 4; ++k) v[k] /= norm;
     }
-  }
-  for (std::size_t d = 0; d < n; ++d) {
-    const Dof& dof = skeleton.dofs[d];
-    if (dof.kind != DofKind::Scale || skeleton.joints[dof.joint].spec.type != JointType::Volume) {
-      continue;
-    }
-    for (std::size_t f = 0; f < frames; ++f) {
-      if (!(clip.values[f * n + d] > 0.0)) {
-        throw InputError(locate(f, dof.full_name + " = " + format_number(clip.values[f * n + d]) +
-                                       " in frame " + std::to_string(f) +
-                                       ": a volume joint's scale must be > 0"));
+    for (std::uint32_t d : volumes_) {
+      if (!(row[d] > 0.0)) {
+        throw InputError(locate(f, skeleton_.dofs[d].full_name + " = " + format_number(row[d]) + " in frame " +
+                                       std::to_string(f) + ": a volume joint's scale must be > 0"));
       }
     }
   }
+}
+
+Clip read_all(PoseStream& stream, std::size_t dof_count) {
+  Clip clip;
+  clip.dof_count = dof_count;
+  std::vector<double> piece;
+  while (const std::size_t count = stream.next(piece)) {
+    if (clip.values.empty()) {
+      clip.values = std::move(piece);
+      piece.clear();
+    } else {
+      clip.values.insert(clip.values.end(), piece.begin(), piece.begin() + static_cast<std::ptrdiff_t>(count * dof_count));
+    }
+    clip.frames += count;
+  }
+  clip.values.resize(clip.frames * dof_count);
+  clip.fps = stream.fps();
+  return clip;
+}
+
+std::unique_ptr<PoseStream> open_pose_stream(InputStream& input, std::string head, const Skeleton& skeleton,
+                                             const PoseReadOptions& options, const Warnings& warnings) {
+  if (detect_pose_format(input.path(), head) == PoseFormat::Csv) {
+    return open_pose_csv_stream(input, std::move(head), skeleton, options, warnings);
+  }
+  input.read_rest(head);
+  return open_pose_json_stream(std::move(head), input.display_name(), skeleton, options, warnings);
 }
 
 }  // namespace posec
