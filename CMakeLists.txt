@@ -57,6 +57,7 @@ add_library(posec
   src/io/output_file.cpp
   src/io/world_csv_writer.cpp
   src/core/compile.cpp
+  src/core/pose_feed.cpp
   src/core/euler.cpp
   src/core/trs.cpp
   src/io/gltf_writer.cpp

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <span>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,18 @@ struct Clip {
     values.insert(values.end(), initial.begin(), initial.end());
     ++frames;
     return {values.data() + (frames - 1) * dof_count, dof_count};
+  }
+  // Appends the first `count` frames of `piece`, taking its storage when the clip has none yet.
+  void append_piece(std::vector<double>& piece, std::size_t count) {
+    const std::size_t size = count * dof_count;
+    if (values.empty()) {
+      piece.resize(size);
+      values = std::move(piece);
+      piece = {};
+    } else {
+      values.insert(values.end(), piece.begin(), piece.begin() + static_cast<std::ptrdiff_t>(size));
+    }
+    frames += count;
   }
   [[nodiscard]] std::span<const double> frame(std::size_t index) const {
     return {values.data() + index * dof_count, dof_count};

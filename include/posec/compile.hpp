@@ -73,9 +73,17 @@ void stream_bvh_to_world_csv(InputStream& input, std::string head, const ReadOpt
 
 // BVH → glTF/GLB with the motion never held whole: the reader runs a few pieces ahead of the
 // writer, which keeps only the tracks it writes. The bytes are those write_scene writes. Needs the
-// rest pose as bind pose (no --bind-frame).
+// rest pose as bind pose (no --bind-frame). Here and in stream_bvh_to_world_csv the reader runs on
+// a thread of its own, so ReadOptions::warnings is called from that thread: it must be safe to call
+// while the caller's thread runs (the write's progress callback, say).
 void stream_bvh_to_gltf(InputStream& input, std::string head, const ReadOptions& read,
                         const WriteOptions& write);
+
+// Pose files → glTF/GLB, one animation each, with no clip ever held whole: each file is parsed as
+// its animation is written, limits applied on the way. The bytes are those write_scene writes. The
+// skeleton must be gltf_streamable, and --bind-frame is not taken (the rest pose binds).
+void stream_poses_to_gltf(const Skeleton& skeleton, const std::vector<std::string>& pose_paths,
+                          const ReadOptions& read, const WriteOptions& write);
 
 struct CompileOptions {
   std::string skeleton_path;

@@ -30,14 +30,19 @@ struct GltfWriteOptions {
   std::function<void(std::size_t, std::size_t)> progress;  // frames done, frames in all
 };
 
-// A clip's frames arriving in order, some at a time, for a clip too long to hold whole (a BVH read
-// as it is parsed).
+// A clip's frames arriving in order, some at a time, for a clip too long to hold whole (a BVH or a
+// pose CSV read as it is parsed).
 class FrameFeed {
  public:
   virtual ~FrameFeed() = default;
   // Replaces `values` with the next frames (count × dof_count values) and returns the count; 0 at
   // the end. Throws InputError when the input turns out broken.
   virtual std::size_t next(std::vector<double>& values) = 0;
+  // How many frames are likely to come, to size the tracks once (0: unknown). Asked before next().
+  [[nodiscard]] virtual std::size_t expected_frames() { return 0; }
+  // The clip's frame rate when only the whole input tells it (a pose CSV's time column); asked
+  // after next() has returned 0. Empty: GltfClip::fps.
+  [[nodiscard]] virtual std::optional<double> fps() const { return std::nullopt; }
 };
 
 struct GltfClip {
@@ -45,13 +50,16 @@ struct GltfClip {
   std::string name;
   FrameFeed* feed = nullptr;
   double fps = 30.0;
-  std::size_t expected_frames = 0;  // a feed's likely length, to size the tracks once (0: unknown)
 };
+
+// Whether write_gltf can take this skeleton's clips as feeds: every joint is T·R·S by construction,
+// so no helper nodes have to be decided from the frames beforehand.
+[[nodiscard]] bool gltf_streamable(const Skeleton& skeleton);
 
 // Writes the skeleton and its clips (one animation each) to `path` (and, for an external .gltf,
 // `<stem>.bin` beside it). Throws InputError; writes nothing on error. A clip given by a feed is
-// read once, in order, and never held whole: the skeleton's joints must then all be T·R·S by
-// construction (no helper nodes to decide beforehand), and --bind-frame cannot refer to it.
+// read once, in order, and never held whole: the skeleton must then be gltf_streamable, and
+// --bind-frame cannot refer to it.
 void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<const GltfClip> clips,
                 const GltfWriteOptions& options);
 

@@ -11,6 +11,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/bvh_feed.hpp"
+#include "core/converted_feed.hpp"
+#include "core/pose_feed.hpp"
 #include "posec/fk.hpp"
 #include "posec/input.hpp"
 #include "posec/length_units.hpp"
@@ -124,89 +127,6 @@ class StreamedWorldCsv {
   std::optional<WorldCsvWriter> writer_;
 };
 
-// A BVH's motion as a FrameFeed for the glTF writer: the reader runs on its own thread, a few pieces
-// ahead of the writer, so parsing and the writer's work overlap and the motion is never held whole.
-class BvhFeed final : public FrameFeed, public BvhFrameSink {
- public:
-  BvhFeed(InputStream& input, std::string head, const ReadOptions& options) {
-    reader_ = std::jthread([this, &input, head = std::move(head), &options]() mutable {
-      try {
-        (void)read_bvh(input, std::move(head), options.bvh, options.warnings, this);
-      } catch (const Cancelled&) {
-      } catch (...) {
-        std::lock_guard lock(mutex_);
-        error_ = std::current_exception();
-      }
-      std::lock_guard lock(mutex_);
-      ended_ = true;
-      changed_.notify_all();
-    });
-  }
-  ~BvhFeed() override {
-    {
-      std::lock_guard lock(mutex_);
-      cancelled_ = true;
-      changed_.notify_all();
-    }
-    reader_.join();
-  }
-  BvhFeed(const BvhFeed&) = delete;
-  BvhFeed& operator=(const BvhFeed&) = delete;
-
-  // The document without its frames, once the header is read; throws what the reader threw.
-  const BvhDocument& document() {
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return document_ || ended_; });
-    if (!document_) rethrow_or_fail();
-    return *document_;
-  }
-
-  std::size_t next(std::vector<double>& values) override {
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return !pieces_.empty() || ended_; });
-    if (pieces_.empty()) {
-      if (error_) std::rethrow_exception(error_);
-      return 0;
-    }
-    values = std::move(pieces_.front().first);
-    const std::size_t count = pieces_.front().second;
-    pieces_.pop_front();
-    changed_.notify_all();
-    return count;
-  }
-
- private:
-  struct Cancelled {};
-  static constexpr std::size_t kPiecesAhead = 3;
-
-  void begin(const BvhDocument& document) override {
-    std::lock_guard lock(mutex_);
-    document_ = document;
-    changed_.notify_all();
-  }
-  void frames(std::span<const double> values, std::size_t count) override {
-    std::vector<double> piece(values.begin(), values.end());
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return pieces_.size() < kPiecesAhead || cancelled_; });
-    if (cancelled_) throw Cancelled{};
-    pieces_.emplace_back(std::move(piece), count);
-    changed_.notify_all();
-  }
-  [[noreturn]] void rethrow_or_fail() {
-    if (error_) std::rethrow_exception(error_);
-    throw InputError(in_file("<bvh>", "the BVH reader ended without a header"));
-  }
-
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::optional<BvhDocument> document_;
-  std::deque<std::pair<std::vector<double>, std::size_t>> pieces_;
-  std::exception_ptr error_;
-  bool ended_ = false;
-  bool cancelled_ = false;
-  std::jthread reader_;  // last: joined before the members it uses go
-};
-
 void refuse_overwrite(const std::vector<std::string>& inputs, const std::string& output) {
   for (const std::string& input : inputs) {
     if (same_file(input, output)) {
@@ -256,62 +176,71 @@ Scene load_scene(const std::string& skeleton_path, const std::vector<std::string
   return load_scene(input, std::move(head), pose_paths, options);
 }
 
-Scene load_scene(InputStream& stream, std::string head, const std::vector<std::string>& pose_paths,
-                 const ReadOptions& options) {
-  const std::string& skeleton_path = stream.path();
+namespace {
+void refuse_stdin_twice(const std::string& skeleton_path, const std::vector<std::string>& pose_paths) {
   std::size_t stdin_uses = skeleton_path == "-" ? 1 : 0;
   for (const std::string& pose : pose_paths) stdin_uses += pose == "-" ? 1 : 0;
   if (stdin_uses > 1) throw InputError(in_file("<stdin>", "standard input can be read only once"));
+}
 
+// The skeleton input, with its own clip (a BVH's motion, a glTF's animation, else the rest pose as
+// one frame) only when `with_clip`; limits applied to it.
+Scene read_skeleton_input(InputStream& stream, std::string head, bool with_clip, const ReadOptions& options) {
   Scene scene;
   // A BVH is parsed as it is read, so its text is never held whole; other formats are read whole.
   TextInput input{stream.path(), stream.display_name(), std::move(head)};
-  scene.files_read.push_back(skeleton_path);
-  const InputFormat format = detect_input_format(skeleton_path, input.text);
+  scene.files_read.push_back(stream.path());
+  const InputFormat format = detect_input_format(stream.path(), input.text);
   if (format != InputFormat::Bvh) stream.read_rest(input.text);
   if (format == InputFormat::Bvh) {
     BvhDocument document = read_bvh(stream, std::move(input.text), options.bvh, options.warnings);
     scene.skeleton = std::move(document.skeleton);
     scene.euler_order = document.euler_order;
-    if (pose_paths.empty()) {
-      if (options.pose.fps_override) document.clip.fps = *options.pose.fps_override;
-      scene.clips.push_back(std::move(document.clip));
-      scene.clip_sources.push_back(input.display_name);
-    }
+    if (options.pose.fps_override) document.clip.fps = *options.pose.fps_override;
+    if (with_clip) scene.clips.push_back(std::move(document.clip));
   } else if (format == InputFormat::Gltf) {
     GltfReadOptions gltf = options.gltf;
     if (options.pose.fps_override) gltf.fps = options.pose.fps_override;
     GltfDocument document = read_gltf(input.text, input.display_name, gltf, options.warnings);
     scene.skeleton = std::move(document.skeleton);
     for (const std::string& file : document.external_files) scene.files_read.push_back(file);
-    if (pose_paths.empty()) {
-      scene.clips.push_back(std::move(document.clip));
-      scene.clip_sources.push_back(input.display_name);
-    }
+    if (with_clip) scene.clips.push_back(std::move(document.clip));
   } else {
     scene.skeleton = read_skeleton_json(input.text, input.display_name);
-    if (pose_paths.empty()) {
+    if (with_clip) {
       Clip rest;
       rest.dof_count = scene.skeleton.dof_count();
       rest.fps = options.pose.fps_override.value_or(options.pose.default_fps);
       rest.append_frame(scene.skeleton.rest_pose());
       scene.clips.push_back(std::move(rest));
-      scene.clip_sources.push_back(input.display_name);
     }
   }
+  if (with_clip) {
+    scene.clip_sources.push_back(input.display_name);
+    scene.clip_names.push_back(format == InputFormat::SkeletonJson ? std::string("rest")
+                                                                   : clip_name_of(input.display_name));
+    apply_limits(scene.skeleton, scene.clips.front(), options.limits, input.display_name, options.warnings);
+  }
+  return scene;
+}
+
+// Reads each pose file whole (through the same steps as a streamed one) into the scene.
+void add_pose_clips(Scene& scene, const std::vector<std::string>& pose_paths, const ReadOptions& options) {
   for (const std::string& path : pose_paths) {
-    const TextInput pose = read_input(path);
+    PoseFeed pose(path, scene.skeleton, options);
+    scene.clips.push_back(pose.read_whole());
     scene.files_read.push_back(path);
-    scene.clips.push_back(read_pose(detect_pose_format(pose.path, pose.text), pose.text,
-                                    pose.display_name, scene.skeleton, options.pose, options.warnings));
-    scene.clip_sources.push_back(pose.display_name);
+    scene.clip_sources.push_back(pose.display_name());
+    scene.clip_names.push_back(clip_name_of(pose.display_name()));
   }
-  for (std::size_t c = 0; c < scene.clips.size(); ++c) {
-    scene.clip_names.push_back(pose_paths.empty() && format == InputFormat::SkeletonJson
-                                   ? std::string("rest")
-                                   : clip_name_of(scene.clip_sources[c]));
-    apply_limits(scene.skeleton, scene.clips[c], options.limits, scene.clip_sources[c], options.warnings);
-  }
+}
+}  // namespace
+
+Scene load_scene(InputStream& stream, std::string head, const std::vector<std::string>& pose_paths,
+                 const ReadOptions& options) {
+  refuse_stdin_twice(stream.path(), pose_paths);
+  Scene scene = read_skeleton_input(stream, std::move(head), pose_paths.empty(), options);
+  add_pose_clips(scene, pose_paths, options);
   return scene;
 }
 
@@ -327,47 +256,79 @@ void stream_bvh_to_world_csv(InputStream& input, std::string head, const ReadOpt
   csv.finish();
 }
 
-void stream_bvh_to_gltf(InputStream& input, std::string head, const ReadOptions& read,
-                        const WriteOptions& write) {
-  BvhFeed feed(input, std::move(head), read);
-  Skeleton skeleton = feed.document().skeleton;
-  GltfClip clip;
-  clip.name = write.clip_name.empty() ? clip_name_of(input.display_name()) : write.clip_name;
-  clip.fps = read.pose.fps_override.value_or(feed.document().clip.fps);
-  clip.feed = &feed;
-  // The reader reserves nothing here, so the tracks are sized from the Frames: line, bounded by what
-  // the file's size can hold (two bytes a number), never by the claim alone.
-  const std::size_t dofs = std::max<std::size_t>(skeleton.dof_count(), 1);
-  const double provable = input.size() ? static_cast<double>(*input.size() / (2 * dofs) + 1) : 0.0;
-  clip.expected_frames = static_cast<std::size_t>(std::min(feed.document().declared_frames, provable));
-  // Lengths go through the unit asked for first, as write_scene converts them, for the same bytes.
-  struct ConvertedFeed final : FrameFeed {
-    FrameFeed* source = nullptr;
-    const Skeleton* skeleton = nullptr;
-    LengthUnit from = LengthUnit::Metre;
-    LengthUnit to = LengthUnit::Metre;
-    std::size_t next(std::vector<double>& values) override {
-      Clip piece;
-      piece.dof_count = skeleton->dof_count();
-      piece.frames = source->next(piece.values);
-      convert_clip_lengths(*skeleton, piece, from, to);
-      values = std::move(piece.values);
-      return piece.frames;
-    }
-  } converted;
-  if (write.length_unit && *write.length_unit != skeleton.length_unit) {
-    converted.source = &feed;
-    converted.skeleton = &skeleton;
-    converted.from = skeleton.length_unit;
-    converted.to = *write.length_unit;
-    convert_lengths(skeleton, {}, *write.length_unit);
-    clip.feed = &converted;
-  }
+namespace {
+// The glTF writer's options for this output.
+GltfWriteOptions gltf_options(const WriteOptions& write) {
   GltfWriteOptions gltf = write.gltf;
   gltf.binary = resolve_output_format(write.output_path, write.output_format) == OutputFormat::Glb;
   gltf.threads = write.threads;
   gltf.progress = write.progress;
-  write_gltf(write.output_path, skeleton, std::span<const GltfClip>(&clip, 1), gltf);
+  return gltf;
+}
+
+// --name renames the one clip there is.
+void apply_clip_name(std::vector<GltfClip>& clips, const WriteOptions& write) {
+  if (write.clip_name.empty()) return;
+  if (clips.size() != 1) {
+    throw InputError(in_file(write.output_path, "--name names one clip; got " + std::to_string(clips.size())));
+  }
+  clips.front().name = write.clip_name;
+}
+
+void refuse_gltf_to_stdout_with_external_buffers(const WriteOptions& write) {
+  if (write.output_path == "-" && resolve_output_format(write.output_path, write.output_format) == OutputFormat::Gltf &&
+      write.gltf.buffers == GltfBuffers::External) {
+    throw InputError(in_file("<stdout>", "a .gltf on standard output needs --buffers embed"));
+  }
+}
+}  // namespace
+
+void stream_bvh_to_gltf(InputStream& input, std::string head, const ReadOptions& read,
+                        const WriteOptions& write) {
+  refuse_gltf_to_stdout_with_external_buffers(write);
+  BvhFeed feed(input, std::move(head), read);
+  Skeleton skeleton = feed.document().skeleton;
+  std::vector<GltfClip> clips(1);
+  clips[0].name = clip_name_of(input.display_name());
+  clips[0].fps = read.pose.fps_override.value_or(feed.document().clip.fps);
+  clips[0].feed = &feed;
+  apply_clip_name(clips, write);
+  // Lengths go through the unit asked for first, as write_scene converts them, for the same bytes.
+  std::optional<LengthConvertedFeed> converted;
+  if (write.length_unit && *write.length_unit != skeleton.length_unit) {
+    converted.emplace(feed, feed.document().skeleton, skeleton.length_unit, *write.length_unit);
+    convert_lengths(skeleton, {}, *write.length_unit);
+    clips[0].feed = &*converted;
+  }
+  write_gltf(write.output_path, skeleton, clips, gltf_options(write));
+}
+
+void stream_poses_to_gltf(const Skeleton& source, const std::vector<std::string>& pose_paths,
+                          const ReadOptions& read, const WriteOptions& write) {
+  refuse_gltf_to_stdout_with_external_buffers(write);
+  refuse_stdin_twice("", pose_paths);
+  if (!gltf_streamable(source)) {
+    throw InputError(in_file(write.output_path, "this skeleton has joints that are not T·R·S by construction; "
+                                                "its clips are written whole (write_scene)"));
+  }
+  Skeleton skeleton = source;
+  const bool convert = write.length_unit && *write.length_unit != source.length_unit;
+  if (convert) convert_lengths(skeleton, {}, *write.length_unit);
+  // Each file is opened when the writer comes to its animation, and read as it is written.
+  std::deque<PoseFeed> poses;
+  std::deque<LengthConvertedFeed> converted;
+  std::vector<GltfClip> clips;
+  for (const std::string& path : pose_paths) {
+    PoseFeed& pose = poses.emplace_back(path, source, read);
+    GltfClip clip;
+    clip.name = clip_name_of(pose.display_name());
+    clip.fps = read.pose.fps_override.value_or(read.pose.default_fps);
+    clip.feed = convert ? &converted.emplace_back(pose, source, source.length_unit, *write.length_unit)
+                        : static_cast<FrameFeed*>(&pose);
+    clips.push_back(clip);
+  }
+  apply_clip_name(clips, write);
+  write_gltf(write.output_path, skeleton, clips, gltf_options(write));
 }
 
 void write_scene(const Scene& original, const WriteOptions& options) {
@@ -383,25 +344,13 @@ void write_scene(const Scene& original, const WriteOptions& options) {
     if (!options.poses_path.empty()) {
       throw InputError(in_file(options.poses_path, "--poses goes with a skeleton JSON output"));
     }
-    if (options.output_path == "-" && format == OutputFormat::Gltf &&
-        options.gltf.buffers == GltfBuffers::External) {
-      throw InputError(in_file("<stdout>", "a .gltf on standard output needs --buffers embed"));
-    }
+    refuse_gltf_to_stdout_with_external_buffers(options);
     std::vector<GltfClip> clips;
     for (std::size_t c = 0; c < scene.clips.size(); ++c) {
       clips.push_back({&scene.clips[c], scene.clip_names[c]});
     }
-    if (!options.clip_name.empty()) {
-      if (clips.size() != 1) {
-        throw InputError(in_file(options.output_path, "--name names one clip; got " + std::to_string(clips.size())));
-      }
-      clips.front().name = options.clip_name;
-    }
-    GltfWriteOptions gltf = options.gltf;
-    gltf.binary = format == OutputFormat::Glb;
-    gltf.threads = options.threads;
-    gltf.progress = options.progress;
-    write_gltf(options.output_path, scene.skeleton, clips, gltf);
+    apply_clip_name(clips, options);
+    write_gltf(options.output_path, scene.skeleton, clips, gltf_options(options));
     return;
   }
   if (scene.clips.size() > 1) {
@@ -469,17 +418,30 @@ void compile(const CompileOptions& options) {
   std::string head;
   (void)input.read_more(head, kSniffBytes);
   const OutputFormat format = resolve_output_format(options.write.output_path, options.write.output_format);
-  const bool streamable = options.pose_paths.empty() && options.write.poses_path.empty() &&
-                          detect_input_format(options.skeleton_path, head) == InputFormat::Bvh;
+  const bool bvh = detect_input_format(options.skeleton_path, head) == InputFormat::Bvh;
   const bool gltf = format == OutputFormat::Glb || format == OutputFormat::Gltf;
-  if (streamable && format == OutputFormat::WorldCsv) {
-    stream_bvh_to_world_csv(input, std::move(head), options.read, options.write);
+  // Long clips go through without being held whole where the output allows: a BVH's own motion to
+  // CSV or glTF, pose files to glTF. --bind-frame needs a frame before the rest is written.
+  const bool gltf_streamed = gltf && !options.write.gltf.bind_frame;
+  if (options.pose_paths.empty() && options.write.poses_path.empty() && bvh &&
+      (format == OutputFormat::WorldCsv || gltf_streamed)) {
+    if (format == OutputFormat::WorldCsv) {
+      stream_bvh_to_world_csv(input, std::move(head), options.read, options.write);
+    } else {
+      stream_bvh_to_gltf(input, std::move(head), options.read, options.write);
+    }
     files_read.push_back(options.skeleton_path);
-  } else if (streamable && gltf && !options.write.gltf.bind_frame &&
-             !(options.write.output_path == "-" && format == OutputFormat::Gltf &&
-               options.write.gltf.buffers == GltfBuffers::External)) {
-    stream_bvh_to_gltf(input, std::move(head), options.read, options.write);
-    files_read.push_back(options.skeleton_path);
+  } else if (!options.pose_paths.empty() && gltf_streamed) {
+    refuse_stdin_twice(options.skeleton_path, options.pose_paths);
+    Scene scene = read_skeleton_input(input, std::move(head), false, options.read);
+    files_read = scene.files_read;
+    files_read.insert(files_read.end(), options.pose_paths.begin(), options.pose_paths.end());
+    if (gltf_streamable(scene.skeleton)) {
+      stream_poses_to_gltf(scene.skeleton, options.pose_paths, options.read, options.write);
+    } else {
+      add_pose_clips(scene, options.pose_paths, options.read);
+      write_scene(scene, options.write);
+    }
   } else {
     const Scene scene = load_scene(input, std::move(head), options.pose_paths, options.read);
     write_scene(scene, options.write);

@@ -28,36 +28,57 @@ std::string limits_text(const Skeleton& skeleton, const Dof& dof) {
 }
 }  // namespace
 
-void apply_limits(const Skeleton& skeleton, Clip& clip, LimitPolicy policy,
-                  const std::string& source, const Warnings& warnings) {
+LimitEnforcer::LimitEnforcer(const Skeleton& skeleton, LimitPolicy policy, std::string source, Warnings warnings)
+    : skeleton_(skeleton), policy_(policy), source_(std::move(source)), warnings_(std::move(warnings)) {
   if (policy == LimitPolicy::Ignore) return;
-  const std::size_t frames = clip.frame_count();
   for (std::size_t d = 0; d < skeleton.dofs.size(); ++d) {
-    const Dof& dof = skeleton.dofs[d];
-    if (!dof.limits) continue;
-    const double lo = dof.limits->min;
-    const double hi = dof.limits->max;
-    std::size_t outside = 0;
-    for (std::size_t f = 0; f < frames; ++f) {
-      double& value = clip.values[f * clip.dof_count + d];
-      if (value >= lo && value <= hi) continue;
-      if (policy == LimitPolicy::Error) {
-        const std::string message = dof.full_name + " = " + in_user_units(skeleton, dof, value) + " at frame " +
-                                    std::to_string(f) + " is outside its limits " + limits_text(skeleton, dof);
-        if (f < clip.frame_lines.size()) throw InputError(at_position(source, clip.frame_lines[f], 1, message));
-        if (clip.json_frames) throw InputError(at_pointer(source, "/frames/" + std::to_string(f), message));
-        throw InputError(in_file(source, message));
+    if (skeleton.dofs[d].limits) limited_.push_back(static_cast<std::uint32_t>(d));
+  }
+  outside_.assign(limited_.size(), 0);
+}
+
+void LimitEnforcer::apply(std::span<double> values, std::size_t first_frame,
+                          const std::function<Diagnostic(std::size_t, std::string)>& locate) {
+  if (limited_.empty()) return;
+  const std::size_t n = skeleton_.dofs.size();
+  const std::size_t frames = values.size() / n;
+  for (std::size_t i = 0; i < frames; ++i) {
+    double* const row = values.data() + i * n;
+    for (std::size_t k = 0; k < limited_.size(); ++k) {
+      const Dof& dof = skeleton_.dofs[limited_[k]];
+      double& value = row[limited_[k]];
+      if (value >= dof.limits->min && value <= dof.limits->max) continue;
+      if (policy_ == LimitPolicy::Error) {
+        const std::size_t f = first_frame + i;
+        throw InputError(locate(f, dof.full_name + " = " + in_user_units(skeleton_, dof, value) + " at frame " +
+                                       std::to_string(f) + " is outside its limits " + limits_text(skeleton_, dof)));
       }
-      ++outside;
-      if (policy == LimitPolicy::Clamp) value = std::clamp(value, lo, hi);
-    }
-    if (outside > 0) {
-      warnings(source + ": " + dof.full_name + ": " + std::to_string(outside) + " of " +
-               std::to_string(frames) + " frame" + (frames == 1 ? "" : "s") + " outside " +
-               limits_text(skeleton, dof) +
-               (policy == LimitPolicy::Clamp ? ", clamped" : ", left as they are"));
+      ++outside_[k];
+      if (policy_ == LimitPolicy::Clamp) value = std::clamp(value, dof.limits->min, dof.limits->max);
     }
   }
+}
+
+void LimitEnforcer::finish(std::size_t frames) {
+  for (std::size_t k = 0; k < limited_.size(); ++k) {
+    if (outside_[k] == 0) continue;
+    const Dof& dof = skeleton_.dofs[limited_[k]];
+    warnings_(source_ + ": " + dof.full_name + ": " + std::to_string(outside_[k]) + " of " + std::to_string(frames) +
+              " frame" + (frames == 1 ? "" : "s") + " outside " + limits_text(skeleton_, dof) +
+              (policy_ == LimitPolicy::Clamp ? ", clamped" : ", left as they are"));
+  }
+}
+
+void apply_limits(const Skeleton& skeleton, Clip& clip, LimitPolicy policy, const std::string& source,
+                  const Warnings& warnings) {
+  LimitEnforcer enforcer(skeleton, policy, source, warnings);
+  enforcer.apply(std::span<double>(clip.values.data(), clip.frames * clip.dof_count), 0,
+                 [&](std::size_t f, std::string message) {
+                   if (f < clip.frame_lines.size()) return at_position(source, clip.frame_lines[f], 1, std::move(message));
+                   if (clip.json_frames) return at_pointer(source, "/frames/" + std::to_string(f), std::move(message));
+                   return in_file(source, std::move(message));
+                 });
+  enforcer.finish(clip.frames);
 }
 
 }  // namespace posec

@@ -1,11 +1,11 @@
 // glTF 2.0 writer: nodes for joints (and `.split` helpers for joints that are not T·R·S), a skin, a
 // mesh that shows the skeleton, and one animation per clip with every channel sampled per frame.
 // The binary data is laid out first, then the JSON names it, then both are written in one pass.
+#include <algorithm>
 #include <barrier>
-#include <exception>
 #include <cmath>
 #include <cstring>
-#include <mutex>
+#include <exception>
 #include <set>
 #include <thread>
 
@@ -263,6 +263,11 @@ std::string stem_of(const std::string& path) {
 
 }  // namespace
 
+bool gltf_streamable(const Skeleton& skeleton) {
+  return std::all_of(skeleton.joints.begin(), skeleton.joints.end(),
+                     [&](const Joint& joint) { return trs_by_construction(skeleton, joint); });
+}
+
 void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<const GltfClip> clips,
                 const GltfWriteOptions& options) {
   const std::size_t n = skeleton.joints.size();
@@ -442,8 +447,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
   workers = static_cast<unsigned>(std::min<std::size_t>(workers, n));
   for (std::size_t a = 0; a < clips.size(); ++a) {
     const Clip* const whole = clips[a].clip;
-    const double fps = whole != nullptr ? whole->fps : clips[a].fps;
-    const std::size_t expected = whole != nullptr ? whole->frame_count() : clips[a].expected_frames;
+    const std::size_t expected = whole != nullptr ? whole->frame_count() : clips[a].feed->expected_frames();
     auto& node_tracks = tracks[a];
     node_tracks.resize(node_count);
     auto record = [&](Track& track, const double* v, int width, const double* rest_value, std::size_t f) {
@@ -458,10 +462,9 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
       push(track.values, v, width);
     };
     // Joints are independent of each other over a clip, so workers take joints; each joint's frames
-    // run in order, which continuity needs. A worker goes through the clip a block of frames at a
-    // time, doing all its joints on each block while the block is in cache: going joint by joint
-    // over the whole clip would read the whole motion array once per joint. The result does not
-    // depend on the number of workers.
+    // run in order, which continuity needs. The clip goes a block of frames at a time, all workers
+    // on each block while it is in cache (going joint by joint over the whole clip would read the
+    // whole motion array once per joint). The result does not depend on the number of workers.
     constexpr std::size_t kBlockFrames = 256;
     std::vector<Split> previous_split(rest_split.begin(), rest_split.end());
     std::vector<Quat> previous(n);
@@ -564,6 +567,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
       }
     }
     const std::size_t frames = block_first;
+    const double fps = whole != nullptr ? whole->fps : clips[a].feed->fps().value_or(clips[a].fps);
     times[a].resize(frames);
     for (std::size_t f = 0; f < frames; ++f) times[a][f] = static_cast<float>(static_cast<double>(f) / fps);
     std::vector<float> tmin = {times[a].front()}, tmax = {times[a].back()};

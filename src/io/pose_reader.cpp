@@ -79,16 +79,7 @@ Clip read_all(PoseStream& stream, std::size_t dof_count) {
   Clip clip;
   clip.dof_count = dof_count;
   std::vector<double> piece;
-  while (const std::size_t count = stream.next(piece)) {
-    if (clip.values.empty()) {
-      clip.values = std::move(piece);
-      piece.clear();
-    } else {
-      clip.values.insert(clip.values.end(), piece.begin(), piece.begin() + static_cast<std::ptrdiff_t>(count * dof_count));
-    }
-    clip.frames += count;
-  }
-  clip.values.resize(clip.frames * dof_count);
+  while (const std::size_t count = stream.next(piece)) clip.append_piece(piece, count);
   clip.fps = stream.fps();
   return clip;
 }
