@@ -43,6 +43,7 @@ add_library(posec
   src/core/joint_builder.cpp
   src/core/fk.cpp
   src/core/fk_batch.cpp
+  src/core/trs_batch.cpp
   src/core/limits.cpp
   src/core/describe.cpp
   src/core/suggest.cpp

@@ -7,9 +7,8 @@
 // It computes, per frame, W_j = W_parent · T(offset_j) · C1 · … · Cn: the channels right-multiply
 // the parent's world matrix directly instead of building L_j first and multiplying it in, the same
 // product associated differently (the scalar reference is evaluate_pose in fk.cpp). Sines and
-// cosines come from Highway's contrib/math (Sin, Cos: at most 3 ulp, valid for |x| ≤ 39000); lanes
-// outside that range, and NaN or infinite angles, are recomputed with std::sin and std::cos, and an
-// angle of exactly ±0 gives cos = 1 and sin = the angle, as std::cos and std::sin do. Lanes never
+// cosines come from Highway's contrib/math (see simd_sin_cos-inl.h for the lanes it leaves to the
+// standard library). Lanes never
 // interact: a frame's result depends only on its own Φ, not on its neighbours in the batch or on
 // where the batch starts, so splitting a clip over threads cannot change any bit.
 #undef HWY_TARGET_INCLUDE
@@ -17,7 +16,7 @@
 #include "hwy/foreach_target.h"  // must precede highway.h
 
 #include "hwy/highway.h"
-#include "hwy/contrib/math/math-inl.h"
+#include "core/simd_sin_cos-inl.h"
 
 #include <algorithm>
 #include <cmath>
@@ -38,43 +37,12 @@ namespace hn = hwy::HWY_NAMESPACE;
 using D = hn::ScalableTag<double>;
 using V = hn::Vec<D>;
 
-// Highway documents Sin and Cos on doubles as valid (≤ 3 ulp) for |x| ≤ 39000.
-constexpr double kSinCosLimit = 39000.0;
 constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(double);
 
 // The 12 entries of a 3×4 affine matrix, m[r * 4 + c], one frame per lane.
 struct Mat {
   V m[12];
 };
-
-HWY_INLINE void sin_cos(D d, V x, V& s, V& c) {
-  // Le is false for NaN, so NaN and ±inf take the scalar path too. Out-of-range lanes are zeroed
-  // before Sin and Cos: their range reduction converts to int32, which for NaN or huge values is
-  // undefined in the portable (emulated) targets.
-  const auto in_range = hn::Le(hn::Abs(x), hn::Set(d, kSinCosLimit));
-  const V safe = hn::IfThenElseZero(in_range, x);
-  s = hn::Sin(d, safe);
-  c = hn::Cos(d, safe);
-  if (HWY_UNLIKELY(!hn::AllTrue(d, in_range))) {
-    HWY_ALIGN double xs[kMaxLanes];
-    HWY_ALIGN double ss[kMaxLanes];
-    HWY_ALIGN double cs[kMaxLanes];
-    hn::Store(x, d, xs);
-    hn::Store(s, d, ss);
-    hn::Store(c, d, cs);
-    for (std::size_t i = 0; i < hn::Lanes(d); ++i) {
-      if (!(std::fabs(xs[i]) <= kSinCosLimit)) {
-        ss[i] = std::sin(xs[i]);
-        cs[i] = std::cos(xs[i]);
-      }
-    }
-    s = hn::Load(d, ss);
-    c = hn::Load(d, cs);
-  }
-  const auto zero = hn::Eq(x, hn::Zero(d));
-  s = hn::IfThenElse(zero, x, s);
-  c = hn::IfThenElse(zero, hn::Set(d, 1.0), c);
-}
 
 // M ← M · R about coordinate axis k, with p = (k + 1) % 3 and q = (k + 2) % 3: R[p][p] = c,
 // R[p][q] = -s, R[q][p] = s, R[q][q] = c.
@@ -247,7 +215,7 @@ HWY_INLINE void apply_channel(D d, Mat& a, const Channel& ch, const PhiBatch& ph
       V s;
       V c;
       if (ch.dof >= 0) {
-        sin_cos(d, channel_value(d, ch, phi), s, c);
+        simd::sin_cos(d, channel_value(d, ch, phi), s, c);
       } else {
         s = hn::Set(d, std::sin(ch.constant));
         c = hn::Set(d, std::cos(ch.constant));
@@ -330,7 +298,7 @@ void EvaluatePosesBatched(const detail::FkPlan* plan, const double* values, std:
           case detail::FkOpKind::RotateZ: {
             V s;
             V c;
-            sin_cos(d, value, s, c);
+            simd::sin_cos(d, value, s, c);
             if (op.kind == detail::FkOpKind::RotateX) {
               rotate_plane<1, 2>(a, c, s);
             } else if (op.kind == detail::FkOpKind::RotateY) {

@@ -64,6 +64,12 @@ struct Split {
 // scales. trs_matrix of it equals local_matrix to rounding.
 [[nodiscard]] Trs local_trs(const Skeleton& skeleton, std::size_t joint, std::span<const double> phi);
 
+// local_trs of `count` frames whose Φ rows start at `values`, `stride` doubles apart, into out[0,
+// count): several frames at a time in SIMD lanes (trs_batch.cpp). The same steps as local_trs; the
+// sines and cosines within a few ulp of std::sin and std::cos.
+void local_trs_batch(const Skeleton& skeleton, std::size_t joint, const double* values, std::size_t stride,
+                     std::size_t count, Trs* out);
+
 // The affine matrix of a TRS.
 [[nodiscard]] Affine trs_matrix(const Trs& trs);
 

@@ -474,11 +474,14 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
     std::size_t block_first = 0;
     std::size_t block_count = 0;
     const std::size_t dofs = skeleton.dof_count();
-    auto animate_joint = [&](std::size_t j) {
+    // Per worker, the block's TRS of the joint in hand, for joints that get it from their channels.
+    std::vector<std::vector<Trs>> block_trs(workers, std::vector<Trs>(kBlockFrames));
+    auto animate_joint = [&](std::size_t j, std::vector<Trs>& direct_trs) {
       static const double zero[3] = {0, 0, 0};
       static const double one[3] = {1, 1, 1};
       const std::size_t node = static_cast<std::size_t>(joint_node[j]);
       NodeTracks& own = node_tracks[node];
+      if (direct[j]) local_trs_batch(skeleton, j, block_values, dofs, block_count, direct_trs.data());
       for (std::size_t i = 0; i < block_count; ++i) {
         const std::size_t f = block_first + i;
         const std::span<const double> phi(block_values + i * dofs, dofs);
@@ -495,7 +498,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
           record(own.scale, one, 3, one, f);
           continue;
         }
-        Trs trs = local_node_trs(j, phi);
+        Trs trs = direct[j] ? space.apply(direct_trs[i], skeleton.joints[j].parent < 0) : local_node_trs(j, phi);
         trs.rotation = continuous(trs.rotation, previous[j]);
         previous[j] = trs.rotation;
         record(own.translation, trs.translation.data(), 3, rest[node].translation.data(), f);
@@ -504,7 +507,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
       }
     };
     auto animate_block = [&](unsigned w) {
-      for (std::size_t j = w; j < n; j += workers) animate_joint(j);
+      for (std::size_t j = w; j < n; j += workers) animate_joint(j, block_trs[w]);
     };
     // Blocks come one after another, each done by all workers together: a whole clip a cache-sized
     // block at a time, or a feed as its frames arrive.
@@ -518,6 +521,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
         block_count = clips[a].feed->next(fed);
         block_values = fed.data();
       }
+      for (auto& buffer : block_trs) buffer.resize(std::max(buffer.size(), block_count));
       return block_count > 0;
     };
     {

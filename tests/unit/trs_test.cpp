@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include <hwy/targets.h>
 #include <nlohmann/json.hpp>
 
 #include "core/trs.hpp"
@@ -228,6 +229,7 @@ TEST_F(GltfWriter, SameBytesEveryRun) {
   EXPECT_EQ(test::read_text(path("1.glb")), test::read_text(path("2.glb")));
 }
 
+
 }  // namespace
 }  // namespace posec
 
@@ -261,6 +263,57 @@ TEST(LocalTrs, MultipliesOutToTheLocalMatrix) {
     }
   }
   EXPECT_GT(checked, 200u * 8u);  // most of the showcase's joints are T·R·S by construction
+}
+
+void check_batched_trs() {
+  const std::string text = test::read_text(test::source_dir() / "samples/showcase/showcase.skeleton.json");
+  const Skeleton skeleton = read_skeleton_json(text, "showcase.skeleton.json");
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  const std::size_t dofs = skeleton.dof_count();
+  const std::size_t frames = 37;
+  std::vector<double> values(frames * dofs);
+  for (std::size_t f = 0; f < frames; ++f) {
+    for (std::size_t d = 0; d < dofs; ++d) {
+      double x = u(rng);
+      if (skeleton.dofs[d].kind == DofKind::Scale) x = 0.25 + std::abs(x);
+      if (skeleton.dofs[d].kind == DofKind::Angle && f % 7 == 1) x = 0.0;
+      if (skeleton.dofs[d].kind == DofKind::Angle && f % 7 == 2) x = 1e5 * x;  // beyond 39000
+      values[f * dofs + d] = x;
+    }
+  }
+  std::size_t checked = 0;
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    if (!trs_by_construction(skeleton, skeleton.joints[j])) continue;
+    for (std::size_t count = 1; count <= frames; count += 6) {
+      std::vector<Trs> got(count);
+      local_trs_batch(skeleton, j, values.data(), dofs, count, got.data());
+      for (std::size_t f = 0; f < count; ++f) {
+        const Trs expected = local_trs(skeleton, j, std::span<const double>(values.data() + f * dofs, dofs));
+        for (int i = 0; i < 3; ++i) {
+          ASSERT_NEAR(got[f].translation[i], expected.translation[i], 1e-14 * (1 + std::abs(expected.translation[i])));
+          ASSERT_NEAR(got[f].scale[i], expected.scale[i], 1e-14 * (1 + std::abs(expected.scale[i])));
+        }
+        for (int i = 0; i < 4; ++i) {
+          ASSERT_NEAR(got[f].rotation[i], expected.rotation[i], 1e-14) << skeleton.joints[j].name << " frame " << f;
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 8u * 100u);
+}
+
+// The batched kernel against the scalar local_trs, frame by frame, over blocks of every length (so
+// partial SIMD batches are covered) and angles small, large, zero and past the vector sine's range,
+// on every instruction set compiled in that this processor has.
+TEST(LocalTrs, BatchedAgreesWithTheScalarPath) {
+  for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
+    hwy::SetSupportedTargetsForTest(target);
+    SCOPED_TRACE(::testing::Message() << "target " << hwy::TargetName(target));
+    check_batched_trs();
+  }
+  hwy::SetSupportedTargetsForTest(0);
 }
 
 }  // namespace

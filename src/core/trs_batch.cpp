@@ -1,0 +1,163 @@
+// local_trs for a block of frames at once: one SIMD lane per frame, compiled per instruction set by
+// Highway's foreach_target and chosen at run time, like the FK kernel (fk_batch.cpp). The steps
+// are local_trs's (trs.cpp), lane by lane: the offset plus the translations, the product of the
+// rotations' unit quaternions from half-angle sines and cosines, the scales; then the rotation
+// normalised. Only the sines and cosines differ from the scalar path (Highway's, within 3 ulp), and
+// fused multiply-adds where the target has them. Lanes never interact, so a frame's TRS does not
+// depend on where its block starts.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "core/trs_batch.cpp"
+#include "hwy/foreach_target.h"  // must precede highway.h
+
+#include "hwy/highway.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "core/simd_sin_cos-inl.h"
+#include "core/trs.hpp"
+#include "posec/skeleton.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace posec {
+namespace HWY_NAMESPACE {
+namespace {
+
+namespace hn = hwy::HWY_NAMESPACE;
+using D = hn::ScalableTag<double>;
+using V = hn::Vec<D>;
+using M = hn::Mask<D>;
+constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(double);
+
+struct QuatV {
+  V x, y, z, w;
+};
+
+// a · b, as trs.cpp's multiply.
+HWY_INLINE QuatV multiply(const QuatV& a, const QuatV& b) {
+  return {hn::Sub(hn::Add(hn::Add(hn::Mul(a.w, b.x), hn::Mul(a.x, b.w)), hn::Mul(a.y, b.z)), hn::Mul(a.z, b.y)),
+          hn::Add(hn::Add(hn::Sub(hn::Mul(a.w, b.y), hn::Mul(a.x, b.z)), hn::Mul(a.y, b.w)), hn::Mul(a.z, b.x)),
+          hn::Add(hn::Sub(hn::Add(hn::Mul(a.w, b.z), hn::Mul(a.x, b.y)), hn::Mul(a.y, b.x)), hn::Mul(a.z, b.w)),
+          hn::Sub(hn::Sub(hn::Sub(hn::Mul(a.w, b.w), hn::Mul(a.x, b.x)), hn::Mul(a.y, b.y)), hn::Mul(a.z, b.z))};
+}
+
+HWY_INLINE QuatV select(M mask, const QuatV& yes, const QuatV& no) {
+  return {hn::IfThenElse(mask, yes.x, no.x), hn::IfThenElse(mask, yes.y, no.y), hn::IfThenElse(mask, yes.z, no.z),
+          hn::IfThenElse(mask, yes.w, no.w)};
+}
+
+// The joint's DoFs of one batch of frames, lane i holding frame min(i, valid - 1).
+HWY_INLINE V dof_lanes(D d, const double* values, std::size_t stride, std::size_t valid, std::size_t dof) {
+  HWY_ALIGN double lanes[kMaxLanes];
+  for (std::size_t i = 0; i < hn::Lanes(d); ++i) lanes[i] = values[std::min(i, valid - 1) * stride + dof];
+  return hn::Load(d, lanes);
+}
+
+}  // namespace
+
+void LocalTrsBatched(const Skeleton* skeleton, std::size_t joint_index, const double* values, std::size_t stride,
+                     std::size_t count, Trs* out) {
+  const D d;
+  const std::size_t lanes = hn::Lanes(d);
+  const Joint& joint = skeleton->joints[joint_index];
+  const V zero = hn::Zero(d);
+  const V one = hn::Set(d, 1.0);
+  for (std::size_t first = 0; first < count; first += lanes) {
+    const std::size_t valid = std::min(lanes, count - first);
+    const double* const rows = values + first * stride;
+    V t[3] = {hn::Set(d, joint.offset.x), hn::Set(d, joint.offset.y), hn::Set(d, joint.offset.z)};
+    QuatV q{zero, zero, zero, one};
+    V s[3] = {one, one, one};
+    M rotated = hn::Lt(zero, zero);  // none yet
+    for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
+      const Channel& ch = skeleton->channels[joint.first_channel + c];
+      auto value = [&] {
+        return ch.dof >= 0 ? hn::Mul(hn::Set(d, ch.coefficient),
+                                     dof_lanes(d, rows, stride, valid, static_cast<std::size_t>(ch.dof)))
+                           : hn::Set(d, ch.constant);
+      };
+      switch (ch.op) {
+        case ChannelOp::Translate: {
+          const V v = value();
+          for (int i = 0; i < 3; ++i) t[i] = hn::Add(t[i], hn::Mul(hn::Set(d, ch.axis.direction[i]), v));
+          break;
+        }
+        case ChannelOp::Rotate: {
+          V sine;
+          V cosine;
+          simd::sin_cos(d, hn::Mul(hn::Set(d, 0.5), value()), sine, cosine);
+          const QuatV r{hn::Mul(hn::Set(d, ch.axis.direction.x), sine), hn::Mul(hn::Set(d, ch.axis.direction.y), sine),
+                        hn::Mul(hn::Set(d, ch.axis.direction.z), sine), cosine};
+          q = select(rotated, multiply(q, r), r);
+          rotated = hn::Eq(zero, zero);  // every lane
+          break;
+        }
+        case ChannelOp::Quaternion: {
+          QuatV r;
+          if (ch.dof >= 0) {
+            const auto k = static_cast<std::size_t>(ch.dof);
+            r = {dof_lanes(d, rows, stride, valid, k), dof_lanes(d, rows, stride, valid, k + 1),
+                 dof_lanes(d, rows, stride, valid, k + 2), dof_lanes(d, rows, stride, valid, k + 3)};
+          } else {
+            r = {hn::Set(d, ch.constant_quat[0]), hn::Set(d, ch.constant_quat[1]), hn::Set(d, ch.constant_quat[2]),
+                 hn::Set(d, ch.constant_quat[3])};
+          }
+          const V norm = hn::Sqrt(hn::Add(hn::Add(hn::Add(hn::Mul(r.x, r.x), hn::Mul(r.y, r.y)), hn::Mul(r.z, r.z)),
+                                          hn::Mul(r.w, r.w)));
+          // As local_matrix: a zero (or NaN) quaternion leaves the rotation alone.
+          const M usable = hn::Gt(norm, zero);
+          q = select(usable, select(rotated, multiply(q, r), r), q);
+          rotated = hn::Or(rotated, usable);
+          break;
+        }
+        case ChannelOp::Scale: {
+          const auto i = static_cast<std::size_t>(ch.axis.index);
+          s[i] = hn::Mul(s[i], value());
+          break;
+        }
+        case ChannelOp::Volume: {
+          const V v = value();
+          const V across = hn::Div(one, hn::Sqrt(v));
+          for (int i = 0; i < 3; ++i) s[i] = hn::Mul(s[i], i == ch.axis.index ? v : across);
+          break;
+        }
+        case ChannelOp::Shear:
+          break;  // not T·R·S: trs_by_construction keeps such joints away
+      }
+    }
+    const V norm = hn::Sqrt(hn::Add(hn::Add(hn::Add(hn::Mul(q.x, q.x), hn::Mul(q.y, q.y)), hn::Mul(q.z, q.z)),
+                                    hn::Mul(q.w, q.w)));
+    const V parts[10] = {t[0], t[1], t[2], hn::Div(q.x, norm), hn::Div(q.y, norm), hn::Div(q.z, norm),
+                         hn::Div(q.w, norm), s[0], s[1], s[2]};
+    HWY_ALIGN double stored[10][kMaxLanes];
+    for (int k = 0; k < 10; ++k) hn::Store(parts[k], d, stored[k]);
+    for (std::size_t i = 0; i < valid; ++i) {
+      Trs& trs = out[first + i];
+      trs.translation = {stored[0][i], stored[1][i], stored[2][i]};
+      trs.rotation = {stored[3][i], stored[4][i], stored[5][i], stored[6][i]};
+      trs.scale = {stored[7][i], stored[8][i], stored[9][i]};
+    }
+  }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace posec
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+
+namespace posec {
+
+HWY_EXPORT(LocalTrsBatched);
+
+void local_trs_batch(const Skeleton& skeleton, std::size_t joint, const double* values, std::size_t stride,
+                     std::size_t count, Trs* out) {
+  if (count == 0) return;
+  HWY_DYNAMIC_DISPATCH(LocalTrsBatched)(&skeleton, joint, values, stride, count, out);
+}
+
+}  // namespace posec
+
+#endif  // HWY_ONCE
