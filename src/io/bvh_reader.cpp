@@ -469,6 +469,23 @@ class MotionParser {
     }
     double* row = values.data() + used_;
     used_ += channels;
+    if (const char* line_end = parse_plain_line(p, end, row)) {
+      p = line_end;
+    } else {
+      p = parse_general_line(line_start, end, row);
+    }
+    count_row();
+    if (p < end) {
+      p += (*p == '\r' && p + 1 < end && p[1] == '\n') ? 2 : 1;
+      ++line_;
+    }
+    return p;
+  }
+
+  // Any motion line, with the errors: numbers as fast_float reads them. Returns the line's end.
+  const char* parse_general_line(const char* line_start, const char* end, double* row) const {
+    const std::size_t channels = column_to_dof_.size();
+    const char* p = line_start;
     std::size_t k = 0;
     while (true) {
       p += p < end && *p == ' ' ? 1 : 0;  // the usual one space, without a loop
@@ -488,14 +505,50 @@ class MotionParser {
       fail(line_start, p, "this motion line has " + std::to_string(k) + " numbers; the " +
                               std::to_string(channels) + " channels need " + std::to_string(channels));
     }
+    return p;
+  }
+
+  void count_row() {
     ++rows_;
     last_row_line_ = line_;
     if (first_extra_line_ == 0 && static_cast<double>(rows_) > declared_frames_) first_extra_line_ = line_;
-    if (p < end) {
-      p += (*p == '\r' && p + 1 < end && p[1] == '\n') ? 2 : 1;
-      ++line_;
+  }
+
+  // The common line: exactly one number per channel, each a plain decimal ("-12.3456": a sign, at
+  // most 19 digits with at least one before and after any point) whose digits fit 2^53 with at most
+  // 22 after the point, separated by blanks. Such a number is w / 10^f with both exact doubles, so
+  // one correctly rounded division gives the double nearest the decimal, the same bits as
+  // fast_float, without its generality. Returns the end of the line (its line break, or `end`), or
+  // null (having written some of `row`) for the general parser to read the line again, with its
+  // errors.
+  const char* parse_plain_line(const char* p, const char* end, double* row) const {
+    static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                         1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    const std::size_t channels = column_to_dof_.size();
+    for (std::size_t k = 0; k < channels; ++k) {
+      while (p < end && (*p == ' ' || *p == '\t')) ++p;
+      const bool negative = p < end && *p == '-';
+      p += negative ? 1 : 0;
+      const char* const digits = p;
+      std::uint64_t w = 0;
+      while (p < end && static_cast<unsigned char>(*p - '0') < 10) w = w * 10 + static_cast<unsigned>(*p++ - '0');
+      const char* const point = p;
+      if (point == digits) return nullptr;
+      std::size_t fraction = 0;
+      if (p < end && *p == '.') {
+        ++p;
+        while (p < end && static_cast<unsigned char>(*p - '0') < 10) w = w * 10 + static_cast<unsigned>(*p++ - '0');
+        fraction = static_cast<std::size_t>(p - point) - 1;
+        if (fraction == 0) return nullptr;
+      }
+      const auto digit_count = static_cast<std::size_t>(p - digits) - (fraction > 0 ? 1 : 0);
+      if (digit_count > 19 || w > (std::uint64_t{1} << 53) || fraction > 22) return nullptr;
+      if (p < end && *p != ' ' && *p != '\t' && *p != '\r' && *p != '\n') return nullptr;
+      const double magnitude = static_cast<double>(w) / kPowers[fraction];
+      row[column_to_dof_[k]] = (negative ? -magnitude : magnitude) * column_scale_[k];
     }
-    return p;
+    while (p < end && (*p == ' ' || *p == '\t')) ++p;
+    return p >= end || *p == '\n' || *p == '\r' ? p : nullptr;
   }
 
   // Any number fast_float reads (exponents, many digits, a leading '+'), with the errors. A

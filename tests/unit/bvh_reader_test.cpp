@@ -2,7 +2,13 @@
 // every error with its line and column.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
 #include <numbers>
 
 #include "posec/bvh.hpp"
@@ -68,6 +74,39 @@ TEST(BvhReader, ReadsJointsChannelsAndMotion) {
   EXPECT_DOUBLE_EQ(doc.clip.frame(0)[0], 10.0);           // positions stay lengths
   EXPECT_DOUBLE_EQ(doc.clip.frame(0)[6], 90.0 * kDeg);   // rotations become radians
   EXPECT_EQ(doc.skeleton.length_unit, LengthUnit::Centimetre);
+}
+
+// Motion numbers come out as the nearest double to the decimal written, whatever their shape:
+// plain decimals of every length (the reader's own fast path), and those it leaves to fast_float
+// (exponents, a plus sign, more digits than 2^53 holds), checked against the C library's strtod.
+TEST(BvhReader, MotionNumbersAreTheNearestDoubles) {
+  std::mt19937_64 rng(42);
+  auto digits = [&](std::size_t count) {
+    std::string text;
+    for (std::size_t i = 0; i < count; ++i) text += static_cast<char>('0' + rng() % 10);
+    return text;
+  };
+  std::vector<std::string> tokens = {"0", "-0", "0.0", "-0.000", "9007199254740992", "9007199254740993",
+                                     "900719925474099.3", "1.5e3", "+3.25", "-2.5E-3", "123456789012345678901",
+                                     "0.0000000000000000000001", "1.00000000000000000000001", "00012.50"};
+  while (tokens.size() < 30000) {
+    std::string token = rng() % 2 ? "-" : "";
+    token += digits(1 + rng() % 10);
+    if (rng() % 4 != 0) token += "." + digits(1 + rng() % 22);
+    tokens.push_back(token);
+  }
+  std::string text = "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n"
+                     " End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: " +
+                     std::to_string(tokens.size() / 3) + "\nFrame Time: 0.04\n";
+  for (std::size_t i = 0; i < tokens.size(); ++i) text += tokens[i] + (i % 3 == 2 ? (i % 2 ? "\r\n" : "\n") : (i % 5 ? " " : "\t "));
+  const BvhDocument doc = read(text);
+  ASSERT_EQ(doc.skeleton.dofs[0].full_name, "Hips.tx");
+  ASSERT_EQ(doc.clip.values.size(), tokens.size());
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const double expected = std::strtod(tokens[i].c_str(), nullptr);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(doc.clip.values[i]), std::bit_cast<std::uint64_t>(expected))
+        << tokens[i];
+  }
 }
 
 TEST(BvhReader, PositionsReplaceOffsetByDefaultAndAddOnRequest) {
