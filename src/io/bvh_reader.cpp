@@ -551,10 +551,9 @@ class MotionParser {
     return p >= end || *p == '\n' || *p == '\r' ? p : nullptr;
   }
 
-  // Any number fast_float reads (exponents, many digits, a leading '+'), with the errors. A
-  // hand-made parser of the common "-12.3456" shape ran fewer instructions but was slower here:
-  // fast_float's byte loop lets the processor run ahead, eight-byte tricks chain every number on the
-  // one before.
+  // Any number fast_float reads (exponents, many digits, a leading '+'), with the errors. (An
+  // eight-bytes-at-a-time digit parser was tried for the plain path and measured slower than the
+  // byte loop there: it chains each number's position on the one before.)
   const char* parse_number(const char* line_start, const char* start, const char* end,
                                    double& value) const {
     const char* q = start;
