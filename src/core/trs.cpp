@@ -345,11 +345,6 @@ Trs local_trs(const Skeleton& skeleton, std::size_t joint_index, std::span<const
   return trs;
 }
 
-Quat continuous(const Quat& q, const Quat& previous) {
-  const double d = q[0] * previous[0] + q[1] * previous[1] + q[2] * previous[2] + q[3] * previous[3];
-  return d < 0.0 ? Quat{-q[0], -q[1], -q[2], -q[3]} : q;
-}
-
 Affine trs_matrix(const Trs& trs) {
   const auto& [x, y, z, w] = trs.rotation;
   const double r[9] = {1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * w * z, 2 * x * z + 2 * w * y,

@@ -51,7 +51,11 @@ struct Split {
 [[nodiscard]] Split split_matrix(const Affine& m, const Split* previous);
 
 // q or −q, whichever is closer to `previous` (so that interpolation never takes the long way).
-[[nodiscard]] Quat continuous(const Quat& q, const Quat& previous);
+// Inline: the glTF writer calls it for every joint of every frame.
+[[nodiscard]] inline Quat continuous(const Quat& q, const Quat& previous) {
+  const double d = q[0] * previous[0] + q[1] * previous[1] + q[2] * previous[2] + q[3] * previous[3];
+  return d < 0.0 ? Quat{-q[0], -q[1], -q[2], -q[3]} : q;
+}
 
 // Whether a joint's local matrix is T·R·S whatever its DoFs: its channels are translations, then
 // rotations (about any axis, or quaternions), then scales along its own X, Y or Z (BVH joints,

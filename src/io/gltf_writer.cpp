@@ -450,16 +450,24 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
     const std::size_t expected = whole != nullptr ? whole->frame_count() : clips[a].feed->expected_frames();
     auto& node_tracks = tracks[a];
     node_tracks.resize(node_count);
-    auto record = [&](Track& track, const double* v, int width, const double* rest_value, std::size_t f) {
+    auto record = [&]<int Width>(Track& track, const double* v, const double* rest_value, std::size_t f) {
+      float x[Width];
+      for (int i = 0; i < Width; ++i) x[i] = static_cast<float>(v[i]);
       if (!track.varying) {
         bool same = !options.keep_constant;
-        for (int i = 0; i < width && same; ++i) same = static_cast<float>(v[i]) == static_cast<float>(rest_value[i]);
+        for (int i = 0; i < Width && same; ++i) same = x[i] == static_cast<float>(rest_value[i]);
         if (same) return;
         track.varying = true;
-        track.values.reserve(std::max(expected, f + 1) * static_cast<std::size_t>(width));
-        for (std::size_t k = 0; k < f; ++k) push(track.values, rest_value, width);
+        track.values.reserve(std::max(expected, f + 1) * static_cast<std::size_t>(Width));
+        for (std::size_t k = 0; k < f; ++k) push(track.values, rest_value, Width);
       }
-      push(track.values, v, width);
+      track.values.insert(track.values.end(), x, x + Width);
+    };
+    auto record3 = [&](Track& track, const double* v, const double* rest_value, std::size_t f) {
+      record.template operator()<3>(track, v, rest_value, f);
+    };
+    auto record4 = [&](Track& track, const double* v, const double* rest_value, std::size_t f) {
+      record.template operator()<4>(track, v, rest_value, f);
     };
     // Joints are independent of each other over a clip, so workers take joints; each joint's frames
     // run in order, which continuity needs. The clip goes a block of frames at a time, all workers
@@ -490,20 +498,20 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
           previous_split[j] = s;
           const Trs& outer_rest = rest[static_cast<std::size_t>(outer_node[j])];
           NodeTracks& outer = node_tracks[static_cast<std::size_t>(outer_node[j])];
-          record(outer.translation, s.outer.translation.data(), 3, outer_rest.translation.data(), f);
-          record(outer.rotation, s.outer.rotation.data(), 4, outer_rest.rotation.data(), f);
-          record(outer.scale, s.outer.scale.data(), 3, outer_rest.scale.data(), f);
-          record(own.translation, zero, 3, zero, f);
-          record(own.rotation, s.inner.data(), 4, rest[node].rotation.data(), f);
-          record(own.scale, one, 3, one, f);
+          record3(outer.translation, s.outer.translation.data(), outer_rest.translation.data(), f);
+          record4(outer.rotation, s.outer.rotation.data(), outer_rest.rotation.data(), f);
+          record3(outer.scale, s.outer.scale.data(), outer_rest.scale.data(), f);
+          record3(own.translation, zero, zero, f);
+          record4(own.rotation, s.inner.data(), rest[node].rotation.data(), f);
+          record3(own.scale, one, one, f);
           continue;
         }
         Trs trs = direct[j] ? space.apply(direct_trs[i], skeleton.joints[j].parent < 0) : local_node_trs(j, phi);
         trs.rotation = continuous(trs.rotation, previous[j]);
         previous[j] = trs.rotation;
-        record(own.translation, trs.translation.data(), 3, rest[node].translation.data(), f);
-        record(own.rotation, trs.rotation.data(), 4, rest[node].rotation.data(), f);
-        record(own.scale, trs.scale.data(), 3, rest[node].scale.data(), f);
+        record3(own.translation, trs.translation.data(), rest[node].translation.data(), f);
+        record4(own.rotation, trs.rotation.data(), rest[node].rotation.data(), f);
+        record3(own.scale, trs.scale.data(), rest[node].scale.data(), f);
       }
     };
     auto animate_block = [&](unsigned w) {
