@@ -286,10 +286,22 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
   // decomposition: most of the cost of a long clip.
   std::vector<bool> direct(n);
   for (std::size_t j = 0; j < n; ++j) direct[j] = trs_by_construction(skeleton, skeleton.joints[j]);
+  // The batched kernel even for one frame, so that the rest pose and the frames compare exactly.
   auto local_node_trs = [&](std::size_t j, std::span<const double> phi) {
-    return direct[j] ? space.apply(local_trs(skeleton, j, phi), skeleton.joints[j].parent < 0)
-                     : *decompose_trs(local(j, phi), 1.0);
+    if (!direct[j]) return *decompose_trs(local(j, phi), 1.0);
+    Trs trs;
+    local_trs_batch(skeleton, j, phi.data(), phi.size(), 1, &trs);
+    return space.apply(trs, skeleton.joints[j].parent < 0);
   };
+  // A joint no DoF drives (a BVH End Site, a fixed joint) has its rest transform at every frame, so
+  // its channels are all left out, unless constants are kept.
+  std::vector<bool> still(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const Joint& joint = skeleton.joints[j];
+    still[j] = !options.keep_constant && std::none_of(skeleton.channels.begin() + joint.first_channel,
+                                                     skeleton.channels.begin() + joint.first_channel + joint.channel_count,
+                                                     [](const Channel& ch) { return ch.dof >= 0; });
+  }
 
   // The bind pose: the rest pose, or a frame of the first clip.
   std::vector<double> bind_phi = skeleton.rest_pose();
@@ -487,6 +499,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
     auto animate_joint = [&](std::size_t j, std::vector<Trs>& direct_trs) {
       static const double zero[3] = {0, 0, 0};
       static const double one[3] = {1, 1, 1};
+      if (still[j]) return;
       const std::size_t node = static_cast<std::size_t>(joint_node[j]);
       NodeTracks& own = node_tracks[node];
       if (direct[j]) local_trs_batch(skeleton, j, block_values, dofs, block_count, direct_trs.data());
