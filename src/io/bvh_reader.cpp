@@ -1,5 +1,6 @@
 // BVH reader: HIERARCHY by a small tokenizer with an explicit stack (no recursion over the file's
-// depth), MOTION by one pass of fast_float over the buffer straight into the frames × channels array.
+// depth), MOTION in one pass over the buffer straight into the frames × channels array (plain
+// decimals by the reader itself, any other number by fast_float).
 #include <algorithm>
 #include <cmath>
 #include <numbers>

@@ -143,7 +143,9 @@ void OutputFile::commit() {
     if (error_ != 0) fail(shown, "write failed", error_);
     return;
   }
-  if (!direct_ && error_ == 0 && ::fsync(fileno(file_)) != 0 && errno != EINVAL) error_ = errno;
+  // No fsync, as compilers and linkers do none: the rename guards against a failed run, and making
+  // each output durable against a power loss would cost a disk flush per file in a batch of
+  // thousands (45 ms for a 63 MB GLB here). Write errors still surface at fflush and fclose.
   if (std::fclose(file_) != 0 && error_ == 0) error_ = errno != 0 ? errno : EIO;
   file_ = nullptr;
   if (direct_) {
