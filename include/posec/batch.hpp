@@ -34,7 +34,8 @@ struct BatchOptions {
                                                bool shared_skeleton, const std::string& out_dir,
                                                const std::string& format);
 
-// Runs every job; results in input order (jobs not started after a --fail-fast stop are left out).
+// Runs every job (with several workers, the largest inputs start first); results in input order
+// (jobs not started after a --fail-fast stop are left out).
 std::vector<BatchResult> run_batch(std::vector<BatchJob> jobs, const BatchOptions& options);
 
 }  // namespace posec

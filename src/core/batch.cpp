@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
+#include <filesystem>
 #include <mutex>
+#include <numeric>
 #include <thread>
 
 namespace posec {
@@ -53,6 +56,28 @@ std::vector<BatchJob> batch_jobs(const CompileOptions& base, const std::vector<s
   return jobs;
 }
 
+namespace {
+// The order jobs start in. One worker goes in input order. Several start the largest inputs first,
+// so that no long clip is left to run alone at the end while the other workers idle.
+std::vector<std::size_t> start_order(const std::vector<BatchJob>& jobs, unsigned workers) {
+  std::vector<std::size_t> order(jobs.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  if (workers <= 1) return order;
+  std::vector<std::uintmax_t> bytes(jobs.size(), 0);
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    std::vector<std::string> inputs = jobs[i].options.pose_paths;
+    inputs.push_back(jobs[i].options.skeleton_path);
+    for (const std::string& input : inputs) {
+      std::error_code error;
+      const std::uintmax_t size = input == "-" ? 0 : std::filesystem::file_size(input, error);
+      if (!error) bytes[i] += size;
+    }
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return bytes[a] > bytes[b]; });
+  return order;
+}
+}  // namespace
+
 std::vector<BatchResult> run_batch(std::vector<BatchJob> jobs, const BatchOptions& options) {
   const std::size_t total = jobs.size();
   std::vector<BatchResult> results(total);
@@ -64,10 +89,12 @@ std::vector<BatchResult> run_batch(std::vector<BatchJob> jobs, const BatchOption
 
   unsigned workers = options.workers == 0 ? std::max(1u, std::thread::hardware_concurrency()) : options.workers;
   workers = static_cast<unsigned>(std::min<std::size_t>(workers, std::max<std::size_t>(total, 1)));
+  const std::vector<std::size_t> order = start_order(jobs, workers);
   auto work = [&] {
     while (true) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= total || stop.load()) break;
+      const std::size_t taken = next.fetch_add(1);
+      if (taken >= total || stop.load()) break;
+      const std::size_t i = order[taken];
       BatchResult& result = results[i];
       result.label = jobs[i].label;
       CompileOptions o = jobs[i].options;
