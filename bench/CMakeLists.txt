@@ -6,7 +6,7 @@
 #   POSEC_BENCH_BVH=big.bvh build/release/bench/posec_bench     # all benchmarks
 #   bench/bvh_reader.sh                                          # reader MB/s vs cat, peak RSS
 #
-# New benchmark files (CSV/GLB writers, FK variants, …) go into POSEC_BENCH_SOURCES; shared helpers
+# New benchmark files go into POSEC_BENCH_SOURCES; shared helpers
 # (inputs from POSEC_BENCH_BVH, generated clips) live in bench_support.{hpp,cpp}.
 find_package(benchmark REQUIRED)
 
@@ -15,6 +15,7 @@ set(POSEC_BENCH_SOURCES
   bench_support.cpp
   bvh_reader_bench.cpp
   fk_bench.cpp
+  writer_bench.cpp
 )
 add_executable(posec_bench ${POSEC_BENCH_SOURCES})
 # fast_float (found by the top level) for the reader's baseline: number parsing alone.
