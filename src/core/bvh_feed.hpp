@@ -70,6 +70,8 @@ class BvhFeed final : public FrameFeed, public BvhFrameSink {
       if (error_) std::rethrow_exception(error_);
       return 0;
     }
+    // The caller's last piece goes back to be refilled: fresh buffers would page-fault every time.
+    if (values.capacity() > 0) spare_.push_back(std::move(values));
     values = std::move(pieces_.front().first);
     const std::size_t count = pieces_.front().second;
     pieces_.pop_front();
@@ -87,7 +89,15 @@ class BvhFeed final : public FrameFeed, public BvhFrameSink {
     changed_.notify_all();
   }
   void frames(std::span<const double> values, std::size_t count) override {
-    std::vector<double> piece(values.begin(), values.end());
+    std::vector<double> piece;
+    {
+      std::lock_guard lock(mutex_);
+      if (!spare_.empty()) {
+        piece = std::move(spare_.back());
+        spare_.pop_back();
+      }
+    }
+    piece.assign(values.begin(), values.end());
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return pieces_.size() < kPiecesAhead || cancelled_; });
     if (cancelled_) throw Cancelled{};
@@ -104,6 +114,7 @@ class BvhFeed final : public FrameFeed, public BvhFrameSink {
   std::condition_variable changed_;
   std::optional<BvhDocument> document_;
   std::deque<std::pair<std::vector<double>, std::size_t>> pieces_;
+  std::vector<std::vector<double>> spare_;  // pieces handed back, to be refilled
   std::exception_ptr error_;
   bool ended_ = false;
   bool cancelled_ = false;
