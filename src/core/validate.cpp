@@ -2,6 +2,8 @@
 #include "posec/validate.hpp"
 
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "io/json_document.hpp"
 #include "posec/bvh.hpp"
@@ -20,6 +22,13 @@ bool declares_pose(const std::string& text, const std::string& source) {
   const auto format = document.is_object() ? document.find("format") : document.end();
   return format != document.end() && format->is_string() && *format == "posec-pose";
 }
+
+// Checking a BVH needs every frame read, none kept.
+class DiscardedFrames final : public BvhFrameSink {
+ public:
+  void begin(const BvhDocument&) override {}
+  void frames(std::span<const double>, std::size_t) override {}
+};
 }  // namespace
 
 ValidateReport validate_files(const ValidateOptions& options) {
@@ -35,11 +44,27 @@ ValidateReport validate_files(const ValidateOptions& options) {
   }
   for (const std::string& path : options.files) {
     try {
-      const TextInput input = read_input(path);
+      // BVH and pose CSV are read as they are parsed, so a long clip is checked in little memory.
+      InputStream stream(path);
+      TextInput input{path, stream.display_name(), {}};
+      (void)stream.read_more(input.text, kSniffBytes);
       const PoseFormat format = detect_pose_format(path, input.text);
       if (format == PoseFormat::Csv && detect_input_format(path, input.text) == InputFormat::Bvh) {
-        (void)read_bvh(input.text, input.display_name, options.bvh, options.warnings);
-      } else if (format == PoseFormat::Json && !declares_pose(input.text, input.display_name)) {
+        DiscardedFrames discarded;
+        (void)read_bvh(stream, std::move(input.text), options.bvh, options.warnings, &discarded);
+        ++report.valid_files;
+        continue;
+      }
+      if (format == PoseFormat::Csv && skeleton) {
+        const auto poses = open_pose_stream(stream, std::move(input.text), *skeleton, PoseReadOptions{}, options.warnings);
+        std::vector<double> frames;
+        while (poses->next(frames) != 0) {
+        }
+        ++report.valid_files;
+        continue;
+      }
+      stream.read_rest(input.text);
+      if (format == PoseFormat::Json && !declares_pose(input.text, input.display_name)) {
         (void)read_skeleton_json(input.text, input.display_name);
       } else if (skeleton) {
         (void)read_pose(format, input.text, input.display_name, *skeleton, PoseReadOptions{},
