@@ -300,7 +300,11 @@ void stream_bvh_to_gltf(InputStream& input, std::string head, const ReadOptions&
     convert_lengths(skeleton, {}, *write.length_unit);
     clips[0].feed = &*converted;
   }
-  write_gltf(write.output_path, skeleton, clips, gltf_options(write));
+  // The reader has a core of its own and sets the pace; writer workers on every core would take
+  // turns with it (measured: 0.37 s with one worker beside it, 0.44 s with two, on 2 cores).
+  GltfWriteOptions gltf = gltf_options(write);
+  if (gltf.threads == 0) gltf.threads = std::max(2u, std::thread::hardware_concurrency()) - 1;
+  write_gltf(write.output_path, skeleton, clips, gltf);
 }
 
 void stream_poses_to_gltf(const Skeleton& source, const std::vector<std::string>& pose_paths,
