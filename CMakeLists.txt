@@ -52,6 +52,7 @@ add_library(posec
   src/io/json_document.cpp
   src/io/skeleton_json_reader.cpp
   src/io/pose_json_reader.cpp
+  src/io/json_pull.cpp
   src/io/pose_csv_reader.cpp
   src/io/pose_reader.cpp
   src/io/number_format.cpp

@@ -9,6 +9,7 @@ add_executable(posec_unit_tests
   unit/bvh_reader_test.cpp
   unit/bvh_stream_test.cpp
   unit/pose_stream_test.cpp
+  unit/pose_json_stream_test.cpp
   unit/bvh_roundtrip_test.cpp
   unit/trs_test.cpp
   unit/gltf_reader_test.cpp

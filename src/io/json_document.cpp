@@ -1,6 +1,7 @@
 // JSON parsing with positions, pointers and collected problems.
 #include "io/json_document.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -75,14 +76,6 @@ std::size_t find_number(std::string_view text, std::string_view token) {
   return std::string_view::npos;
 }
 
-// nlohmann's message without its "[json.exception…] parse error at line…:" prefix.
-std::string plain_message(const std::string& what) {
-  const auto syntax = what.find("syntax error");
-  if (syntax != std::string::npos) return what.substr(syntax);
-  const auto bracket = what.find("] ");
-  return bracket == std::string::npos ? what : what.substr(bracket + 2);
-}
-
 // A SAX pass that only looks for duplicate keys, naming them by pointer. (nlohmann's callback
 // parser would do it in the same pass, but its end_object scans the parent array each time,
 // which is quadratic in the number of frames.)
@@ -144,7 +137,37 @@ class DuplicateKeyCheck final : public nlohmann::json_sax<Json> {
   std::vector<std::string>& duplicates_;
 };
 
+// How deep `value` nests, counted without recursion.
+std::size_t nesting(const Json& value) {
+  std::size_t deepest = 0;
+  std::vector<std::pair<const Json*, std::size_t>> pending{{&value, 0}};
+  while (!pending.empty()) {
+    const auto [v, depth] = pending.back();
+    pending.pop_back();
+    deepest = std::max(deepest, depth);
+    if (v->is_structured()) {
+      for (const Json& element : *v) pending.emplace_back(&element, depth + 1);
+    }
+  }
+  return deepest;
+}
+
+// A value quoted in a message: its JSON, unless it nests too deep for nlohmann's recursive dump.
+std::string shown_value(const Json& value) {
+  constexpr std::size_t kMaxDepth = 64;
+  const std::size_t depth = nesting(value);
+  if (depth <= kMaxDepth) return value.dump();
+  return type_name(value) + " nested " + std::to_string(depth + 1) + " deep";
+}
+
 }  // namespace
+
+std::string plain_message(const std::string& what) {
+  const auto syntax = what.find("syntax error");
+  if (syntax != std::string::npos) return what.substr(syntax);
+  const auto bracket = what.find("] ");
+  return bracket == std::string::npos ? what : what.substr(bracket + 2);
+}
 
 Json parse_document(std::string_view text, const std::string& source) {
   std::vector<std::string> duplicates;
@@ -309,7 +332,7 @@ void Problems::check_header(const Json& document, std::string_view format, int v
   if (it == document.end()) {
     add("", "missing required key \"version\"");
   } else if (!it->is_number_integer() || it->get<long long>() != version) {
-    add("/version", "unsupported version " + it->dump() + "; this posec reads version " +
+    add("/version", "unsupported version " + shown_value(*it) + "; this posec reads version " +
                         std::to_string(version));
   }
 }

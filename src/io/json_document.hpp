@@ -19,6 +19,9 @@ using Json = nlohmann::json;
 // JSON pointer (a later value silently replacing an earlier one would be a guess).
 [[nodiscard]] Json parse_document(std::string_view text, const std::string& source);
 
+// nlohmann's message without its "[json.exception…] parse error at line…:" prefix.
+[[nodiscard]] std::string plain_message(const std::string& what);
+
 // pointer + "/" + key, escaped as RFC 6901 says.
 [[nodiscard]] std::string child(const std::string& pointer, std::string_view key);
 [[nodiscard]] std::string child(const std::string& pointer, std::size_t index);

@@ -42,8 +42,8 @@ class FrameFinisher {
 }  // namespace posec
 
 namespace posec {
-// Pose JSON, parsed whole, as a stream of one piece.
-[[nodiscard]] std::unique_ptr<PoseStream> open_pose_json_stream(std::string text, const std::string& source,
+// Pose JSON whose first bytes `head` have been read from `input`, parsed as it is read.
+[[nodiscard]] std::unique_ptr<PoseStream> open_pose_json_stream(InputStream& input, std::string head,
                                                                 const Skeleton& skeleton,
                                                                 const PoseReadOptions& options,
                                                                 const Warnings& warnings);

@@ -89,8 +89,7 @@ std::unique_ptr<PoseStream> open_pose_stream(InputStream& input, std::string hea
   if (detect_pose_format(input.path(), head) == PoseFormat::Csv) {
     return open_pose_csv_stream(input, std::move(head), skeleton, options, warnings);
   }
-  input.read_rest(head);
-  return open_pose_json_stream(std::move(head), input.display_name(), skeleton, options, warnings);
+  return open_pose_json_stream(input, std::move(head), skeleton, options, warnings);
 }
 
 }  // namespace posec
