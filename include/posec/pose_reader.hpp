@@ -58,7 +58,8 @@ class PoseStream {
 };
 
 // Opens a pose file whose first bytes `head` have been read from `input`; the format from the
-// file's name or its first character. Pose CSV is parsed as it is read. Pose JSON is read whole.
+// file's name or its first character. Both are parsed as they are read; pose JSON holds its rows
+// until the end only when `frames` comes before `units` (see docs/formats.md).
 [[nodiscard]] std::unique_ptr<PoseStream> open_pose_stream(InputStream& input, std::string head,
                                                            const Skeleton& skeleton,
                                                            const PoseReadOptions& options,
