@@ -59,7 +59,8 @@ class PoseStream {
 
 // Opens a pose file whose first bytes `head` have been read from `input`; the format from the
 // file's name or its first character. Both are parsed as they are read; pose JSON holds its rows
-// until the end only when `frames` comes before `units` (see docs/formats.md).
+// until the end only when a key that could change how they read may still follow them (`frames`
+// before `units`, or no `units` at all; see docs/formats.md).
 [[nodiscard]] std::unique_ptr<PoseStream> open_pose_stream(InputStream& input, std::string head,
                                                            const Skeleton& skeleton,
                                                            const PoseReadOptions& options,
