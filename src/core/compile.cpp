@@ -2,10 +2,8 @@
 #include "posec/compile.hpp"
 
 #include <algorithm>
-#include <condition_variable>
+#include <cstdint>
 #include <deque>
-#include <exception>
-#include <mutex>
 #include <optional>
 #include <thread>
 #include <utility>
@@ -34,6 +32,11 @@ std::string clip_name_of(const std::string& source) {
 // Frames evaluated per pass: enough to keep both cores busy, small enough that memory does not grow
 // with the clip.
 constexpr std::size_t kChunkFrames = 2048;
+
+// A BVH this long always streams, so that its motion is never held; a shorter one streams when
+// longer than the reader's one-megabyte piece and a core is free for the reader.
+constexpr std::uint64_t kHoldAtMostBytes = std::uint64_t{64} << 20;
+constexpr std::uint64_t kOnePieceBytes = std::uint64_t{1} << 20;
 
 // The CSV writer formats on as many threads as FK runs on.
 WorldCsvOptions csv_options(const WriteOptions& options) {
@@ -427,7 +430,11 @@ void compile(const CompileOptions& options) {
   // Long clips go through without being held whole where the output allows: a BVH's own motion to
   // CSV or glTF, pose files to glTF. --bind-frame needs a frame before the rest is written.
   const bool gltf_streamed = gltf && !options.write.gltf.bind_frame;
-  if (options.pose_paths.empty() && options.write.poses_path.empty() && bvh &&
+  // Streaming keeps memory flat whatever the clip's length; its reader thread pays off only with a
+  // core to spare (not at -j 1, as in a batch of several workers) and more than one piece to read.
+  const std::uint64_t size = input.size().value_or(UINT64_MAX);
+  const bool long_clip = size >= kHoldAtMostBytes || (options.write.threads != 1 && size >= kOnePieceBytes);
+  if (options.pose_paths.empty() && options.write.poses_path.empty() && bvh && long_clip &&
       (format == OutputFormat::WorldCsv || gltf_streamed)) {
     if (format == OutputFormat::WorldCsv) {
       stream_bvh_to_world_csv(input, std::move(head), options.read, options.write);

@@ -162,9 +162,9 @@ TEST_F(BvhStream, FindsAFrameCountThatLiesAfterTheLastPiece) {
   }
 }
 
-// compile() streams a BVH to CSV and glTF (reader, FK and writer a piece at a time); load_scene and
-// write_scene hold the whole clip. Both must write the same bytes, for every option that touches the
-// streamed path.
+// stream_bvh_to_world_csv and stream_bvh_to_gltf (reader, FK and writer a piece at a time, as
+// compile() runs long files); load_scene and write_scene hold the whole clip. Both must write the
+// same bytes, for every option that touches the streamed path.
 std::string bytes_of(const std::filesystem::path& path) { return test::read_text(path); }
 
 TEST_F(BvhStream, CompileWritesWhatTheWholeClipPathWrites) {
@@ -211,7 +211,15 @@ TEST_F(BvhStream, CompileWritesWhatTheWholeClipPathWrites) {
       options.skeleton_path = input.string();
       variant.set(options);
       options.write.output_path = (out / ("streamed" + variant.extension)).string();
-      compile(options);
+      // compile() streams only long files; the streamed paths are called here for every file.
+      InputStream stream(options.skeleton_path);
+      std::string head;
+      (void)stream.read_more(head, kSniffBytes);
+      if (variant.extension == ".csv") {
+        stream_bvh_to_world_csv(stream, std::move(head), options.read, options.write);
+      } else {
+        stream_bvh_to_gltf(stream, std::move(head), options.read, options.write);
+      }
       WriteOptions whole = options.write;
       whole.output_path = (out / ("whole" + variant.extension)).string();
       write_scene(load_scene(options.skeleton_path, {}, options.read), whole);
