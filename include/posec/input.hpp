@@ -36,6 +36,9 @@ class InputStream {
 
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] const std::string& display_name() const { return display_name_; }
+  // The last `bytes` of a regular file as it was opened, read without moving the stream; empty for
+  // pipes and terminals (or when it cannot be read).
+  [[nodiscard]] std::string tail(std::size_t bytes) const;
   // The size of a regular file when opened; unknown for pipes and terminals.
   [[nodiscard]] std::optional<std::uint64_t> size() const { return size_; }
 

@@ -282,10 +282,31 @@ class HeldRows {
   std::vector<std::string> keys_;
 };
 
+// Whether a pose document's last bytes, `end`, show "frames" to be its last key: the text ends in
+// `]` `}` (an array closing the top-level object) right after a `]` or `}` (the last row closing).
+// No other key of a valid pose file ends so ("dofs" holds strings, "units" is an object), and a
+// file with an unknown key is rejected at its end anyway. Then "units" and "dofs", if the file has
+// them, came before the rows, so the rows can be read as they arrive even when "units" is absent.
+bool frames_end_the_text(std::string_view end) {
+  auto last_non_blank = [&]() -> char {
+    while (!end.empty() && (end.back() == ' ' || end.back() == '\t' || end.back() == '\r' || end.back() == '\n')) {
+      end.remove_suffix(1);
+    }
+    if (end.empty()) return '\0';
+    const char c = end.back();
+    end.remove_suffix(1);
+    return c;
+  };
+  if (last_non_blank() != '}' || last_non_blank() != ']') return false;
+  const char row_end = last_non_blank();
+  return row_end == ']' || row_end == '}';
+}
+
 class PoseJsonStream final : public PoseStream {
  public:
+  // `frames_last`: the text's end shows that "frames" is the last key (see frames_end_the_text).
   PoseJsonStream(TextWindow window, std::string source, const Skeleton* skeleton, const PoseReadOptions& options,
-                 const Warnings& warnings)
+                 const Warnings& warnings, bool frames_last = false)
       : source_(std::move(source)),
         skeleton_(skeleton),
         options_(options),
@@ -293,6 +314,7 @@ class PoseJsonStream final : public PoseStream {
         window_(std::move(window)),
         parser_(window_, source_),
         fps_(options.fps_override.value_or(options.default_fps)) {
+    frames_last_ = frames_last;
     if (skeleton_ != nullptr) {
       names_ = all_dof_names(*skeleton_);
       for (const Dof& dof : skeleton_->dofs) needs_units_ |= dof.kind == DofKind::Angle;
@@ -383,7 +405,7 @@ class PoseJsonStream final : public PoseStream {
     }
     shape_ = FramesShape::Rows;
     dense_ = first == Token::BeginArray;
-    held_ = (needs_units_ && !header_.contains("units")) || (dense_ && !header_.contains("dofs"));
+    held_ = (needs_units_ && !header_.contains("units") && !frames_last_) || (dense_ && !header_.contains("dofs"));
     if (!held_) {
       // "format" and "version" may yet come: until they do, take them as right, so that the
       // problems found now are problems of the file whatever follows. (Stand-ins in the header
@@ -611,6 +633,7 @@ class PoseJsonStream final : public PoseStream {
   bool dense_ = false;
   bool held_ = false;
   HeldRows held_rows_;
+  bool frames_last_ = false;
   std::optional<RowReader> rows_;
   std::vector<double> rest_;  // file units
   std::optional<FrameFinisher> finisher_;
@@ -633,13 +656,15 @@ class PoseJsonStream final : public PoseStream {
 
 std::unique_ptr<PoseStream> open_pose_json_stream(InputStream& input, std::string head, const Skeleton& skeleton,
                                                   const PoseReadOptions& options, const Warnings& warnings) {
+  const bool last = frames_end_the_text(input.tail(256));
   return std::make_unique<PoseJsonStream>(TextWindow(input, std::move(head)), input.display_name(), &skeleton,
-                                          options, warnings);
+                                          options, warnings, last);
 }
 
 Clip read_pose_json(std::string_view text, const std::string& source, const Skeleton& skeleton,
                     const PoseReadOptions& options, const Warnings& warnings) {
-  PoseJsonStream stream(TextWindow(text), source, &skeleton, options, warnings);
+  const bool last = frames_end_the_text(text.substr(text.size() - std::min<std::size_t>(text.size(), 256)));
+  PoseJsonStream stream(TextWindow(text), source, &skeleton, options, warnings, last);
   Clip clip = read_all(stream, skeleton.dof_count());
   clip.json_frames = true;
   return clip;

@@ -1,5 +1,8 @@
 // Input from a path or standard input, whole or in pieces.
 #include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 
 #include <cerrno>
 #include <cstring>
@@ -21,6 +24,17 @@ InputStream::InputStream(std::string path) : path_(std::move(path)) {
   if (owned_ && ::fstat(fileno(file_), &info) == 0 && S_ISREG(info.st_mode)) {
     size_ = static_cast<std::uint64_t>(info.st_size);
   }
+}
+
+std::string InputStream::tail(std::size_t bytes) const {
+  if (!size_) return {};
+  const std::uint64_t count = std::min<std::uint64_t>(bytes, *size_);
+  std::string text(static_cast<std::size_t>(count), '\0');
+  // pread leaves the stream's position alone.
+  const ssize_t got = ::pread(fileno(file_), text.data(), text.size(), static_cast<off_t>(*size_ - count));
+  if (got < 0) return {};
+  text.resize(static_cast<std::size_t>(got));
+  return text;
 }
 
 InputStream::~InputStream() {

@@ -211,6 +211,31 @@ TEST_F(PoseJsonStreamTest, KeysInAnotherOrderReadTheSame) {
   }
 }
 
+// Without "units", a later key could still change how the rows read; the file's end tells whether
+// one does. When "frames" closes the document the rows stream, else they are held to the end.
+TEST_F(PoseJsonStreamTest, WithoutUnitsRowsStreamWhenFramesEndsTheFile) {
+  for (const bool dense : {true, false}) {
+    SCOPED_TRACE(dense ? "dense rows" : "object rows");
+    const std::string text = long_pose_json(skeleton_, 16000, dense, {"format", "version", "fps", "dofs", "frames"}, 4);
+    const std::string path = write("no_units.pose.json", text);
+    const Clip whole = read_pose_json(text, path, skeleton_, {}, {});
+    for (const std::size_t head : {std::size_t{1}, std::size_t{65536}}) {
+      std::uint64_t first_piece_at = 0;
+      expect_same_bits(read_streamed(path, head, &first_piece_at), whole);
+      EXPECT_LT(first_piece_at, text.size() / 2);
+    }
+    // "units" after the rows: held, and read in radians as it says.
+    const std::string units_last =
+        long_pose_json(skeleton_, 3000, dense, {"format", "version", "fps", "dofs", "frames", "units"}, 5);
+    const std::string units_first = long_pose_json(skeleton_, 3000, dense, kPosecOrder, 5);
+    const std::string late = write("units_last.pose.json", units_last);
+    std::uint64_t first_piece_at = 0;
+    expect_same_bits(read_streamed(late, 65536, &first_piece_at),
+                     read_pose_json(units_first, "a.pose.json", skeleton_, {}, {}));
+    EXPECT_GE(first_piece_at, units_last.size() - 64);
+  }
+}
+
 TEST_F(PoseJsonStreamTest, SameErrorsWherePiecesBreak) {
   const std::string good = long_pose_json(skeleton_, 7000, true, kPosecOrder, 4);
   ASSERT_GT(good.size(), 1u << 20);
