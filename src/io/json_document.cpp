@@ -49,32 +49,6 @@ std::size_t token_start(std::string_view text, std::size_t last) {
   return i;
 }
 
-// Where `token` stands as a number: outside strings, not inside a longer token.
-std::size_t find_number(std::string_view text, std::string_view token) {
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\') {
-        ++i;
-      } else if (c == '"') {
-        in_string = false;
-      }
-      continue;
-    }
-    if (c == '"') {
-      in_string = true;
-      continue;
-    }
-    if (text.compare(i, token.size(), token) == 0) {
-      const bool starts = i == 0 || std::string_view(" \t\r\n,:[").find(text[i - 1]) != std::string_view::npos;
-      const std::size_t end = i + token.size();
-      const bool ends = end >= text.size() || std::string_view(" \t\r\n,]}").find(text[end]) != std::string_view::npos;
-      if (starts && ends) return i;
-    }
-  }
-  return std::string_view::npos;
-}
 
 // A SAX pass that only looks for duplicate keys, naming them by pointer. (nlohmann's callback
 // parser would do it in the same pass, but its end_object scans the parent array each time,
@@ -161,6 +135,32 @@ std::string shown_value(const Json& value) {
 }
 
 }  // namespace
+
+std::size_t find_number(std::string_view text, std::string_view token, std::size_t from) {
+  bool in_string = false;
+  for (std::size_t i = from; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        in_string = false;
+      }
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+      continue;
+    }
+    if (text.compare(i, token.size(), token) == 0) {
+      const bool starts = i == 0 || std::string_view(" \t\r\n,:[").find(text[i - 1]) != std::string_view::npos;
+      const std::size_t end = i + token.size();
+      const bool ends = end >= text.size() || std::string_view(" \t\r\n,]}").find(text[end]) != std::string_view::npos;
+      if (starts && ends) return i;
+    }
+  }
+  return std::string_view::npos;
+}
 
 std::string plain_message(const std::string& what) {
   const auto syntax = what.find("syntax error");

@@ -22,6 +22,10 @@ using Json = nlohmann::json;
 // nlohmann's message without its "[json.exception…] parse error at line…:" prefix.
 [[nodiscard]] std::string plain_message(const std::string& what);
 
+// Where `token` first stands as a number in text[from, …): outside strings (`from` must be outside
+// one), not inside a longer token; npos when nowhere.
+[[nodiscard]] std::size_t find_number(std::string_view text, std::string_view token, std::size_t from = 0);
+
 // pointer + "/" + key, escaped as RFC 6901 says.
 [[nodiscard]] std::string child(const std::string& pointer, std::string_view key);
 [[nodiscard]] std::string child(const std::string& pointer, std::size_t index);

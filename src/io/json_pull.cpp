@@ -628,28 +628,9 @@ void PullParser::number_out_of_range() {
   if (starts && ends) throw InputError(at_offset(base_ + token_, message));
   while (refill(token_)) {
   }
-  bool in_string = false;
-  for (std::size_t i = token_ + 1; i < view_.size(); ++i) {
-    const char c = view_[i];
-    if (in_string) {
-      if (c == '\\') {
-        ++i;
-      } else if (c == '"') {
-        in_string = false;
-      }
-      continue;
-    }
-    if (c == '"') {
-      in_string = true;
-      continue;
-    }
-    if (view_.compare(i, token.size(), token) == 0) {
-      const bool alone_before = std::string_view(" \t\r\n,:[").find(view_[i - 1]) != std::string_view::npos;
-      const std::size_t end = i + token.size();
-      const bool alone_after =
-          end >= view_.size() || std::string_view(" \t\r\n,]}").find(view_[end]) != std::string_view::npos;
-      if (alone_before && alone_after) throw InputError(at_offset(base_ + i, message));
-    }
+  // The number's own place failed; look after it, as parse_document looks through the text.
+  if (const std::size_t at = find_number(view_, token, token_ + 1); at != std::string_view::npos) {
+    throw InputError(at_offset(base_ + at, message));
   }
   throw InputError(in_file(source_, "number overflow parsing '" + token + "'"));
 }
