@@ -415,6 +415,7 @@ class MotionParser {
   const char* parse(const char* p, const char* end, bool final, std::vector<double>& values) {
     if (column_to_dof_.empty()) return count_lines(p, end);
     const char* const limit = final ? end : after_last_line_break(p, end);
+    fenced_ = limit > p && (limit[-1] == '\n' || limit[-1] == '\r');
     while (p < limit) p = parse_line(p, limit, values);
     return limit;
   }
@@ -470,7 +471,7 @@ class MotionParser {
     }
     double* row = values.data() + used_;
     used_ += channels;
-    if (const char* line_end = parse_plain_line(p, end, row)) {
+    if (const char* line_end = fenced_ ? parse_plain_line<true>(p, end, row) : parse_plain_line<false>(p, end, row)) {
       p = line_end;
     } else {
       p = parse_general_line(line_start, end, row);
@@ -522,34 +523,37 @@ class MotionParser {
   // fast_float, without its generality. Returns the end of the line (its line break, or `end`), or
   // null (having written some of `row`) for the general parser to read the line again, with its
   // errors.
+  template <bool kFenced>
   const char* parse_plain_line(const char* p, const char* end, double* row) const {
+    // In a fenced text the last byte is a line break, which stops every scan below before `end`.
+    const auto more = [end](const char* at) { return kFenced || at < end; };
     static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                          1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
     const std::size_t channels = column_to_dof_.size();
     for (std::size_t k = 0; k < channels; ++k) {
-      while (p < end && (*p == ' ' || *p == '\t')) ++p;
-      const bool negative = p < end && *p == '-';
+      while (more(p) && (*p == ' ' || *p == '\t')) ++p;
+      const bool negative = more(p) && *p == '-';
       p += negative ? 1 : 0;
       const char* const digits = p;
       std::uint64_t w = 0;
-      while (p < end && static_cast<unsigned char>(*p - '0') < 10) w = w * 10 + static_cast<unsigned>(*p++ - '0');
+      while (more(p) && static_cast<unsigned char>(*p - '0') < 10) w = w * 10 + static_cast<unsigned>(*p++ - '0');
       const char* const point = p;
       if (point == digits) return nullptr;
       std::size_t fraction = 0;
-      if (p < end && *p == '.') {
+      if (more(p) && *p == '.') {
         ++p;
-        while (p < end && static_cast<unsigned char>(*p - '0') < 10) w = w * 10 + static_cast<unsigned>(*p++ - '0');
+        while (more(p) && static_cast<unsigned char>(*p - '0') < 10) w = w * 10 + static_cast<unsigned>(*p++ - '0');
         fraction = static_cast<std::size_t>(p - point) - 1;
         if (fraction == 0) return nullptr;
       }
       const auto digit_count = static_cast<std::size_t>(p - digits) - (fraction > 0 ? 1 : 0);
       if (digit_count > 19 || w > (std::uint64_t{1} << 53) || fraction > 22) return nullptr;
-      if (p < end && *p != ' ' && *p != '\t' && *p != '\r' && *p != '\n') return nullptr;
+      if (more(p) && *p != ' ' && *p != '\t' && *p != '\r' && *p != '\n') return nullptr;
       const double magnitude = static_cast<double>(w) / kPowers[fraction];
       row[column_to_dof_[k]] = (negative ? -magnitude : magnitude) * column_scale_[k];
     }
-    while (p < end && (*p == ' ' || *p == '\t')) ++p;
-    return p >= end || *p == '\n' || *p == '\r' ? p : nullptr;
+    while (more(p) && (*p == ' ' || *p == '\t')) ++p;
+    return !more(p) || *p == '\n' || *p == '\r' ? p : nullptr;
   }
 
   // Any number fast_float reads (exponents, many digits, a leading '+'), with the errors. (An
@@ -579,6 +583,7 @@ class MotionParser {
   static constexpr std::size_t kRowsPerBlock = 1024;
   std::vector<std::uint32_t> column_to_dof_;
   std::vector<double> column_scale_;
+  bool fenced_ = false;  // the text being parsed ends with a line break
   std::size_t used_ = 0;  // values.size() up to here are parsed rows
   double declared_frames_;
   const std::string& source_;

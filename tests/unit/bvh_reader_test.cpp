@@ -109,6 +109,41 @@ TEST(BvhReader, MotionNumbersAreTheNearestDoubles) {
   }
 }
 
+// The plain-decimal path reads a text that ends with a line break without checking for its end
+// (the break stops every scan), and one that does not with the checks. Each last line reads the
+// same both ways, and a short or malformed last line is the same error.
+// ("5." is a number, as fast_float reads it.)
+TEST(BvhReader, LastMotionLineReadsTheSameWithOrWithoutALineBreak) {
+  const std::string head = std::string(kTwoJoints).substr(0, std::string(kTwoJoints).find("10 20 30"));
+  const char* const endings[] = {"", "\n", "\r\n", "\r", " ", "\t \n", "  "};
+  const std::string lines[] = {"10 20 30 0 0 0 90 0 0\n-1.5 2 -0.25 0 0 0 0 1 2",
+                               "10 20 30 0 0 0 90 0 0\r1 2 3 4 5 6 7 8 9.75",
+                               "10 20 30 0 0 0 90 0 0\n+1 2e1 3 4 5 6 7 8 -0"};
+  for (const std::string& motion : lines) {
+    const std::vector<double> expected = read(head + motion + "\n").clip.values;
+    for (const char* ending : endings) {
+      SCOPED_TRACE(motion + "|" + ending);
+      const std::vector<double> values = read(head + motion + ending).clip.values;
+      ASSERT_EQ(values.size(), expected.size());
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(values[i]), std::bit_cast<std::uint64_t>(expected[i])) << i;
+      }
+    }
+  }
+  const std::string first = "10 20 30 0 0 0 90 0 0\n";
+  for (const char* ending : {"", "\n", "\r\n", " "}) {
+    SCOPED_TRACE(std::string("ending '") + ending + "'");
+    const Diagnostic short_line = failure(head + first + "0 0 0 0 0 0 0 0" + ending);
+    EXPECT_EQ(short_line.line, 20);
+    EXPECT_EQ(short_line.column, std::string(ending) == " " ? 17 : 16);  // the end of the line's blanks
+    const Diagnostic sign_only = failure(head + first + "0 0 0 0 0 0 0 0 -" + ending);
+    EXPECT_EQ(sign_only.column, 17);
+    EXPECT_NE(sign_only.message.find("expected a number, got \"-\""), std::string::npos) << sign_only.message;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(read(head + first + "0 0 0 0 0 0 0 0 5." + ending).clip.values.back()),
+              std::bit_cast<std::uint64_t>(5.0 * kDeg));
+  }
+}
+
 TEST(BvhReader, PositionsReplaceOffsetByDefaultAndAddOnRequest) {
   // Frame 0: root position (10, 20, 30); Spine rotated 90° about Z: its child (0, 5, 0) goes to
   // (−5, 0, 0) in the root's frame.
