@@ -475,6 +475,31 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
       }
       track.values.insert(track.values.end(), x, x + Width);
     };
+    // A block of frames f0, f0 + 1, ... at once, value i at at(i): the same floats as record frame
+    // by frame, in loops without the per-frame bookkeeping.
+    auto record_block = [&]<int Width>(Track& track, std::size_t count, const double* rest_value, std::size_t f0,
+                                       auto at) {
+      std::size_t i = 0;
+      if (!track.varying) {
+        for (; i < count && !options.keep_constant; ++i) {
+          const double* v = at(i);
+          bool same = true;
+          for (int k = 0; k < Width; ++k) same &= static_cast<float>(v[k]) == static_cast<float>(rest_value[k]);
+          if (!same) break;
+        }
+        if (i == count) return;
+        track.varying = true;
+        track.values.reserve(std::max(expected, f0 + count) * static_cast<std::size_t>(Width));
+        for (std::size_t k = 0; k < f0 + i; ++k) push(track.values, rest_value, Width);
+      }
+      const std::size_t filled = track.values.size();
+      track.values.resize(filled + (count - i) * static_cast<std::size_t>(Width));
+      float* out = track.values.data() + filled;
+      for (; i < count; ++i) {
+        const double* v = at(i);
+        for (int k = 0; k < Width; ++k) *out++ = static_cast<float>(v[k]);
+      }
+    };
     auto record3 = [&](Track& track, const double* v, const double* rest_value, std::size_t f) {
       record.template operator()<3>(track, v, rest_value, f);
     };
@@ -502,7 +527,26 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
       if (still[j]) return;
       const std::size_t node = static_cast<std::size_t>(joint_node[j]);
       NodeTracks& own = node_tracks[node];
-      if (direct[j]) local_trs_batch(skeleton, j, block_values, dofs, block_count, direct_trs.data());
+      if (direct[j]) {
+        local_trs_batch(skeleton, j, block_values, dofs, block_count, direct_trs.data());
+        const bool root = skeleton.joints[j].parent < 0;
+        Quat last = previous[j];
+        for (std::size_t i = 0; i < block_count; ++i) {
+          Trs& trs = direct_trs[i];
+          trs = space.apply(trs, root);
+          trs.rotation = continuous(trs.rotation, last);
+          last = trs.rotation;
+        }
+        previous[j] = last;
+        const Trs& node_rest = rest[node];
+        record_block.template operator()<3>(own.translation, block_count, node_rest.translation.data(), block_first,
+                                            [&](std::size_t i) { return direct_trs[i].translation.data(); });
+        record_block.template operator()<4>(own.rotation, block_count, node_rest.rotation.data(), block_first,
+                                            [&](std::size_t i) { return direct_trs[i].rotation.data(); });
+        record_block.template operator()<3>(own.scale, block_count, node_rest.scale.data(), block_first,
+                                            [&](std::size_t i) { return direct_trs[i].scale.data(); });
+        return;
+      }
       for (std::size_t i = 0; i < block_count; ++i) {
         const std::size_t f = block_first + i;
         const std::span<const double> phi(block_values + i * dofs, dofs);
@@ -519,7 +563,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
           record3(own.scale, one, one, f);
           continue;
         }
-        Trs trs = direct[j] ? space.apply(direct_trs[i], skeleton.joints[j].parent < 0) : local_node_trs(j, phi);
+        Trs trs = local_node_trs(j, phi);
         trs.rotation = continuous(trs.rotation, previous[j]);
         previous[j] = trs.rotation;
         record3(own.translation, trs.translation.data(), rest[node].translation.data(), f);
