@@ -2,8 +2,8 @@
 // Highway's foreach_target and chosen at run time, like the FK kernel (fk_batch.cpp). The steps
 // are local_trs's (trs.cpp), lane by lane: the offset plus the translations, the product of the
 // rotations' unit quaternions from half-angle sines and cosines, the scales; then the rotation
-// normalised. Only the sines and cosines differ from the scalar path (Highway's, within 3 ulp), and
-// fused multiply-adds where the target has them. Lanes never interact, so a frame's TRS does not
+// normalised. Only the sines and cosines differ from the scalar path (Highway's, within 3 ulp), as
+// do fused multiply-adds where the target has them and the normalisation by one reciprocal. Lanes never interact, so a frame's TRS does not
 // depend on where its block starts.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "core/trs_batch.cpp"
@@ -48,11 +48,20 @@ HWY_INLINE QuatV select(M mask, const QuatV& yes, const QuatV& no) {
           hn::IfThenElse(mask, yes.w, no.w)};
 }
 
-// The joint's DoFs of one batch of frames, lane i holding frame min(i, valid - 1).
-HWY_INLINE V dof_lanes(D d, const double* values, std::size_t stride, std::size_t valid, std::size_t dof) {
-  HWY_ALIGN double lanes[kMaxLanes];
-  for (std::size_t i = 0; i < hn::Lanes(d); ++i) lanes[i] = values[std::min(i, valid - 1) * stride + dof];
-  return hn::Load(d, lanes);
+using DI = hn::RebindToSigned<D>;
+using VI = hn::Vec<DI>;
+
+// Where lane i's frame starts in a batch of `valid` rows: row min(i, valid - 1).
+HWY_INLINE VI row_offsets(std::size_t stride, std::size_t valid) {
+  const DI di;
+  const VI last = hn::Set(di, static_cast<std::int64_t>(valid - 1));
+  return hn::Mul(hn::Min(hn::Iota(di, 0), last), hn::Set(di, static_cast<std::int64_t>(stride)));
+}
+
+// The joint's DoF `dof` of one batch of frames, gathered (a gather rather than scalar stores and
+// a vector load, which would wait for the stores to reach the cache).
+HWY_INLINE V dof_lanes(D d, const double* values, const VI& rows, std::size_t dof) {
+  return hn::GatherIndex(d, values + dof, rows);
 }
 
 }  // namespace
@@ -67,6 +76,7 @@ void LocalTrsBatched(const Skeleton* skeleton, std::size_t joint_index, const do
   for (std::size_t first = 0; first < count; first += lanes) {
     const std::size_t valid = std::min(lanes, count - first);
     const double* const rows = values + first * stride;
+    const VI offsets = row_offsets(stride, valid);
     V t[3] = {hn::Set(d, joint.offset.x), hn::Set(d, joint.offset.y), hn::Set(d, joint.offset.z)};
     QuatV q{zero, zero, zero, one};
     V s[3] = {one, one, one};
@@ -75,7 +85,7 @@ void LocalTrsBatched(const Skeleton* skeleton, std::size_t joint_index, const do
       const Channel& ch = skeleton->channels[joint.first_channel + c];
       auto value = [&] {
         return ch.dof >= 0 ? hn::Mul(hn::Set(d, ch.coefficient),
-                                     dof_lanes(d, rows, stride, valid, static_cast<std::size_t>(ch.dof)))
+                                     dof_lanes(d, rows, offsets, static_cast<std::size_t>(ch.dof)))
                            : hn::Set(d, ch.constant);
       };
       switch (ch.op) {
@@ -98,8 +108,8 @@ void LocalTrsBatched(const Skeleton* skeleton, std::size_t joint_index, const do
           QuatV r;
           if (ch.dof >= 0) {
             const auto k = static_cast<std::size_t>(ch.dof);
-            r = {dof_lanes(d, rows, stride, valid, k), dof_lanes(d, rows, stride, valid, k + 1),
-                 dof_lanes(d, rows, stride, valid, k + 2), dof_lanes(d, rows, stride, valid, k + 3)};
+            r = {dof_lanes(d, rows, offsets, k), dof_lanes(d, rows, offsets, k + 1),
+                 dof_lanes(d, rows, offsets, k + 2), dof_lanes(d, rows, offsets, k + 3)};
           } else {
             r = {hn::Set(d, ch.constant_quat[0]), hn::Set(d, ch.constant_quat[1]), hn::Set(d, ch.constant_quat[2]),
                  hn::Set(d, ch.constant_quat[3])};
@@ -129,8 +139,9 @@ void LocalTrsBatched(const Skeleton* skeleton, std::size_t joint_index, const do
     }
     const V norm = hn::Sqrt(hn::Add(hn::Add(hn::Add(hn::Mul(q.x, q.x), hn::Mul(q.y, q.y)), hn::Mul(q.z, q.z)),
                                     hn::Mul(q.w, q.w)));
-    const V parts[10] = {t[0], t[1], t[2], hn::Div(q.x, norm), hn::Div(q.y, norm), hn::Div(q.z, norm),
-                         hn::Div(q.w, norm), s[0], s[1], s[2]};
+    const V inverse = hn::Div(one, norm);  // one division, not four
+    const V parts[10] = {t[0], t[1], t[2], hn::Mul(q.x, inverse), hn::Mul(q.y, inverse), hn::Mul(q.z, inverse),
+                         hn::Mul(q.w, inverse), s[0], s[1], s[2]};
     HWY_ALIGN double stored[10][kMaxLanes];
     for (int k = 0; k < 10; ++k) hn::Store(parts[k], d, stored[k]);
     for (std::size_t i = 0; i < valid; ++i) {
