@@ -68,11 +68,25 @@ struct Split {
 // scales. trs_matrix of it equals local_matrix to rounding.
 [[nodiscard]] Trs local_trs(const Skeleton& skeleton, std::size_t joint, std::span<const double> phi);
 
-// local_trs of `count` frames whose Φ rows start at `values`, `stride` doubles apart, into out[0,
-// count): several frames at a time in SIMD lanes (trs_batch.cpp). The same steps as local_trs; the
-// sines and cosines within a few ulp of std::sin and std::cos.
+// A TRS as local_trs_batch writes it: translation x y z, rotation x y z w, scale x y z.
+inline constexpr std::size_t kTrsComponents = 10;
+
+// local_trs of `count` frames whose Φ rows start at `values`, `stride` doubles apart, several
+// frames at a time in SIMD lanes (trs_batch.cpp), as structure of arrays: component k of frame i
+// at out[k * out_stride + i] (out_stride ≥ count), as the writer reads a track. The same steps as
+// local_trs; the sines and cosines within a few ulp of std::sin and std::cos.
 void local_trs_batch(const Skeleton& skeleton, std::size_t joint, const double* values, std::size_t stride,
-                     std::size_t count, Trs* out);
+                     std::size_t count, double* out, std::size_t out_stride);
+
+// Frame i of local_trs_batch's output.
+[[nodiscard]] inline Trs trs_at(const double* soa, std::size_t out_stride, std::size_t i) {
+  const auto c = [&](std::size_t k) { return soa[k * out_stride + i]; };
+  return {{c(0), c(1), c(2)}, {c(3), c(4), c(5), c(6)}, {c(7), c(8), c(9)}};
+}
+
+// local_trs_batch of one frame: local_trs by the batched kernel, so that it compares exactly with
+// the frames of a block.
+[[nodiscard]] Trs local_trs_one(const Skeleton& skeleton, std::size_t joint, std::span<const double> phi);
 
 // The affine matrix of a TRS.
 [[nodiscard]] Affine trs_matrix(const Trs& trs);

@@ -67,7 +67,7 @@ HWY_INLINE V dof_lanes(D d, const double* values, const VI& rows, std::size_t do
 }  // namespace
 
 void LocalTrsBatched(const Skeleton* skeleton, std::size_t joint_index, const double* values, std::size_t stride,
-                     std::size_t count, Trs* out) {
+                     std::size_t count, double* out, std::size_t out_stride) {
   const D d;
   const std::size_t lanes = hn::Lanes(d);
   const Joint& joint = skeleton->joints[joint_index];
@@ -140,15 +140,16 @@ void LocalTrsBatched(const Skeleton* skeleton, std::size_t joint_index, const do
     const V norm = hn::Sqrt(hn::Add(hn::Add(hn::Add(hn::Mul(q.x, q.x), hn::Mul(q.y, q.y)), hn::Mul(q.z, q.z)),
                                     hn::Mul(q.w, q.w)));
     const V inverse = hn::Div(one, norm);  // one division, not four
-    const V parts[10] = {t[0], t[1], t[2], hn::Mul(q.x, inverse), hn::Mul(q.y, inverse), hn::Mul(q.z, inverse),
+    const V parts[kTrsComponents] = {t[0], t[1], t[2], hn::Mul(q.x, inverse), hn::Mul(q.y, inverse), hn::Mul(q.z, inverse),
                          hn::Mul(q.w, inverse), s[0], s[1], s[2]};
-    HWY_ALIGN double stored[10][kMaxLanes];
-    for (int k = 0; k < 10; ++k) hn::Store(parts[k], d, stored[k]);
-    for (std::size_t i = 0; i < valid; ++i) {
-      Trs& trs = out[first + i];
-      trs.translation = {stored[0][i], stored[1][i], stored[2][i]};
-      trs.rotation = {stored[3][i], stored[4][i], stored[5][i], stored[6][i]};
-      trs.scale = {stored[7][i], stored[8][i], stored[9][i]};
+    if (valid == lanes) {
+      for (std::size_t k = 0; k < kTrsComponents; ++k) hn::StoreU(parts[k], d, out + k * out_stride + first);
+    } else {
+      HWY_ALIGN double stored[kMaxLanes];
+      for (std::size_t k = 0; k < kTrsComponents; ++k) {
+        hn::Store(parts[k], d, stored);
+        std::copy(stored, stored + valid, out + k * out_stride + first);
+      }
     }
   }
 }
@@ -164,9 +165,15 @@ namespace posec {
 HWY_EXPORT(LocalTrsBatched);
 
 void local_trs_batch(const Skeleton& skeleton, std::size_t joint, const double* values, std::size_t stride,
-                     std::size_t count, Trs* out) {
+                     std::size_t count, double* out, std::size_t out_stride) {
   if (count == 0) return;
-  HWY_DYNAMIC_DISPATCH(LocalTrsBatched)(&skeleton, joint, values, stride, count, out);
+  HWY_DYNAMIC_DISPATCH(LocalTrsBatched)(&skeleton, joint, values, stride, count, out, out_stride);
+}
+
+Trs local_trs_one(const Skeleton& skeleton, std::size_t joint, std::span<const double> phi) {
+  double soa[kTrsComponents];
+  local_trs_batch(skeleton, joint, phi.data(), phi.size(), 1, soa, 1);
+  return trs_at(soa, 1, 0);
 }
 
 }  // namespace posec

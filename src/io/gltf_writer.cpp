@@ -47,16 +47,34 @@ struct SceneTransform {
     c.m[10] = 0;
     return c * m;
   }
-  // The same for a local transform already split into T·R·S.
-  [[nodiscard]] Trs apply(Trs trs, bool root) const {
-    for (double& t : trs.translation) t *= length;
-    if (!root || !z_up) return trs;
+  // The same for a block of local transforms already split into T·R·S, frame i of component k at
+  // trs[k * stride + i] (local_trs_batch's layout).
+  void apply(double* trs, std::size_t stride, std::size_t count, bool root) const {
+    if (length != 1.0) {
+      for (std::size_t i = 0; i < 3 * stride; ++i) trs[i] *= length;
+    }
+    if (!root || !z_up) return;
     // The −90° turn about X as a quaternion, applied on the left.
     const double h = std::sqrt(0.5);
-    const Quat& q = trs.rotation;
-    trs.translation = {trs.translation[0], trs.translation[2], -trs.translation[1]};
-    trs.rotation = {h * q[0] - h * q[3], h * q[1] + h * q[2], h * q[2] - h * q[1], h * q[3] + h * q[0]};
-    return trs;
+    double* const t = trs;
+    double* const q = trs + 3 * stride;
+    for (std::size_t i = 0; i < count; ++i) {
+      const double y = t[stride + i];
+      t[stride + i] = t[2 * stride + i];
+      t[2 * stride + i] = -y;
+      const double x = q[i], qy = q[stride + i], qz = q[2 * stride + i], w = q[3 * stride + i];
+      q[i] = h * x - h * w;
+      q[stride + i] = h * qy + h * qz;
+      q[2 * stride + i] = h * qz - h * qy;
+      q[3 * stride + i] = h * w + h * x;
+    }
+  }
+  [[nodiscard]] Trs apply(const Trs& trs, bool root) const {
+    double soa[kTrsComponents] = {trs.translation[0], trs.translation[1], trs.translation[2], trs.rotation[0],
+                                  trs.rotation[1],    trs.rotation[2],    trs.rotation[3],    trs.scale[0],
+                                  trs.scale[1],       trs.scale[2]};
+    apply(soa, 1, 1, root);
+    return trs_at(soa, 1, 0);
   }
 };
 
@@ -289,9 +307,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
   // The batched kernel even for one frame, so that the rest pose and the frames compare exactly.
   auto local_node_trs = [&](std::size_t j, std::span<const double> phi) {
     if (!direct[j]) return *decompose_trs(local(j, phi), 1.0);
-    Trs trs;
-    local_trs_batch(skeleton, j, phi.data(), phi.size(), 1, &trs);
-    return space.apply(trs, skeleton.joints[j].parent < 0);
+    return space.apply(local_trs_one(skeleton, j, phi), skeleton.joints[j].parent < 0);
   };
   // A joint no DoF drives (a BVH End Site, a fixed joint) has its rest transform at every frame, so
   // its channels are all left out, unless constants are kept.
@@ -475,16 +491,17 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
       }
       track.values.insert(track.values.end(), x, x + Width);
     };
-    // A block of frames f0, f0 + 1, ... at once, value i at at(i): the same floats as record frame
-    // by frame, in loops without the per-frame bookkeeping.
+    // A block of frames f0, f0 + 1, ... at once, component k of frame i at columns[k][i]: the same
+    // floats as record frame by frame, in loops without the per-frame bookkeeping.
     auto record_block = [&]<int Width>(Track& track, std::size_t count, const double* rest_value, std::size_t f0,
-                                       auto at) {
+                                       const double* columns, std::size_t stride) {
       std::size_t i = 0;
       if (!track.varying) {
         for (; i < count && !options.keep_constant; ++i) {
-          const double* v = at(i);
           bool same = true;
-          for (int k = 0; k < Width; ++k) same &= static_cast<float>(v[k]) == static_cast<float>(rest_value[k]);
+          for (int k = 0; k < Width; ++k) {
+            same &= static_cast<float>(columns[k * stride + i]) == static_cast<float>(rest_value[k]);
+          }
           if (!same) break;
         }
         if (i == count) return;
@@ -496,8 +513,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
       track.values.resize(filled + (count - i) * static_cast<std::size_t>(Width));
       float* out = track.values.data() + filled;
       for (; i < count; ++i) {
-        const double* v = at(i);
-        for (int k = 0; k < Width; ++k) *out++ = static_cast<float>(v[k]);
+        for (int k = 0; k < Width; ++k) *out++ = static_cast<float>(columns[k * stride + i]);
       }
     };
     auto record3 = [&](Track& track, const double* v, const double* rest_value, std::size_t f) {
@@ -520,31 +536,34 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
     std::size_t block_count = 0;
     const std::size_t dofs = skeleton.dof_count();
     // Per worker, the block's TRS of the joint in hand, for joints that get it from their channels.
-    std::vector<std::vector<Trs>> block_trs(workers, std::vector<Trs>(kBlockFrames));
-    auto animate_joint = [&](std::size_t j, std::vector<Trs>& direct_trs) {
+    std::vector<std::vector<double>> block_trs(workers, std::vector<double>(kTrsComponents * kBlockFrames));
+    auto animate_joint = [&](std::size_t j, std::vector<double>& direct_trs) {
       static const double zero[3] = {0, 0, 0};
       static const double one[3] = {1, 1, 1};
       if (still[j]) return;
       const std::size_t node = static_cast<std::size_t>(joint_node[j]);
       NodeTracks& own = node_tracks[node];
       if (direct[j]) {
-        local_trs_batch(skeleton, j, block_values, dofs, block_count, direct_trs.data());
-        const bool root = skeleton.joints[j].parent < 0;
+        const std::size_t stride = direct_trs.size() / kTrsComponents;
+        double* const trs = direct_trs.data();
+        local_trs_batch(skeleton, j, block_values, dofs, block_count, trs, stride);
+        space.apply(trs, stride, block_count, skeleton.joints[j].parent < 0);
+        double* const q = trs + 3 * stride;
         Quat last = previous[j];
         for (std::size_t i = 0; i < block_count; ++i) {
-          Trs& trs = direct_trs[i];
-          trs = space.apply(trs, root);
-          trs.rotation = continuous(trs.rotation, last);
-          last = trs.rotation;
+          Quat r = {q[i], q[stride + i], q[2 * stride + i], q[3 * stride + i]};
+          r = continuous(r, last);
+          for (std::size_t k = 0; k < 4; ++k) q[k * stride + i] = r[k];
+          last = r;
         }
         previous[j] = last;
         const Trs& node_rest = rest[node];
         record_block.template operator()<3>(own.translation, block_count, node_rest.translation.data(), block_first,
-                                            [&](std::size_t i) { return direct_trs[i].translation.data(); });
-        record_block.template operator()<4>(own.rotation, block_count, node_rest.rotation.data(), block_first,
-                                            [&](std::size_t i) { return direct_trs[i].rotation.data(); });
+                                            trs, stride);
+        record_block.template operator()<4>(own.rotation, block_count, node_rest.rotation.data(), block_first, q,
+                                            stride);
         record_block.template operator()<3>(own.scale, block_count, node_rest.scale.data(), block_first,
-                                            [&](std::size_t i) { return direct_trs[i].scale.data(); });
+                                            trs + 7 * stride, stride);
         return;
       }
       for (std::size_t i = 0; i < block_count; ++i) {
@@ -586,7 +605,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
         block_count = clips[a].feed->next(fed);
         block_values = fed.data();
       }
-      for (auto& buffer : block_trs) buffer.resize(std::max(buffer.size(), block_count));
+      for (auto& buffer : block_trs) buffer.resize(std::max(buffer.size(), kTrsComponents * block_count));
       return block_count > 0;
     };
     {

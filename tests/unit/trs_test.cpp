@@ -286,8 +286,11 @@ void check_batched_trs() {
   for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
     if (!trs_by_construction(skeleton, skeleton.joints[j])) continue;
     for (std::size_t count = 1; count <= frames; count += 6) {
+      const std::size_t stride = count + 3;  // room between the components, as a writer's block has
+      std::vector<double> soa(kTrsComponents * stride);
+      local_trs_batch(skeleton, j, values.data(), dofs, count, soa.data(), stride);
       std::vector<Trs> got(count);
-      local_trs_batch(skeleton, j, values.data(), dofs, count, got.data());
+      for (std::size_t f = 0; f < count; ++f) got[f] = trs_at(soa.data(), stride, f);
       for (std::size_t f = 0; f < count; ++f) {
         const Trs expected = local_trs(skeleton, j, std::span<const double>(values.data() + f * dofs, dofs));
         for (int i = 0; i < 3; ++i) {
