@@ -50,6 +50,12 @@ class BvhFrameSink {
   virtual void begin(const BvhDocument& document) = 0;
   // The next `count` frames of the clip: count × dof_count values, Φ order, radians.
   virtual void frames(std::span<const double> values, std::size_t count) = 0;
+  // The same, as the vector the reader parsed them into: its first value_count values (it may be
+  // longer). A sink that keeps the frames may take the vector and leave another in its place (of
+  // any size) for the reader to parse into next, instead of copying. By default, frames().
+  virtual void take_frames(std::vector<double>& values, std::size_t value_count, std::size_t count) {
+    frames({values.data(), value_count}, count);
+  }
 };
 
 // Reads a BVH from a stream whose first bytes, `head`, have already been read from it, a piece at a

@@ -35,8 +35,8 @@ struct GltfWriteOptions {
 class FrameFeed {
  public:
   virtual ~FrameFeed() = default;
-  // Replaces `values` with the next frames (count × dof_count values) and returns the count; 0 at
-  // the end. Throws InputError when the input turns out broken.
+  // Replaces `values` with the next frames (its first count × dof_count values; it may be longer)
+  // and returns the count; 0 at the end. Throws InputError when the input turns out broken.
   virtual std::size_t next(std::vector<double>& values) = 0;
   // How many frames are likely to come, to size the tracks once (0: unknown). Asked before next().
   [[nodiscard]] virtual std::size_t expected_frames() { return 0; }

@@ -89,19 +89,21 @@ class BvhFeed final : public FrameFeed, public BvhFrameSink {
     changed_.notify_all();
   }
   void frames(std::span<const double> values, std::size_t count) override {
-    std::vector<double> piece;
-    {
-      std::lock_guard lock(mutex_);
-      if (!spare_.empty()) {
-        piece = std::move(spare_.back());
-        spare_.pop_back();
-      }
-    }
-    piece.assign(values.begin(), values.end());
+    std::vector<double> piece(values.begin(), values.end());
+    take_frames(piece, piece.size(), count);
+  }
+  // The parsed vector itself becomes the piece, and a spent one goes back to the reader: no copy,
+  // and no fresh memory to fault in.
+  void take_frames(std::vector<double>& values, std::size_t /*value_count*/, std::size_t count) override {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return pieces_.size() < kPiecesAhead || cancelled_; });
     if (cancelled_) throw Cancelled{};
-    pieces_.emplace_back(std::move(piece), count);
+    pieces_.emplace_back(std::move(values), count);
+    values.clear();
+    if (!spare_.empty()) {
+      values = std::move(spare_.back());
+      spare_.pop_back();
+    }
     changed_.notify_all();
   }
   [[noreturn]] void rethrow_or_fail() {

@@ -777,7 +777,7 @@ BvhDocument read_bvh_text(TextWindow& text, const std::string& source, const Bvh
     const std::string_view view = text.view();
     const char* rest = parser.parse(view.data(), view.data() + view.size(), text.complete(), clip.values);
     if (sink != nullptr && parser.parsed_values() > 0) {
-      sink->frames({clip.values.data(), parser.parsed_values()}, parser.parsed_values() / channel_count);
+      sink->take_frames(clip.values, parser.parsed_values(), parser.parsed_values() / channel_count);
       parser.restart_values();
     }
     if (text.complete()) break;
