@@ -463,9 +463,11 @@ class MotionParser {
       return p;
     }
     // The array grows a block of rows at a time (up to what was reserved, when that is more), not
-    // a row at a time, and shrinks to the rows parsed when the motion ends.
+    // a row at a time, and shrinks to the rows parsed when the motion ends. A block is at most
+    // about a megabyte, however many channels a line has.
     if (used_ + channels > values.size()) {
-      std::size_t size = used_ + channels * kRowsPerBlock;
+      const std::size_t rows = std::clamp<std::size_t>(kBlockValues / channels, 1, kRowsPerBlock);
+      std::size_t size = used_ + channels * rows;
       if (values.capacity() >= used_ + channels) size = std::min(size, values.capacity());
       values.resize(size);
     }
@@ -581,6 +583,7 @@ class MotionParser {
   }
 
   static constexpr std::size_t kRowsPerBlock = 1024;
+  static constexpr std::size_t kBlockValues = std::size_t{1} << 17;
   std::vector<std::uint32_t> column_to_dof_;
   std::vector<double> column_scale_;
   bool fenced_ = false;  // the text being parsed ends with a line break
