@@ -7,7 +7,8 @@
 # tests/fuzz/) it builds a seed corpus in a temporary directory from the project's files
 # (tests/fuzz/seeds.sh: samples/, tests/fixtures/, tests/malformed/, GLB and glTF files written by
 # build/sanitize/posec, and the real BVH files of ${POSEC_TEST_DATA:-../shared/data/bvh} trimmed to
-# 64 KB), fuzzes for SECONDS with a dictionary (tests/fuzz/dict/), and prints one line per target:
+# 64 KB), fuzzes for SECONDS with a dictionary (tests/fuzz/dict/), one target per core at a time,
+# and prints one line per target:
 # executions, coverage, result. libFuzzer runs in fork mode and goes on after a finding, so one run
 # reports every distinct bug it meets, not only the first. Each finding is reproduced, minimised
 # (when it still fails the same way), and copied into tests/fuzz/regressions/<target>/ under a name
@@ -28,6 +29,7 @@
 #                          when a target fails
 #   POSEC_FUZZ_MINIMIZE=0  do not minimise findings
 #   POSEC_FUZZ_JOBS        libFuzzer -fork=N worker processes (default 1)
+#   POSEC_FUZZ_PARALLEL    targets fuzzed at the same time (default: the number of cores)
 #   POSEC_TEST_DATA        directory of real BVH files (default ../shared/data/bvh beside the checkout)
 set -uo pipefail
 exec < /dev/null
@@ -191,10 +193,54 @@ passed=0
 failed=0
 summary=()
 
+# fuzz_run TARGET: one target's libFuzzer run, in $work/TARGET; its exit status and seconds go to
+# files there for the report below.
+fuzz_run() {
+  local target=$1
+  local binary=$build_dir/tests/fuzz/fuzz_$target
+  local dir=$work/$target
+  mkdir -p "$dir/artifacts" "$dir/seeds"
+  [[ -x $binary ]] || return 0
+  local corpus=$dir/corpus
+  if [[ -n ${POSEC_FUZZ_CORPUS_DIR:-} ]]; then corpus=$POSEC_FUZZ_CORPUS_DIR/$target; fi
+  mkdir -p "$corpus"
+  posec_fuzz_seeds "$target" "$dir/seeds" "$root" "$posec_binary" "$data"
+  make_dict "$target" "$dir/dict"
+
+  # Past findings seed the run too: one that is not fixed yet is found again at once (and reported as
+  # known), and the fixed ones are good starting points near code that was wrong once.
+  local regression_seeds=()
+  if [[ -d $root/tests/fuzz/regressions/$target ]]; then
+    regression_seeds=("$root/tests/fuzz/regressions/$target")
+  fi
+
+  local start
+  start=$(date +%s)
+  (cd "$dir" && "$binary" -fork="$jobs" -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
+      -max_total_time="$seconds" "${libfuzzer_flags[@]}" -dict="$dir/dict" \
+      -artifact_prefix="$dir/artifacts/" -print_final_stats=1 "$corpus" "$dir/seeds" \
+      "${regression_seeds[@]}") > "$dir/fuzz.log" 2>&1
+  echo $? > "$dir/status"
+  echo $(( $(date +%s) - start )) > "$dir/elapsed"
+}
+
+# The targets run side by side, as many at once as there are cores (POSEC_FUZZ_PARALLEL): each still
+# gets a core for its SECONDS, and the whole takes a fraction of the time.
+parallel=${POSEC_FUZZ_PARALLEL:-$(nproc 2>/dev/null || echo 1)}
+running=0
+for target in $targets; do
+  if (( running >= parallel )); then
+    wait -n
+    running=$((running - 1))
+  fi
+  fuzz_run "$target" &
+  running=$((running + 1))
+done
+wait
+
 for target in $targets; do
   binary=$build_dir/tests/fuzz/fuzz_$target
   dir=$work/$target
-  mkdir -p "$dir/artifacts" "$dir/seeds"
   if [[ ! -x $binary ]]; then
     line="fuzz_$target: not built ($binary)"
     echo "$line"
@@ -202,27 +248,9 @@ for target in $targets; do
     failed=$((failed + 1))
     continue
   fi
-  corpus=$dir/corpus
-  if [[ -n ${POSEC_FUZZ_CORPUS_DIR:-} ]]; then corpus=$POSEC_FUZZ_CORPUS_DIR/$target; fi
-  mkdir -p "$corpus"
-  posec_fuzz_seeds "$target" "$dir/seeds" "$root" "$posec_binary" "$data"
   seed_count=$(find "$dir/seeds" -type f | wc -l)
-  make_dict "$target" "$dir/dict"
-
-  # Past findings seed the run too: one that is not fixed yet is found again at once (and reported as
-  # known), and the fixed ones are good starting points near code that was wrong once.
-  regression_seeds=()
-  if [[ -d $root/tests/fuzz/regressions/$target ]]; then
-    regression_seeds=("$root/tests/fuzz/regressions/$target")
-  fi
-
-  start=$(date +%s)
-  (cd "$dir" && "$binary" -fork="$jobs" -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
-      -max_total_time="$seconds" "${libfuzzer_flags[@]}" -dict="$dir/dict" \
-      -artifact_prefix="$dir/artifacts/" -print_final_stats=1 "$corpus" "$dir/seeds" \
-      "${regression_seeds[@]}") > "$dir/fuzz.log" 2>&1
-  status=$?
-  elapsed=$(( $(date +%s) - start ))
+  status=$(cat "$dir/status")
+  elapsed=$(cat "$dir/elapsed")
   stats=$(grep -E '^#[0-9]+: cov: ' "$dir/fuzz.log" | tail -n 1)
   execs=$(sed -nE 's/^#([0-9]+): .*/\1/p' <<< "$stats")
   cov=$(sed -nE 's/.* cov: ([0-9]+) .*/\1/p' <<< "$stats")
