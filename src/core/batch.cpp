@@ -98,8 +98,9 @@ std::vector<BatchResult> run_batch(std::vector<BatchJob> jobs, const BatchOption
       BatchResult& result = results[i];
       result.label = jobs[i].label;
       CompileOptions o = jobs[i].options;
-      // The workers already use the cores; each job's FK stays on its worker's thread.
-      if (workers > 1 && o.write.threads == 0) o.write.threads = 1;
+      // The workers already use the cores (-j counts workers here): each job stays on its worker's
+      // thread, without a reader thread or writer threads of its own to oversubscribe the cores.
+      if (workers > 1) o.write.threads = 1;
       o.read.warnings = Warnings{&collect_warning, &result.warnings};
       try {
         compile(o);
