@@ -303,10 +303,12 @@ void stream_bvh_to_gltf(InputStream& input, std::string head, const ReadOptions&
     convert_lengths(skeleton, {}, *write.length_unit);
     clips[0].feed = &*converted;
   }
-  // The reader has a core of its own and sets the pace; writer workers on every core would take
-  // turns with it (measured: 0.37 s with one worker beside it, 0.44 s with two, on 2 cores).
+  // The reader thread counts as one of the threads: writer workers on every core would take turns
+  // with it (measured: 0.37 s with one worker beside it, 0.44 s with two, on 2 cores; at -j 2
+  // given, 0.41 s against 0.33 s).
   GltfWriteOptions gltf = gltf_options(write);
-  if (gltf.threads == 0) gltf.threads = std::max(2u, std::thread::hardware_concurrency()) - 1;
+  const unsigned threads = gltf.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : gltf.threads;
+  gltf.threads = std::max(2u, threads) - 1;
   write_gltf(write.output_path, skeleton, clips, gltf);
 }
 
