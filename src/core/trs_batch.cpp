@@ -81,6 +81,7 @@ void LocalTrsBatched(const Skeleton* skeleton, std::size_t joint_index, const do
     QuatV q{zero, zero, zero, one};
     V s[3] = {one, one, one};
     M rotated = hn::Lt(zero, zero);  // none yet
+    bool any_rotated = false;        // whether any lane is: before that, no product is needed
     for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
       const Channel& ch = skeleton->channels[joint.first_channel + c];
       auto value = [&] {
@@ -100,8 +101,9 @@ void LocalTrsBatched(const Skeleton* skeleton, std::size_t joint_index, const do
           simd::sin_cos(d, hn::Mul(hn::Set(d, 0.5), value()), sine, cosine);
           const QuatV r{hn::Mul(hn::Set(d, ch.axis.direction.x), sine), hn::Mul(hn::Set(d, ch.axis.direction.y), sine),
                         hn::Mul(hn::Set(d, ch.axis.direction.z), sine), cosine};
-          q = select(rotated, multiply(q, r), r);
+          q = any_rotated ? select(rotated, multiply(q, r), r) : r;
           rotated = hn::Eq(zero, zero);  // every lane
+          any_rotated = true;
           break;
         }
         case ChannelOp::Quaternion: {
@@ -118,8 +120,9 @@ void LocalTrsBatched(const Skeleton* skeleton, std::size_t joint_index, const do
                                           hn::Mul(r.w, r.w)));
           // As local_matrix: a zero (or NaN) quaternion leaves the rotation alone.
           const M usable = hn::Gt(norm, zero);
-          q = select(usable, select(rotated, multiply(q, r), r), q);
+          q = select(usable, any_rotated ? select(rotated, multiply(q, r), r) : r, q);
           rotated = hn::Or(rotated, usable);
+          any_rotated = true;
           break;
         }
         case ChannelOp::Scale: {

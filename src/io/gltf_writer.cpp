@@ -311,12 +311,22 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
   };
   // A joint no DoF drives (a BVH End Site, a fixed joint) has its rest transform at every frame, so
   // its channels are all left out, unless constants are kept.
+  // Likewise, a T·R·S joint that no DoF translates (scales) has its rest translation (scale) at
+  // every frame: those tracks of a BVH joint's block are not even compared.
   std::vector<bool> still(n);
+  std::vector<bool> fixed_translation(n);
+  std::vector<bool> fixed_scale(n);
   for (std::size_t j = 0; j < n; ++j) {
     const Joint& joint = skeleton.joints[j];
-    still[j] = !options.keep_constant && std::none_of(skeleton.channels.begin() + joint.first_channel,
-                                                     skeleton.channels.begin() + joint.first_channel + joint.channel_count,
-                                                     [](const Channel& ch) { return ch.dof >= 0; });
+    const auto first = skeleton.channels.begin() + joint.first_channel;
+    const auto last = first + joint.channel_count;
+    const auto driven = [&](auto op_matches) {
+      return std::any_of(first, last, [&](const Channel& ch) { return ch.dof >= 0 && op_matches(ch.op); });
+    };
+    still[j] = !options.keep_constant && !driven([](ChannelOp) { return true; });
+    fixed_translation[j] = !options.keep_constant && !driven([](ChannelOp op) { return op == ChannelOp::Translate; });
+    fixed_scale[j] = !options.keep_constant &&
+                     !driven([](ChannelOp op) { return op == ChannelOp::Scale || op == ChannelOp::Volume; });
   }
 
   // The bind pose: the rest pose, or a frame of the first clip.
@@ -558,12 +568,16 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
         }
         previous[j] = last;
         const Trs& node_rest = rest[node];
-        record_block.template operator()<3>(own.translation, block_count, node_rest.translation.data(), block_first,
-                                            trs, stride);
+        if (!fixed_translation[j]) {
+          record_block.template operator()<3>(own.translation, block_count, node_rest.translation.data(),
+                                              block_first, trs, stride);
+        }
         record_block.template operator()<4>(own.rotation, block_count, node_rest.rotation.data(), block_first, q,
                                             stride);
-        record_block.template operator()<3>(own.scale, block_count, node_rest.scale.data(), block_first,
-                                            trs + 7 * stride, stride);
+        if (!fixed_scale[j]) {
+          record_block.template operator()<3>(own.scale, block_count, node_rest.scale.data(), block_first,
+                                              trs + 7 * stride, stride);
+        }
         return;
       }
       for (std::size_t i = 0; i < block_count; ++i) {
