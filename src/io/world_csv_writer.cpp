@@ -34,8 +34,12 @@ void WorldCsvWriter::write_frames(std::size_t first_frame, std::size_t frame_cou
   auto run = [&](std::size_t w) {
     const std::size_t begin = std::min(frame_count, w * per);
     const std::size_t end = std::min(frame_count, begin + per);
-    texts_[w].clear();
-    format_frames(first_frame + begin, end - begin, world.subspan(begin * joints, (end - begin) * joints), texts_[w]);
+    // Each worker appends to a string of its own stack, not to texts_[w] in place: the workers'
+    // strings sit side by side in one cache line, which every append would take from the others.
+    std::string text = std::move(texts_[w]);
+    text.clear();
+    format_frames(first_frame + begin, end - begin, world.subspan(begin * joints, (end - begin) * joints), text);
+    texts_[w] = std::move(text);
   };
   {
     std::vector<std::jthread> pool;
