@@ -3,8 +3,9 @@
 // are local_trs's (trs.cpp), lane by lane: the offset plus the translations, the product of the
 // rotations' unit quaternions from half-angle sines and cosines, the scales; then the rotation
 // normalised. Only the sines and cosines differ from the scalar path (Highway's, within 3 ulp), as
-// do fused multiply-adds where the target has them and the normalisation by one reciprocal. Lanes never interact, so a frame's TRS does not
-// depend on where its block starts.
+// do fused multiply-adds where the target has them and the normalisation by one reciprocal. Lanes
+// never interact, so a frame's TRS does not depend on where its block starts. The output is
+// structure of arrays, one component's frames side by side, as the glTF writer's tracks read them.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "core/trs_batch.cpp"
 #include "hwy/foreach_target.h"  // must precede highway.h
@@ -143,8 +144,16 @@ void LocalTrsBatched(const Skeleton* skeleton, std::size_t joint_index, const do
     const V norm = hn::Sqrt(hn::Add(hn::Add(hn::Add(hn::Mul(q.x, q.x), hn::Mul(q.y, q.y)), hn::Mul(q.z, q.z)),
                                     hn::Mul(q.w, q.w)));
     const V inverse = hn::Div(one, norm);  // one division, not four
-    const V parts[kTrsComponents] = {t[0], t[1], t[2], hn::Mul(q.x, inverse), hn::Mul(q.y, inverse), hn::Mul(q.z, inverse),
-                         hn::Mul(q.w, inverse), s[0], s[1], s[2]};
+    const V parts[kTrsComponents] = {t[0],
+                                     t[1],
+                                     t[2],
+                                     hn::Mul(q.x, inverse),
+                                     hn::Mul(q.y, inverse),
+                                     hn::Mul(q.z, inverse),
+                                     hn::Mul(q.w, inverse),
+                                     s[0],
+                                     s[1],
+                                     s[2]};
     if (valid == lanes) {
       for (std::size_t k = 0; k < kTrsComponents; ++k) hn::StoreU(parts[k], d, out + k * out_stride + first);
     } else {

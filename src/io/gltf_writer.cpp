@@ -51,7 +51,9 @@ struct SceneTransform {
   // trs[k * stride + i] (local_trs_batch's layout).
   void apply(double* trs, std::size_t stride, std::size_t count, bool root) const {
     if (length != 1.0) {
-      for (std::size_t i = 0; i < 3 * stride; ++i) trs[i] *= length;
+      for (std::size_t k = 0; k < 3; ++k) {
+        for (std::size_t i = 0; i < count; ++i) trs[k * stride + i] *= length;
+      }
     }
     if (!root || !z_up) return;
     // The −90° turn about X as a quaternion, applied on the left.
@@ -310,9 +312,8 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
     return space.apply(local_trs_one(skeleton, j, phi), skeleton.joints[j].parent < 0);
   };
   // A joint no DoF drives (a BVH End Site, a fixed joint) has its rest transform at every frame, so
-  // its channels are all left out, unless constants are kept.
-  // Likewise, a T·R·S joint that no DoF translates (scales) has its rest translation (scale) at
-  // every frame: those tracks of a BVH joint's block are not even compared.
+  // its channels are all left out, unless constants are kept. Likewise a T·R·S joint that no DoF
+  // translates (scales) keeps its rest translation (scale): those tracks are not even compared.
   std::vector<bool> still(n);
   std::vector<bool> fixed_translation(n);
   std::vector<bool> fixed_scale(n);
@@ -488,21 +489,8 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
     const std::size_t expected = whole != nullptr ? whole->frame_count() : clips[a].feed->expected_frames();
     auto& node_tracks = tracks[a];
     node_tracks.resize(node_count);
-    auto record = [&]<int Width>(Track& track, const double* v, const double* rest_value, std::size_t f) {
-      float x[Width];
-      for (int i = 0; i < Width; ++i) x[i] = static_cast<float>(v[i]);
-      if (!track.varying) {
-        bool same = !options.keep_constant;
-        for (int i = 0; i < Width && same; ++i) same = x[i] == static_cast<float>(rest_value[i]);
-        if (same) return;
-        track.varying = true;
-        track.values.reserve(std::max(expected, f + 1) * static_cast<std::size_t>(Width));
-        for (std::size_t k = 0; k < f; ++k) push(track.values, rest_value, Width);
-      }
-      track.values.insert(track.values.end(), x, x + Width);
-    };
-    // A block of frames f0, f0 + 1, ... at once, component k of frame i at columns[k][i]: the same
-    // floats as record frame by frame, in loops without the per-frame bookkeeping.
+    // Frames f0 … f0 + count − 1 of a track, component k of frame i at columns[k * stride + i],
+    // compared with the rest value as the floats they become.
     auto record_block = [&]<int Width>(Track& track, std::size_t count, const double* rest_value, std::size_t f0,
                                        const double* columns, std::size_t stride) {
       std::size_t i = 0;
@@ -526,11 +514,12 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
         for (int k = 0; k < Width; ++k) *out++ = static_cast<float>(columns[k * stride + i]);
       }
     };
+    // One frame f, its components at v.
     auto record3 = [&](Track& track, const double* v, const double* rest_value, std::size_t f) {
-      record.template operator()<3>(track, v, rest_value, f);
+      record_block.template operator()<3>(track, 1, rest_value, f, v, 1);
     };
     auto record4 = [&](Track& track, const double* v, const double* rest_value, std::size_t f) {
-      record.template operator()<4>(track, v, rest_value, f);
+      record_block.template operator()<4>(track, 1, rest_value, f, v, 1);
     };
     // Joints are independent of each other over a clip, so workers take joints; each joint's frames
     // run in order, which continuity needs. The clip goes a block of frames at a time, all workers

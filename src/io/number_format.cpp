@@ -5,14 +5,18 @@
 
 namespace posec {
 
-void append_number(std::string& out, double value, int precision) {
+char* put_number(char* at, double value, int precision) {
   if (value == 0.0) value = 0.0;  // folds -0 into 0
-  char buffer[64];
+  // The longest: "-1.2345678901234567e-308", 24 characters.
   const auto result = precision > 0
-                          ? std::to_chars(buffer, buffer + sizeof buffer, value,
-                                          std::chars_format::general, precision)
-                          : std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
+                          ? std::to_chars(at, at + kNumberTextMax, value, std::chars_format::general, precision)
+                          : std::to_chars(at, at + kNumberTextMax, value);
+  return result.ptr;
+}
+
+void append_number(std::string& out, double value, int precision) {
+  char buffer[kNumberTextMax];
+  out.append(buffer, put_number(buffer, value, precision));
 }
 
 std::string format_number(double value, int precision) {

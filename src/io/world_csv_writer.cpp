@@ -53,7 +53,12 @@ void WorldCsvWriter::format_frames(std::size_t first_frame, std::size_t frame_co
                                    std::span<const Affine> world, std::string& text) const {
   const std::size_t joints = skeleton_.joints.size();
   const int precision = options_.precision;
-  text.reserve(frame_count * joints * (options_.layout == CsvLayout::Matrices ? 220 : 80));
+  const bool matrices = options_.layout == CsvLayout::Matrices;
+  // Rows are written through a pointer into text, grown ahead of each row: appending number by
+  // number made a library copy call of each.
+  const std::size_t numbers = matrices ? 12 : 3;
+  std::size_t used = 0;
+  text.resize(frame_count * joints * (matrices ? 220 : 80));
   std::string prefix;
   for (std::size_t f = 0; f < frame_count; ++f) {
     const std::size_t frame = first_frame + f;
@@ -62,24 +67,31 @@ void WorldCsvWriter::format_frames(std::size_t first_frame, std::size_t frame_co
     append_number(prefix, static_cast<double>(frame) / fps_, precision);
     prefix += ',';
     for (std::size_t j = 0; j < joints; ++j) {
+      const std::string& name = quoted_names_[j];
+      const std::size_t most = prefix.size() + name.size() + numbers * (kNumberTextMax + 1) + 16;
+      if (text.size() - used < most) text.resize(std::max(2 * text.size(), used + most));
+      char* p = text.data() + used;
+      p = std::copy(prefix.begin(), prefix.end(), p);
+      p = std::copy(name.begin(), name.end(), p);
       const Affine& w = world[f * joints + j];
-      text += prefix;
-      text += quoted_names_[j];
-      if (options_.layout == CsvLayout::Matrices) {
+      if (matrices) {
         for (int i = 0; i < 12; ++i) {
-          text += ',';
-          append_number(text, w.m[i], precision);
+          *p++ = ',';
+          p = put_number(p, w.m[i], precision);
         }
-        text += ",0,0,0,1\n";
+        static constexpr char kLastRow[] = ",0,0,0,1\n";
+        p = std::copy(kLastRow, kLastRow + sizeof kLastRow - 1, p);
       } else {
         for (int row = 0; row < 3; ++row) {
-          text += ',';
-          append_number(text, w.m[row * 4 + 3], precision);
+          *p++ = ',';
+          p = put_number(p, w.m[row * 4 + 3], precision);
         }
-        text += '\n';
+        *p++ = '\n';
       }
+      used = static_cast<std::size_t>(p - text.data());
     }
   }
+  text.resize(used);
 }
 
 }  // namespace posec
