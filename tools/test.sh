@@ -10,13 +10,15 @@ bash tools/install-deps.sh --tests
 
 cmake --preset release >/dev/null
 cmake --build --preset release
-ctest --preset release --output-on-failure
+# Tests run side by side, one per core: each works in a directory of its own.
+jobs=$(nproc 2>/dev/null || echo 1)
+ctest --preset release --output-on-failure -j "$jobs"
 
 # The same tests under the sanitizers; the glTF oracle spends its time in Node and in the validator,
 # both run above, so it is left out here.
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
-ctest --preset sanitize --output-on-failure -E 'oracle.gltf'
+ctest --preset sanitize --output-on-failure -E 'oracle.gltf' -j "$jobs"
 
 seconds=${POSEC_FUZZ_SECONDS:-60}
 if [[ $seconds -gt 0 ]]; then
