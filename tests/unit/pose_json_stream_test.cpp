@@ -3,13 +3,11 @@
 // verdicts are also checked against nlohmann's DOM parse, which shares no code with the reader.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <bit>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -101,20 +99,10 @@ const std::vector<std::string> kPosecOrder = {"format", "version", "fps", "units
 class PoseJsonStreamTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("posec_pose_json_stream_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
     skeleton_ = read_skeleton_json(test::read_text(test::source_dir() / "samples/humanoid/humanoid.skeleton.json"),
                                    "humanoid");
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::filesystem::path path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
-  }
+  std::string write(const std::string& name, const std::string& text) const { return scratch_.write(name, text); }
   // Reads the file through open_pose_stream with `head_bytes` read first, so that the pieces
   // break the text at head, then at head + 1 MiB and onwards.
   Clip read_streamed(const std::string& path, std::size_t head_bytes, std::uint64_t* first_piece_at = nullptr) const {
@@ -133,7 +121,7 @@ class PoseJsonStreamTest : public ::testing::Test {
     return clip;
   }
 
-  std::filesystem::path dir_;
+  test::ScratchDir scratch_{"posec_pose_json_stream"};
   Skeleton skeleton_;
 };
 

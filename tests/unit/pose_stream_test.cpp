@@ -3,12 +3,10 @@
 // same place, the same warnings and the same output bytes.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <bit>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -58,19 +56,9 @@ std::string long_walk_csv(std::size_t frames) {
 class PoseStreamTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("posec_pose_stream_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
     skeleton_ = read_skeleton_json(test::read_text(humanoid_dir() / "humanoid.skeleton.json"), "humanoid");
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::filesystem::path path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
-  }
+  std::string write(const std::string& name, const std::string& text) const { return scratch_.write(name, text); }
   // Reads the file through a stream with `head_bytes` read up front, so that the pieces break the
   // text at head + k MiB.
   Clip read_streamed(const std::string& path, std::size_t head_bytes) const {
@@ -81,7 +69,8 @@ class PoseStreamTest : public ::testing::Test {
     return read_all(*stream, skeleton_.dof_count());
   }
 
-  std::filesystem::path dir_;
+  test::ScratchDir scratch_{"posec_pose_stream"};
+  const std::filesystem::path& dir_ = scratch_.path();
   Skeleton skeleton_;
 };
 

@@ -6,9 +6,30 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 namespace posec::test {
 
 std::filesystem::path source_dir() { return POSEC_SOURCE_DIR; }
+
+ScratchDir::ScratchDir(const std::string& prefix)
+    : dir_(std::filesystem::temp_directory_path() /
+           (prefix + "_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
+  std::filesystem::create_directories(dir_);
+}
+
+ScratchDir::~ScratchDir() {
+  std::error_code ignored;
+  std::filesystem::remove_all(dir_, ignored);
+}
+
+std::string ScratchDir::write(const std::string& name, const std::string& text) const {
+  const std::filesystem::path file = dir_ / name;
+  std::ofstream(file, std::ios::binary) << text;
+  return file.string();
+}
 
 std::string read_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -14,4 +14,20 @@ namespace posec::test {
 [[nodiscard]] std::filesystem::path bvh_data_dir();
 [[nodiscard]] std::vector<std::filesystem::path> bvh_data_files();
 
+// A folder of the running test's own (prefix, process id, test name), removed with it.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& prefix);
+  ~ScratchDir();
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+
+  [[nodiscard]] const std::filesystem::path& path() const { return dir_; }
+  // Writes `text` to the file `name` in it, byte for byte; returns the file's path.
+  [[nodiscard]] std::string write(const std::string& name, const std::string& text) const;
+
+ private:
+  std::filesystem::path dir_;
+};
+
 }  // namespace posec::test
