@@ -73,6 +73,12 @@ HWY_INLINE void translate(Mat& a, V vx, V vy, V vz) {
   }
 }
 
+// M ← M · T(value along coordinate axis K).
+template <int K>
+HWY_INLINE void translate_along(Mat& a, V value) {
+  for (int row = 0; row < 3; ++row) a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4 + K], value, a.m[row * 4 + 3]);
+}
+
 // M ← M · R3 (row-major 3×3); the translation column is unchanged.
 HWY_INLINE void multiply_linear(Mat& a, const V r[9]) {
   for (int row = 0; row < 3; ++row) {
@@ -255,6 +261,104 @@ HWY_INLINE void apply_channel(D d, Mat& a, const Channel& ch, const PhiBatch& ph
   }
 }
 
+// The parent's world matrix (from the batch's scratch) times T(offset), or T(offset) for a root.
+HWY_INLINE Mat joint_start(D d, const detail::FkJointPlan& joint, const double* scratch, std::size_t lanes) {
+  const V ox = hn::Set(d, joint.offset[0]);
+  const V oy = hn::Set(d, joint.offset[1]);
+  const V oz = hn::Set(d, joint.offset[2]);
+  if (joint.parent < 0) {
+    const V zero = hn::Zero(d);
+    const V one = hn::Set(d, 1.0);
+    return Mat{{one, zero, zero, ox, zero, one, zero, oy, zero, zero, one, oz}};
+  }
+  Mat a;
+  const double* p = scratch + static_cast<std::size_t>(joint.parent) * 12 * lanes;
+  for (int i = 0; i < 12; ++i) a.m[i] = hn::Load(d, p + static_cast<std::size_t>(i) * lanes);
+  translate(a, ox, oy, oz);
+  return a;
+}
+
+// M ← M · R or M · T for one coordinate-axis op; value is the translation, (c, s) the rotation's.
+HWY_INLINE void coordinate_op(Mat& a, detail::FkOpKind kind, V value, V c, V s) {
+  switch (kind) {
+    case detail::FkOpKind::RotateX: rotate_plane<1, 2>(a, c, s); break;
+    case detail::FkOpKind::RotateY: rotate_plane<2, 0>(a, c, s); break;
+    case detail::FkOpKind::RotateZ: rotate_plane<0, 1>(a, c, s); break;
+    case detail::FkOpKind::TranslateX: translate_along<0>(a, value); break;
+    case detail::FkOpKind::TranslateY: translate_along<1>(a, value); break;
+    case detail::FkOpKind::TranslateZ: translate_along<2>(a, value); break;
+    case detail::FkOpKind::Other:
+      break;
+  }
+}
+
+// A joint whose ops are all coordinate-axis rotations and translations (every BVH joint): all its
+// sines and cosines first, then the products. Sin and Cos need some twenty constants and
+// temporaries; computed while the matrix is live, they pushed its twelve vectors out to the stack.
+HWY_INLINE Mat coordinate_joint(D d, const detail::FkJointPlan& joint, const detail::FkOp* ops,
+                                const PhiBatch& phi, const double* scratch, std::size_t lanes) {
+  V sines[detail::kFastRotations];
+  V cosines[detail::kFastRotations];
+  std::size_t r = 0;
+  for (std::uint32_t k = 0; k < joint.op_count; ++k) {
+    if (ops[k].kind <= detail::FkOpKind::RotateZ) {
+      simd::sin_cos(d, hn::Mul(hn::Set(d, ops[k].coefficient), phi.get(d, ops[k].dof)), sines[r], cosines[r]);
+      ++r;
+    }
+  }
+  Mat a = joint_start(d, joint, scratch, lanes);
+  r = 0;
+  for (std::uint32_t k = 0; k < joint.op_count; ++k) {
+    const detail::FkOp& op = ops[k];
+    if (op.kind <= detail::FkOpKind::RotateZ) {
+      coordinate_op(a, op.kind, hn::Zero(d), cosines[r], sines[r]);
+      ++r;
+    } else {
+      coordinate_op(a, op.kind, hn::Mul(hn::Set(d, op.coefficient), phi.get(d, op.dof)), hn::Zero(d), hn::Zero(d));
+    }
+  }
+  return a;
+}
+
+// The lanes' matrices written as one Affine per lane, at target[0], target[stride], … (lanes ≥
+// valid are dropped). With 4 or 8 lanes each matrix row is a 4 × lanes transpose in registers:
+// InterleaveLower/Upper pair the lanes' entries within 128-bit blocks, OddEvenBlocks joins the
+// blocks into 4-entry rows; a vector then holds the rows of lanes k and k + 4. Going through
+// memory instead (StoreInterleaved4, then copies) stalls on store forwarding.
+HWY_INLINE void store_affines(D d, const Mat& a, Affine* target, std::size_t stride, std::size_t valid) {
+#if HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+  constexpr std::size_t kLanes = hn::MaxLanes(D());
+  for (int r = 0; r < 3; ++r) {
+    const V* m = a.m + r * 4;
+    const V lo01 = hn::InterleaveLower(d, m[0], m[1]);
+    const V hi01 = hn::InterleaveUpper(d, m[0], m[1]);
+    const V lo23 = hn::InterleaveLower(d, m[2], m[3]);
+    const V hi23 = hn::InterleaveUpper(d, m[2], m[3]);
+    const V rows[4] = {hn::OddEvenBlocks(hn::SwapAdjacentBlocks(lo23), lo01),
+                       hn::OddEvenBlocks(hn::SwapAdjacentBlocks(hi23), hi01),
+                       hn::OddEvenBlocks(lo23, hn::SwapAdjacentBlocks(lo01)),
+                       hn::OddEvenBlocks(hi23, hn::SwapAdjacentBlocks(hi01))};
+    for (std::size_t k = 0; k < 4; ++k) {
+      if constexpr (kLanes == 4) {
+        if (k < valid) hn::StoreU(rows[k], d, target[k * stride].m + r * 4);
+      } else {
+        const hn::Half<D> dh;
+        if (k < valid) hn::StoreU(hn::LowerHalf(dh, rows[k]), dh, target[k * stride].m + r * 4);
+        if (k + 4 < valid) hn::StoreU(hn::UpperHalf(dh, rows[k]), dh, target[(k + 4) * stride].m + r * 4);
+      }
+    }
+  }
+#else
+  HWY_ALIGN double rows[3][4 * kMaxLanes];
+  for (int r = 0; r < 3; ++r) {
+    hn::StoreInterleaved4(a.m[r * 4], a.m[r * 4 + 1], a.m[r * 4 + 2], a.m[r * 4 + 3], d, rows[r]);
+  }
+  for (std::size_t i = 0; i < valid; ++i) {
+    for (int r = 0; r < 3; ++r) std::memcpy(target[i * stride].m + r * 4, rows[r] + 4 * i, 4 * sizeof(double));
+  }
+#endif
+}
+
 }  // namespace
 
 // World matrices for `count` frames whose Φ rows start at `values`, `stride` doubles apart, into
@@ -263,85 +367,42 @@ HWY_INLINE void apply_channel(D d, Mat& a, const Channel& ch, const PhiBatch& ph
 void EvaluatePosesBatched(const detail::FkPlan* plan, const double* values, std::size_t stride,
                           std::size_t count, Affine* world, double* scratch) {
   const D d;
-  constexpr std::size_t kLanes = hn::MaxLanes(D());
   const std::size_t lanes = hn::Lanes(d);
   const std::size_t joints = plan->joints.size();
   const detail::FkOp* ops = plan->ops.data();
   for (std::size_t first = 0; first < count; first += lanes) {
     const std::size_t valid = std::min(lanes, count - first);
     const PhiBatch phi(values + first * stride, stride, valid, lanes, scratch + joints * 12 * lanes);
+    // The next batch's rows, fetched while this one computes: a whole batch's Φ (lanes × stride
+    // doubles) is read in one burst before the joints, too late for the hardware prefetcher.
+    if (first + 2 * lanes <= count) {
+      const char* next = reinterpret_cast<const char*>(values + (first + lanes) * stride);
+      for (std::size_t b = 0; b < lanes * stride * sizeof(double); b += 64) __builtin_prefetch(next + b);
+    }
     for (std::size_t j = 0; j < joints; ++j) {
       const detail::FkJointPlan& joint = plan->joints[j];
+      const detail::FkOp* joint_ops = ops + joint.first_op;
       Mat a;
-      const V ox = hn::Set(d, joint.offset[0]);
-      const V oy = hn::Set(d, joint.offset[1]);
-      const V oz = hn::Set(d, joint.offset[2]);
-      if (joint.parent < 0) {
-        const V zero = hn::Zero(d);
-        const V one = hn::Set(d, 1.0);
-        a = Mat{{one, zero, zero, ox, zero, one, zero, oy, zero, zero, one, oz}};
+      if (joint.coordinate) {
+        a = coordinate_joint(d, joint, joint_ops, phi, scratch, lanes);
       } else {
-        const double* p = scratch + static_cast<std::size_t>(joint.parent) * 12 * lanes;
-        for (int i = 0; i < 12; ++i) a.m[i] = hn::Load(d, p + static_cast<std::size_t>(i) * lanes);
-        translate(a, ox, oy, oz);
-      }
-      for (std::uint32_t k = 0; k < joint.op_count; ++k) {
-        const detail::FkOp& op = ops[joint.first_op + k];
-        if (op.kind == detail::FkOpKind::Other) {
-          apply_channel(d, a, *op.channel, phi);
-          continue;
-        }
-        const V value = hn::Mul(hn::Set(d, op.coefficient), phi.get(d, op.dof));
-        switch (op.kind) {
-          case detail::FkOpKind::RotateX:
-          case detail::FkOpKind::RotateY:
-          case detail::FkOpKind::RotateZ: {
-            V s;
-            V c;
-            simd::sin_cos(d, value, s, c);
-            if (op.kind == detail::FkOpKind::RotateX) {
-              rotate_plane<1, 2>(a, c, s);
-            } else if (op.kind == detail::FkOpKind::RotateY) {
-              rotate_plane<2, 0>(a, c, s);
-            } else {
-              rotate_plane<0, 1>(a, c, s);
-            }
-            break;
+        a = joint_start(d, joint, scratch, lanes);
+        for (std::uint32_t k = 0; k < joint.op_count; ++k) {
+          const detail::FkOp& op = joint_ops[k];
+          if (op.kind == detail::FkOpKind::Other) {
+            apply_channel(d, a, *op.channel, phi);
+            continue;
           }
-          case detail::FkOpKind::TranslateX:
-            for (int row = 0; row < 3; ++row) a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4], value, a.m[row * 4 + 3]);
-            break;
-          case detail::FkOpKind::TranslateY:
-            for (int row = 0; row < 3; ++row) a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4 + 1], value, a.m[row * 4 + 3]);
-            break;
-          case detail::FkOpKind::TranslateZ:
-            for (int row = 0; row < 3; ++row) a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4 + 2], value, a.m[row * 4 + 3]);
-            break;
-          case detail::FkOpKind::Other:
-            break;
+          const V value = hn::Mul(hn::Set(d, op.coefficient), phi.get(d, op.dof));
+          V s = hn::Zero(d);
+          V c = s;
+          if (op.kind <= detail::FkOpKind::RotateZ) simd::sin_cos(d, value, s, c);
+          coordinate_op(a, op.kind, value, c, s);
         }
       }
       double* out = scratch + j * 12 * lanes;
       for (int i = 0; i < 12; ++i) hn::Store(a.m[i], d, out + static_cast<std::size_t>(i) * lanes);
-      // Structure of arrays back to one Affine per frame: row r of every frame, interleaved.
-      HWY_ALIGN double rows[3][4 * kMaxLanes];
-      for (int r = 0; r < 3; ++r) {
-        hn::StoreInterleaved4(a.m[r * 4], a.m[r * 4 + 1], a.m[r * 4 + 2], a.m[r * 4 + 3], d, rows[r]);
-      }
-      Affine* target = world + first * joints + j;
-      if (valid == kLanes) {
-        for (std::size_t i = 0; i < kLanes; ++i, target += joints) {
-          std::memcpy(target->m, rows[0] + 4 * i, 4 * sizeof(double));
-          std::memcpy(target->m + 4, rows[1] + 4 * i, 4 * sizeof(double));
-          std::memcpy(target->m + 8, rows[2] + 4 * i, 4 * sizeof(double));
-        }
-      } else {
-        for (std::size_t i = 0; i < valid; ++i, target += joints) {
-          std::memcpy(target->m, rows[0] + 4 * i, 4 * sizeof(double));
-          std::memcpy(target->m + 4, rows[1] + 4 * i, 4 * sizeof(double));
-          std::memcpy(target->m + 8, rows[2] + 4 * i, 4 * sizeof(double));
-        }
-      }
+      store_affines(d, a, world + first * joints + j, joints, valid);
     }
   }
 }
@@ -378,6 +439,8 @@ FkPlan make_fk_plan(const Skeleton& skeleton) {
     j.offset[0] = joint.offset.x;
     j.offset[1] = joint.offset.y;
     j.offset[2] = joint.offset.z;
+    std::size_t rotations = 0;
+    bool coordinate = true;
     for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
       const Channel& ch = skeleton.channels[joint.first_channel + c];
       FkOp& op = plan.ops.emplace_back();
@@ -392,7 +455,10 @@ FkPlan make_fk_plan(const Skeleton& skeleton) {
           op.kind = static_cast<FkOpKind>(static_cast<std::uint8_t>(FkOpKind::TranslateX) + axis);
         }
       }
+      coordinate = coordinate && op.kind != FkOpKind::Other;
+      rotations += op.kind <= FkOpKind::RotateZ ? 1 : 0;
     }
+    j.coordinate = coordinate && rotations <= kFastRotations;
   }
   return plan;
 }

@@ -27,7 +27,11 @@ struct FkJointPlan {
   std::uint32_t first_op = 0;
   std::uint32_t op_count = 0;
   double offset[3] = {0.0, 0.0, 0.0};
+  // Every op a coordinate-axis rotation or translation, at most kFastRotations of them rotations:
+  // the kernel's fast path (sines and cosines first, the matrix kept in registers).
+  bool coordinate = false;
 };
+constexpr std::size_t kFastRotations = 4;
 struct FkPlan {
   std::vector<FkJointPlan> joints;
   std::vector<FkOp> ops;
