@@ -2,6 +2,7 @@
 // depth), MOTION in one pass over the buffer straight into the frames × channels array (plain
 // decimals by the reader itself, any other number by fast_float).
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -551,8 +552,11 @@ class MotionParser {
       const auto digit_count = static_cast<std::size_t>(p - digits) - (fraction > 0 ? 1 : 0);
       if (digit_count > 19 || w > (std::uint64_t{1} << 53) || fraction > 22) return nullptr;
       if (more(p) && *p != ' ' && *p != '\t' && *p != '\r' && *p != '\n') return nullptr;
+      // The sign goes in as a bit: GCC made `negative ? -m : m` a branch, which mispredicts on
+      // about every other number of a clip.
       const double magnitude = static_cast<double>(w) / kPowers[fraction];
-      row[column_to_dof_[k]] = (negative ? -magnitude : magnitude) * column_scale_[k];
+      const auto sign = static_cast<std::uint64_t>(negative) << 63;
+      row[column_to_dof_[k]] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(magnitude) | sign) * column_scale_[k];
     }
     while (more(p) && (*p == ' ' || *p == '\t')) ++p;
     return !more(p) || *p == '\n' || *p == '\r' ? p : nullptr;
