@@ -400,8 +400,10 @@ void EvaluatePosesBatched(const detail::FkPlan* plan, const double* values, std:
           coordinate_op(a, op.kind, value, c, s);
         }
       }
-      double* out = scratch + j * 12 * lanes;
-      for (int i = 0; i < 12; ++i) hn::Store(a.m[i], d, out + static_cast<std::size_t>(i) * lanes);
+      if (joint.has_children) {  // leaves (end sites, fingertips) are nobody's parent
+        double* out = scratch + j * 12 * lanes;
+        for (int i = 0; i < 12; ++i) hn::Store(a.m[i], d, out + static_cast<std::size_t>(i) * lanes);
+      }
       store_affines(d, a, world + first * joints + j, joints, valid);
     }
   }
@@ -459,6 +461,7 @@ FkPlan make_fk_plan(const Skeleton& skeleton) {
       rotations += op.kind <= FkOpKind::RotateZ ? 1 : 0;
     }
     j.coordinate = coordinate && rotations <= kFastRotations;
+    if (joint.parent >= 0) plan.joints[static_cast<std::size_t>(joint.parent)].has_children = true;
   }
   return plan;
 }

@@ -30,6 +30,7 @@ struct FkJointPlan {
   // Every op a coordinate-axis rotation or translation, at most kFastRotations of them rotations:
   // the kernel's fast path (sines and cosines first, the matrix kept in registers).
   bool coordinate = false;
+  bool has_children = false;  // its world matrices are kept in the batch's scratch for them
 };
 constexpr std::size_t kFastRotations = 4;
 struct FkPlan {
