@@ -5,7 +5,8 @@
 #include <span>
 #include <vector>
 
-#include "io/json_document.hpp"
+#include "io/json_pull.hpp"
+#include "io/text_window.hpp"
 #include "posec/bvh.hpp"
 #include "posec/compile.hpp"
 #include "posec/input.hpp"
@@ -16,11 +17,19 @@ namespace posec {
 
 namespace {
 // A JSON file is a pose file when it says so; anything else is read as a skeleton, whose reader
-// then names what is wrong.
+// then names what is wrong. The top-level "format" is found token by token, without a DOM of
+// the document (for a long pose file that DOM cost as much as the reading that follows); errors
+// after it are left to the reader.
 bool declares_pose(const std::string& text, const std::string& source) {
-  const json::Json document = json::parse_document(text, source);
-  const auto format = document.is_object() ? document.find("format") : document.end();
-  return format != document.end() && format->is_string() && *format == "posec-pose";
+  TextWindow window(text);
+  json::PullParser parser(window, source);
+  if (parser.next() != json::Token::BeginObject) return false;
+  for (json::Token token = parser.next(); token != json::Token::End; token = parser.next()) {
+    if (token == json::Token::Key && parser.depth() == 1 && parser.text() == "format") {
+      return parser.next() == json::Token::String && parser.text() == "posec-pose";
+    }
+  }
+  return false;
 }
 
 // Checking a BVH needs every frame read, none kept.

@@ -310,6 +310,24 @@ TEST_F(Cli, ValidateReportsEveryFile) {
   EXPECT_EQ(run.status, 0) << run.err;
 }
 
+// validate tells a pose JSON from a skeleton by its top-level "format" alone, wherever it stands;
+// errors after it are the pose reader's, at the same places a whole-document parse gives.
+TEST_F(Cli, ValidateFindsAPoseFileByItsTopLevelFormat) {
+  std::ofstream(dir_ / "late.json") << R"({"version": 1, "frames": [], "format": "posec-pose"})";
+  std::ofstream(dir_ / "nested.json") << R"({"info": {"format": "posec-pose"}})";
+  std::ofstream(dir_ / "broken.json") << "{\"format\": \"posec-pose\",\n  \"frames\": [1,]\n}\n";
+  Result run = posec({"validate", "late.json"});  // read as a pose file
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("late.json: /frames: expected a non-empty array of frames"), std::string::npos) << run.err;
+  run = posec({"validate", "nested.json"});  // read as a skeleton
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("nested.json: (document): missing required key \"joints\""), std::string::npos)
+      << run.err;
+  run = posec({"validate", "broken.json"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err.rfind("posec: error: broken.json:2:16: syntax error", 0), 0u) << run.err;
+}
+
 const char* kSmallBvh =
     "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 90 0\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
     "\tJOINT Spine\n\t{\n\t\tOFFSET 0 10 0\n\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n"
