@@ -79,6 +79,16 @@ HWY_INLINE void translate_along(Mat& a, V value) {
   for (int row = 0; row < 3; ++row) a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4 + K], value, a.m[row * 4 + 3]);
 }
 
+// The same about axis k, by a switch: a column index known only at run time would keep the
+// matrix in memory.
+HWY_INLINE void translate_coordinate(Mat& a, int k, V value) {
+  switch (k) {
+    case 0: translate_along<0>(a, value); break;
+    case 1: translate_along<1>(a, value); break;
+    default: translate_along<2>(a, value); break;
+  }
+}
+
 // M ← M · R3 (row-major 3×3); the translation column is unchanged.
 HWY_INLINE void multiply_linear(Mat& a, const V r[9]) {
   for (int row = 0; row < 3; ++row) {
@@ -198,6 +208,11 @@ class PhiBatch {
   std::size_t lanes_;
 };
 
+// A coordinate op's angle or distance for every lane.
+HWY_INLINE V op_value(D d, const detail::FkOp& op, const PhiBatch& phi) {
+  return hn::Mul(hn::Set(d, op.coefficient), phi.get(d, op.dof));
+}
+
 HWY_INLINE V channel_value(D d, const Channel& ch, const PhiBatch& phi) {
   return ch.dof >= 0 ? hn::Mul(hn::Set(d, ch.coefficient), phi.get(d, ch.dof)) : hn::Set(d, ch.constant);
 }
@@ -207,9 +222,7 @@ HWY_INLINE void apply_channel(D d, Mat& a, const Channel& ch, const PhiBatch& ph
     case ChannelOp::Translate: {
       const V value = channel_value(d, ch, phi);
       if (ch.axis.index >= 0) {
-        for (int row = 0; row < 3; ++row) {
-          a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4 + ch.axis.index], value, a.m[row * 4 + 3]);
-        }
+        translate_coordinate(a, ch.axis.index, value);
       } else {
         const glm::dvec3& u = ch.axis.direction;
         translate(a, hn::Mul(hn::Set(d, u.x), value), hn::Mul(hn::Set(d, u.y), value),
@@ -280,15 +293,11 @@ HWY_INLINE Mat joint_start(D d, const detail::FkJointPlan& joint, const double* 
 
 // M ← M · R or M · T for one coordinate-axis op; value is the translation, (c, s) the rotation's.
 HWY_INLINE void coordinate_op(Mat& a, detail::FkOpKind kind, V value, V c, V s) {
-  switch (kind) {
-    case detail::FkOpKind::RotateX: rotate_plane<1, 2>(a, c, s); break;
-    case detail::FkOpKind::RotateY: rotate_plane<2, 0>(a, c, s); break;
-    case detail::FkOpKind::RotateZ: rotate_plane<0, 1>(a, c, s); break;
-    case detail::FkOpKind::TranslateX: translate_along<0>(a, value); break;
-    case detail::FkOpKind::TranslateY: translate_along<1>(a, value); break;
-    case detail::FkOpKind::TranslateZ: translate_along<2>(a, value); break;
-    case detail::FkOpKind::Other:
-      break;
+  const int k = static_cast<int>(kind);
+  if (kind <= detail::FkOpKind::RotateZ) {
+    rotate_coordinate(a, k, c, s);
+  } else if (kind <= detail::FkOpKind::TranslateZ) {
+    translate_coordinate(a, k - static_cast<int>(detail::FkOpKind::TranslateX), value);
   }
 }
 
@@ -302,7 +311,7 @@ HWY_INLINE Mat coordinate_joint(D d, const detail::FkJointPlan& joint, const det
   std::size_t r = 0;
   for (std::uint32_t k = 0; k < joint.op_count; ++k) {
     if (ops[k].kind <= detail::FkOpKind::RotateZ) {
-      simd::sin_cos(d, hn::Mul(hn::Set(d, ops[k].coefficient), phi.get(d, ops[k].dof)), sines[r], cosines[r]);
+      simd::sin_cos(d, op_value(d, ops[k], phi), sines[r], cosines[r]);
       ++r;
     }
   }
@@ -314,7 +323,7 @@ HWY_INLINE Mat coordinate_joint(D d, const detail::FkJointPlan& joint, const det
       coordinate_op(a, op.kind, hn::Zero(d), cosines[r], sines[r]);
       ++r;
     } else {
-      coordinate_op(a, op.kind, hn::Mul(hn::Set(d, op.coefficient), phi.get(d, op.dof)), hn::Zero(d), hn::Zero(d));
+      coordinate_op(a, op.kind, op_value(d, op, phi), hn::Zero(d), hn::Zero(d));
     }
   }
   return a;
@@ -393,7 +402,7 @@ void EvaluatePosesBatched(const detail::FkPlan* plan, const double* values, std:
             apply_channel(d, a, *op.channel, phi);
             continue;
           }
-          const V value = hn::Mul(hn::Set(d, op.coefficient), phi.get(d, op.dof));
+          const V value = op_value(d, op, phi);
           V s = hn::Zero(d);
           V c = s;
           if (op.kind <= detail::FkOpKind::RotateZ) simd::sin_cos(d, value, s, c);
