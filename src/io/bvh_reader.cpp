@@ -520,44 +520,65 @@ class MotionParser {
   }
 
   // The common line: exactly one number per channel, each a plain decimal ("-12.3456": a sign, at
-  // most 19 digits with at least one before and after any point) whose digits fit 2^53 with at most
-  // 22 after the point, separated by blanks. Such a number is w / 10^f with both exact doubles, so
-  // one correctly rounded division gives the double nearest the decimal, the same bits as
-  // fast_float, without its generality. Returns the end of the line (its line break, or `end`), or
-  // null (having written some of `row`) for the general parser to read the line again, with its
-  // errors.
+  // most 19 digits with at least one before and after any point) whose digits fit 2^53, separated
+  // by blanks. Such a number is w / 10^f with both exact doubles (f ≤ 18 < 22), so one correctly
+  // rounded division gives the double nearest the decimal, the same bits as fast_float, without
+  // its generality. Returns the end of the line (its line break, or `end`), or null (having
+  // written some of `row`) for the general parser to read the line again, with its errors.
+  //
+  // The loop is written for few instructions per number, which is what bounds it: each byte's
+  // digit value is computed once and also tells what follows the digits, the one space after a
+  // number is taken with the number, and the sign goes into the scale (m · (±s) has the bits of
+  // (±m) · s) rather than into m after the division.
   template <bool kFenced>
   const char* parse_plain_line(const char* p, const char* end, double* row) const {
     // In a fenced text the last byte is a line break, which stops every scan below before `end`.
-    const auto more = [end](const char* at) { return kFenced || at < end; };
-    static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                                         1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    // Past the end of an unfenced text, the digit value is that of a line break.
+    const auto digit_at = [end](const char* at) -> unsigned {
+      return kFenced || at < end ? static_cast<unsigned>(static_cast<unsigned char>(*at)) - unsigned{'0'}
+                                 : static_cast<unsigned>('\n' - '0');
+    };
+    const auto value_of = [](char c) { return static_cast<unsigned>(c - '0'); };
+    static constexpr double kPowers[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,
+                                         1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18};
     const std::size_t channels = column_to_dof_.size();
     for (std::size_t k = 0; k < channels; ++k) {
-      while (more(p) && (*p == ' ' || *p == '\t')) ++p;
-      const bool negative = more(p) && *p == '-';
-      p += negative ? 1 : 0;
+      unsigned digit = digit_at(p);
+      while (digit == value_of(' ') || digit == value_of('\t')) digit = digit_at(++p);
+      const bool negative = digit == value_of('-');
+      if (negative) digit = digit_at(++p);
       const char* const digits = p;
       std::uint64_t w = 0;
-      while (more(p) && static_cast<unsigned char>(*p - '0') < 10) w = w * 10 + static_cast<unsigned>(*p++ - '0');
-      const char* const point = p;
-      if (point == digits) return nullptr;
-      std::size_t fraction = 0;
-      if (more(p) && *p == '.') {
-        ++p;
-        while (more(p) && static_cast<unsigned char>(*p - '0') < 10) w = w * 10 + static_cast<unsigned>(*p++ - '0');
-        fraction = static_cast<std::size_t>(p - point) - 1;
-        if (fraction == 0) return nullptr;
+      while (digit <= 9) {
+        w = w * 10 + digit;
+        digit = digit_at(++p);
       }
-      const auto digit_count = static_cast<std::size_t>(p - digits) - (fraction > 0 ? 1 : 0);
-      if (digit_count > 19 || w > (std::uint64_t{1} << 53) || fraction > 22) return nullptr;
-      if (more(p) && *p != ' ' && *p != '\t' && *p != '\r' && *p != '\n') return nullptr;
-      // The sign goes in as a bit: GCC made `negative ? -m : m` a branch, which mispredicts on
-      // about every other number of a clip.
-      const double magnitude = static_cast<double>(w) / kPowers[fraction];
+      std::size_t digit_count = static_cast<std::size_t>(p - digits);
+      if (digit_count == 0) return nullptr;
+      std::size_t fraction = 0;
+      if (digit == value_of('.')) {
+        const char* const point = ++p;
+        digit = digit_at(p);
+        while (digit <= 9) {
+          w = w * 10 + digit;
+          digit = digit_at(++p);
+        }
+        fraction = static_cast<std::size_t>(p - point);
+        if (fraction == 0) return nullptr;
+        digit_count += fraction;
+      }
+      if (digit_count > 19 || w > (std::uint64_t{1} << 53)) return nullptr;
+      const double magnitude = static_cast<double>(static_cast<std::int64_t>(w)) / kPowers[fraction];
       const auto sign = static_cast<std::uint64_t>(negative) << 63;
-      row[column_to_dof_[k]] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(magnitude) | sign) * column_scale_[k];
+      row[column_to_dof_[k]] =
+          magnitude * std::bit_cast<double>(std::bit_cast<std::uint64_t>(column_scale_[k]) ^ sign);
+      if (digit == value_of(' ')) {
+        ++p;
+      } else if (digit != value_of('\t') && digit != value_of('\r') && digit != value_of('\n')) {
+        return nullptr;
+      }
     }
+    const auto more = [end](const char* at) { return kFenced || at < end; };
     while (more(p) && (*p == ' ' || *p == '\t')) ++p;
     return !more(p) || *p == '\n' || *p == '\r' ? p : nullptr;
   }
