@@ -24,7 +24,7 @@ find_package(CLI11 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(FastFloat REQUIRED)
 find_package(Threads REQUIRED)
-# Highway (libhwy-dev): run-time dispatched SIMD and contrib/math's Sin and Cos for batched FK.
+# Highway (libhwy-dev, headers): SIMD kernels per instruction set, contrib/math's Sin and Cos.
 find_package(hwy REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -44,6 +44,7 @@ add_library(posec
   src/core/fk.cpp
   src/core/fk_batch.cpp
   src/core/trs_batch.cpp
+  src/core/simd_targets.cpp
   src/core/limits.cpp
   src/core/describe.cpp
   src/core/suggest.cpp
@@ -85,8 +86,10 @@ target_include_directories(posec
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(posec
   PUBLIC glm::glm
-  PRIVATE nlohmann_json::nlohmann_json FastFloat::fast_float TinyGLTF::TinyGLTF Threads::Threads
-          hwy::hwy)
+  PRIVATE nlohmann_json::nlohmann_json FastFloat::fast_float TinyGLTF::TinyGLTF Threads::Threads)
+# Highway's headers only: posec chooses the instruction set itself (src/core/simd_targets.hpp), so it
+# does not load libhwy.so, whose static initializer costs about 8 ms per process.
+target_include_directories(posec SYSTEM PRIVATE $<TARGET_PROPERTY:hwy::hwy,INTERFACE_INCLUDE_DIRECTORIES>)
 set_target_properties(posec PROPERTIES EXPORT_NAME posec POSITION_INDEPENDENT_CODE ON)
 
 add_executable(posec_cli

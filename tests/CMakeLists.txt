@@ -18,7 +18,7 @@ add_executable(posec_unit_tests
   unit/fk_batch_test.cpp
   unit/limits_test.cpp
 )
-# hwy: fk_batch_test runs the batched FK on every instruction set (hwy::SetSupportedTargetsForTest).
+# hwy: fk_batch_test checks posec's choice of instruction set against libhwy's detection.
 target_link_libraries(posec_unit_tests PRIVATE posec nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main
                       hwy::hwy)
 target_include_directories(posec_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)

@@ -1,8 +1,8 @@
 // The batched forward-kinematics kernel: one SIMD lane per frame, several frames per pass, matrices
 // held as structure of arrays (12 vectors, entry-major). Compiled once per instruction set with
 // Highway's foreach_target (plain x86-64 as SCALAR, one frame per pass, or EMU128 with clang;
-// SSSE3 and SSE4, 2 frames; AVX2, 4; AVX-512, 8) and chosen at run time by HWY_DYNAMIC_DISPATCH,
-// so one binary runs on any x86-64 and uses the best the processor has.
+// SSSE3 and SSE4, 2 frames; AVX2, 4; AVX-512, 8) and chosen at run time (simd_targets.hpp), so
+// one binary runs on any x86-64 and uses the best the processor has.
 //
 // It computes, per frame, W_j = W_parent · T(offset_j) · C1 · … · Cn: the channels right-multiply
 // the parent's world matrix directly instead of building L_j first and multiplying it in, the same
@@ -427,14 +427,34 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 
-#include "hwy/aligned_allocator.h"
-#include "hwy/targets.h"
+#include <cstdlib>
+#include <memory>
+
+#include "core/simd_targets.hpp"
 
 namespace posec {
 
-HWY_EXPORT(EvaluatePosesBatched);
-HWY_EXPORT(BatchLanes);
-HWY_EXPORT(BatchTargetName);
+namespace {
+
+const simd::Kernel<decltype(&HWY_STATIC_DISPATCH(EvaluatePosesBatched))> kEvaluatePosesBatched =
+    POSEC_SIMD_KERNEL(EvaluatePosesBatched);
+const simd::Kernel<decltype(&HWY_STATIC_DISPATCH(BatchLanes))> kBatchLanes = POSEC_SIMD_KERNEL(BatchLanes);
+const simd::Kernel<decltype(&HWY_STATIC_DISPATCH(BatchTargetName))> kBatchTargetName =
+    POSEC_SIMD_KERNEL(BatchTargetName);
+
+// The kernel's scratch: aligned for the widest vector (Highway's Load and Store need that).
+struct FreeAligned {
+  void operator()(double* p) const { std::free(p); }
+};
+std::unique_ptr<double[], FreeAligned> allocate_scratch(std::size_t count) {
+  constexpr std::size_t kAlign = 64;
+  const std::size_t bytes = (count * sizeof(double) + kAlign - 1) / kAlign * kAlign;
+  auto* p = static_cast<double*>(std::aligned_alloc(kAlign, bytes));
+  if (p == nullptr) throw std::bad_alloc();
+  return std::unique_ptr<double[], FreeAligned>(p);
+}
+
+}  // namespace
 
 namespace detail {
 
@@ -479,13 +499,13 @@ void evaluate_poses_batched(const Skeleton& skeleton, const double* values, std:
                             std::size_t count, Affine* world) {
   if (count == 0 || skeleton.joints.empty()) return;
   const FkPlan plan = make_fk_plan(skeleton);
-  const std::size_t lanes = HWY_DYNAMIC_DISPATCH(BatchLanes)();
-  auto scratch = hwy::AllocateAligned<double>((skeleton.joints.size() * 12 + stride) * lanes);
-  HWY_DYNAMIC_DISPATCH(EvaluatePosesBatched)(&plan, values, stride, count, world, scratch.get());
+  const std::size_t lanes = kBatchLanes.choose()();
+  const auto scratch = allocate_scratch((skeleton.joints.size() * 12 + stride) * lanes);
+  kEvaluatePosesBatched.choose()(&plan, values, stride, count, world, scratch.get());
 }
 
-std::size_t batch_lanes() { return HWY_DYNAMIC_DISPATCH(BatchLanes)(); }
-const char* batch_target_name() { return HWY_DYNAMIC_DISPATCH(BatchTargetName)(); }
+std::size_t batch_lanes() { return kBatchLanes.choose()(); }
+const char* batch_target_name() { return kBatchTargetName.choose()(); }
 
 }  // namespace detail
 }  // namespace posec

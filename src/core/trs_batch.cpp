@@ -172,14 +172,19 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 
+#include "core/simd_targets.hpp"
+
 namespace posec {
 
-HWY_EXPORT(LocalTrsBatched);
+namespace {
+const simd::Kernel<decltype(&HWY_STATIC_DISPATCH(LocalTrsBatched))> kLocalTrsBatched =
+    POSEC_SIMD_KERNEL(LocalTrsBatched);
+}  // namespace
 
 void local_trs_batch(const Skeleton& skeleton, std::size_t joint, const double* values, std::size_t stride,
                      std::size_t count, double* out, std::size_t out_stride) {
   if (count == 0) return;
-  HWY_DYNAMIC_DISPATCH(LocalTrsBatched)(&skeleton, joint, values, stride, count, out, out_stride);
+  kLocalTrsBatched.choose()(&skeleton, joint, values, stride, count, out, out_stride);
 }
 
 Trs local_trs_one(const Skeleton& skeleton, std::size_t joint, std::span<const double> phi) {

@@ -20,6 +20,8 @@
 
 #include <hwy/targets.h>
 
+#include "core/simd_targets.hpp"
+
 #include "posec/clip.hpp"
 #include "posec/error.hpp"
 #include "posec/fk.hpp"
@@ -138,13 +140,27 @@ std::vector<posec::Affine> batched(const posec::Skeleton& skeleton, const posec:
 // Runs body once per instruction set that is compiled in and that this processor supports.
 template <class Body>
 void for_each_target(Body body) {
-  for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
-    hwy::SetSupportedTargetsForTest(target);
+  const std::vector<std::int64_t> targets = posec::simd::compiled_and_supported_targets();
+  ASSERT_GE(targets.size(), 1u);
+  for (const std::int64_t target : targets) {
+    posec::simd::set_targets_for_test(target);
     SCOPED_TRACE(::testing::Message() << "target " << hwy::TargetName(target));
     EXPECT_STREQ(posec::fk_simd_target(), hwy::TargetName(target));
     body();
   }
-  hwy::SetSupportedTargetsForTest(0);
+  posec::simd::set_targets_for_test(0);
+}
+
+// posec chooses the instruction set itself (not through libhwy, which costs 8 ms to load); on this
+// processor it must find the same targets as libhwy's own detection, and choose the best of them.
+TEST(SimdTargets, AgreeWithHighwaysDetection) {
+  const std::int64_t x86 = (HWY_SSSE3 | HWY_SSE4 | HWY_AVX2 | HWY_AVX3 | HWY_AVX3_DL) & HWY_TARGETS;
+  EXPECT_EQ(posec::simd::supported_targets() & x86, hwy::SupportedTargets() & x86)
+      << "posec: " << std::hex << posec::simd::supported_targets() << ", Highway: " << hwy::SupportedTargets();
+  std::vector<std::int64_t> expected;
+  for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) expected.push_back(target);
+  EXPECT_EQ(posec::simd::compiled_and_supported_targets(), expected);
+  EXPECT_STREQ(posec::fk_simd_target(), hwy::TargetName(expected.front()));
 }
 
 TEST(FkBatch, ShowcaseHasEveryJointType) {

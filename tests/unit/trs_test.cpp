@@ -10,6 +10,7 @@
 #include <hwy/targets.h>
 #include <nlohmann/json.hpp>
 
+#include "core/simd_targets.hpp"
 #include "core/trs.hpp"
 #include "posec/gltf.hpp"
 #include "posec/pose_reader.hpp"
@@ -311,12 +312,12 @@ void check_batched_trs() {
 // partial SIMD batches are covered) and angles small, large, zero and past the vector sine's range,
 // on every instruction set compiled in that this processor has.
 TEST(LocalTrs, BatchedAgreesWithTheScalarPath) {
-  for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
-    hwy::SetSupportedTargetsForTest(target);
+  for (const std::int64_t target : posec::simd::compiled_and_supported_targets()) {
+    posec::simd::set_targets_for_test(target);
     SCOPED_TRACE(::testing::Message() << "target " << hwy::TargetName(target));
     check_batched_trs();
   }
-  hwy::SetSupportedTargetsForTest(0);
+  posec::simd::set_targets_for_test(0);
 }
 
 }  // namespace
