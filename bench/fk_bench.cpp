@@ -5,6 +5,8 @@
 //   BM_FkPose_Small                   evaluate_pose, the scalar reference, one frame per call
 //   BM_FkClip_Small/threads:1         evaluate_clip (the batched path) over 2048-frame chunks, 1 thread
 //   BM_FkClip_Small/threads:2         the same on 2 threads
+//   BM_FkWholeClip_Small/threads:N    evaluate_clip over the whole 8192-frame clip in one call, where
+//                                     starting the second thread is paid once, not once a chunk
 //
 // Counter ns_per_joint_frame is wall time per joint per frame (issue 7's target: ≤ 20 ns on one
 // core); compare the threads:1 and threads:2 rows of one run for the speed-up:
@@ -125,16 +127,17 @@ void BM_FkPose_Small(benchmark::State& state) {
   state.counters["ns_per_joint_frame"] = clock.ns_per(state, static_cast<double>(joints));
 }
 
-void BM_FkClip_Small(benchmark::State& state) {
+// The clip in chunks of chunk_frames, each evaluated by one evaluate_clip call on `threads`.
+void fk_clip_benchmark(benchmark::State& state, std::size_t chunk_frames) {
   const Humanoid& h = humanoid();
   const auto threads = static_cast<unsigned>(state.range(0));
   const std::size_t joints = h.skeleton.joint_count();
   const std::size_t frames = h.clip.frame_count();
-  std::vector<posec::Affine> world(kChunkFrames * joints);
+  std::vector<posec::Affine> world(chunk_frames * joints);
   const LoopClock clock;
   for (auto _ : state) {
-    for (std::size_t first = 0; first < frames; first += kChunkFrames) {
-      const std::size_t count = std::min(kChunkFrames, frames - first);
+    for (std::size_t first = 0; first < frames; first += chunk_frames) {
+      const std::size_t count = std::min(chunk_frames, frames - first);
       posec::evaluate_clip(h.skeleton, h.clip, first, count, std::span(world.data(), count * joints),
                            threads);
       benchmark::DoNotOptimize(world.data());
@@ -148,7 +151,11 @@ void BM_FkClip_Small(benchmark::State& state) {
   state.SetLabel(posec::fk_simd_target());  // the instruction set the batched path dispatched to
 }
 
+void BM_FkClip_Small(benchmark::State& state) { fk_clip_benchmark(state, kChunkFrames); }
+void BM_FkWholeClip_Small(benchmark::State& state) { fk_clip_benchmark(state, kClipFrames); }
+
 }  // namespace
 
 BENCHMARK(BM_FkPose_Small)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_FkClip_Small)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FkWholeClip_Small)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
