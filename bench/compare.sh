@@ -53,7 +53,8 @@ usage: bench/compare.sh [OPTIONS]
   --posec BIN          the posec to measure (also: POSEC); default BUILD_DIR/posec, built first
   --build-dir DIR      where posec is built when --posec is not given (also: POSEC_BUILD_DIR;
                        default build/release; configured with the release preset if needed)
-  --reps N             posec runs per row, best wall time kept (default 3)
+  --reps N             posec runs per row, best wall time kept (default 3; the batch rows, a
+                       fraction of a second each, run 3 × N times)
   --timeout S          time limit of one posec run (default 600)
   --peer-timeout S     time limit of one peer run (default 600)
   --only NAMES         comma-separated: posec, assimp, bvh-converter, bvhtoolbox, bvhio, three, batch
@@ -333,9 +334,11 @@ if wants batch; then
     warm_all
     note "batch: $batch_clips clips (copies of ${#good[@]} real files from $bench_data; posec fails on ${failed[*]:-none}), $batch_bytes bytes"
     batch_threads=1; ((cores > 1)) && batch_threads="1 $cores"
+    # A batch run takes a fraction of a second, in which the shared machine's noise is ±10 %: more
+    # runs keep the best of each row, and so their ratio, steady.
     for j in $batch_threads; do
       # shellcheck disable=SC2016  # $1.. are the inner shell's
-      measure posec batch "$j" "$reps" "$timeout_s" - \
+      measure posec batch "$j" "$((3 * reps))" "$timeout_s" - \
         bash -c 'exec "$1" convert "$2"/*.bvh --out-dir . --to glb -j "$3"' _ "$posec" "$tmp/batch/in" "$j"
     done
     batch_line="$batch_clips clips (copies of ${#good[@]} real files from $(cd "$bench_data" && pwd)), $(awk -v b="$batch_bytes" 'BEGIN { printf "%.1f MB", b / 1e6 }') → GLB"
@@ -351,7 +354,7 @@ fi
 printf 'machine: %s; load average before: %s\n' "$(machine_line)" "${load_before:-$(cut -d' ' -f1-3 /proc/loadavg)}"
 printf 'posec: %s (%s); posec best of %s runs, peers 1 run; limits %s s (posec), %s s (peers); %s\n' \
   "$posec_version" "$posec" "$reps" "$timeout_s" "$peer_timeout" "$(date -u +%Y-%m-%d)"
-[[ -n $batch_line ]] && printf 'batch: %s\n' "$batch_line"
+[[ -n $batch_line ]] && printf 'batch: %s, best of %s runs\n' "$batch_line" "$((3 * reps))"
 printf '\n'
 printf '%s\n' "${rows[@]}" | awk -F'|' -v bytes="${bytes:-0}" -v cores="$cores" '
   function mb(kb) { return kb * 1024 / 1e6 }
