@@ -536,9 +536,10 @@ class MotionParser {
   const char* parse_plain_line(const char* p, const char* end, double* row) const {
     // In a fenced text the last byte is a line break, which stops every scan below before `end`.
     // Past the end of an unfenced text, the digit value is that of a line break.
-    const auto digit_at = [end](const char* at) -> unsigned {
-      return kFenced || at < end ? static_cast<unsigned>(static_cast<unsigned char>(*at)) - unsigned{'0'}
-                                 : static_cast<unsigned>('\n' - '0');
+    const auto more = [end](const char* at) { return kFenced || at < end; };
+    const auto digit_at = [more](const char* at) -> unsigned {
+      return more(at) ? static_cast<unsigned>(static_cast<unsigned char>(*at)) - unsigned{'0'}
+                      : static_cast<unsigned>('\n' - '0');
     };
     const auto value_of = [](char c) { return static_cast<unsigned>(c - '0'); };
     static constexpr double kPowers[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,
@@ -580,7 +581,6 @@ class MotionParser {
         return nullptr;
       }
     }
-    const auto more = [end](const char* at) { return kFenced || at < end; };
     while (more(p) && (*p == ' ' || *p == '\t')) ++p;
     return !more(p) || *p == '\n' || *p == '\r' ? p : nullptr;
   }
