@@ -85,8 +85,7 @@ void set_targets_for_test(std::int64_t targets) { test_targets.store(targets, st
 std::vector<std::int64_t> compiled_and_supported_targets() {
   std::vector<std::int64_t> result;
   const std::int64_t supported = supported_targets();
-  for (const std::int64_t target : {std::int64_t{HWY_AVX3_DL}, std::int64_t{HWY_AVX3}, std::int64_t{HWY_AVX2},
-                                    std::int64_t{HWY_SSE4}, std::int64_t{HWY_SSSE3}}) {
+  for (const std::int64_t target : kTargetsBestFirst) {
     if ((HWY_TARGETS & target) != 0 && (supported & target) != 0) result.push_back(target);
   }
   if (result.empty() || result.back() != kBaseline) result.push_back(kBaseline);

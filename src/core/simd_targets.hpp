@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iterator>
 #include <vector>
 
 #include "hwy/highway.h"
@@ -26,6 +27,9 @@ void set_targets_for_test(std::int64_t targets);
 // The targets compiled in that this processor runs, best first, the baseline last.
 [[nodiscard]] std::vector<std::int64_t> compiled_and_supported_targets();
 
+// The targets a Kernel may hold besides the baseline, best first (POSEC_SIMD_KERNEL's order).
+inline constexpr std::int64_t kTargetsBestFirst[] = {HWY_AVX3_DL, HWY_AVX3, HWY_AVX2, HWY_SSE4, HWY_SSSE3};
+
 // One kernel compiled for each target, best first; fallback is the baseline's.
 template <class Fn>
 struct Kernel {
@@ -33,7 +37,7 @@ struct Kernel {
     std::int64_t target;
     Fn fn;  // null where the target is not compiled in
   };
-  Entry entries[5];
+  Entry entries[std::size(kTargetsBestFirst)];
   Fn fallback;
 
   [[nodiscard]] Fn choose() const {
@@ -48,7 +52,7 @@ struct Kernel {
 }  // namespace posec::simd
 
 // The Kernel of a function defined in each target's namespace (after foreach_target), in the
-// order choose() prefers them. HWY_CHOOSE_* give null for targets that are not compiled in.
+// order of kTargetsBestFirst. HWY_CHOOSE_* give null for targets that are not compiled in.
 #define POSEC_SIMD_KERNEL(FUNC)                                                              \
   {                                                                                          \
     {{HWY_AVX3_DL, HWY_CHOOSE_AVX3_DL(FUNC)}, {HWY_AVX3, HWY_CHOOSE_AVX3(FUNC)},             \

@@ -21,13 +21,13 @@
 #include <hwy/targets.h>
 
 #include "core/simd_targets.hpp"
-
 #include "posec/clip.hpp"
 #include "posec/error.hpp"
 #include "posec/fk.hpp"
 #include "posec/pose_reader.hpp"
 #include "posec/skeleton.hpp"
 #include "posec/skeleton_json.hpp"
+#include "unit/simd_test_support.hpp"
 #include "unit/test_support.hpp"
 
 namespace {
@@ -137,20 +137,6 @@ std::vector<posec::Affine> batched(const posec::Skeleton& skeleton, const posec:
   return world;
 }
 
-// Runs body once per instruction set that is compiled in and that this processor supports.
-template <class Body>
-void for_each_target(Body body) {
-  const std::vector<std::int64_t> targets = posec::simd::compiled_and_supported_targets();
-  ASSERT_GE(targets.size(), 1u);
-  for (const std::int64_t target : targets) {
-    posec::simd::set_targets_for_test(target);
-    SCOPED_TRACE(::testing::Message() << "target " << hwy::TargetName(target));
-    EXPECT_STREQ(posec::fk_simd_target(), hwy::TargetName(target));
-    body();
-  }
-  posec::simd::set_targets_for_test(0);
-}
-
 // posec chooses the instruction set itself (not through libhwy, which costs 8 ms to load); on this
 // processor it must find the same targets as libhwy's own detection, and choose the best of them.
 TEST(SimdTargets, AgreeWithHighwaysDetection) {
@@ -174,7 +160,7 @@ TEST(FkBatch, ShowcaseHasEveryJointType) {
 TEST(FkBatch, ShowcaseRandomPosesMatchScalarOnEveryTarget) {
   const posec::Skeleton& skeleton = showcase();
   const posec::Clip clip = random_clip(skeleton, 203, 1);
-  for_each_target([&] {
+  posec::test::for_each_simd_target([&] {
     const Comparison c = compare_with_scalar(skeleton, clip, 0, clip.frame_count(),
                                              batched(skeleton, clip, 0, clip.frame_count()));
     EXPECT_EQ(c.mismatches, 0U);
@@ -190,7 +176,7 @@ TEST(FkBatch, ShowcaseSweepClipMatchesScalar) {
   const posec::Clip clip = posec::read_pose_csv(posec::test::read_text(path), "sweep.pose.csv",
                                                 skeleton, posec::PoseReadOptions{}, posec::Warnings{});
   ASSERT_GT(clip.frame_count(), 0U);
-  for_each_target([&] {
+  posec::test::for_each_simd_target([&] {
     EXPECT_EQ(compare_with_scalar(skeleton, clip, 0, clip.frame_count(),
                                   batched(skeleton, clip, 0, clip.frame_count()))
                   .mismatches,
@@ -203,7 +189,7 @@ TEST(FkBatch, RestPoseMatchesScalar) {
   posec::Clip clip;
   clip.dof_count = skeleton.dof_count();
   for (int f = 0; f < 5; ++f) clip.append_frame(skeleton.rest_pose());
-  for_each_target([&] {
+  posec::test::for_each_simd_target([&] {
     EXPECT_EQ(compare_with_scalar(skeleton, clip, 0, 5, batched(skeleton, clip, 0, 5)).mismatches, 0U);
   });
 }
@@ -213,7 +199,7 @@ TEST(FkBatch, AnyFrameCountAndBatchPositionGiveTheSameBits) {
   const posec::Skeleton& skeleton = showcase();
   const std::size_t joints = skeleton.joint_count();
   const posec::Clip clip = random_clip(skeleton, 41, 2);
-  for_each_target([&] {
+  posec::test::for_each_simd_target([&] {
     const std::vector<posec::Affine> all = batched(skeleton, clip, 0, 41);
     for (std::size_t first : {0U, 1U, 3U, 7U, 9U}) {
       for (std::size_t count : {1U, 2U, 3U, 5U, 7U, 8U, 9U, 15U, 16U, 17U, 31U}) {
@@ -256,7 +242,7 @@ TEST(FkBatch, HugeAndTinyAnglesMatchScalar) {
       }
     }
   }
-  for_each_target([&] {
+  posec::test::for_each_simd_target([&] {
     EXPECT_EQ(compare_with_scalar(skeleton, clip, 0, clip.frame_count(),
                                   batched(skeleton, clip, 0, clip.frame_count()))
                   .mismatches,
@@ -273,7 +259,7 @@ TEST(FkBatch, ZeroAngleIsExactlyIdentity) {
   posec::Clip clip;
   clip.dof_count = skeleton.dof_count();
   clip.append_frame(std::vector<double>{0.0, -0.0, 0.0});
-  for_each_target([&] {
+  posec::test::for_each_simd_target([&] {
     const auto world = batched(skeleton, clip, 0, 1);
     const posec::Affine identity;
     EXPECT_EQ(std::memcmp(world[0].m, identity.m, sizeof identity.m), 0);
@@ -292,7 +278,7 @@ TEST(FkBatch, NonFiniteAnglesStayInTheirFrame) {
       }
     }
   }
-  for_each_target([&] {
+  posec::test::for_each_simd_target([&] {
     EXPECT_EQ(compare_with_scalar(skeleton, clip, 0, 19, batched(skeleton, clip, 0, 19)).mismatches, 0U);
   });
 }
@@ -338,7 +324,7 @@ TEST(FkBatch, EulerChainMatchesScalar) {
           joints + "]}",
       "euler30.skeleton.json");
   const posec::Clip clip = random_clip(skeleton, 77, 8);
-  for_each_target([&] {
+  posec::test::for_each_simd_target([&] {
     EXPECT_EQ(compare_with_scalar(skeleton, clip, 0, 77, batched(skeleton, clip, 0, 77)).mismatches, 0U);
   });
 }

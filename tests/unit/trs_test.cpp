@@ -7,14 +7,13 @@
 #include <numbers>
 #include <random>
 
-#include <hwy/targets.h>
 #include <nlohmann/json.hpp>
 
-#include "core/simd_targets.hpp"
 #include "core/trs.hpp"
 #include "posec/gltf.hpp"
 #include "posec/pose_reader.hpp"
 #include "posec/skeleton_json.hpp"
+#include "unit/simd_test_support.hpp"
 #include "unit/test_support.hpp"
 
 namespace posec {
@@ -312,12 +311,7 @@ void check_batched_trs() {
 // partial SIMD batches are covered) and angles small, large, zero and past the vector sine's range,
 // on every instruction set compiled in that this processor has.
 TEST(LocalTrs, BatchedAgreesWithTheScalarPath) {
-  for (const std::int64_t target : posec::simd::compiled_and_supported_targets()) {
-    posec::simd::set_targets_for_test(target);
-    SCOPED_TRACE(::testing::Message() << "target " << hwy::TargetName(target));
-    check_batched_trs();
-  }
-  posec::simd::set_targets_for_test(0);
+  posec::test::for_each_simd_target([] { check_batched_trs(); });
 }
 
 }  // namespace
