@@ -11,8 +11,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(POSEC_BUILD_TESTS "Build the test suite" ON)
-option(POSEC_BUILD_BENCH "Build the benchmarks in bench/ (needs Google Benchmark)" ON)
+# The tests and benchmarks need packages that only `tools/install-deps.sh --tests` installs
+# (GoogleTest, Google Benchmark), so they are built only when asked for, as tools/test.sh does.
+option(POSEC_BUILD_TESTS "Build the test suite (needs GoogleTest)" OFF)
+option(POSEC_BUILD_BENCH "Build the benchmarks in bench/ (needs Google Benchmark)" OFF)
 option(POSEC_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 option(POSEC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 

@@ -2,7 +2,7 @@
 # the scripts in this directory, never asserted by a timed test: the only ctest test below is a
 # smoke run that exercises the benchmark code on tiny in-memory inputs.
 #
-#   cmake --build --preset release --target posec_bench
+#   cmake --preset release-tests && cmake --build --preset release-tests --target posec_bench
 #   POSEC_BENCH_BVH=big.bvh build/release/bench/posec_bench     # all benchmarks
 #   bench/bvh_reader.sh                                          # reader MB/s vs cat, peak RSS
 #

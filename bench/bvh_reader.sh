@@ -4,7 +4,7 @@
 #   bench/bvh_reader.sh            # makes a ≥ 100 MiB BVH from cmu_12_01_walk.bvh in a temp dir
 #   POSEC_BENCH_BVH=big.bvh bench/bvh_reader.sh    # or measures an existing file
 #
-# Steps: builds posec and posec_bench in build/release if needed (cmake --preset release); makes the
+# Steps: builds posec and posec_bench in build/release if needed (cmake --preset release-tests); makes the
 # input with make_large_bvh.sh (or takes $POSEC_BENCH_BVH); warms the page cache; times
 # `cat FILE > /dev/null` (best of 3); runs posec_bench's large-file benchmarks (read_bvh on the text
 # in memory, and FK over its clip on one thread; best of 3 repetitions, from the JSON output); times

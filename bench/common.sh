@@ -48,7 +48,7 @@ time_wall_s() {
 build_posec() {  # DIR TARGET…
   local dir=$1; shift
   if [[ ! -f $dir/build.ninja ]]; then
-    (cd "$bench_root" && cmake --preset release -B "$dir" >/dev/null) || return 1
+    (cd "$bench_root" && cmake --preset release-tests -B "$dir" >/dev/null) || return 1
   fi
   cmake --build "$dir" --target "$@"
 }

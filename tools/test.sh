@@ -2,17 +2,22 @@
 # Installs what is missing, builds posec and its tests, installs the pinned test oracles from the
 # npm registry, and runs the whole test suite through ctest: once in Release, once built with
 # AddressSanitizer and UndefinedBehaviorSanitizer, then every libFuzzer target for a bounded time.
+# First of all it runs the quickstart as a fresh machine would, with the test-only packages hidden
+# from CMake, so that the README's first command is proven to need only what it installs.
 #   POSEC_FUZZ_SECONDS   seconds per fuzz target (default 60; 0 skips fuzzing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh --tests
+POSEC_CMAKE_ARGS="-DCMAKE_DISABLE_FIND_PACKAGE_GTest=ON -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON" \
+  bash tools/quickstart.sh
 (cd tests/oracle && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 
-cmake --preset release >/dev/null
-cmake --build --preset release
+# The same tree as the quickstart's, now with the tests and benchmarks: the library is not rebuilt.
+cmake --preset release-tests -DCMAKE_DISABLE_FIND_PACKAGE_GTest=OFF -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=OFF >/dev/null
+cmake --build --preset release-tests
 # Tests run side by side, one per core: each works in a directory of its own.
 jobs=$(nproc 2>/dev/null || echo 1)
-ctest --preset release --output-on-failure -j "$jobs"
+ctest --preset release-tests --output-on-failure -j "$jobs"
 
 # The same tests under the sanitizers; the glTF oracle spends its time in Node and in the validator,
 # both run above, so it is left out here.
