@@ -31,8 +31,12 @@ add_subdirectory(schema)
 add_subdirectory(oracle)
 add_subdirectory(malformed)
 
-add_executable(posec_cli_tests cli/cli_test.cpp)
+add_executable(posec_cli_tests
+  cli/cli_test.cpp
+  cli/batch_test.cpp
+)
 target_link_libraries(posec_cli_tests PRIVATE GTest::gtest GTest::gtest_main)
+target_include_directories(posec_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(posec_cli_tests PRIVATE
   POSEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POSEC_BINARY="$<TARGET_FILE:posec_cli>")

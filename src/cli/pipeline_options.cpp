@@ -31,23 +31,28 @@ int run_batch_command(PipelineState& s, const GlobalOptions& global, bool shared
   batch.workers = o.write.threads;
   batch.fail_fast = s.fail_fast;
   ProgressBar progress(global.quiet);
-  std::size_t failed = 0;
   batch.on_result = [&](const BatchResult& result, std::size_t done, std::size_t total) {
     progress.clear();
     if (!global.quiet) {
       for (const std::string& w : result.warnings) std::fprintf(stderr, "posec: warning: %s\n", w.c_str());
     }
     for (const Diagnostic& d : result.errors) std::fprintf(stderr, "posec: error: %s\n", d.to_string().c_str());
-    failed += result.ok ? 0 : 1;
     progress.update(done, total, result.label);
   };
   const std::vector<BatchResult> results = run_batch(std::move(jobs), batch);
   progress.clear();
-  const std::size_t total = shared_skeleton ? s.inputs.size() - 1 : s.inputs.size();
-  const std::size_t skipped = total - results.size();
+  std::size_t written = 0;
+  std::size_t failed = 0;
+  for (const BatchResult& result : results) {
+    written += result.status == BatchStatus::Written ? 1 : 0;
+    failed += result.status == BatchStatus::Failed ? 1 : 0;
+  }
+  const std::size_t skipped = results.size() - written - failed;
   if (!global.quiet || failed > 0) {
-    std::fprintf(stderr, "posec: %zu of %zu written to %s, %zu failed%s\n", results.size() - failed, total,
-                 s.out_dir.c_str(), failed, skipped > 0 ? (", " + std::to_string(skipped) + " not started (--fail-fast)").c_str() : "");
+    std::string line = "posec: " + std::to_string(written) + " of " + std::to_string(results.size()) +
+                       " written to " + s.out_dir + ", " + std::to_string(failed) + " failed";
+    if (skipped > 0) line += ", " + std::to_string(skipped) + " not started (--fail-fast)";
+    std::fprintf(stderr, "%s\n", line.c_str());
   }
   return failed == 0 ? kExitOk : kExitError;
 }

@@ -3,7 +3,6 @@
 #include "posec/batch.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <mutex>
@@ -81,44 +80,55 @@ std::vector<std::size_t> start_order(const std::vector<BatchJob>& jobs, unsigned
 std::vector<BatchResult> run_batch(std::vector<BatchJob> jobs, const BatchOptions& options) {
   const std::size_t total = jobs.size();
   std::vector<BatchResult> results(total);
-  std::vector<bool> finished(total, false);
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::mutex mutex;
-  std::size_t reported = 0;
-
+  for (std::size_t i = 0; i < total; ++i) results[i].label = jobs[i].label;
   unsigned workers = options.workers == 0 ? std::max(1u, std::thread::hardware_concurrency()) : options.workers;
   workers = static_cast<unsigned>(std::min<std::size_t>(workers, std::max<std::size_t>(total, 1)));
   const std::vector<std::size_t> order = start_order(jobs, workers);
+
+  // Guarded by `mutex`: which job starts next (an index into `order`; `total` once a --fail-fast
+  // stop has ruled out the rest), which jobs are settled (finished, or never to start), and how
+  // many of them, in input order, have been reported.
+  std::mutex mutex;
+  std::size_t next = 0;
+  std::vector<bool> settled(total, false);
+  std::size_t reported = 0;
+  std::size_t reported_run = 0;
+  auto stop_starting = [&] {
+    for (std::size_t k = next; k < total; ++k) settled[order[k]] = true;
+    next = total;
+  };
+  auto report_settled = [&] {
+    for (; reported < total && settled[reported]; ++reported) {
+      if (results[reported].status == BatchStatus::NotStarted) continue;
+      ++reported_run;
+      if (options.on_result) options.on_result(results[reported], reported_run, total);
+    }
+  };
   auto work = [&] {
-    while (true) {
-      const std::size_t taken = next.fetch_add(1);
-      if (taken >= total || stop.load()) break;
-      const std::size_t i = order[taken];
+    std::unique_lock lock(mutex);
+    while (next < total) {
+      const std::size_t i = order[next++];
+      lock.unlock();
       BatchResult& result = results[i];
-      result.label = jobs[i].label;
       CompileOptions o = jobs[i].options;
       // The workers already use the cores (-j counts workers here): each job stays on its worker's
       // thread, without a reader thread or writer threads of its own to oversubscribe the cores.
       if (workers > 1) o.write.threads = 1;
       o.read.warnings = Warnings{&collect_warning, &result.warnings};
+      result.status = BatchStatus::Written;
       try {
         compile(o);
       } catch (const InputError& e) {
-        result.ok = false;
+        result.status = BatchStatus::Failed;
         result.errors = e.diagnostics();
       } catch (const std::exception& e) {
-        result.ok = false;
+        result.status = BatchStatus::Failed;
         result.errors.push_back(in_file(jobs[i].label, e.what()));
       }
-      if (!result.ok && options.fail_fast) stop.store(true);
-      std::lock_guard lock(mutex);
-      finished[i] = true;
-      // Report in input order: everything finished up to the first job still running.
-      while (reported < total && finished[reported]) {
-        if (options.on_result) options.on_result(results[reported], reported + 1, total);
-        ++reported;
-      }
+      lock.lock();
+      settled[i] = true;
+      if (result.status == BatchStatus::Failed && options.fail_fast) stop_starting();
+      report_settled();
     }
   };
   {
@@ -126,10 +136,6 @@ std::vector<BatchResult> run_batch(std::vector<BatchJob> jobs, const BatchOption
     for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
     work();
   }
-  // Jobs never started (after --fail-fast) are dropped; so are those after them.
-  std::size_t kept = 0;
-  while (kept < total && finished[kept]) ++kept;
-  results.resize(kept);
   return results;
 }
 

@@ -1,99 +1,11 @@
 // Runs the built `posec` as a user would and checks its outputs, messages and exit statuses.
 // Expected world matrices come from tests/expected, made by the closed-form oracle
 // (tests/oracle/closed_form_fk.py), never captured from posec itself.
-#include <gtest/gtest.h>
-#include <sys/wait.h>
-
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include "cli/cli_support.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
-
-const fs::path kSource = POSEC_SOURCE_DIR;
-
-struct Result {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string quote(const std::string& arg) {
-  std::string out = "'";
-  for (char c : arg) {
-    if (c == '\'') {
-      out += "'\\''";
-    } else {
-      out += c;
-    }
-  }
-  return out + "'";
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("posec-cli-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // Runs posec in the scratch folder with the given arguments and standard input.
-  Result posec(const std::vector<std::string>& args, const std::string& input = "") {
-    std::ofstream(dir_ / "stdin.txt", std::ios::binary) << input;
-    std::string command = "cd " + quote(dir_.string()) + " && " + quote(POSEC_BINARY);
-    for (const std::string& arg : args) command += " " + quote(arg);
-    command += " < stdin.txt > stdout.txt 2> stderr.txt";
-    const int raw = std::system(command.c_str());
-    Result run;
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.out = slurp(dir_ / "stdout.txt");
-    run.err = slurp(dir_ / "stderr.txt");
-    fs::remove(dir_ / "stdin.txt");
-    fs::remove(dir_ / "stdout.txt");
-    fs::remove(dir_ / "stderr.txt");
-    return run;
-  }
-
-  // Files the scratch folder holds (temporaries included), for "nothing left behind" checks.
-  std::vector<std::string> files() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
-  fs::path dir_;
-};
-
-std::string sample(const std::string& relative) { return (kSource / "samples" / relative).string(); }
-
-std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> row;
-    std::string field;
-    std::istringstream fields(line);
-    while (std::getline(fields, field, ',')) row.push_back(field);
-    rows.push_back(row);
-  }
-  return rows;
-}
+using namespace posec_test;
 
 // Same header, same frame/joint columns, every number within tolerance of the oracle's.
 void expect_csv_near(const std::string& actual, const fs::path& expected_file, double tolerance) {
