@@ -34,8 +34,10 @@ add_subdirectory(malformed)
 add_executable(posec_cli_tests
   cli/cli_test.cpp
   cli/batch_test.cpp
+  cli/exact_values_test.cpp
+  cli/units_test.cpp
 )
-target_link_libraries(posec_cli_tests PRIVATE GTest::gtest GTest::gtest_main)
+target_link_libraries(posec_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_include_directories(posec_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(posec_cli_tests PRIVATE
   POSEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -32,7 +32,7 @@ struct BvhReadOptions {
 
 struct BvhDocument {
   Skeleton skeleton;
-  Clip clip;                 // the MOTION block, internal units (radians)
+  Clip clip;                 // the MOTION block, its numbers as written (degrees, the file's lengths)
   std::string euler_order;   // the rotation order most joints use, e.g. "zxy" (empty: none)
   double declared_frames = 0;  // the "Frames:" line's count
 };
@@ -48,7 +48,7 @@ class BvhFrameSink {
   virtual ~BvhFrameSink() = default;
   // Once, before any frame: the document's skeleton, euler_order, and its clip's fps and dof_count.
   virtual void begin(const BvhDocument& document) = 0;
-  // The next `count` frames of the clip: count × dof_count values, Φ order, radians.
+  // The next `count` frames of the clip: count × dof_count values, Φ order, as written.
   virtual void frames(std::span<const double> values, std::size_t count) = 0;
   // The same, as the vector the reader parsed them into: its first value_count values (it may be
   // longer). A sink that keeps the frames may take the vector and leave another in its place (of

@@ -9,12 +9,40 @@
 
 namespace posec {
 
+// The frame rates posec reads and writes (every reader refuses others, and so do the options).
+inline constexpr double kMinFps = 1e-6;
+inline constexpr double kMaxFps = 1e6;
+
+// A clip's frame rate in the form its source gives it: frames per second (pose JSON's "fps",
+// --fps) or seconds per frame (BVH's Frame Time, the spacing of a CSV's time column). A writer of
+// the same form gives back the same digits; the other form is computed.
+class FrameRate {
+ public:
+  static FrameRate per_second(double fps) { return FrameRate(fps, true); }
+  static FrameRate period(double seconds) { return FrameRate(seconds, false); }
+
+  [[nodiscard]] bool given_per_second() const { return per_second_; }
+  [[nodiscard]] double fps() const { return per_second_ ? value_ : 1.0 / value_; }
+  [[nodiscard]] double seconds_per_frame() const { return per_second_ ? 1.0 / value_ : value_; }
+  // The time of a frame: frame / fps, or frame · period, from the value as given.
+  [[nodiscard]] double time(std::size_t frame) const {
+    const auto f = static_cast<double>(frame);
+    return per_second_ ? f / value_ : f * value_;
+  }
+  friend bool operator==(const FrameRate&, const FrameRate&) = default;
+
+ private:
+  FrameRate(double value, bool per_second) : value_(value), per_second_(per_second) {}
+  double value_ = 30.0;
+  bool per_second_ = true;
+};
+
 struct Clip {
   std::string name;
-  double fps = 30.0;
+  FrameRate rate = FrameRate::per_second(30.0);
   std::size_t dof_count = 0;
   std::size_t frames = 0;
-  std::vector<double> values;  // frames × dof_count, internal units
+  std::vector<double> values;  // frames × dof_count, in the skeleton's units
   // Where each frame came from, for messages about it: its line in a text file, or, for pose JSON,
   // its index under /frames. Empty when unknown.
   std::vector<std::size_t> frame_lines;

@@ -53,8 +53,12 @@ struct WriteOptions {
   std::string poses_path;     // skeleton JSON output: also write the clip here (.csv or .json)
   unsigned threads = 0;
   std::optional<LengthUnit> length_unit;  // convert lengths to this unit before writing
+  // Without length_unit, a BVH is written in the unit posec reads BVH in (BvhReadOptions::units),
+  // so that what posec writes reads back as it was meant.
+  LengthUnit bvh_units = LengthUnit::Centimetre;
   // Called now and then while a long clip is written: frames done, frames in all.
   std::function<void(std::size_t, std::size_t)> progress;
+  Warnings warnings;  // what the output cannot keep of the input
 };
 
 // Writes the scene's clip in the chosen format. Throws InputError; writes nothing on error.

@@ -16,7 +16,7 @@ struct WorldSeries {
   std::vector<std::string> joints;
   std::vector<Affine> world;
   std::size_t frames = 0;
-  double fps = 30.0;
+  std::vector<double> times;                // each frame's time in seconds
   bool positions_only = false;              // a `--csv positions` file: no rotations or scales
   std::optional<LengthUnit> length_unit;    // unknown for world CSV files
 };
@@ -25,8 +25,11 @@ struct WorldSeries {
 [[nodiscard]] WorldSeries read_world_csv(std::string_view text, const std::string& source);
 
 // Any input: a world CSV, or a skeleton (posec JSON with `pose_path`, BVH, glTF) evaluated with FK.
+// `unit` labels a world CSV, which carries none; for the formats that say their own unit (posec
+// JSON, glTF) it must agree with it. A BVH's unit is options.bvh.units.
 [[nodiscard]] WorldSeries load_world_series(const std::string& path, const std::string& pose_path,
-                                            const ReadOptions& options);
+                                            const ReadOptions& options,
+                                            std::optional<LengthUnit> unit = std::nullopt);
 
 struct DiffOptions {
   std::optional<double> pos_tol;  // in A's length unit; default 1e-6 × A's skeleton height

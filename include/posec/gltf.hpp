@@ -41,15 +41,15 @@ class FrameFeed {
   // How many frames are likely to come, to size the tracks once (0: unknown). Asked before next().
   [[nodiscard]] virtual std::size_t expected_frames() { return 0; }
   // The clip's frame rate when only the whole input tells it (a pose CSV's time column); asked
-  // after next() has returned 0. Empty: GltfClip::fps.
-  [[nodiscard]] virtual std::optional<double> fps() const { return std::nullopt; }
+  // after next() has returned 0. Empty: GltfClip::rate.
+  [[nodiscard]] virtual std::optional<FrameRate> rate() const { return std::nullopt; }
 };
 
 struct GltfClip {
-  const Clip* clip = nullptr;  // the frames; or, when null, `feed` gives them (fps from `fps`)
+  const Clip* clip = nullptr;  // the frames; or, when null, `feed` gives them (at `rate`)
   std::string name;
   FrameFeed* feed = nullptr;
-  double fps = 30.0;
+  FrameRate rate = FrameRate::per_second(30.0);
 };
 
 // Whether write_gltf can take this skeleton's clips as feeds: every joint is T·R·S by construction,
@@ -66,7 +66,12 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
 struct GltfReadOptions {
   std::string root;                 // a node name: read that node tree instead of the first skin
   std::string animation;            // name or index; default the first
-  std::optional<double> fps;        // resampling rate; default the keyframes' when uniform, else 30
+  // The frames are the keyframes when every channel shares the same evenly spaced ones, else the
+  // animation resampled at 30 fps. `resample` resamples at its rate instead, from the animation's
+  // start (the last frame kept when it falls on the grid); `sample_times` samples at these times
+  // from the start instead (for diff, at the other side's frame times).
+  std::optional<FrameRate> resample;
+  std::optional<std::vector<double>> sample_times;
 };
 
 struct GltfDocument {

@@ -50,7 +50,7 @@ class PoseStream {
   virtual std::size_t next(std::vector<double>& values) = 0;
   // The clip's frame rate. A CSV with a time column tells it only at its end: ask after next()
   // has returned 0.
-  [[nodiscard]] virtual double fps() const = 0;
+  [[nodiscard]] virtual FrameRate rate() const = 0;
   // An error about a frame already read, where the file holds it: its line, or its JSON pointer.
   [[nodiscard]] virtual Diagnostic locate(std::size_t frame, std::string message) const = 0;
   // Bytes of the input consumed so far, for estimates of the frames to come.

@@ -2,8 +2,11 @@
 //
 // Two faces, as in most animation runtimes: JointSpec is what a reader produces (names, a joint type
 // and its parameters, values in the file's units); Skeleton is the validated, flat form FK runs on
-// (parents as indices that always precede their children, channels and DoFs in contiguous arrays,
-// angles in radians).
+// (parents as indices that always precede their children, channels and DoFs in contiguous arrays).
+//
+// Φ, rest values and limits stay in the skeleton's own units (its angle_unit and length_unit, as
+// the file gave them), so that what passes through posec unchanged comes back with the same
+// digits; each channel's coefficient brings its DoF's value to radians where FK needs them.
 #pragma once
 
 #include <array>
@@ -49,8 +52,8 @@ struct Limits {
   double max = 0.0;
 };
 
-// One entry of Φ. Values are in internal units: radians for angles, the skeleton's length unit for
-// lengths.
+// One entry of Φ. Values (rest, limits, and Φ itself) are in the skeleton's units: its angle unit
+// for angles, its length unit for lengths.
 struct Dof {
   std::string name;       // within its joint: "angle", "rx", "qw", …
   std::string full_name;  // "<joint>.<dof>"
@@ -61,7 +64,8 @@ struct Dof {
 };
 
 // A primitive factor of a joint's local matrix. Its value is coefficient · Φ[dof] when it drives a
-// DoF, else the constant. A quaternion reads four consecutive DoFs (x, y, z, w) or constant_quat; a
+// DoF, else the constant; values are radians for rotations and the skeleton's length unit for
+// translations, so the coefficient of a rotation includes the angle unit's radians. A quaternion reads four consecutive DoFs (x, y, z, w) or constant_quat; a
 // shear reads one DoF per term, consecutive from dof.
 struct Channel {
   ChannelOp op = ChannelOp::Translate;
@@ -106,6 +110,10 @@ struct JointSpec {
   std::map<std::string, double> rest;
   std::map<std::string, Limits> limits;
   std::optional<Box> box;
+  // The order a BVH file listed this joint's channels in, when it is not the product's (rotations
+  // before positions): column k held the joint's DoF file_columns[k]. The BVH writer lists them so
+  // again.
+  std::vector<std::uint32_t> file_columns;
 };
 
 struct Joint {
@@ -136,8 +144,9 @@ struct Skeleton {
   // Φ at rest, in internal units.
   [[nodiscard]] std::vector<double> rest_pose() const;
 
-  // Internal value per file value, for a DoF of this kind read in this angle unit.
-  [[nodiscard]] static double to_internal_factor(DofKind kind, AngleUnit angle_unit);
+  // The coefficient of a channel that reads its DoF as it is (no factor of the file's own): the
+  // angle unit's radians for a rotation, 1 otherwise. `describe` and the BVH writer compare with it.
+  [[nodiscard]] double plain_coefficient(const Channel& channel) const;
 
   std::map<std::string, std::uint32_t, std::less<>> joint_index;
   std::map<std::string, std::uint32_t, std::less<>> dof_index;

@@ -18,5 +18,7 @@ enum class AngleUnit { Degree, Radian };
 [[nodiscard]] double metres_per(LengthUnit unit);
 // Radians per unit.
 [[nodiscard]] double radians_per(AngleUnit unit);
+// Units of `to` per unit of `from`: exactly 1 when they are the same.
+[[nodiscard]] double angle_factor(AngleUnit from, AngleUnit to);
 
 }  // namespace posec

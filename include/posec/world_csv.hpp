@@ -22,7 +22,7 @@ struct WorldCsvOptions {
 // Streams frames of world matrices as CSV to an output; frames arrive in chunks, in order.
 class WorldCsvWriter {
  public:
-  WorldCsvWriter(OutputFile& out, const Skeleton& skeleton, double fps, WorldCsvOptions options);
+  WorldCsvWriter(OutputFile& out, const Skeleton& skeleton, FrameRate rate, WorldCsvOptions options);
   // world holds frame_count × joints matrices for frames first_frame, first_frame + 1, …
   void write_frames(std::size_t first_frame, std::size_t frame_count,
                     std::span<const Affine> world);
@@ -33,7 +33,7 @@ class WorldCsvWriter {
 
   OutputFile& out_;
   const Skeleton& skeleton_;
-  double fps_;
+  FrameRate rate_;
   WorldCsvOptions options_;
   std::vector<std::string> quoted_names_;
   std::vector<std::string> texts_;  // one per thread, kept between calls for their capacity

@@ -9,7 +9,7 @@ namespace posec::cli {
 void add_diff_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
   CLI::App* cmd = app.add_subcommand("diff", "Compare the world matrices of two inputs, joint by joint and frame by frame");
   struct State {
-    std::string a, b, pose_a, pose_b, bvh_units = "cm";
+    std::string a, b, pose_a, pose_b, bvh_units = "cm", units_a, units_b;
     double pos_tol = -1, rot_tol = 1e-4, scale_tol = 1e-6;
     std::size_t max_report = 10;
     bool json = false;
@@ -28,6 +28,11 @@ void add_diff_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
   cmd->add_flag("--json", state->json, "Write the report as JSON");
   cmd->add_option("--bvh-units", state->bvh_units, "BVH inputs: the unit of their lengths")
       ->check(CLI::IsMember({"cm", "m", "mm", "in", "ft"}))->default_str("cm");
+  cmd->add_option("--units-a", state->units_a,
+                  "A's length unit when A is a BVH (instead of --bvh-units) or a world CSV (which carries none)")
+      ->check(CLI::IsMember({"cm", "m", "mm", "in", "ft"}));
+  cmd->add_option("--units-b", state->units_b, "B's length unit, as --units-a")
+      ->check(CLI::IsMember({"cm", "m", "mm", "in", "ft"}));
   cmd->add_flag("--trust-frame-data", state->trust, "BVH inputs: take motion lines as they are when Frames: disagrees");
   cmd->footer(R"(Examples:
   posec diff golden.csv out.csv
@@ -38,13 +43,18 @@ void add_diff_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
 Exit status: 0 same, 1 different, 2 error.)");
   cmd->callback([state, &global, &run] {
     run = [state, &global] {
-      ReadOptions read;
-      read.warnings = stderr_warnings(global);
-      read.limits = LimitPolicy::Ignore;  // compare what the files say
-      read.bvh.units = *parse_length_unit(state->bvh_units);
-      read.bvh.trust_frame_data = state->trust;
-      const WorldSeries a = load_world_series(state->a, state->pose_a, read);
-      const WorldSeries b = load_world_series(state->b, state->pose_b, read);
+      auto side = [&](const std::string& path, const std::string& pose, const std::string& units) {
+        ReadOptions read;
+        read.warnings = stderr_warnings(global);
+        read.limits = LimitPolicy::Ignore;  // compare what the files say
+        read.bvh.units = *parse_length_unit(units.empty() ? state->bvh_units : units);
+        read.bvh.trust_frame_data = state->trust;
+        std::optional<LengthUnit> label;
+        if (!units.empty()) label = parse_length_unit(units);
+        return load_world_series(path, pose, read, label);
+      };
+      const WorldSeries a = side(state->a, state->pose_a, state->units_a);
+      const WorldSeries b = side(state->b, state->pose_b, state->units_b);
       DiffOptions options;
       if (state->pos_tol >= 0) options.pos_tol = state->pos_tol;
       options.rot_tol = state->rot_tol;

@@ -92,8 +92,8 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
                   "CHANNELS order (default: the source's order, else zxy)")
       ->check(CLI::IsMember({"xyz", "xzy", "yxz", "yzx", "zxy", "zyx"}));
   cmd->add_option("--length-unit", s.length_unit,
-                  "Convert lengths to this unit before writing (CSV, BVH and JSON keep the source's otherwise; "
-                  "glTF is always metres)")
+                  "Convert lengths to this unit before writing (CSV and JSON keep the source's otherwise, BVH is "
+                  "written in --bvh-units, glTF is always metres)")
       ->check(CLI::IsMember({"m", "cm", "mm", "in", "ft"}));
   cmd->add_option("--mesh", s.mesh, "glTF: a mesh that shows the skeleton: bones, the joints' boxes, or none")
       ->check(CLI::IsMember({"bones", "boxes", "none"}))
@@ -124,7 +124,8 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
                   "(three.js)")
       ->check(CLI::IsMember({"replace", "add"}))
       ->default_str("replace");
-  cmd->add_option("--bvh-units", s.bvh_units, "BVH input: the unit of its lengths (BVH has none)")
+  cmd->add_option("--bvh-units", s.bvh_units,
+                  "The unit of BVH lengths (BVH has none): BVH input is read in it, BVH output written in it")
       ->check(CLI::IsMember({"cm", "m", "mm", "in", "ft"}))
       ->default_str("cm");
   cmd->add_flag("--no-end-sites", s.no_end_sites, "BVH input: drop End Sites (kept by default as <parent>_end)");
@@ -143,6 +144,7 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
       o.read.limits = *parse_limit_policy(s.limits);
       o.read.bvh.position = s.bvh_position == "add" ? BvhPositionMode::Add : BvhPositionMode::Replace;
       o.read.bvh.units = *parse_length_unit(s.bvh_units);
+      o.write.bvh_units = o.read.bvh.units;
       o.read.bvh.end_sites = !s.no_end_sites;
       o.write.csv.layout = s.layout == "positions" ? CsvLayout::Positions : CsvLayout::Matrices;
       o.write.bvh.precision = o.write.csv.precision;
@@ -154,6 +156,7 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
       if (s.bind_frame >= 0) o.write.gltf.bind_frame = static_cast<std::size_t>(s.bind_frame);
       if (s.fps > 0.0) o.read.pose.fps_override = s.fps;
       o.read.warnings = stderr_warnings(global);
+      o.write.warnings = o.read.warnings;
       if (!s.out_dir.empty()) return run_batch_command(s, global, shared_skeleton);
       if (o.write.output_path.empty()) throw InputError(in_file("posec", "an output is required: -o FILE, -o -, or --out-dir DIR"));
       if (o.depfile == "-") o.depfile = o.write.output_path + ".d";

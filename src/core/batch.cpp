@@ -115,6 +115,7 @@ std::vector<BatchResult> run_batch(std::vector<BatchJob> jobs, const BatchOption
       // thread, without a reader thread or writer threads of its own to oversubscribe the cores.
       if (workers > 1) o.write.threads = 1;
       o.read.warnings = Warnings{&collect_warning, &result.warnings};
+      o.write.warnings = o.read.warnings;
       result.status = BatchStatus::Written;
       try {
         compile(o);

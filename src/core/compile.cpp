@@ -15,6 +15,7 @@
 #include "posec/fk.hpp"
 #include "posec/input.hpp"
 #include "posec/length_units.hpp"
+#include "posec/number_format.hpp"
 #include "posec/output_file.hpp"
 #include "posec/skeleton_json.hpp"
 
@@ -27,6 +28,11 @@ std::string clip_name_of(const std::string& source) {
   const auto dot = base.find('.');
   if (dot != std::string::npos && dot > 0) base = base.substr(0, dot);
   return base == "<stdin>" ? "stdin" : base;
+}
+
+// --fps relabels a clip's frames, whatever rate its source gave them.
+FrameRate relabelled(FrameRate source, const ReadOptions& read) {
+  return read.pose.fps_override ? FrameRate::per_second(*read.pose.fps_override) : source;
 }
 
 // Frames evaluated per pass: enough to keep both cores busy, small enough that memory does not grow
@@ -57,7 +63,7 @@ std::string lower_extension(const std::string& path) {
 
 void write_world_csv(const Skeleton& skeleton, const Clip& clip, OutputFile& out,
                      const WriteOptions& options) {
-  WorldCsvWriter writer(out, skeleton, clip.fps, csv_options(options));
+  WorldCsvWriter writer(out, skeleton, clip.rate, csv_options(options));
   const std::size_t frames = clip.frame_count();
   std::vector<Affine> world(std::min(frames, kChunkFrames) * skeleton.joint_count());
   for (std::size_t first = 0; first < frames; first += kChunkFrames) {
@@ -74,17 +80,17 @@ void write_world_csv(const Skeleton& skeleton, const Clip& clip, OutputFile& out
 // the same order, so the bytes are the same.
 class StreamedWorldCsv {
  public:
-  StreamedWorldCsv(const WriteOptions& options, std::optional<double> fps) : options_(options), fps_(fps) {}
+  StreamedWorldCsv(const WriteOptions& options, const ReadOptions& read) : options_(options), read_(read) {}
 
   void begin(const BvhDocument& document) {
     skeleton_ = document.skeleton;
     source_unit_ = skeleton_.length_unit;
     if (options_.length_unit) convert_lengths(skeleton_, {}, *options_.length_unit);
     chunk_.dof_count = document.clip.dof_count;
-    chunk_.fps = fps_.value_or(document.clip.fps);
+    chunk_.rate = relabelled(document.clip.rate, read_);
     declared_frames_ = static_cast<std::size_t>(std::min(document.declared_frames, 1e15));
     out_.emplace(options_.output_path);
-    writer_.emplace(*out_, skeleton_, chunk_.fps, csv_options(options_));
+    writer_.emplace(*out_, skeleton_, chunk_.rate, csv_options(options_));
   }
 
   void frames(std::span<const double> values, std::size_t count) {
@@ -119,7 +125,7 @@ class StreamedWorldCsv {
   }
 
   const WriteOptions& options_;
-  std::optional<double> fps_;
+  const ReadOptions& read_;
   Skeleton skeleton_;
   LengthUnit source_unit_ = LengthUnit::Metre;
   Clip chunk_;
@@ -199,12 +205,11 @@ Scene read_skeleton_input(InputStream& stream, std::string head, bool with_clip,
     BvhDocument document = read_bvh(stream, std::move(input.text), options.bvh, options.warnings);
     scene.skeleton = std::move(document.skeleton);
     scene.euler_order = document.euler_order;
-    if (options.pose.fps_override) document.clip.fps = *options.pose.fps_override;
+    document.clip.rate = relabelled(document.clip.rate, options);
     if (with_clip) scene.clips.push_back(std::move(document.clip));
   } else if (format == InputFormat::Gltf) {
-    GltfReadOptions gltf = options.gltf;
-    if (options.pose.fps_override) gltf.fps = options.pose.fps_override;
-    GltfDocument document = read_gltf(input.text, input.display_name, gltf, options.warnings);
+    GltfDocument document = read_gltf(input.text, input.display_name, options.gltf, options.warnings);
+    document.clip.rate = relabelled(document.clip.rate, options);
     scene.skeleton = std::move(document.skeleton);
     for (const std::string& file : document.external_files) scene.files_read.push_back(file);
     if (with_clip) scene.clips.push_back(std::move(document.clip));
@@ -213,7 +218,7 @@ Scene read_skeleton_input(InputStream& stream, std::string head, bool with_clip,
     if (with_clip) {
       Clip rest;
       rest.dof_count = scene.skeleton.dof_count();
-      rest.fps = options.pose.fps_override.value_or(options.pose.default_fps);
+      rest.rate = FrameRate::per_second(options.pose.fps_override.value_or(options.pose.default_fps));
       rest.append_frame(scene.skeleton.rest_pose());
       scene.clips.push_back(std::move(rest));
     }
@@ -252,7 +257,7 @@ void stream_bvh_to_world_csv(InputStream& input, std::string head, const ReadOpt
   // A BVH skeleton has no DoF limits, so the limit policy has nothing to do here. The reader runs on
   // its own thread, so parsing overlaps FK and the writing of the text.
   BvhFeed feed(input, std::move(head), read);
-  StreamedWorldCsv csv(write, read.pose.fps_override);
+  StreamedWorldCsv csv(write, read);
   csv.begin(feed.document());
   std::vector<double> values;
   while (const std::size_t count = feed.next(values)) csv.frames(values, count);
@@ -293,7 +298,7 @@ void stream_bvh_to_gltf(InputStream& input, std::string head, const ReadOptions&
   Skeleton skeleton = feed.document().skeleton;
   std::vector<GltfClip> clips(1);
   clips[0].name = clip_name_of(input.display_name());
-  clips[0].fps = read.pose.fps_override.value_or(feed.document().clip.fps);
+  clips[0].rate = relabelled(feed.document().clip.rate, read);
   clips[0].feed = &feed;
   apply_clip_name(clips, write);
   // Lengths go through the unit asked for first, as write_scene converts them, for the same bytes.
@@ -331,7 +336,7 @@ void stream_poses_to_gltf(const Skeleton& source, const std::vector<std::string>
     PoseFeed& pose = poses.emplace_back(path, source, read);
     GltfClip clip;
     clip.name = clip_name_of(pose.display_name());
-    clip.fps = read.pose.fps_override.value_or(read.pose.default_fps);
+    clip.rate = FrameRate::per_second(read.pose.fps_override.value_or(read.pose.default_fps));
     clip.feed = convert ? &converted.emplace_back(pose, source, source.length_unit, *write.length_unit)
                         : static_cast<FrameFeed*>(&pose);
     clips.push_back(clip);
@@ -341,14 +346,17 @@ void stream_poses_to_gltf(const Skeleton& source, const std::vector<std::string>
 }
 
 void write_scene(const Scene& original, const WriteOptions& options) {
-  // Only a conversion of units needs a copy of the scene.
+  const OutputFormat format = resolve_output_format(options.output_path, options.output_format);
+  // BVH carries no unit: it is written in the one posec reads it in. Only a conversion of units
+  // needs a copy of the scene.
+  const std::optional<LengthUnit> unit =
+      format == OutputFormat::Bvh ? options.length_unit.value_or(options.bvh_units) : options.length_unit;
   Scene converted;
-  if (options.length_unit && *options.length_unit != original.skeleton.length_unit) {
+  if (unit && *unit != original.skeleton.length_unit) {
     converted = original;
-    convert_lengths(converted.skeleton, converted.clips, *options.length_unit);
+    convert_lengths(converted.skeleton, converted.clips, *unit);
   }
   const Scene& scene = converted.clips.empty() ? original : converted;
-  const OutputFormat format = resolve_output_format(options.output_path, options.output_format);
   if (format == OutputFormat::Glb || format == OutputFormat::Gltf) {
     if (!options.poses_path.empty()) {
       throw InputError(in_file(options.poses_path, "--poses goes with a skeleton JSON output"));
@@ -403,6 +411,13 @@ void write_scene(const Scene& original, const WriteOptions& options) {
       if (lower_extension(options.poses_path) == "json") {
         write_pose_json(poses, scene.skeleton, clip, options.csv.precision);
       } else {
+        // The rate lives in the time column's spacing, which one row does not have.
+        if (clip.frame_count() == 1 && clip.rate != FrameRate::per_second(PoseReadOptions{}.default_fps)) {
+          options.warnings(options.poses_path + ": a pose CSV of one frame holds no frame rate (this clip's is " +
+                           format_number(clip.rate.fps()) + " fps); it reads back at " +
+                           format_number(PoseReadOptions{}.default_fps) + " fps unless --fps says otherwise; "
+                           "a pose JSON keeps it");
+        }
         write_pose_csv(poses, scene.skeleton, clip, options.csv.precision);
       }
       out.commit();

@@ -27,7 +27,7 @@ class LengthConvertedFeed final : public FrameFeed {
     return piece_.frames;
   }
   std::size_t expected_frames() override { return source_.expected_frames(); }
-  [[nodiscard]] std::optional<double> fps() const override { return source_.fps(); }
+  [[nodiscard]] std::optional<FrameRate> rate() const override { return source_.rate(); }
 
  private:
   FrameFeed& source_;

@@ -24,7 +24,8 @@ std::string channel_words(const Skeleton& skeleton, const Channel& ch) {
   auto value = [&](double constant) {
     if (!driven) return format_number(constant);
     std::string name = dof_label(skeleton, ch.dof);
-    if (ch.coefficient != 1.0) name = format_number(ch.coefficient) + "·" + name;
+    const double plain = skeleton.plain_coefficient(ch);
+    if (ch.coefficient != plain) name = format_number(ch.coefficient / plain) + "·" + name;
     return name;
   };
   switch (ch.op) {
@@ -86,10 +87,6 @@ std::string joint_type_words(const JointSpec& spec) {
 
 std::string vec_text(const glm::dvec3& v) {
   return "[" + format_number(v.x) + ", " + format_number(v.y) + ", " + format_number(v.z) + "]";
-}
-
-std::string user_value(const Skeleton& skeleton, const Dof& dof, double value) {
-  return format_number(value / Skeleton::to_internal_factor(dof.kind, skeleton.angle_unit));
 }
 
 std::string dof_unit(const Skeleton& skeleton, const Dof& dof) {
@@ -165,10 +162,10 @@ std::string describe_skeleton_text(const Skeleton& skeleton, const std::string& 
     const Dof& dof = skeleton.dofs[d];
     const std::string unit = dof_unit(skeleton, dof);
     out += "  " + std::to_string(d) + "  " + dof.full_name + "  " + std::string(to_string(dof.kind)) +
-           "  " + user_value(skeleton, dof, dof.rest) + (unit.empty() ? "" : " " + unit) + "  ";
+           "  " + format_number(dof.rest) + (unit.empty() ? "" : " " + unit) + "  ";
     if (dof.limits) {
-      out += "[" + user_value(skeleton, dof, dof.limits->min) + ", " +
-             user_value(skeleton, dof, dof.limits->max) + "]";
+      out += "[" + format_number(dof.limits->min) + ", " +
+             format_number(dof.limits->max) + "]";
     } else {
       out += "none";
     }
@@ -211,14 +208,12 @@ std::string describe_skeleton_json(const Skeleton& skeleton, const std::string& 
   ordered_json dofs = ordered_json::array();
   for (std::size_t d = 0; d < skeleton.dofs.size(); ++d) {
     const Dof& dof = skeleton.dofs[d];
-    const double factor = Skeleton::to_internal_factor(dof.kind, skeleton.angle_unit);
     ordered_json item;
     item["index"] = d;
     item["name"] = dof.full_name;
     item["kind"] = to_string(dof.kind);
-    item["rest"] = dof.rest / factor;
-    item["limits"] = dof.limits ? ordered_json::array({dof.limits->min / factor,
-                                                       dof.limits->max / factor})
+    item["rest"] = dof.rest;
+    item["limits"] = dof.limits ? ordered_json::array({dof.limits->min, dof.limits->max})
                                 : ordered_json(nullptr);
     dofs.push_back(std::move(item));
   }

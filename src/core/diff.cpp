@@ -64,7 +64,8 @@ double height_of(const WorldSeries& s) {
 
 }  // namespace
 
-WorldSeries load_world_series(const std::string& path, const std::string& pose_path, const ReadOptions& options) {
+WorldSeries load_world_series(const std::string& path, const std::string& pose_path, const ReadOptions& options,
+                              std::optional<LengthUnit> unit) {
   // The first bytes tell a world CSV from a skeleton; the input is opened once, so standard input
   // works for either.
   InputStream input(path);
@@ -73,16 +74,23 @@ WorldSeries load_world_series(const std::string& path, const std::string& pose_p
   if (is_world_csv(path, head)) {
     if (!pose_path.empty()) throw InputError(in_file(pose_path, "a world CSV takes no pose file"));
     input.read_rest(head);
-    return read_world_csv(head, input.display_name());
+    WorldSeries series = read_world_csv(head, input.display_name());
+    series.length_unit = unit;
+    return series;
   }
+  const bool bvh = detect_input_format(path, head) == InputFormat::Bvh;
   const Scene scene = load_scene(input, std::move(head),
                                  pose_path.empty() ? std::vector<std::string>{} : std::vector<std::string>{pose_path},
                                  options);
+  if (unit && *unit != scene.skeleton.length_unit && !bvh) {
+    throw InputError(in_file(input.display_name(), "its lengths are in " + std::string(to_string(scene.skeleton.length_unit)) +
+                                                       ", as the file says; a unit given for it must agree"));
+  }
   WorldSeries series;
   const Clip& clip = scene.clips.front();
   for (const Joint& joint : scene.skeleton.joints) series.joints.push_back(joint.name);
   series.frames = clip.frame_count();
-  series.fps = clip.fps;
+  for (std::size_t f = 0; f < series.frames; ++f) series.times.push_back(clip.rate.time(f));
   series.length_unit = scene.skeleton.length_unit;
   series.world.resize(series.frames * series.joints.size());
   evaluate_clip(scene.skeleton, clip, 0, series.frames, series.world);

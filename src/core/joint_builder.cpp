@@ -16,7 +16,7 @@ constexpr std::size_t kSuggestedProblems = 20;
 struct LocalDof {
   std::string name;
   DofKind kind;
-  double rest;  // in internal units
+  double rest;  // the default, in the file's units
 };
 
 // A joint's DoFs and channels before they are placed in the skeleton's arrays; channel.dof is the
@@ -27,12 +27,15 @@ struct Expansion {
   std::vector<std::pair<std::string, std::string>> problems;  // field, message
   std::vector<std::string> dof_fields;  // where each DoF is declared, for messages
   std::string declaring_field;          // set while a custom channel is expanded
+  double radians = 1.0;                  // per unit of the file's angles
 
   int add_dof(std::string name, DofKind kind, double rest = 0.0) {
     dofs.push_back({std::move(name), kind, rest});
     dof_fields.push_back(declaring_field);
     return static_cast<int>(dofs.size()) - 1;
   }
+  // A rotation's coefficient brings the DoF's angle (in the file's unit) to radians.
+  void add_rotation(const Axis& axis, int dof) { add_channel(ChannelOp::Rotate, axis, dof, radians); }
   void add_channel(ChannelOp op, const Axis& axis, int dof, double coefficient = 1.0) {
     Channel channel;
     channel.op = op;
@@ -76,7 +79,7 @@ void expand_rotation(Expansion& e, std::string_view rotation) {
     dof[i] = e.add_dof(std::string("r") + rotation[i], DofKind::Angle);
   }
   for (int i = 2; i >= 0; --i) {
-    e.add_channel(ChannelOp::Rotate, Axis::coordinate(axis_letter_index(rotation[i])), dof[i]);
+    e.add_rotation(Axis::coordinate(axis_letter_index(rotation[i])), dof[i]);
   }
 }
 
@@ -102,11 +105,11 @@ void expand_custom_channel(Expansion& e, const ChannelSpec& spec, std::size_t in
       const DofKind kind = spec.op == ChannelOp::Translate ? DofKind::Length
                            : spec.op == ChannelOp::Rotate  ? DofKind::Angle
                                                            : DofKind::Scale;
-      const double factor = Skeleton::to_internal_factor(kind, angle_unit);
       if (constant) {
-        channel.constant = spec.value * factor;
+        channel.constant = spec.op == ChannelOp::Rotate ? spec.value * radians_per(angle_unit) : spec.value;
       } else {
         channel.dof = e.add_dof(spec.name, kind, kind == DofKind::Scale ? 1.0 : 0.0);
+        if (spec.op == ChannelOp::Rotate) channel.coefficient = radians_per(angle_unit);
       }
       break;
     }
@@ -152,11 +155,12 @@ void expand_custom_channel(Expansion& e, const ChannelSpec& spec, std::size_t in
 
 Expansion expand(const JointSpec& spec, AngleUnit angle_unit) {
   Expansion e;
+  e.radians = radians_per(angle_unit);
   switch (spec.type) {
     case JointType::Fixed:
       break;
     case JointType::Hinge:
-      e.add_channel(ChannelOp::Rotate, spec.axis, e.add_dof("angle", DofKind::Angle));
+      e.add_rotation(spec.axis, e.add_dof("angle", DofKind::Angle));
       break;
     case JointType::Universal: {
       const std::string& axes = spec.axes;
@@ -169,8 +173,8 @@ Expansion expand(const JointSpec& spec, AngleUnit angle_unit) {
       const int first = e.add_dof(std::string("r") + axes[0], DofKind::Angle);
       const int second = e.add_dof(std::string("r") + axes[1], DofKind::Angle);
       // Applied first about the first axis, then the second, in the parent's frame.
-      e.add_channel(ChannelOp::Rotate, Axis::coordinate(axis_letter_index(axes[1])), second);
-      e.add_channel(ChannelOp::Rotate, Axis::coordinate(axis_letter_index(axes[0])), first);
+      e.add_rotation(Axis::coordinate(axis_letter_index(axes[1])), second);
+      e.add_rotation(Axis::coordinate(axis_letter_index(axes[0])), first);
       break;
     }
     case JointType::Ball:
@@ -189,9 +193,10 @@ Expansion expand(const JointSpec& spec, AngleUnit angle_unit) {
     case JointType::Screw: {
       if (!std::isfinite(spec.pitch)) e.problem("/pitch", "pitch must be a finite number");
       const int angle = e.add_dof("angle", DofKind::Angle);
-      // pitch is the advance per full turn; angles are radians inside.
-      e.add_channel(ChannelOp::Translate, spec.axis, angle, spec.pitch / (2.0 * std::numbers::pi));
-      e.add_channel(ChannelOp::Rotate, spec.axis, angle);
+      // pitch is the advance per full turn, in turns of the file's angle unit.
+      const double turn = angle_unit == AngleUnit::Degree ? 360.0 : 2.0 * std::numbers::pi;
+      e.add_channel(ChannelOp::Translate, spec.axis, angle, spec.pitch / turn);
+      e.add_rotation(spec.axis, angle);
       break;
     }
     case JointType::Planar: {
@@ -208,7 +213,7 @@ Expansion expand(const JointSpec& spec, AngleUnit angle_unit) {
       const int r = e.add_dof(std::string("r") + static_cast<char>('x' + normal), DofKind::Angle);
       e.add_channel(ChannelOp::Translate, Axis::coordinate(a), ta);
       e.add_channel(ChannelOp::Translate, Axis::coordinate(b), tb);
-      e.add_channel(ChannelOp::Rotate, Axis::coordinate(normal), r);
+      e.add_rotation(Axis::coordinate(normal), r);
       break;
     }
     case JointType::Scale:
@@ -368,13 +373,11 @@ std::vector<SpecProblem> build_skeleton(const std::vector<JointSpec>& specs, Ang
       dof.full_name = spec.name + "." + local.name;
       dof.kind = local.kind;
       dof.joint = static_cast<std::uint32_t>(j);
-      dof.rest = local.rest;
-      const double factor = Skeleton::to_internal_factor(local.kind, angle_unit);
       const auto rest_it = spec.rest.find(local.name);
-      const double rest_file = rest_it != spec.rest.end() ? rest_it->second : local.rest / factor;
-      dof.rest = rest_file * factor;
+      const double rest_file = rest_it != spec.rest.end() ? rest_it->second : local.rest;
+      dof.rest = rest_file;
       if (auto it = spec.limits.find(local.name); it != spec.limits.end()) {
-        dof.limits = Limits{it->second.min * factor, it->second.max * factor};
+        dof.limits = it->second;
         if (it->second.min <= it->second.max &&
             (rest_file < it->second.min || rest_file > it->second.max)) {
           if (rest_it != spec.rest.end()) {

@@ -16,13 +16,9 @@ std::optional<LimitPolicy> parse_limit_policy(std::string_view text) {
 }
 
 namespace {
-// Limits and values as the user wrote them (degrees where the skeleton says so).
-std::string in_user_units(const Skeleton& skeleton, const Dof& dof, double value) {
-  return format_number(value / Skeleton::to_internal_factor(dof.kind, skeleton.angle_unit));
-}
+// Limits as the skeleton gives them, with the unit of angles.
 std::string limits_text(const Skeleton& skeleton, const Dof& dof) {
-  std::string text = "[" + in_user_units(skeleton, dof, dof.limits->min) + ", " +
-                     in_user_units(skeleton, dof, dof.limits->max) + "]";
+  std::string text = "[" + format_number(dof.limits->min) + ", " + format_number(dof.limits->max) + "]";
   if (dof.kind == DofKind::Angle) text += " " + std::string(to_string(skeleton.angle_unit));
   return text;
 }
@@ -50,7 +46,7 @@ void LimitEnforcer::apply(std::span<double> values, std::size_t first_frame,
       if (value >= dof.limits->min && value <= dof.limits->max) continue;
       if (policy_ == LimitPolicy::Error) {
         const std::size_t f = first_frame + i;
-        throw InputError(locate(f, dof.full_name + " = " + in_user_units(skeleton_, dof, value) + " at frame " +
+        throw InputError(locate(f, dof.full_name + " = " + format_number(value) + " at frame " +
                                        std::to_string(f) + " is outside its limits " + limits_text(skeleton_, dof)));
       }
       ++outside_[k];

@@ -55,9 +55,9 @@ std::size_t PoseFeed::next(std::vector<double>& values) {
   return pull(values);
 }
 
-std::optional<double> PoseFeed::fps() const {
+std::optional<FrameRate> PoseFeed::rate() const {
   if (!stream_) return std::nullopt;
-  return stream_->fps();
+  return stream_->rate();
 }
 
 Clip PoseFeed::read_whole() {
@@ -65,7 +65,7 @@ Clip PoseFeed::read_whole() {
   clip.dof_count = skeleton_.dof_count();
   std::vector<double> piece;
   while (const std::size_t count = next(piece)) clip.append_piece(piece, count);
-  clip.fps = stream_->fps();
+  clip.rate = stream_->rate();
   return clip;
 }
 

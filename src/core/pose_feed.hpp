@@ -25,7 +25,7 @@ class PoseFeed final : public FrameFeed {
 
   std::size_t expected_frames() override;
   std::size_t next(std::vector<double>& values) override;
-  [[nodiscard]] std::optional<double> fps() const override;
+  [[nodiscard]] std::optional<FrameRate> rate() const override;
 
   // All the frames as one clip.
   [[nodiscard]] Clip read_whole();

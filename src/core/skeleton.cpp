@@ -111,8 +111,13 @@ double radians_per(AngleUnit unit) {
   return unit == AngleUnit::Degree ? std::numbers::pi / 180.0 : 1.0;
 }
 
-double Skeleton::to_internal_factor(DofKind kind, AngleUnit angle_unit) {
-  return kind == DofKind::Angle ? radians_per(angle_unit) : 1.0;
+double angle_factor(AngleUnit from, AngleUnit to) {
+  if (from == to) return 1.0;
+  return from == AngleUnit::Degree ? std::numbers::pi / 180.0 : 180.0 / std::numbers::pi;
+}
+
+double Skeleton::plain_coefficient(const Channel& channel) const {
+  return channel.op == ChannelOp::Rotate ? radians_per(angle_unit) : 1.0;
 }
 
 std::optional<std::uint32_t> Skeleton::find_joint(std::string_view name) const {

@@ -391,7 +391,7 @@ MotionHeader read_motion_header(Cursor& cursor) {
   if (!(header.frame_time > 0.0)) {
     cursor.fail(number, "the frame time must be greater than 0, got " + shown(time_text));
   }
-  if (header.frame_time < 1e-6 || header.frame_time > 1e6) {
+  if (header.frame_time < 1.0 / kMaxFps || header.frame_time > 1.0 / kMinFps) {
     cursor.fail(number, "the frame time " + shown(time_text) +
                             " s is outside 1e-6 to 1e6 s (a frame rate no clip has)");
   }
@@ -399,14 +399,14 @@ MotionHeader read_motion_header(Cursor& cursor) {
   return header;
 }
 
-// Parses motion lines straight into frames × channels values: Φ order (via column_to_dof), angles
-// in radians (via column_scale), as many whole lines at a time as have been read.
+// Parses motion lines straight into frames × channels values: Φ order (via column_to_dof), the
+// numbers as the file writes them (degrees, the file's lengths), as many whole lines at a time as
+// have been read.
 class MotionParser {
  public:
-  MotionParser(std::size_t first_line, std::vector<std::uint32_t> column_to_dof,
-               std::vector<double> column_scale, double declared_frames, const std::string& source)
+  MotionParser(std::size_t first_line, std::vector<std::uint32_t> column_to_dof, double declared_frames,
+               const std::string& source)
       : column_to_dof_(std::move(column_to_dof)),
-        column_scale_(std::move(column_scale)),
         declared_frames_(declared_frames),
         source_(source),
         line_(first_line) {}
@@ -503,7 +503,7 @@ class MotionParser {
       }
       double value = 0.0;
       p = parse_number(line_start, number_start, end, value);
-      row[column_to_dof_[k]] = value * column_scale_[k];
+      row[column_to_dof_[k]] = value;
       ++k;
     }
     if (k != channels) {
@@ -528,8 +528,7 @@ class MotionParser {
   //
   // The loop is written for few instructions per number, which is what bounds it: each byte's
   // digit value is computed once and also tells what follows the digits, the one space after a
-  // number is taken with the number, and the sign goes into the scale (m · (±s) has the bits of
-  // (±m) · s) rather than into m after the division. SIMD tokenizers (token starts from bit masks
+  // number is taken with the number, and the sign is put into the quotient's sign bit. SIMD tokenizers (token starts from bit masks
   // of 64-byte chunks, digits joined by shuffles and multiply-adds, one or two numbers per vector)
   // measured slower than this loop: their per-number bookkeeping costs as many instructions.
   template <bool kFenced>
@@ -573,8 +572,7 @@ class MotionParser {
       if (digit_count > 19 || w > (std::uint64_t{1} << 53)) return nullptr;
       const double magnitude = static_cast<double>(static_cast<std::int64_t>(w)) / kPowers[fraction];
       const auto sign = static_cast<std::uint64_t>(negative) << 63;
-      row[column_to_dof_[k]] =
-          magnitude * std::bit_cast<double>(std::bit_cast<std::uint64_t>(column_scale_[k]) ^ sign);
+      row[column_to_dof_[k]] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(magnitude) ^ sign);
       if (digit == value_of(' ')) {
         ++p;
       } else if (digit != value_of('\t') && digit != value_of('\r') && digit != value_of('\n')) {
@@ -612,7 +610,6 @@ class MotionParser {
   static constexpr std::size_t kRowsPerBlock = 1024;
   static constexpr std::size_t kBlockValues = std::size_t{1} << 17;
   std::vector<std::uint32_t> column_to_dof_;
-  std::vector<double> column_scale_;
   bool fenced_ = false;  // the text being parsed ends with a line break
   std::size_t used_ = 0;  // values.size() up to here are parsed rows
   double declared_frames_;
@@ -729,6 +726,7 @@ BvhLayout build_document(const std::vector<RawJoint>& raw, const std::string& so
       local_dof[k] = static_cast<std::uint32_t>(d);
     }
     spec.type = spec.channels.empty() ? JointType::Fixed : JointType::Custom;
+    if (!std::is_sorted(local_dof.begin(), local_dof.end())) spec.file_columns = local_dof;
     for (std::size_t k = 0; k < joint.channels.size(); ++k) {
       column_to_dof.push_back(static_cast<std::uint32_t>(channel_count) + local_dof[k]);
     }
@@ -781,18 +779,11 @@ BvhDocument read_bvh_text(TextWindow& text, const std::string& source, const Bvh
   const auto [column_to_dof, channel_count] = build_document(header.joints, source, options, document);
   document.declared_frames = header.motion.declared_frames;
   Clip& clip = document.clip;
-  clip.fps = 1.0 / header.motion.frame_time;
+  clip.rate = FrameRate::period(header.motion.frame_time);
   clip.dof_count = channel_count;
   if (sink != nullptr) sink->begin(document);
 
-  // Degrees become radians as they are read: one multiplication, as a separate pass would do.
-  const double to_radians = std::numbers::pi / 180.0;
-  std::vector<double> column_scale(column_to_dof.size(), 1.0);
-  for (std::size_t k = 0; k < column_to_dof.size(); ++k) {
-    if (document.skeleton.dofs[column_to_dof[k]].kind == DofKind::Angle) column_scale[k] = to_radians;
-  }
-  MotionParser parser(header.motion_line, column_to_dof, std::move(column_scale),
-                      header.motion.declared_frames, source);
+  MotionParser parser(header.motion_line, column_to_dof, header.motion.declared_frames, source);
   text.consume(header.motion_start);
   if (sink == nullptr && channel_count > 0) {
     // Reserve what the data can hold at most (two bytes per number), never what the header claims.

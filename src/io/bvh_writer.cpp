@@ -16,15 +16,15 @@ namespace posec {
 namespace {
 
 constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
-constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
 constexpr std::size_t kMaxIndent = 32;
 
 struct JointPlan {
   bool end_site = false;
   bool direct = false;
-  // Direct: the Φ index each written channel reads, and whether it is an angle.
+  // Direct: the Φ index each written channel reads, whether it is an angle, and its axis.
   std::vector<std::uint32_t> dofs;
   std::vector<bool> angle;
+  std::vector<int> axes;
   std::vector<std::string> channel_names;
   // Decomposed: positions written when the joint can translate; angles in `order`.
   bool positions = false;
@@ -65,7 +65,7 @@ JointPlan plan_joint(const std::string& output, const Skeleton& skeleton, std::s
                                                ") scales or shears, which BVH cannot represent"));
     }
     const bool axis_channel = (ch.op == ChannelOp::Translate || ch.op == ChannelOp::Rotate) &&
-                              ch.axis.index >= 0 && ch.dof >= 0 && ch.coefficient == 1.0;
+                              ch.axis.index >= 0 && ch.dof >= 0 && ch.coefficient == skeleton.plain_coefficient(ch);
     if (!axis_channel) {
       direct = false;
       continue;
@@ -78,13 +78,18 @@ JointPlan plan_joint(const std::string& output, const Skeleton& skeleton, std::s
   }
   if (direct) {
     plan.direct = true;
-    for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
+    // In the source file's order when it had one (rotations before positions), else the product's.
+    const std::vector<std::uint32_t>& columns = joint.spec.file_columns;
+    const bool file_order = columns.size() == joint.channel_count;
+    for (std::uint32_t k = 0; k < joint.channel_count; ++k) {
+      const std::uint32_t c = file_order ? columns[k] : k;
       const Channel& ch = skeleton.channels[joint.first_channel + c];
       const char axis = static_cast<char>('X' + ch.axis.index);
       const bool rotation = ch.op == ChannelOp::Rotate;
       plan.channel_names.push_back(std::string(1, axis) + (rotation ? "rotation" : "position"));
       plan.dofs.push_back(static_cast<std::uint32_t>(ch.dof));
       plan.angle.push_back(rotation);
+      plan.axes.push_back(ch.axis.index);
       // A BVH position channel replaces its OFFSET component; OFFSET shows the rest pose.
       if (!rotation) plan.offset[ch.axis.index] += skeleton.dofs[static_cast<std::size_t>(ch.dof)].rest;
     }
@@ -178,10 +183,12 @@ void write_bvh(OutputFile& out, const Skeleton& skeleton, const Clip& clip,
   }
   const std::size_t frames = clip.frame_count();
   text += "MOTION\nFrames: " + std::to_string(frames) + "\nFrame Time: ";
-  append_number(text, 1.0 / clip.fps, 0);
+  append_number(text, clip.rate.seconds_per_frame(), 0);
   text += "\n";
   out.write(text);
 
+  // Direct channels copy the DoF's value, in degrees (exactly 1 for a skeleton in degrees).
+  const double to_degrees = angle_factor(skeleton.angle_unit, AngleUnit::Degree);
   // Decomposed joints keep their angles continuous from frame to frame.
   std::vector<std::array<double, 3>> previous(n, {0.0, 0.0, 0.0});
   for (std::size_t f = 0; f < frames; ++f) {
@@ -199,12 +206,7 @@ void write_bvh(OutputFile& out, const Skeleton& skeleton, const Clip& clip,
         const Joint& joint = skeleton.joints[j];
         for (std::size_t c = 0; c < plan.dofs.size(); ++c) {
           const double v = phi[plan.dofs[c]];
-          if (plan.angle[c]) {
-            put(v / kRadiansPerDegree);
-          } else {
-            const Channel& ch = skeleton.channels[joint.first_channel + c];
-            put(joint.offset[ch.axis.index] + v);
-          }
+          put(plan.angle[c] ? v * to_degrees : joint.offset[plan.axes[c]] + v);
         }
         continue;
       }

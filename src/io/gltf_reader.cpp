@@ -562,29 +562,32 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
       uniform = false;
     }
   }
-  double fps = 30.0;
-  std::size_t frames = 1;
+  // The frames: the keyframes themselves when they are evenly spaced (their rate a whole number
+  // of frames per second when every key time is that, up to float32's rounding), else resampled.
+  FrameRate rate = FrameRate::per_second(30.0);
   if (reference != nullptr && reference->size() > 1 && uniform) {
     const auto& t = *reference;
     const double spacing = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
     // Keyframe times are float32: allow their rounding (a few steps of 2^-24 of the time) as well.
-    for (std::size_t k = 0; k < t.size() && uniform; ++k) {
-      const double expected = t.front() + spacing * static_cast<double>(k);
-      uniform = std::abs(t[k] - expected) <= std::max(1e-4 * spacing, 8 * std::ldexp(std::abs(expected), -24));
-    }
-    if (uniform) {
-      fps = 1.0 / spacing;
-      if (fps >= 0.5 && std::abs(fps - std::round(fps)) <= 1e-3) fps = std::round(fps);  // never to 0
-    }
+    auto fits = [&](const FrameRate& r, double slack) {
+      for (std::size_t k = 0; k < t.size(); ++k) {
+        const double expected = t.front() + r.time(k);
+        if (!(std::abs(t[k] - expected) <= std::max(slack, 8 * std::ldexp(std::abs(expected), -24)))) return false;
+      }
+      return true;
+    };
+    uniform = fits(FrameRate::period(spacing), 1e-4 * spacing);
+    const FrameRate whole = FrameRate::per_second(std::max(1.0, std::round(1.0 / spacing)));
+    if (uniform) rate = fits(whole, 0.0) ? whole : FrameRate::period(spacing);
   } else {
     uniform = false;
   }
-  if (options.fps) {
-    fps = *options.fps;
+  if (options.sample_times || options.resample) {
     uniform = false;
+    if (options.resample) rate = *options.resample;
   } else if (!uniform && reference != nullptr && reference->size() > 1) {
     warnings(path + ": the keyframes are not evenly spaced or differ between channels; resampled at 30 fps "
-                    "(--fps sets another rate)");
+                    "(--resample FPS sets another rate)");
   }
   // Resampling must not make more frames than the data can justify (and the count must fit).
   std::size_t keyframes = 0;
@@ -593,23 +596,34 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   // keyframes the file holds.
   const double limit = std::max(1e6, 100.0 * static_cast<double>(keyframes)) /
                        static_cast<double>(std::max<std::size_t>(sources.size(), 1));
-  if (!uniform && any && !((end - start) * fps <= std::max(limit, 1.0))) {
-    fail_at(path, animation_at, "resampling " + format_number(end - start) + " s at " + format_number(fps) + " fps would make " +
-                   format_number((end - start) * fps, 3) + " frames from " + std::to_string(keyframes) +
-                   " keyframes; give a lower --fps");
+  const double resampled_frames = options.sample_times ? static_cast<double>(options.sample_times->size())
+                                                       : (end - start) * rate.fps();
+  if (!uniform && any && !(resampled_frames <= std::max(limit, 1.0))) {
+    fail_at(path, animation_at, "resampling " + format_number(end - start) + " s at " + format_number(rate.fps()) +
+                   " fps would make " + format_number(resampled_frames, 3) + " frames from " +
+                   std::to_string(keyframes) + " keyframes; give a lower --resample");
   }
-  if (any) {
+  std::size_t frames = 1;
+  if (options.sample_times) {
+    frames = options.sample_times->size();
+  } else if (any) {
+    // The last frame is kept when it falls on the grid, up to the rounding of the times.
     frames = uniform ? reference->size()
-                     : static_cast<std::size_t>(std::floor((end - start) * fps + 1e-6)) + 1;
+                     : static_cast<std::size_t>(std::floor((end - start) * rate.fps() + 1e-6)) + 1;
     if (!uniform && reference == nullptr) frames = 1;
   }
-  clip.fps = fps;
+  clip.rate = rate;
+  // Frame f's time in the animation's own clock.
+  auto frame_time = [&](std::size_t f) {
+    if (options.sample_times) return start + (*options.sample_times)[f];
+    return uniform ? (*reference)[f] : start + rate.time(f);
+  };
   const std::vector<double> rest = document.skeleton.rest_pose();
   std::vector<const Sampler*> source_samplers;
   for (const Source& source : sources) source_samplers.push_back(&samplers.at({source.node, source.path}));
   clip.values.reserve(frames * clip.dof_count);
   for (std::size_t f = 0; f < frames; ++f) {
-    const double t = uniform ? (*reference)[f] : start + static_cast<double>(f) / fps;
+    const double t = frame_time(f);
     std::span<double> phi = clip.append_frame(rest);
     for (std::size_t k = 0; k < sources.size(); ++k) source_samplers[k]->sample(t, phi.data() + sources[k].first_dof);
   }

@@ -658,9 +658,9 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
       }
     }
     const std::size_t frames = block_first;
-    const double fps = whole != nullptr ? whole->fps : clips[a].feed->fps().value_or(clips[a].fps);
+    const FrameRate rate = whole != nullptr ? whole->rate : clips[a].feed->rate().value_or(clips[a].rate);
     times[a].resize(frames);
-    for (std::size_t f = 0; f < frames; ++f) times[a][f] = static_cast<float>(static_cast<double>(f) / fps);
+    for (std::size_t f = 0; f < frames; ++f) times[a][f] = static_cast<float>(rate.time(f));
     std::vector<float> tmin = {times[a].front()}, tmax = {times[a].back()};
     const int input = add_accessor(accessors, layout.add(times[a].data(), frames * 4, 0, views), kFloat, frames,
                                    "SCALAR", &tmin, &tmax);

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include <fast_float/fast_float.h>
 
@@ -130,7 +131,7 @@ double parse_number(const Field& field, const Line& line, const std::string& sou
 }
 
 // Reads the header, then the rows a piece at a time, as the text arrives. Values are in the file's
-// units; `rest` (file units) fills empty cells. Without a skeleton only the shape and the numbers
+// units (angles in the skeleton's); `rest` fills empty cells. Without a skeleton only the shape and the numbers
 // are checked.
 class PoseCsvReader {
  public:
@@ -263,8 +264,24 @@ class PoseCsvReader {
   std::vector<Field> fields_;
 };
 
-// Checks the index column and derives the frame rate from times.
-double check_index(const ParsedCsv& parsed, const std::string& source, double fps) {
+// The rate of evenly spaced times from 0 that are exactly what a writer makes of it, frame / fps
+// for a whole fps or frame · period; else none.
+std::optional<FrameRate> exact_rate(const std::vector<double>& v, double spacing) {
+  if (v.front() != 0.0) return std::nullopt;
+  const double whole = std::round(1.0 / spacing);
+  const FrameRate candidates[] = {FrameRate::per_second(std::max(whole, 1.0)), FrameRate::period(v[1])};
+  for (const FrameRate& rate : candidates) {
+    bool exact = true;
+    for (std::size_t i = 0; i < v.size() && exact; ++i) exact = v[i] == rate.time(i);
+    if (exact) return rate;
+  }
+  return std::nullopt;
+}
+
+// Checks the index column and derives the frame rate from times: the rate a writer made them from
+// when they are exactly its times (so that the rate comes back with its digits), else 1/spacing,
+// snapped to the nearest whole number when within 1e-4 of it.
+FrameRate check_index(const ParsedCsv& parsed, const std::string& source, FrameRate rate) {
   const auto& v = parsed.index_values;
   if (parsed.index == IndexColumn::Frame) {
     for (std::size_t i = 0; i < v.size(); ++i) {
@@ -289,40 +306,33 @@ double check_index(const ParsedCsv& parsed, const std::string& source, double fp
                                          " s; frames must be evenly spaced"));
       }
     }
-    fps = 1.0 / spacing;
-    if (!(fps >= 1e-6 && fps <= 1e6)) {
+    const double fps = 1.0 / spacing;
+    if (!(fps >= kMinFps && fps <= kMaxFps)) {
       throw InputError(at_position(source, parsed.row_lines[1], 1,
-                                   "times " + format_number(spacing) + " s apart make a frame rate outside 1e-6 to 1e6"));
+                                   "times " + format_number(spacing) + " s apart make a frame rate outside " +
+                                       format_number(kMinFps) + " to " + format_number(kMaxFps)));
     }
-    if (fps >= 0.5 && std::abs(fps - std::round(fps)) <= 1e-4) fps = std::round(fps);  // never to 0
+    if (const std::optional<FrameRate> exact = exact_rate(v, spacing)) return *exact;
+    if (fps >= 0.5 && std::abs(fps - std::round(fps)) <= 1e-4) return FrameRate::per_second(std::round(fps));  // never to 0
+    return FrameRate::period(spacing);
   }
-  return fps;
-}
-
-// The rest pose in the file's units (angles in the skeleton's).
-std::vector<double> rest_in_file_units(const Skeleton& skeleton) {
-  const double angle_factor = radians_per(skeleton.angle_unit);
-  std::vector<double> rest = skeleton.rest_pose();
-  for (std::size_t d = 0; d < rest.size(); ++d) {
-    if (skeleton.dofs[d].kind == DofKind::Angle) rest[d] /= angle_factor;
-  }
-  return rest;
+  return rate;
 }
 
 class PoseCsvStream final : public PoseStream {
  public:
   PoseCsvStream(TextWindow text, std::string source, const Skeleton& skeleton, const PoseReadOptions& options,
                 const Warnings& warnings)
-      : reader_(std::move(text), source, &skeleton, rest_in_file_units(skeleton)),
-        finisher_(skeleton, radians_per(skeleton.angle_unit), std::move(source), warnings),
+      : reader_(std::move(text), source, &skeleton, skeleton.rest_pose()),
+        finisher_(skeleton, std::move(source), warnings),
         options_(options) {}
 
   [[nodiscard]] const std::string& source() const override { return reader_.source(); }
   std::size_t next(std::vector<double>& values) override {
     const std::size_t count = reader_.next(values);
     if (count == 0) {
-      fps_ = check_index(reader_.parsed(), reader_.source(), options_.default_fps);
-      if (options_.fps_override) fps_ = *options_.fps_override;
+      rate_ = check_index(reader_.parsed(), reader_.source(), FrameRate::per_second(options_.default_fps));
+      if (options_.fps_override) rate_ = FrameRate::per_second(*options_.fps_override);
       return 0;
     }
     finisher_.finish(values, frames_, [this](std::size_t frame, std::string message) {
@@ -331,7 +341,7 @@ class PoseCsvStream final : public PoseStream {
     frames_ += count;
     return count;
   }
-  [[nodiscard]] double fps() const override { return fps_; }
+  [[nodiscard]] FrameRate rate() const override { return rate_; }
   [[nodiscard]] Diagnostic locate(std::size_t frame, std::string message) const override {
     return at_position(reader_.source(), reader_.parsed().row_lines.at(frame), 1, std::move(message));
   }
@@ -343,7 +353,7 @@ class PoseCsvStream final : public PoseStream {
   FrameFinisher finisher_;
   PoseReadOptions options_;
   std::size_t frames_ = 0;
-  double fps_ = 30.0;
+  FrameRate rate_ = FrameRate::per_second(30.0);
 };
 
 }  // namespace
@@ -367,7 +377,7 @@ void check_pose_csv_structure(std::string_view text, const std::string& source) 
   std::vector<double> values;
   while (reader.next(values) != 0) {
   }
-  (void)check_index(reader.parsed(), source, 30.0);
+  (void)check_index(reader.parsed(), source, FrameRate::per_second(30.0));
 }
 
 }  // namespace posec

@@ -1,5 +1,5 @@
-// The steps every pose reader ends with: file units to internal units, quaternions normalised,
-// values that no transform accepts rejected.
+// The steps every pose reader ends with: quaternions normalised, values that no transform accepts
+// rejected.
 #pragma once
 
 #include <cstdint>
@@ -19,22 +19,20 @@ namespace posec {
 
 using FrameLocator = std::function<Diagnostic(std::size_t frame, std::string message)>;
 
-// Brings frames from the file's units to internal ones, a piece at a time, checking each frame as
-// it goes, so that the first bad frame in the file is the one reported. `angle_factor` converts the
-// file's angles to radians; `locate(frame, message)` builds the diagnostic for a bad value in that
-// frame (a line for CSV, a pointer for JSON).
+// Finishes frames of the skeleton's Φ (in its units, as the readers store them), a piece at a
+// time, checking each frame as it goes, so that the first bad frame in the file is the one
+// reported. `locate(frame, message)` builds the diagnostic for a bad value in that frame (a line
+// for CSV, a pointer for JSON).
 class FrameFinisher {
  public:
-  FrameFinisher(const Skeleton& skeleton, double angle_factor, std::string source, Warnings warnings);
+  FrameFinisher(const Skeleton& skeleton, std::string source, Warnings warnings);
   // Finishes `values`, whole frames of the skeleton's Φ, the first of them frame `first_frame`.
   void finish(std::span<double> values, std::size_t first_frame, const FrameLocator& locate);
 
  private:
   const Skeleton& skeleton_;
-  double angle_factor_;
   std::string source_;
   Warnings warnings_;
-  std::vector<std::uint32_t> angles_;   // DoFs to convert
   std::vector<std::uint32_t> volumes_;  // scales of volume joints, which must be > 0
   bool warned_ = false;                 // a non-unit quaternion is reported once per file
 };

@@ -62,24 +62,33 @@ std::vector<std::string> all_dof_names(const Skeleton& skeleton) {
 }
 
 struct Header {
-  double fps = 30.0;
+  FrameRate rate = FrameRate::per_second(30.0);
   AngleUnit angle_unit = AngleUnit::Degree;
 };
 
 // `document` holds the top-level keys, with the values of those the header is made of.
 Header read_header(Problems& p, const Json& document, const Skeleton* skeleton, const PoseReadOptions& options) {
   Header header;
-  header.fps = options.default_fps;
+  header.rate = FrameRate::per_second(options.default_fps);
   if (skeleton != nullptr) header.angle_unit = skeleton->angle_unit;
-  p.check_keys(document, "", {"format", "version", "fps", "units", "dofs", "frames"});
+  p.check_keys(document, "", {"format", "version", "fps", "frame_time", "units", "dofs", "frames"});
   p.check_header(document, "posec-pose", 1);
-  if (auto fps = p.number_at(document, "", "fps", false)) {
-    if (!(*fps > 0.0)) {
-      p.add("/fps", "fps must be greater than 0");
-    } else if (*fps < 1e-6 || *fps > 1e6) {
-      p.add("/fps", "fps " + format_number(*fps) + " is outside 1e-6 to 1e6");
+  const auto fps = p.number_at(document, "", "fps", false);
+  const auto frame_time = p.number_at(document, "", "frame_time", false);
+  if (fps && frame_time) {
+    p.add("/frame_time", "give \"fps\" or \"frame_time\", not both");
+  } else if (fps) {
+    if (!(*fps >= kMinFps && *fps <= kMaxFps)) {
+      p.add("/fps", "fps " + format_number(*fps) + " is outside " + format_number(kMinFps) + " to " + format_number(kMaxFps));
     } else {
-      header.fps = *fps;
+      header.rate = FrameRate::per_second(*fps);
+    }
+  } else if (frame_time) {
+    if (!(*frame_time >= 1.0 / kMaxFps && *frame_time <= 1.0 / kMinFps)) {
+      p.add("/frame_time", "frame_time " + format_number(*frame_time) + " s is outside " +
+                               format_number(1.0 / kMaxFps) + " to " + format_number(1.0 / kMinFps) + " s");
+    } else {
+      header.rate = FrameRate::period(*frame_time);
     }
   }
   if (const auto it = document.find("units"); it != document.end() && p.expect_object(*it, "/units")) {
@@ -101,7 +110,7 @@ Header read_header(Problems& p, const Json& document, const Skeleton* skeleton, 
       }
     }
   }
-  if (options.fps_override) header.fps = *options.fps_override;
+  if (options.fps_override) header.rate = FrameRate::per_second(*options.fps_override);
   return header;
 }
 
@@ -170,15 +179,17 @@ struct RowProblem {
 // One row at a time: its values into the frame, its problems into a list kept in file order.
 class RowReader {
  public:
+  // `to_skeleton`: per DoF, the factor from the file's unit to the skeleton's (empty: none to apply).
   RowReader(const Skeleton* skeleton, const std::vector<std::string>& names, bool dense,
-            std::vector<std::int64_t> columns)
-      : skeleton_(skeleton), names_(names), dense_(dense), columns_(std::move(columns)) {}
+            std::vector<std::int64_t> columns, std::vector<double> to_skeleton)
+      : skeleton_(skeleton), names_(names), dense_(dense), columns_(std::move(columns)),
+        to_skeleton_(std::move(to_skeleton)) {}
 
   // Once so many problems are listed, later rows cannot add to the report.
   [[nodiscard]] bool full() const { return problems_.size() >= kMaxProblems; }
   [[nodiscard]] const std::vector<RowProblem>& problems() const { return problems_; }
 
-  // Starts frame `frame`, whose values (rest, file units) are at `values`, or nowhere.
+  // Starts frame `frame`, whose values (at rest, the skeleton's units) are at `values`, or nowhere.
   void begin(std::size_t frame, Kind kind, double* values) {
     frame_ = frame;
     values_ = values;
@@ -198,7 +209,7 @@ class RowReader {
       if (kind != Kind::Number) {
         add({}, child(at(), c), std::string("expected a number, got ") + kind_name(kind));
       } else if (columns_[c] >= 0 && values_ != nullptr) {
-        values_[columns_[c]] = x;
+        store(static_cast<std::size_t>(columns_[c]), x);
       }
       return;
     }
@@ -208,7 +219,7 @@ class RowReader {
     if (!index) {
       add(key, child(at(), key), "unknown DoF \"" + std::string(key) + "\"" + suggestion_suffix(key, names_));
     } else if (kind == Kind::Number && values_ != nullptr) {
-      values_[*index] = x;
+      store(*index, x);
     }
   }
   void end() {
@@ -225,6 +236,9 @@ class RowReader {
 
  private:
   [[nodiscard]] std::string at() const { return child("/frames", frame_); }
+  // A file value in the skeleton's units: only what the file gives is converted, so rest values
+  // stay exactly the skeleton's.
+  void store(std::size_t dof, double x) { values_[dof] = to_skeleton_.empty() ? x : x * to_skeleton_[dof]; }
   void add(std::string_view key, std::string pointer, std::string message) {
     row_.push_back({frame_, std::string(key), std::move(pointer), std::move(message)});
   }
@@ -233,6 +247,7 @@ class RowReader {
   const std::vector<std::string>& names_;
   bool dense_;
   std::vector<std::int64_t> columns_;
+  std::vector<double> to_skeleton_;
   std::size_t frame_ = 0;
   double* values_ = nullptr;
   std::size_t count_ = 0;
@@ -313,7 +328,7 @@ class PoseJsonStream final : public PoseStream {
         warnings_(warnings),
         window_(std::move(window)),
         parser_(window_, source_),
-        fps_(options.fps_override.value_or(options.default_fps)) {
+        rate_(FrameRate::per_second(options.fps_override.value_or(options.default_fps))) {
     frames_last_ = frames_last;
     if (skeleton_ != nullptr) {
       names_ = all_dof_names(*skeleton_);
@@ -330,7 +345,7 @@ class PoseJsonStream final : public PoseStream {
     out_.clear();
     return count;
   }
-  [[nodiscard]] double fps() const override { return fps_; }
+  [[nodiscard]] FrameRate rate() const override { return rate_; }
   [[nodiscard]] Diagnostic locate(std::size_t frame, std::string message) const override {
     return at_pointer(source_, child("/frames", frame), std::move(message));
   }
@@ -364,7 +379,7 @@ class PoseJsonStream final : public PoseStream {
           if (first) header_[key] = nullptr;
           if (key == "frames" && first) {
             start_frames();
-          } else if (first && (key == "format" || key == "version" || key == "fps" || key == "units" ||
+          } else if (first && (key == "format" || key == "version" || key == "fps" || key == "frame_time" || key == "units" ||
                                key == "dofs")) {
             header_[key] = read_value(parser_.next());
           } else {
@@ -423,7 +438,7 @@ class PoseJsonStream final : public PoseStream {
       const bool read = check_frames(p, header_, shape_, dense_, skeleton_, names_, columns);
       for (const std::string& key : stand_ins) header_.erase(key);
       failed_ = failed_ || !p.empty();
-      fps_ = header.fps;
+      rate_ = header.rate;
       prepare(header, read, std::move(columns));
     }
     phase_ = Phase::Rows;
@@ -432,16 +447,17 @@ class PoseJsonStream final : public PoseStream {
 
   // Units, rest frame and finisher for the rows; a RowReader if they are read.
   void prepare(const Header& header, bool read, std::vector<std::int64_t> columns) {
-    const double angle_factor = radians_per(header.angle_unit);
+    std::vector<double> to_skeleton;
     if (skeleton_ != nullptr) {
       rest_ = skeleton_->rest_pose();
-      for (std::size_t d = 0; d < rest_.size(); ++d) {
-        if (skeleton_->dofs[d].kind == DofKind::Angle) rest_[d] /= angle_factor;
+      // The file's angles, when in another unit than the skeleton's, are converted as they are read.
+      if (const double factor = angle_factor(header.angle_unit, skeleton_->angle_unit); factor != 1.0) {
+        for (const Dof& dof : skeleton_->dofs) to_skeleton.push_back(dof.kind == DofKind::Angle ? factor : 1.0);
       }
       // The warning waits for the end: a file with an error anywhere gives none.
-      finisher_.emplace(*skeleton_, angle_factor, source_, Warnings{&hold_warning, this});
+      finisher_.emplace(*skeleton_, source_, Warnings{&hold_warning, this});
     }
-    if (read) rows_.emplace(skeleton_, names_, dense_, std::move(columns));
+    if (read) rows_.emplace(skeleton_, names_, dense_, std::move(columns), std::move(to_skeleton));
   }
 
   static void hold_warning(void* self, const std::string& message) {
@@ -540,7 +556,7 @@ class PoseJsonStream final : public PoseStream {
       p.throw_if_any();
     }
     const Header header = read_header(p, header_, skeleton_, options_);
-    fps_ = header.fps;
+    rate_ = header.rate;
     std::vector<std::int64_t> columns;
     const bool read = check_frames(p, header_, shape_, dense_, skeleton_, names_, columns);
     if (held_) {
@@ -635,7 +651,7 @@ class PoseJsonStream final : public PoseStream {
   HeldRows held_rows_;
   bool frames_last_ = false;
   std::optional<RowReader> rows_;
-  std::vector<double> rest_;  // file units
+  std::vector<double> rest_;  // the skeleton's units
   std::optional<FrameFinisher> finisher_;
   std::string key_;
 
@@ -647,7 +663,7 @@ class PoseJsonStream final : public PoseStream {
   bool failed_ = false;  // an error will be reported: hand out no more frames
   std::optional<InputError> finisher_error_;
   std::optional<std::string> warning_;
-  double fps_;
+  FrameRate rate_;
   std::uint64_t bytes_ = 0;
   bool ended_ = false;
 };

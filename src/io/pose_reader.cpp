@@ -30,12 +30,10 @@ Clip read_pose(PoseFormat format, std::string_view text, const std::string& sour
                                     : read_pose_csv(text, source, skeleton, options, warnings);
 }
 
-FrameFinisher::FrameFinisher(const Skeleton& skeleton, double angle_factor, std::string source,
-                             Warnings warnings)
-    : skeleton_(skeleton), angle_factor_(angle_factor), source_(std::move(source)), warnings_(std::move(warnings)) {
+FrameFinisher::FrameFinisher(const Skeleton& skeleton, std::string source, Warnings warnings)
+    : skeleton_(skeleton), source_(std::move(source)), warnings_(std::move(warnings)) {
   for (std::size_t d = 0; d < skeleton.dofs.size(); ++d) {
     const Dof& dof = skeleton.dofs[d];
-    if (dof.kind == DofKind::Angle && angle_factor != 1.0) angles_.push_back(static_cast<std::uint32_t>(d));
     if (dof.kind == DofKind::Scale && skeleton.joints[dof.joint].spec.type == JointType::Volume) {
       volumes_.push_back(static_cast<std::uint32_t>(d));
     }
@@ -48,7 +46,6 @@ void FrameFinisher::finish(std::span<double> values, std::size_t first_frame, co
   for (std::size_t i = 0; i < frames; ++i) {
     const std::size_t f = first_frame + i;
     double* const row = values.data() + i * n;
-    for (std::uint32_t d : angles_) row[d] *= angle_factor_;
     for (std::uint32_t q : skeleton_.quaternion_dofs) {
       double* v = row + q;
       const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
@@ -80,7 +77,7 @@ Clip read_all(PoseStream& stream, std::size_t dof_count) {
   clip.dof_count = dof_count;
   std::vector<double> piece;
   while (const std::size_t count = stream.next(piece)) clip.append_piece(piece, count);
-  clip.fps = stream.fps();
+  clip.rate = stream.rate();
   return clip;
 }
 

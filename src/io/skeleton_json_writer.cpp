@@ -132,18 +132,16 @@ std::string write_skeleton_json(const Skeleton& skeleton) {
       }
       default: break;
     }
-    // Rest values and limits in the file's units, from the built DoFs (the spec's are the same
-    // numbers as read, but defaults are filled in only on the DoFs).
+    // Rest values from the built DoFs (the spec's numbers, with the defaults filled in), limits from
+    // the spec; both in the skeleton's units, as read.
     ordered_json rest = ordered_json::object();
     ordered_json limits = ordered_json::object();
     for (std::uint32_t d = joint.first_dof; d < joint.first_dof + joint.dof_count; ++d) {
       const Dof& dof = skeleton.dofs[d];
-      const double factor = Skeleton::to_internal_factor(dof.kind, skeleton.angle_unit);
       const bool unit_default = dof.kind == DofKind::Scale || (dof.kind == DofKind::QuaternionComponent && dof.name.back() == 'w');
       const double default_rest = unit_default ? 1.0 : 0.0;
       if (spec.rest.contains(dof.name) || dof.rest != default_rest) {
-        const auto it = spec.rest.find(dof.name);
-        rest[dof.name] = it != spec.rest.end() ? it->second : dof.rest / factor;
+        rest[dof.name] = dof.rest;
       }
       if (auto it = spec.limits.find(dof.name); it != spec.limits.end()) {
         limits[dof.name] = ordered_json::array({it->second.min, it->second.max});

@@ -6,6 +6,7 @@
 
 #include "io/shown_text.hpp"
 #include "posec/diff.hpp"
+#include "posec/number_format.hpp"
 
 namespace posec {
 
@@ -74,7 +75,6 @@ WorldSeries read_world_csv(std::string_view text, const std::string& source) {
   std::vector<std::pair<std::size_t, Affine>> rows;  // (joint, matrix) in file order
   std::vector<std::size_t> row_frames;
   std::vector<std::size_t> row_lines;
-  double last_time = 0.0;
   std::size_t max_frame = 0;
   while (next_line(line)) {
     if (line.empty()) continue;
@@ -109,6 +109,14 @@ WorldSeries read_world_csv(std::string_view text, const std::string& source) {
                                                                "; frames must come in order without gaps"));
     }
     const auto frame = static_cast<std::size_t>(values[0]);
+    // Every row of a frame gives its time: the first says it, the others must agree.
+    if (frame == series.times.size()) {
+      series.times.push_back(values[1]);
+    } else if (values[1] != series.times[frame]) {
+      throw InputError(at_position(source, line_number, fields[0].size() + 2,
+                                   "time " + fields[1] + " differs from frame " + fields[0] + "'s first row (" +
+                                       format_number(series.times[frame]) + ")"));
+    }
     if (fields[2].empty()) {
       throw InputError(at_position(source, line_number, fields[0].size() + fields[1].size() + 3, "empty joint name"));
     }
@@ -126,7 +134,6 @@ WorldSeries read_world_csv(std::string_view text, const std::string& source) {
     row_frames.push_back(frame);
     row_lines.push_back(line_number);
     max_frame = std::max(max_frame, frame);
-    if (frame == 1) last_time = values[1];
   }
   if (rows.empty()) throw InputError(in_file(source, "no rows after the header"));
   series.frames = max_frame + 1;
@@ -134,7 +141,6 @@ WorldSeries read_world_csv(std::string_view text, const std::string& source) {
     throw InputError(in_file(source, "frame numbers run to " + std::to_string(max_frame) + " but there are only " +
                                          std::to_string(rows.size()) + " rows"));
   }
-  if (last_time > 0) series.fps = 1.0 / last_time;
   const std::size_t n = series.joints.size();
   series.world.assign(series.frames * n, Affine{});
   std::vector<bool> seen(series.frames * n, false);

@@ -10,9 +10,9 @@
 
 namespace posec {
 
-WorldCsvWriter::WorldCsvWriter(OutputFile& out, const Skeleton& skeleton, double fps,
+WorldCsvWriter::WorldCsvWriter(OutputFile& out, const Skeleton& skeleton, FrameRate rate,
                                WorldCsvOptions options)
-    : out_(out), skeleton_(skeleton), fps_(fps), options_(options) {
+    : out_(out), skeleton_(skeleton), rate_(rate), options_(options) {
   for (const Joint& joint : skeleton.joints) quoted_names_.push_back(quote_csv(joint.name));
   out_.write(options_.layout == CsvLayout::Matrices
                  ? "frame,time,joint,m00,m01,m02,m03,m10,m11,m12,m13,m20,m21,m22,m23,m30,m31,m32,"
@@ -64,7 +64,7 @@ void WorldCsvWriter::format_frames(std::size_t first_frame, std::size_t frame_co
     const std::size_t frame = first_frame + f;
     prefix = std::to_string(frame);
     prefix += ',';
-    append_number(prefix, static_cast<double>(frame) / fps_, precision);
+    append_number(prefix, rate_.time(frame), precision);
     prefix += ',';
     for (std::size_t j = 0; j < joints; ++j) {
       const std::string& name = quoted_names_[j];

@@ -20,8 +20,9 @@
 #   three   node three_gltf_positions.mjs on out.glb (on every file written, for the samples),
 #           compared with ref by compare_positions.mjs --tol 1e-5 (max |Δ| <= 1e-5 x skeleton height)
 #   reader  posec convert out.glb -o - --to csv --csv positions, compared with ref (1e-5), and
-#           posec convert out.glb -o back.bvh; posec compile back.bvh --csv positions, compared
-#           with ref (1e-5): BVH → GLB → BVH. A skeleton with scale, scale3, volume, shear or
+#           posec convert out.glb -o back.bvh (written in centimetres, as posec reads BVH);
+#           posec compile back.bvh --csv positions --length-unit m, compared with ref (1e-5):
+#           BVH → GLB → BVH. A skeleton with scale, scale3, volume, shear or
 #           custom joints cannot be written as BVH (README): there, posec refusing back.bvh for one
 #           of those joints is expected and noted (refusing it for any other joint is a failure); a
 #           reader that is missing or fails is a failure, never a skip.
@@ -305,7 +306,7 @@ for c in "${cases[@]}"; do
           fail "posec convert out.glb -o back.bvh exited $brc" "posec convert -o back.bvh" "$dir/back_bvh.err"
         fi
       else
-        "$posec" compile "$dir/back.bvh" --csv positions -o - --to csv > "$dir/back.csv" 2> "$dir/back.err"
+        "$posec" compile "$dir/back.bvh" --csv positions --length-unit m -o - --to csv > "$dir/back.csv" 2> "$dir/back.err"
         crc=$?
         if [ $crc -ne 0 ]; then
           fail "posec compile back.bvh exited $crc" "posec compile back.bvh" "$dir/back.err"

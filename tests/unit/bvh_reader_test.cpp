@@ -67,12 +67,12 @@ TEST(BvhReader, ReadsJointsChannelsAndMotion) {
   EXPECT_EQ(doc.skeleton.joints[2].name, "Spine_end");
   EXPECT_EQ(doc.skeleton.joints[2].parent, 1);
   EXPECT_EQ(doc.clip.frame_count(), 2u);
-  EXPECT_DOUBLE_EQ(doc.clip.fps, 25.0);
+  EXPECT_DOUBLE_EQ(doc.clip.rate.fps(), 25.0);
   EXPECT_EQ(doc.euler_order, "zxy");
   EXPECT_EQ(doc.skeleton.dofs[0].full_name, "Hips.tx");
   EXPECT_EQ(doc.skeleton.dofs[3].full_name, "Hips.rz");
   EXPECT_DOUBLE_EQ(doc.clip.frame(0)[0], 10.0);           // positions stay lengths
-  EXPECT_DOUBLE_EQ(doc.clip.frame(0)[6], 90.0 * kDeg);   // rotations become radians
+  EXPECT_EQ(doc.clip.frame(0)[6], 90.0);   // rotations stay in the file's degrees
   EXPECT_EQ(doc.skeleton.length_unit, LengthUnit::Centimetre);
 }
 
@@ -140,7 +140,7 @@ TEST(BvhReader, LastMotionLineReadsTheSameWithOrWithoutALineBreak) {
     EXPECT_EQ(sign_only.column, 17);
     EXPECT_NE(sign_only.message.find("expected a number, got \"-\""), std::string::npos) << sign_only.message;
     EXPECT_EQ(std::bit_cast<std::uint64_t>(read(head + first + "0 0 0 0 0 0 0 0 5." + ending).clip.values.back()),
-              std::bit_cast<std::uint64_t>(5.0 * kDeg));
+              std::bit_cast<std::uint64_t>(5.0));
   }
 }
 
@@ -217,14 +217,14 @@ TEST(BvhReader, OddButValidForms) {
   EXPECT_EQ(doc.skeleton.joints[3].name, "Prop");
   EXPECT_EQ(doc.skeleton.joints[3].parent, -1);
   EXPECT_EQ(doc.clip.frame_count(), 3u);
-  EXPECT_NEAR(doc.clip.fps, 1 / 0.0083333, 1e-9);
+  EXPECT_NEAR(doc.clip.rate.fps(), 1 / 0.0083333, 1e-9);
   // Position channels come first in Φ, whatever the file's order: Hips.tx, Hips.ry, Hips.rz.
   EXPECT_EQ(doc.skeleton.dofs[0].full_name, "mixamorig:Hips.tx");
   EXPECT_DOUBLE_EQ(doc.clip.frame(0)[0], 2.0);
-  EXPECT_DOUBLE_EQ(doc.clip.frame(0)[1], 1.0 * kDeg);
+  EXPECT_EQ(doc.clip.frame(0)[1], 1.0);
   EXPECT_DOUBLE_EQ(doc.clip.frame(1)[1], -0.0);
   EXPECT_DOUBLE_EQ(doc.clip.frame(1)[0], 100.0);
-  EXPECT_DOUBLE_EQ(doc.clip.frame(1)[2], -0.35 * kDeg);
+  EXPECT_EQ(doc.clip.frame(1)[2], -0.35);
   EXPECT_DOUBLE_EQ(doc.clip.frame(0)[9], 7.0);
   EXPECT_DOUBLE_EQ(doc.clip.frame(2)[9], 9.0);
 }

@@ -103,7 +103,7 @@ TEST(BvhRoundTrip, EveryRealFileKeepsItsWorldMatrices) {
     // A CSV carries its frame rate in its time column, snapped to a whole number within 1e-4; a
     // single frame carries none.
     if (clip.frame_count() > 1) {
-      EXPECT_NEAR(clip.fps, original.clip.fps, 1e-4);
+      EXPECT_NEAR(clip.rate.fps(), original.clip.rate.fps(), 1e-4);
     }
     const BvhDocument through_json = write_and_read_bvh(scratch, skeleton, clip, original.euler_order);
     EXPECT_LE(max_difference(expected, evaluate(through_json.skeleton, through_json.clip)), tolerance);
@@ -168,10 +168,12 @@ TEST(Euler, DecompositionRecomposesForEveryOrder) {
           R"({"format": "posec-skeleton", "version": 1, "joints": [{"name": "j", "type": "custom", "channels": )" +
               channels + "}]}",
           "e.json");
-      std::vector<double> phi = {a[0] * std::numbers::pi / 180, a[1] * std::numbers::pi / 180, a[2] * std::numbers::pi / 180};
+      // Φ in the skeleton's degrees; euler_from_matrix gives radians.
+      const std::vector<double> phi = {a[0], a[1], a[2]};
       const Affine m = local_matrix(skeleton, 0, phi);
       const auto e = euler_from_matrix(m, order);
-      const Affine back = local_matrix(skeleton, 0, std::vector<double>(e.begin(), e.end()));
+      const double to_degrees = 180.0 / std::numbers::pi;
+      const Affine back = local_matrix(skeleton, 0, std::vector<double>{e[0] * to_degrees, e[1] * to_degrees, e[2] * to_degrees});
       for (int k = 0; k < 12; ++k) EXPECT_NEAR(back.m[k], m.m[k], 1e-12) << k;
     }
   }

@@ -93,7 +93,7 @@ TEST_F(BvhStream, ReadsWhatTheWholeTextReadsWhereverThePiecesBreak) {
     SCOPED_TRACE(head);
     const BvhDocument streamed = read_streamed(head);
     EXPECT_EQ(streamed.skeleton.joint_count(), whole.skeleton.joint_count());
-    EXPECT_EQ(streamed.clip.fps, whole.clip.fps);
+    EXPECT_TRUE(streamed.clip.rate == whole.clip.rate);
     expect_same_clip(streamed.clip, whole.clip);
   }
 }

@@ -112,7 +112,7 @@ std::string format(const double* m) {
 
 #define EXPECT_MAT(actual, expected) EXPECT_PRED_FORMAT2(MatrixNear, actual, expected)
 
-posec::Skeleton make_skeleton(const std::string& joints, const std::string& angle_unit = "deg") {
+posec::Skeleton make_skeleton(const std::string& joints, const std::string& angle_unit = "rad") {
   const std::string text = R"({"format": "posec-skeleton", "version": 1, "units": {"angle": ")" +
                            angle_unit + R"("}, "joints": [)" + joints + "]}";
   return posec::read_skeleton_json(text, "fk_test.skeleton.json");
@@ -319,7 +319,7 @@ class Lcg {
 
 posec::Clip random_clip(const posec::Skeleton& skeleton, std::size_t frames) {
   posec::Clip clip;
-  clip.fps = 30.0;
+  clip.rate = posec::FrameRate::per_second(30.0);
   clip.dof_count = skeleton.dof_count();
   Lcg random;
   const std::vector<double> rest = skeleton.rest_pose();
@@ -492,7 +492,8 @@ TEST(FkRestPose, Defaults) {
   }
 }
 
-TEST(FkRestPose, ExplicitRestConvertedFromDegrees) {
+// Rest values stay as the file gives them (degrees here): the channels convert where FK needs it.
+TEST(FkRestPose, ExplicitRestIsInTheFilesUnits) {
   const auto skeleton = make_skeleton(R"(
     {"name": "elbow", "type": "hinge", "axis": "x", "rest": {"angle": 10}},
     {"name": "ball", "parent": "elbow", "type": "ball", "rotation": "zyx", "rest": {"rz": -45, "rx": 120}},
@@ -507,12 +508,12 @@ TEST(FkRestPose, ExplicitRestConvertedFromDegrees) {
     EXPECT_TRUE(index.has_value()) << name;
     return index ? rest.at(*index) : 0.0;
   };
-  EXPECT_DOUBLE_EQ(at("elbow.angle"), 10.0 * kPi / 180.0);
-  EXPECT_DOUBLE_EQ(at("ball.rz"), -45.0 * kPi / 180.0);
+  EXPECT_EQ(at("elbow.angle"), 10.0);
+  EXPECT_EQ(at("ball.rz"), -45.0);
   EXPECT_EQ(at("ball.ry"), 0.0);
-  EXPECT_DOUBLE_EQ(at("ball.rx"), 120.0 * kPi / 180.0);
-  EXPECT_EQ(at("slide.t"), 0.5);  // lengths are not converted
-  EXPECT_DOUBLE_EQ(at("screw.angle"), kPi);
+  EXPECT_EQ(at("ball.rx"), 120.0);
+  EXPECT_EQ(at("slide.t"), 0.5);
+  EXPECT_EQ(at("screw.angle"), 180.0);
   EXPECT_EQ(at("grow.s"), 2.5);
   EXPECT_EQ(at("bend.yz"), 0.3);
 

@@ -72,7 +72,7 @@ TEST(GltfReader, InterpolationModes) {
                    {"sampler": 1, "target": {"node": 1, "path": "translation"}},
                    {"sampler": 2, "target": {"node": 2, "path": "rotation"}}]}]})";
   GltfReadOptions options;
-  options.fps = 4.0;
+  options.resample = FrameRate::per_second(4.0);
   const GltfDocument doc = read_gltf(gltf, "modes.gltf", options, {});
   ASSERT_EQ(doc.skeleton.joint_count(), 3u);
   ASSERT_EQ(doc.clip.frame_count(), 5u);
@@ -89,7 +89,7 @@ TEST(GltfReader, InterpolationModes) {
     // Slerp from identity to 90° about z: the angle grows linearly.
     EXPECT_NEAR(doc.clip.frame(f)[cz], std::sin(s * std::numbers::pi / 4), 1e-6) << f;
   }
-  EXPECT_DOUBLE_EQ(doc.clip.fps, 4.0);
+  EXPECT_DOUBLE_EQ(doc.clip.rate.fps(), 4.0);
 }
 
 TEST(GltfReader, BrokenFilesAreErrors) {
@@ -120,7 +120,7 @@ TEST(GltfReader, ReadsBackWhatTheWriterWrote) {
   const GltfDocument doc = read_gltf(test::read_text(path), path, {}, {});
   ASSERT_EQ(doc.skeleton.joint_count(), skeleton.joint_count());
   ASSERT_EQ(doc.clip.frame_count(), clip.frame_count());
-  EXPECT_DOUBLE_EQ(doc.clip.fps, clip.fps);
+  EXPECT_DOUBLE_EQ(doc.clip.rate.fps(), clip.rate.fps());
   std::vector<Affine> a(skeleton.joint_count()), b(skeleton.joint_count());
   for (std::size_t f = 0; f < clip.frame_count(); ++f) {
     evaluate_pose(skeleton, clip.frame(f), a);

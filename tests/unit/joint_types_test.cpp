@@ -1,6 +1,7 @@
 // Every joint type's local matrix L = T(r)·C1·…·Cn against the closed forms of the joint model
 // (issue 2, docs/formats.md), written out here entry by entry; never against the implementation's
-// own output. Φ values given to local_matrix are internal units: angles in radians.
+// own output. Φ is in the skeleton's angle unit; make_skeleton's skeletons are in radians, so the
+// angles given to local_matrix are the closed forms' own.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -165,7 +166,7 @@ Vec3 unit(const Vec3& a) {
   return Vec3{a[0] / n, a[1] / n, a[2] / n};
 }
 
-posec::Skeleton make_skeleton(const std::string& joints, const std::string& angle_unit = "deg") {
+posec::Skeleton make_skeleton(const std::string& joints, const std::string& angle_unit = "rad") {
   const std::string text = R"({"format": "posec-skeleton", "version": 1, "name": "t", "units": {"angle": ")" +
                            angle_unit + R"("}, "joints": [)" + joints + "]}";
   return posec::read_skeleton_json(text, "test.skeleton.json");
@@ -315,7 +316,8 @@ TEST(JointTypesHinge, NegativeCoordinateVectorAxisReversesRotation) {
   }
 }
 
-TEST(JointTypesHinge, AngleUnitOfFileDoesNotChangeInternalRadians) {
+// Φ is in the file's angle unit: the same matrix from θ in radians and from θ·180/π in degrees.
+TEST(JointTypesHinge, AngleUnitOfFileIsTheUnitOfPhi) {
   const std::string joint =
       R"({"name": "j", "type": "hinge", "axis": "x", "offset": [0.25, -1.5, 0.75]})";
   const auto deg = make_skeleton(joint, "deg");
@@ -325,7 +327,7 @@ TEST(JointTypesHinge, AngleUnitOfFileDoesNotChangeInternalRadians) {
     const double c = std::cos(t);
     const double s = std::sin(t);
     const Expected expected{1, 0, 0, 0.25, 0, c, -s, -1.5, 0, s, c, 0.75};
-    EXPECT_MAT(posec::local_matrix(deg, 0, pose(deg, {{"j.angle", t}})), expected);
+    EXPECT_MAT(posec::local_matrix(deg, 0, pose(deg, {{"j.angle", t * 180.0 / kPi}})), expected);
     EXPECT_MAT(posec::local_matrix(rad, 0, pose(rad, {{"j.angle", t}})), expected);
   }
 }
@@ -1010,7 +1012,7 @@ TEST(JointTypesCustom, ConstantsInDegrees) {
     SCOPED_TRACE(trace({t}));
     const double c = std::cos(t);
     const double s = std::sin(t);
-    const auto phi = pose(skeleton, {{"j.rx", t}});
+    const auto phi = pose(skeleton, {{"j.rx", t * 180.0 / kPi}});  // Φ in the file's degrees
     // T(r)·Rz(30°)·T(0, 0.4, 0)·Rx(t)·diag(2, 1, 1):
     // Rz(30°)·Rx(t) = [[c30, −s30 c, s30 s], [s30, c30 c, −c30 s], [0, s, c]].
     EXPECT_MAT(posec::local_matrix(skeleton, 0, phi),

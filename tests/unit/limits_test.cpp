@@ -15,7 +15,6 @@
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 void collect(void* context, const std::string& message) {
   static_cast<std::vector<std::string>*>(context)->push_back(message);
@@ -62,18 +61,18 @@ posec::Clip make_clip(const posec::Skeleton& s) {
   clip.dof_count = s.dof_count();
   for (std::size_t f = 0; f < 20; ++f) {
     auto row = clip.append_frame(s.rest_pose());
-    row[ix.rx] = 400.0 * kDeg;  // no limits on rx
+    row[ix.rx] = 400.0;  // no limits on rx
     row[ix.ry] = -3.0;
-    row[ix.rz] = (f < 13 ? -60.0 : 30.0) * kDeg;
-    row[ix.elbow] = 90.0 * kDeg;
+    row[ix.rz] = (f < 13 ? -60.0 : 30.0);
+    row[ix.elbow] = 90.0;
     row[ix.wx] = 10.0;
     row[ix.wy] = -10.0;
     row[ix.slide] = 0.1;
   }
-  clip.frame(4)[ix.elbow] = 151.0 * kDeg;
-  clip.frame(9)[ix.elbow] = 200.0 * kDeg;
-  clip.frame(19)[ix.elbow] = 1000.0 * kDeg;
-  clip.frame(0)[ix.elbow] = -5.0 * kDeg;
+  clip.frame(4)[ix.elbow] = 151.0;
+  clip.frame(9)[ix.elbow] = 200.0;
+  clip.frame(19)[ix.elbow] = 1000.0;
+  clip.frame(0)[ix.elbow] = -5.0;
   clip.frame(11)[ix.elbow] = -0.001;
   clip.frame(7)[ix.slide] = 0.3;
   return clip;
@@ -109,15 +108,15 @@ TEST(LimitsPolicy, Parse) {
   EXPECT_FALSE(posec::parse_limit_policy("").has_value());
 }
 
-TEST(LimitsSkeleton, LimitsAreInInternalUnits) {
+TEST(LimitsSkeleton, LimitsAreInTheFilesUnits) {
   const auto s = make_arm();
   const Indices ix = indices(s);
   ASSERT_TRUE(s.dofs[ix.elbow].limits.has_value());
-  EXPECT_DOUBLE_EQ(s.dofs[ix.elbow].limits->min, 0.0);
-  EXPECT_DOUBLE_EQ(s.dofs[ix.elbow].limits->max, 150.0 * kDeg);
+  EXPECT_EQ(s.dofs[ix.elbow].limits->min, 0.0);
+  EXPECT_EQ(s.dofs[ix.elbow].limits->max, 150.0);
   ASSERT_TRUE(s.dofs[ix.rz].limits.has_value());
-  EXPECT_DOUBLE_EQ(s.dofs[ix.rz].limits->min, -45.0 * kDeg);
-  EXPECT_DOUBLE_EQ(s.dofs[ix.rz].limits->max, 170.0 * kDeg);
+  EXPECT_EQ(s.dofs[ix.rz].limits->min, -45.0);
+  EXPECT_EQ(s.dofs[ix.rz].limits->max, 170.0);
   ASSERT_TRUE(s.dofs[ix.slide].limits.has_value());
   EXPECT_EQ(s.dofs[ix.slide].limits->min, -0.5);
   EXPECT_EQ(s.dofs[ix.slide].limits->max, 0.25);
@@ -248,7 +247,7 @@ TEST(LimitsError, ThrowsInputErrorNamingTheDof) {
   posec::Clip clip;
   clip.dof_count = s.dof_count();
   for (int f = 0; f < 6; ++f) clip.append_frame(s.rest_pose());
-  clip.frame(3)[ix.elbow] = 170.0 * kDeg;
+  clip.frame(3)[ix.elbow] = 170.0;
   Captured captured;
   try {
     posec::apply_limits(s, clip, posec::LimitPolicy::Error, "walk.pose.json", captured.warnings());

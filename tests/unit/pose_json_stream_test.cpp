@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -46,7 +47,7 @@ std::string quoted(const std::string& name, std::mt19937_64& rng) {
   return "\"" + std::string(first) + name.substr(1) + "\"";
 }
 
-// The humanoid in radians (so that a file value is the value read), `frames` rows of random
+// The humanoid's poses, in radians (the skeleton's degrees times 180/π as read), `frames` rows of random
 // numbers, dense or as objects, with LF or CRLF line ends and uneven blanks. `order` lists the
 // top-level keys in the order they are written.
 std::string long_pose_json(const Skeleton& skeleton, std::size_t frames, bool dense,
@@ -117,7 +118,7 @@ class PoseJsonStreamTest : public ::testing::Test {
       if (first_piece_at != nullptr && clip.frames == 0) *first_piece_at = stream->bytes_read();
       clip.append_piece(piece, count);
     }
-    clip.fps = stream->fps();
+    clip.rate = stream->rate();
     return clip;
   }
 
@@ -127,7 +128,7 @@ class PoseJsonStreamTest : public ::testing::Test {
 
 void expect_same_bits(const Clip& a, const Clip& b) {
   ASSERT_EQ(a.frame_count(), b.frame_count());
-  EXPECT_EQ(std::bit_cast<std::uint64_t>(a.fps), std::bit_cast<std::uint64_t>(b.fps));
+  EXPECT_TRUE(a.rate == b.rate);
   ASSERT_EQ(a.values.size(), b.values.size());
   if (std::memcmp(a.values.data(), b.values.data(), a.values.size() * sizeof(double)) == 0) return;
   for (std::size_t i = 0; i < a.values.size(); ++i) {
@@ -154,20 +155,22 @@ TEST_F(PoseJsonStreamTest, PiecesGiveTheWholeTextsBits) {
     const std::string path = write("long.pose.json", text);
     const Clip whole = read_pose_json(text, path, skeleton_, {}, {});
     ASSERT_EQ(whole.frame_count(), 16000u);
-    EXPECT_EQ(whole.fps, 60.0);
+    EXPECT_EQ(whole.rate.fps(), 60.0);
 
-    // Independently of the reader: nlohmann's DOM holds the same numbers (radians need no
-    // conversion; the humanoid has no quaternions), and rest values where an object row has none.
+    // Independently of the reader: nlohmann's DOM holds the same numbers (the file's radians in
+    // degrees for angles, lengths as they are; the humanoid has no quaternions), and the rest
+    // values, exactly, where an object row has none.
     const nlohmann::json document = nlohmann::json::parse(text);
     const std::vector<double> rest = skeleton_.rest_pose();
     for (std::size_t f = 0; f < whole.frame_count(); f += 7) {
       const nlohmann::json& row = document["frames"][f];
       for (std::size_t d = 0; d < skeleton_.dof_count(); ++d) {
+        const double to_degrees = skeleton_.dofs[d].kind == DofKind::Angle ? 180.0 / std::numbers::pi : 1.0;
         double expected = rest[d];
         if (dense) {
-          expected = row[d].get<double>();
+          expected = row[d].get<double>() * to_degrees;
         } else if (const auto it = row.find(skeleton_.dofs[d].full_name); it != row.end()) {
-          expected = it->get<double>();
+          expected = it->get<double>() * to_degrees;
         }
         ASSERT_EQ(std::bit_cast<std::uint64_t>(whole.frame(f)[d]), std::bit_cast<std::uint64_t>(expected))
             << "frame " << f << " DoF " << d;
@@ -192,7 +195,7 @@ TEST_F(PoseJsonStreamTest, KeysInAnotherOrderReadTheSame) {
         long_pose_json(skeleton_, 3000, dense, {"frames", "dofs", "units", "fps", "version", "format"}, 3);
     ASSERT_NE(posec_order, frames_first);
     const Clip expected = read_pose_json(posec_order, "a.pose.json", skeleton_, {}, {});
-    EXPECT_EQ(expected.fps, 60.0);
+    EXPECT_EQ(expected.rate.fps(), 60.0);
     expect_same_bits(read_pose_json(frames_first, "a.pose.json", skeleton_, {}, {}), expected);
     const std::string path = write("first.pose.json", frames_first);
     for (const std::size_t head : kHeads) expect_same_bits(read_streamed(path, head), expected);

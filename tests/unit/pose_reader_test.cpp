@@ -9,7 +9,6 @@
 namespace posec {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 Skeleton arm() {
   return read_skeleton_json(R"({"format": "posec-skeleton", "version": 1, "joints": [
@@ -42,21 +41,21 @@ TEST(PoseCsv, HeaderSubsetEmptyCellsAndRest) {
   const Clip clip = read_pose_csv("elbow.angle,reach.t\n90,\n,0.5\n", "p.csv", arm(), {}, {});
   ASSERT_EQ(clip.frame_count(), 2u);
   ASSERT_EQ(clip.dof_count, 7u);
-  EXPECT_DOUBLE_EQ(clip.frame(0)[4], 90 * kDeg);
+  EXPECT_EQ(clip.frame(0)[4], 90.0);
   EXPECT_DOUBLE_EQ(clip.frame(0)[5], 0.0);          // empty cell: rest
-  EXPECT_DOUBLE_EQ(clip.frame(1)[4], 10 * kDeg);    // rest value from the skeleton
+  EXPECT_EQ(clip.frame(1)[4], 10.0);    // rest value from the skeleton
   EXPECT_DOUBLE_EQ(clip.frame(1)[5], 0.5);
   EXPECT_DOUBLE_EQ(clip.frame(1)[3], 1.0);          // identity quaternion
   EXPECT_DOUBLE_EQ(clip.frame(1)[6], 1.0);          // volume rest 1
-  EXPECT_DOUBLE_EQ(clip.fps, 30.0);
+  EXPECT_DOUBLE_EQ(clip.rate.fps(), 30.0);
 }
 
 TEST(PoseCsv, CrlfBlankLinesSpacesAndNumberForms) {
   const Clip clip = read_pose_csv("\r\n elbow.angle , reach.t\r\n\r\n1e1, -0\r\n  .5,+2\r\n\n", "p.csv",
                                   arm(), {}, {});
   ASSERT_EQ(clip.frame_count(), 2u);
-  EXPECT_DOUBLE_EQ(clip.frame(0)[4], 10 * kDeg);
-  EXPECT_DOUBLE_EQ(clip.frame(1)[4], 0.5 * kDeg);
+  EXPECT_EQ(clip.frame(0)[4], 10.0);
+  EXPECT_EQ(clip.frame(1)[4], 0.5);
   EXPECT_DOUBLE_EQ(clip.frame(1)[5], 2.0);
 }
 
@@ -68,13 +67,13 @@ TEST(PoseCsv, QuotedHeaderNames) {
 TEST(PoseCsv, TimeColumnSetsFps) {
   Clip clip = read_pose_csv("time,reach.t\n0,1\n0.0416666667,2\n0.0833333333,3\n", "p.csv", arm(),
                             {}, {});
-  EXPECT_EQ(clip.fps, 24.0);  // snapped: 1/spacing is within 1e-4 of 24
+  EXPECT_EQ(clip.rate.fps(), 24.0);  // snapped: 1/spacing is within 1e-4 of 24
   clip = read_pose_csv("time,reach.t\n1,1\n1.4,2\n", "p.csv", arm(), {}, {});
-  EXPECT_DOUBLE_EQ(clip.fps, 2.5);
+  EXPECT_DOUBLE_EQ(clip.rate.fps(), 2.5);
   PoseReadOptions options;
   options.fps_override = 60.0;
   clip = read_pose_csv("time,reach.t\n0,1\n0.5,2\n", "p.csv", arm(), options, {});
-  EXPECT_EQ(clip.fps, 60.0);
+  EXPECT_EQ(clip.rate.fps(), 60.0);
 }
 
 TEST(PoseCsv, FrameColumnMustBeConsecutive) {
@@ -152,8 +151,8 @@ TEST(PoseJson, ObjectAndDenseRowsAgree) {
           "frames": [[0.25, 90], [1, 10]]})",
       "p.json", arm(), {}, {});
   EXPECT_EQ(objects.values, dense.values);
-  EXPECT_EQ(objects.fps, 24.0);
-  EXPECT_DOUBLE_EQ(objects.frame(1)[4], 10 * kDeg);
+  EXPECT_EQ(objects.rate.fps(), 24.0);
+  EXPECT_EQ(objects.frame(1)[4], 10.0);
 }
 
 TEST(PoseJson, RadiansByFileUnits) {
@@ -161,8 +160,8 @@ TEST(PoseJson, RadiansByFileUnits) {
       R"({"format": "posec-pose", "version": 1, "units": {"angle": "rad"},
           "frames": [{"elbow.angle": 1.5}, {}]})",
       "p.json", arm(), {}, {});
-  EXPECT_DOUBLE_EQ(clip.frame(0)[4], 1.5);
-  EXPECT_DOUBLE_EQ(clip.frame(1)[4], 10 * kDeg);  // rest, whatever the file's unit
+  EXPECT_DOUBLE_EQ(clip.frame(0)[4], 1.5 * 180.0 / std::numbers::pi);  // in the skeleton's degrees
+  EXPECT_EQ(clip.frame(1)[4], 10.0);  // rest, exactly, whatever the file's unit
 }
 
 TEST(PoseJson, ErrorsNameThePointer) {

@@ -94,7 +94,7 @@ TEST_F(PoseStreamTest, PiecesGiveTheWholeTextsBits) {
     SCOPED_TRACE("head " + std::to_string(head));
     const Clip streamed = read_streamed(path, head);
     ASSERT_EQ(streamed.frame_count(), whole.frame_count());
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(streamed.fps), std::bit_cast<std::uint64_t>(whole.fps));
+    EXPECT_TRUE(streamed.rate == whole.rate);
     ASSERT_EQ(streamed.values.size(), whole.values.size());
     for (std::size_t i = 0; i < whole.values.size(); ++i) {
       ASSERT_EQ(std::bit_cast<std::uint64_t>(streamed.values[i]), std::bit_cast<std::uint64_t>(whole.values[i]))
