@@ -75,8 +75,11 @@ add_library(posec
   src/io/pose_writer.cpp
   src/core/validate.cpp
   src/core/diff.cpp
+  src/core/diff_inputs.cpp
   src/core/batch.cpp
   src/core/length_units.cpp
+  src/core/formats.cpp
+  src/core/resample.cpp
   src/io/world_csv_reader.cpp
 )
 add_library(posec::posec ALIAS posec)
@@ -97,6 +100,8 @@ set_target_properties(posec PROPERTIES EXPORT_NAME posec POSITION_INDEPENDENT_CO
 add_executable(posec_cli
   src/cli/main.cpp
   src/cli/common_options.cpp
+  src/cli/option_checks.cpp
+  src/cli/input_options.cpp
   src/cli/pipeline_options.cpp
   src/cli/progress.cpp
   src/cli/compile_command.cpp

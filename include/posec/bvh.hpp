@@ -28,6 +28,9 @@ struct BvhReadOptions {
   bool end_sites = true;            // keep End Sites as fixed joints named <parent>_end
   LengthUnit units = LengthUnit::Centimetre;  // BVH carries none; this labels them
   bool trust_frame_data = false;    // a Frames: count that disagrees with the data is a warning
+  // When set (validate), a motion line's error, and a Frames: count that disagrees, go here and the
+  // reading goes on; errors in the hierarchy still end it.
+  ProblemList* keep_going = nullptr;
 };
 
 struct BvhDocument {
@@ -70,6 +73,9 @@ struct BvhWriteOptions {
   // quaternion, hinge about another axis, screw): the letters of the CHANNELS line, e.g. "zxy"
   // writes "Zrotation Xrotation Yrotation" (R = Rz·Rx·Ry). Empty: "zxy".
   std::string euler_order;
+  // Every joint's rotation in euler_order, BVH channels in another order re-expressed through the
+  // rotation matrix (exact up to rounding), as --euler-order asks; else only those that need it.
+  bool reexpress = false;
   int precision = 0;  // significant digits; 0: shortest round-trip
   std::function<void(std::size_t, std::size_t)> progress;  // frames done, frames in all
 };

@@ -13,6 +13,10 @@ namespace posec {
 inline constexpr double kMinFps = 1e-6;
 inline constexpr double kMaxFps = 1e6;
 
+// When resampling, the source's last frame is kept when it falls on the new grid within this
+// fraction of a frame (a BVH's Frame Time of 0.0333333 s resampled at 30 fps keeps its last frame).
+inline constexpr double kOnTheGrid = 1e-3;
+
 // A clip's frame rate in the form its source gives it: frames per second (pose JSON's "fps",
 // --fps) or seconds per frame (BVH's Frame Time, the spacing of a CSV's time column). A writer of
 // the same form gives back the same digits; the other form is computed.

@@ -8,6 +8,7 @@
 
 #include "posec/bvh.hpp"
 #include "posec/error.hpp"
+#include "posec/formats.hpp"
 #include "posec/gltf.hpp"
 #include "posec/input.hpp"
 #include "posec/limits.hpp"
@@ -16,14 +17,15 @@
 
 namespace posec {
 
-enum class InputFormat { SkeletonJson, Bvh, Gltf };
-enum class OutputFormat { WorldCsv, Bvh, SkeletonJson, Glb, Gltf };
 
 struct ReadOptions {
   BvhReadOptions bvh;
   GltfReadOptions gltf;
-  PoseReadOptions pose;
+  PoseReadOptions pose;  // its fps_override is --fps: the frames relabelled, whatever the input
   LimitPolicy limits = LimitPolicy::Clamp;
+  // --resample: every clip resampled at this rate (a glTF by its own samplers, other inputs by
+  // resample_clip), before --fps relabels it.
+  std::optional<double> resample_fps;
   Warnings warnings;
 };
 
@@ -110,8 +112,5 @@ void compile(const CompileOptions& options);
 // Loads a skeleton file (posec JSON) by path ("-": standard input).
 [[nodiscard]] Skeleton load_skeleton(const std::string& path);
 
-[[nodiscard]] InputFormat detect_input_format(const std::string& path, std::string_view text);
-[[nodiscard]] OutputFormat resolve_output_format(const std::string& path,
-                                                 const std::string& explicit_format);
 
 }  // namespace posec

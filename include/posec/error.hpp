@@ -17,7 +17,7 @@ struct Diagnostic {
   bool has_pointer = false;
   std::string message;
 
-  // "FILE:LINE:COL: message", "FILE: /pointer: message" or "FILE: message".
+  // "FILE:LINE:COL: message", "FILE: /pointer: message", "FILE: message", or (no file) "message".
   [[nodiscard]] std::string to_string() const;
 };
 
@@ -25,6 +25,8 @@ struct Diagnostic {
                                      std::string message);
 [[nodiscard]] Diagnostic at_pointer(std::string file, std::string pointer, std::string message);
 [[nodiscard]] Diagnostic in_file(std::string file, std::string message);
+// A problem with the options a run was given rather than with a file: just the message.
+[[nodiscard]] Diagnostic in_options(std::string message);
 
 // Thrown by readers and writers for bad input; carries every problem found (at least one).
 class InputError : public std::runtime_error {
@@ -35,6 +37,28 @@ class InputError : public std::runtime_error {
 
  private:
   std::vector<Diagnostic> diagnostics_;
+};
+
+// The problems a reader finds when told to go on after each one it can recover from (as validate
+// does): the first `cap` are kept, the rest only counted.
+class ProblemList {
+ public:
+  explicit ProblemList(std::size_t cap = 50) : cap_(cap) {}
+  void add(Diagnostic diagnostic) {
+    if (kept_.size() < cap_) {
+      kept_.push_back(std::move(diagnostic));
+    } else {
+      ++more_;
+    }
+  }
+  [[nodiscard]] const std::vector<Diagnostic>& kept() const { return kept_; }
+  [[nodiscard]] std::size_t more() const { return more_; }
+  [[nodiscard]] bool empty() const { return kept_.empty(); }
+
+ private:
+  std::size_t cap_;
+  std::vector<Diagnostic> kept_;
+  std::size_t more_ = 0;
 };
 
 // Receives warnings (one line each, without the "posec: warning: " prefix).

@@ -68,7 +68,7 @@ struct GltfReadOptions {
   std::string animation;            // name or index; default the first
   // The frames are the keyframes when every channel shares the same evenly spaced ones, else the
   // animation resampled at 30 fps. `resample` resamples at its rate instead, from the animation's
-  // start (the last frame kept when it falls on the grid); `sample_times` samples at these times
+  // start (the last frame kept when it falls on the grid, within kOnTheGrid); `sample_times` samples at these times
   // from the start instead (for diff, at the other side's frame times).
   std::optional<FrameRate> resample;
   std::optional<std::vector<double>> sample_times;

@@ -21,6 +21,9 @@ struct PoseReadOptions {
   // `fps_override` is set.
   double default_fps = 30.0;
   std::optional<double> fps_override;
+  // When set (validate), a pose CSV's bad rows and unknown columns go here and the reading goes on
+  // (the rows left out); other errors still end it.
+  ProblemList* keep_going = nullptr;
 };
 
 // Picks the format from the file name (.json / .csv), else from the first non-blank character.

@@ -5,14 +5,17 @@
 #include <vector>
 
 #include "posec/bvh.hpp"
+#include "posec/gltf.hpp"
 #include "posec/error.hpp"
 
 namespace posec {
 
 struct ValidateOptions {
   std::vector<std::string> files;
-  std::string skeleton_path;  // pose files are checked against it when set
+  std::string skeleton_path;  // pose files are checked against it when set (posec JSON, BVH or glTF)
   BvhReadOptions bvh;         // how BVH files are read
+  GltfReadOptions gltf;       // and glTF files
+  std::size_t max_errors_per_file = 50;  // the rest are counted
   Warnings warnings;
 };
 
@@ -21,8 +24,9 @@ struct ValidateReport {
   std::size_t valid_files = 0;
 };
 
-// A JSON file is a skeleton or a pose file by its "format"; a .bvh file (or one that starts with
-// HIERARCHY) is BVH; anything else is a pose CSV.
+// Each file is read as what sniff_file says it is (BVH, glTF, posec skeleton or pose JSON, pose or
+// world CSV), going on past every error its reader can recover from (a BVH's motion lines, a pose
+// CSV's rows and columns): every file's errors, up to max_errors_per_file each.
 [[nodiscard]] ValidateReport validate_files(const ValidateOptions& options);
 
 }  // namespace posec

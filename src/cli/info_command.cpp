@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
+#include "cli/input_options.hpp"
 #include "posec/compile.hpp"
 #include "posec/describe.hpp"
 
@@ -12,11 +13,13 @@ void add_info_command(CLI::App& app, const GlobalOptions& /*global*/, Runner& ru
   struct State {
     std::string path;
     bool json = false;
+    InputOptions input;
   };
   auto state = std::make_shared<State>();
-  cmd->add_option("file", state->path, "Skeleton file (posec JSON or BVH); `-` reads standard input")
+  cmd->add_option("file", state->path, "Skeleton file (posec JSON, BVH or glTF/GLB); `-` reads standard input")
       ->required();
   cmd->add_flag("--json", state->json, "Print the description as JSON");
+  add_input_options(cmd, state->input);
   cmd->footer(R"(Examples:
   posec info samples/arm/arm.skeleton.json
   posec info samples/showcase/showcase.skeleton.json --json
@@ -26,6 +29,7 @@ Exit status: 0 success, 2 error.)");
   cmd->callback([state, &run] {
     run = [state] {
       ReadOptions read;
+      state->input.apply(read);
       read.bvh.trust_frame_data = true;  // info describes the skeleton; the motion is not its business
       read.limits = LimitPolicy::Ignore;
       const Skeleton skeleton = load_scene(state->path, {}, read).skeleton;

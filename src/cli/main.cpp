@@ -51,7 +51,10 @@ Run `posec COMMAND --help` for a command's options. File formats: docs/formats.m
       return kExitOk;
     }
     print_error(e.what());
-    std::fputs("Run `posec --help` for usage.\n", stderr);
+    // The help of the command whose options were being read, when there was one.
+    const std::vector<CLI::App*> chosen = app.get_subcommands();
+    const std::string command = chosen.empty() ? "posec" : "posec " + chosen.front()->get_name();
+    std::fprintf(stderr, "Run `%s --help` for usage.\n", command.c_str());
     return kExitError;
   }
   try {

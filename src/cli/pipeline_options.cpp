@@ -1,9 +1,11 @@
 // Options shared by `compile` and `convert`, mapped onto CompileOptions.
 #include "cli/pipeline_options.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
+#include "cli/option_checks.hpp"
 #include "cli/progress.hpp"
 #include "posec/batch.hpp"
 
@@ -11,19 +13,53 @@ namespace posec::cli {
 
 namespace {
 
+std::vector<std::string> output_format_names() {
+  std::vector<std::string> names;
+  for (const OutputFormatInfo& info : output_formats()) names.emplace_back(info.name);
+  return names;
+}
+
+// Output options that one format takes, and that have no effect on the others.
+struct OutputOption {
+  const char* name;
+  std::vector<OutputFormat> formats;
+  const char* takes;  // the formats, in words
+};
+
+// Warns of each output option given that the chosen output does not take.
+void warn_options_without_effect(const CLI::App& cmd, OutputFormat format, const Warnings& warnings) {
+  const std::vector<OutputFormat> gltf = {OutputFormat::Glb, OutputFormat::Gltf};
+  const OutputOption options[] = {
+      {"--mesh", gltf, "glTF"},          {"--bind-frame", gltf, "glTF"},
+      {"--keep-constant", gltf, "glTF"}, {"--no-split", gltf, "glTF"},
+      {"--scale", gltf, "glTF"},         {"--up", gltf, "glTF"},
+      {"--name", gltf, "glTF"},          {"--buffers", {OutputFormat::Gltf}, ".gltf"},
+      {"--csv", {OutputFormat::WorldCsv}, "world CSV"},
+      {"--euler-order", {OutputFormat::Bvh}, "BVH"},
+      {"--precision", {OutputFormat::WorldCsv, OutputFormat::Bvh, OutputFormat::SkeletonJson}, "CSV, BVH and JSON"},
+  };
+  for (const OutputOption& option : options) {
+    if (cmd.count(option.name) == 0) continue;
+    if (std::find(option.formats.begin(), option.formats.end(), format) != option.formats.end()) continue;
+    warnings(std::string(option.name) + " applies to " + option.takes + " output only; it has no effect on " +
+             std::string(format_name(format)) + " output");
+  }
+}
+
 // A batch: one job per input, progress on a terminal, one summary line, exit 2 if any failed.
-int run_batch_command(PipelineState& s, const GlobalOptions& global, bool shared_skeleton) {
+int run_batch_command(const CLI::App& command, PipelineState& s, const GlobalOptions& global, bool shared_skeleton) {
   CompileOptions& o = s.options;
   if (!o.write.output_path.empty()) throw InputError(in_file(o.write.output_path, "-o and --out-dir exclude each other"));
   std::string format = o.write.output_format;
   if (format.empty() && shared_skeleton) format = "csv";
-  if (format.empty()) throw InputError(in_file(s.out_dir, "a batch needs --to FORMAT (csv, glb, gltf, bvh, json)"));
+  if (format.empty()) throw InputError(in_file(s.out_dir, "a batch needs --to FORMAT (" + output_format_list() + ")"));
   if (shared_skeleton && s.inputs.size() < 2) throw InputError(in_file(s.out_dir, "a batch needs a skeleton and at least one pose file"));
   if (!o.write.poses_path.empty()) throw InputError(in_file(o.write.poses_path, "--poses names one file; a batch writes many"));
   if (!o.depfile.empty() && o.depfile != "-") {
     throw InputError(in_file(o.depfile, "in a batch every output gets its own OUTPUT.d: give --depfile without a file"));
   }
   std::vector<BatchJob> jobs = batch_jobs(o, s.inputs, shared_skeleton, s.out_dir, format);
+  warn_options_without_effect(command, resolve_output_format("", format), o.write.warnings);
   std::error_code error;
   std::filesystem::create_directories(s.out_dir, error);
   if (error) throw InputError(in_file(s.out_dir, "cannot create the output folder: " + error.message()));
@@ -78,18 +114,19 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
       ->default_str("-");
   cmd->add_option("--to", s.options.write.output_format,
                   "Output format when the file name does not say (needed with -o -)")
-      ->check(CLI::IsMember({"csv", "bvh", "json", "glb", "gltf"}));
+      ->check(CLI::IsMember(output_format_names()));
   cmd->add_option("--csv", s.layout, "CSV layout: world matrices, or world positions only")
       ->check(CLI::IsMember({"matrices", "positions"}))
       ->default_str("matrices");
   cmd->add_option("--precision", s.options.write.csv.precision,
                   "Significant digits for numbers (default: shortest text that reads back exactly)")
-      ->check(CLI::Range(1, 17));
+      ->check(whole_number_in(1, 17));
   cmd->add_option("--poses", s.options.write.poses_path,
                   "With a skeleton JSON output: also write the clip as a pose file (.csv or .json)");
   cmd->add_option("--euler-order", s.options.write.bvh.euler_order,
-                  "BVH output: rotation channels for joints that are not already BVH channels, in "
-                  "CHANNELS order (default: the source's order, else zxy)")
+                  "BVH output: every joint's rotation channels in this CHANNELS order, re-expressed through "
+                  "the rotation matrix where they are in another (default: BVH channels as they are, other "
+                  "joints in the source's most common order, else zxy)")
       ->check(CLI::IsMember({"xyz", "xzy", "yxz", "yzx", "zxy", "zyx"}));
   cmd->add_option("--length-unit", s.length_unit,
                   "Convert lengths to this unit before writing (CSV and JSON keep the source's otherwise, BVH is "
@@ -102,52 +139,45 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
       ->check(CLI::IsMember({"external", "embed"}))
       ->default_str("external");
   cmd->add_option("--bind-frame", s.bind_frame, "glTF: the frame (of the first clip) used as bind pose; default the rest pose")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number_in(0, 1LL << 53));
   cmd->add_flag("--keep-constant", s.options.write.gltf.keep_constant,
                 "glTF: keep channels that stay at their rest value (left out by default)");
   cmd->add_flag("--no-split", s.no_split,
                 "glTF: a joint that is not translation·rotation·scale is an error (default: written over two nodes)");
   cmd->add_option("--scale", s.options.write.gltf.scale, "glTF: multiply lengths by this, on top of the conversion to metres")
-      ->check(CLI::PositiveNumber);
+      ->check(number_in(1e-6, 1e6));
   cmd->add_option("--up", s.up, "glTF: the source's up axis; z turns a Z-up source into glTF's Y-up")
       ->check(CLI::IsMember({"y", "z"}))
       ->default_str("y");
   cmd->add_option("--name", s.options.write.clip_name, "glTF: the animation's name (one clip); default the file's name");
-  cmd->add_option("--root", s.options.read.gltf.root, "glTF input: read the node tree under NODE instead of the first skin");
-  cmd->add_option("--animation", s.options.read.gltf.animation, "glTF input: the animation to read, by name or index (default the first)");
   cmd->add_option("--limits", s.limits, "What to do with values outside a DoF's limits")
       ->check(CLI::IsMember({"clamp", "warn", "error", "ignore"}))
       ->default_str("clamp");
-  cmd->add_option("--fps", s.fps, "Frame rate, overriding the input's")->check(CLI::PositiveNumber);
-  cmd->add_option("--bvh-position", s.bvh_position,
-                  "BVH input: position channels replace OFFSET (Blender, assimp) or add to it "
-                  "(three.js)")
-      ->check(CLI::IsMember({"replace", "add"}))
-      ->default_str("replace");
-  cmd->add_option("--bvh-units", s.bvh_units,
-                  "The unit of BVH lengths (BVH has none): BVH input is read in it, BVH output written in it")
-      ->check(CLI::IsMember({"cm", "m", "mm", "in", "ft"}))
-      ->default_str("cm");
-  cmd->add_flag("--no-end-sites", s.no_end_sites, "BVH input: drop End Sites (kept by default as <parent>_end)");
-  cmd->add_flag("--trust-frame-data", s.options.read.bvh.trust_frame_data,
-                "BVH input: take the motion lines as they are when Frames: disagrees (a warning)");
+  cmd->add_option("--fps", s.fps,
+                  "Relabel: the input's frames, as they are, at this frame rate (so the clip plays faster or slower)")
+      ->check(number_in(kMinFps, kMaxFps));
+  cmd->add_option("--resample", s.resample,
+                  "Resample every clip at this frame rate: slerp for rotations, linear otherwise (a glTF by its "
+                  "own samplers); the last frame is kept when it falls on the new grid")
+      ->check(number_in(kMinFps, kMaxFps));
+  add_input_options(cmd, s.input);
   cmd->add_option("-j,--threads", s.options.write.threads,
                   "Workers for a batch, threads for forward kinematics otherwise (default 0: one per core); "
-                  "the output is the same for any number");
+                  "the output is the same for any number")
+      ->check(whole_number_in(0, 4096));
 
-  cmd->callback([state, &global, &run, shared_skeleton] {
-    run = [state, &global, shared_skeleton] {
+  cmd->callback([cmd, state, &global, &run, shared_skeleton] {
+    run = [cmd, state, &global, shared_skeleton] {
       PipelineState& s = *state;
       CompileOptions& o = s.options;
       o.skeleton_path = s.inputs.front();
       o.pose_paths.assign(s.inputs.begin() + 1, s.inputs.end());
       o.read.limits = *parse_limit_policy(s.limits);
-      o.read.bvh.position = s.bvh_position == "add" ? BvhPositionMode::Add : BvhPositionMode::Replace;
-      o.read.bvh.units = *parse_length_unit(s.bvh_units);
+      s.input.apply(o.read);
       o.write.bvh_units = o.read.bvh.units;
-      o.read.bvh.end_sites = !s.no_end_sites;
       o.write.csv.layout = s.layout == "positions" ? CsvLayout::Positions : CsvLayout::Matrices;
       o.write.bvh.precision = o.write.csv.precision;
+      o.write.bvh.reexpress = cmd->count("--euler-order") > 0;
       o.write.gltf.mesh = s.mesh == "boxes" ? GltfMesh::Boxes : s.mesh == "none" ? GltfMesh::None : GltfMesh::Bones;
       o.write.gltf.buffers = s.buffers == "embed" ? GltfBuffers::Embed : GltfBuffers::External;
       o.write.gltf.up = s.up == "z" ? UpAxis::Z : UpAxis::Y;
@@ -155,10 +185,12 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
       if (!s.length_unit.empty()) o.write.length_unit = parse_length_unit(s.length_unit);
       if (s.bind_frame >= 0) o.write.gltf.bind_frame = static_cast<std::size_t>(s.bind_frame);
       if (s.fps > 0.0) o.read.pose.fps_override = s.fps;
+      if (s.resample > 0.0) o.read.resample_fps = s.resample;
       o.read.warnings = stderr_warnings(global);
       o.write.warnings = o.read.warnings;
-      if (!s.out_dir.empty()) return run_batch_command(s, global, shared_skeleton);
-      if (o.write.output_path.empty()) throw InputError(in_file("posec", "an output is required: -o FILE, -o -, or --out-dir DIR"));
+      if (!s.out_dir.empty()) return run_batch_command(*cmd, s, global, shared_skeleton);
+      if (o.write.output_path.empty()) throw InputError(in_options("an output is required: -o FILE, -o -, or --out-dir DIR"));
+      warn_options_without_effect(*cmd, resolve_output_format(o.write.output_path, o.write.output_format), o.write.warnings);
       if (o.depfile == "-") o.depfile = o.write.output_path + ".d";
       ProgressBar progress(global.quiet);
       if (progress.enabled()) {

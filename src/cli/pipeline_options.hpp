@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/input_options.hpp"
 #include "posec/compile.hpp"
 
 namespace posec::cli {
@@ -13,10 +14,9 @@ struct PipelineState {
   std::vector<std::string> inputs;
   std::string limits = "clamp";
   std::string layout = "matrices";
-  std::string bvh_position = "replace";
-  std::string bvh_units = "cm";
-  bool no_end_sites = false;
-  double fps = 0.0;
+  InputOptions input;
+  double fps = 0.0;       // 0: not given
+  double resample = 0.0;  // 0: not given
   std::string mesh = "bones";
   std::string buffers = "external";
   std::string up = "y";

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
+#include "cli/input_options.hpp"
 #include "posec/validate.hpp"
 
 namespace posec::cli {
@@ -12,16 +13,21 @@ void add_validate_command(CLI::App& app, const GlobalOptions& global, Runner& ru
   struct State {
     std::vector<std::string> files;
     std::string skeleton;
+    InputOptions input;
   };
   auto state = std::make_shared<State>();
-  cmd->add_option("files", state->files, "Skeleton (posec JSON), BVH and pose (JSON, CSV) files")
+  cmd->add_option("files", state->files,
+                  "Files of any kind posec reads: skeletons (posec JSON), BVH, glTF/GLB, pose files (JSON, CSV), "
+                  "world CSV; `-` reads standard input")
       ->required();
   cmd->add_option("-s,--skeleton", state->skeleton,
-                  "Skeleton to check pose files against (without it, only their structure is checked)");
+                  "Skeleton (posec JSON, BVH or glTF) to check pose files against (without it, only their "
+                  "structure is checked)");
+  add_input_options(cmd, state->input);
   cmd->footer(R"(Examples:
   posec validate samples/arm/arm.skeleton.json
   posec validate --skeleton arm.skeleton.json wave.pose.json wave.pose.csv
-  posec validate mocap/*.bvh
+  posec validate mocap/*.bvh character.glb
 
 Exit status: 0 every file is valid, 2 otherwise.)");
   cmd->callback([state, &global, &run] {
@@ -29,6 +35,10 @@ Exit status: 0 every file is valid, 2 otherwise.)");
       ValidateOptions options;
       options.files = state->files;
       options.skeleton_path = state->skeleton;
+      ReadOptions read;
+      state->input.apply(read);
+      options.bvh = read.bvh;
+      options.gltf = read.gltf;
       options.warnings = stderr_warnings(global);
       const ValidateReport report = validate_files(options);
       for (const Diagnostic& d : report.diagnostics) {

@@ -17,6 +17,7 @@
 #include "posec/length_units.hpp"
 #include "posec/number_format.hpp"
 #include "posec/output_file.hpp"
+#include "posec/resample.hpp"
 #include "posec/skeleton_json.hpp"
 
 namespace posec {
@@ -35,6 +36,16 @@ FrameRate relabelled(FrameRate source, const ReadOptions& read) {
   return read.pose.fps_override ? FrameRate::per_second(*read.pose.fps_override) : source;
 }
 
+// --resample, then --fps: what every clip goes through once read (a glTF is resampled by its
+// reader, from its own samplers).
+void retime(const Skeleton& skeleton, Clip& clip, const ReadOptions& read, bool resampled_already = false) {
+  if (read.resample_fps && !resampled_already) {
+    const FrameRate rate = FrameRate::per_second(*read.resample_fps);
+    clip = resample_clip(skeleton, clip, resample_times(clip, rate), rate);
+  }
+  clip.rate = relabelled(clip.rate, read);
+}
+
 // Frames evaluated per pass: enough to keep both cores busy, small enough that memory does not grow
 // with the clip.
 constexpr std::size_t kChunkFrames = 2048;
@@ -49,16 +60,6 @@ WorldCsvOptions csv_options(const WriteOptions& options) {
   WorldCsvOptions csv = options.csv;
   csv.threads = options.threads;
   return csv;
-}
-
-std::string lower_extension(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(c >= 'A' && c <= 'Z' ? c + 32 : c); });
-  return ext;
 }
 
 void write_world_csv(const Skeleton& skeleton, const Clip& clip, OutputFile& out,
@@ -150,31 +151,30 @@ Skeleton load_skeleton(const std::string& path) {
   return read_skeleton_json(input.text, input.display_name);
 }
 
-InputFormat detect_input_format(const std::string& path, std::string_view text) {
-  const std::string ext = lower_extension(path);
-  if (ext == "bvh") return InputFormat::Bvh;
-  if (ext == "json") return InputFormat::SkeletonJson;
-  if (ext == "glb" || ext == "gltf") return InputFormat::Gltf;
-  if (text.starts_with("glTF")) return InputFormat::Gltf;
-  std::size_t i = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
-  while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r' || text[i] == '\n')) ++i;
-  return text.substr(i).starts_with("HIERARCHY") ? InputFormat::Bvh : InputFormat::SkeletonJson;
-}
-
-OutputFormat resolve_output_format(const std::string& path, const std::string& explicit_format) {
-  const std::string format = explicit_format.empty() ? lower_extension(path) : explicit_format;
-  if (format == "csv") return OutputFormat::WorldCsv;
-  if (format == "bvh") return OutputFormat::Bvh;
-  if (format == "json") return OutputFormat::SkeletonJson;
-  if (format == "glb") return OutputFormat::Glb;
-  if (format == "gltf") return OutputFormat::Gltf;
-  if (format.empty()) {
-    throw InputError(in_file(path, path == "-" ? "writing to standard output needs --to FORMAT (csv, bvh, json, glb)"
-                                               : "cannot tell the output format from the file name; "
-                                                 "use a .csv, .bvh, .json, .glb or .gltf extension, or --to"));
+// The kind of a skeleton input (the first input of compile and convert, info's file); any other
+// kind is refused with what it is and what was expected.
+FileKind skeleton_kind(const std::string& display_name, const std::string& path, std::string_view head) {
+  const FileKind kind = sniff_file(path, head);
+  switch (kind) {
+    case FileKind::Bvh:
+    case FileKind::Glb:
+    case FileKind::GltfJson:
+    case FileKind::SkeletonJson:
+      return kind;
+    case FileKind::WorldCsv:
+      throw InputError(in_file(display_name, "this is " + std::string(describe(kind)) +
+                                             "; posec reads world CSVs only to compare them (posec diff), and a "
+                                             "skeleton (posec JSON, BVH or glTF) was expected here"));
+    case FileKind::PoseJson:
+    case FileKind::PoseCsv:
+      throw InputError(in_file(display_name, "this is " + std::string(describe(kind)) +
+                                             "; a skeleton (posec JSON, BVH or glTF) comes first, then its pose "
+                                             "files: posec compile SKELETON POSE…"));
+    case FileKind::Unknown:
+      break;
   }
-  throw InputError(in_file(path, "unknown output format \"" + format +
-                                     "\"; this posec writes csv, bvh, json, glb and gltf"));
+  throw InputError(in_file(display_name, head.empty() ? "the file is empty; a skeleton (posec JSON, BVH or glTF) was expected"
+                                                      : "not a skeleton posec reads (posec JSON, BVH or glTF)"));
 }
 
 Scene load_scene(const std::string& skeleton_path, const std::vector<std::string>& pose_paths,
@@ -199,17 +199,21 @@ Scene read_skeleton_input(InputStream& stream, std::string head, bool with_clip,
   // A BVH is parsed as it is read, so its text is never held whole; other formats are read whole.
   TextInput input{stream.path(), stream.display_name(), std::move(head)};
   scene.files_read.push_back(stream.path());
-  const InputFormat format = detect_input_format(stream.path(), input.text);
-  if (format != InputFormat::Bvh) stream.read_rest(input.text);
-  if (format == InputFormat::Bvh) {
+  const FileKind format = skeleton_kind(input.display_name, stream.path(), input.text);
+  if (format != FileKind::Bvh) stream.read_rest(input.text);
+  if (format == FileKind::Bvh) {
     BvhDocument document = read_bvh(stream, std::move(input.text), options.bvh, options.warnings);
     scene.skeleton = std::move(document.skeleton);
     scene.euler_order = document.euler_order;
-    document.clip.rate = relabelled(document.clip.rate, options);
-    if (with_clip) scene.clips.push_back(std::move(document.clip));
-  } else if (format == InputFormat::Gltf) {
-    GltfDocument document = read_gltf(input.text, input.display_name, options.gltf, options.warnings);
-    document.clip.rate = relabelled(document.clip.rate, options);
+    if (with_clip) {
+      retime(scene.skeleton, document.clip, options);
+      scene.clips.push_back(std::move(document.clip));
+    }
+  } else if (format == FileKind::Glb || format == FileKind::GltfJson) {
+    GltfReadOptions gltf = options.gltf;
+    if (options.resample_fps) gltf.resample = FrameRate::per_second(*options.resample_fps);
+    GltfDocument document = read_gltf(input.text, input.display_name, gltf, options.warnings);
+    retime(document.skeleton, document.clip, options, true);
     scene.skeleton = std::move(document.skeleton);
     for (const std::string& file : document.external_files) scene.files_read.push_back(file);
     if (with_clip) scene.clips.push_back(std::move(document.clip));
@@ -218,25 +222,29 @@ Scene read_skeleton_input(InputStream& stream, std::string head, bool with_clip,
     if (with_clip) {
       Clip rest;
       rest.dof_count = scene.skeleton.dof_count();
-      rest.rate = FrameRate::per_second(options.pose.fps_override.value_or(options.pose.default_fps));
+      rest.rate = FrameRate::per_second(options.pose.fps_override.value_or(options.resample_fps.value_or(options.pose.default_fps)));
       rest.append_frame(scene.skeleton.rest_pose());
       scene.clips.push_back(std::move(rest));
     }
   }
   if (with_clip) {
     scene.clip_sources.push_back(input.display_name);
-    scene.clip_names.push_back(format == InputFormat::SkeletonJson ? std::string("rest")
+    scene.clip_names.push_back(format == FileKind::SkeletonJson ? std::string("rest")
                                                                    : clip_name_of(input.display_name));
     apply_limits(scene.skeleton, scene.clips.front(), options.limits, input.display_name, options.warnings);
   }
   return scene;
 }
 
-// Reads each pose file whole (through the same steps as a streamed one) into the scene.
+// Reads each pose file whole (through the same steps as a streamed one) into the scene, then
+// resamples and relabels it (so --fps relabels after --resample, as for every input).
 void add_pose_clips(Scene& scene, const std::vector<std::string>& pose_paths, const ReadOptions& options) {
+  ReadOptions as_read = options;
+  as_read.pose.fps_override.reset();
   for (const std::string& path : pose_paths) {
-    PoseFeed pose(path, scene.skeleton, options);
+    PoseFeed pose(path, scene.skeleton, as_read);
     scene.clips.push_back(pose.read_whole());
+    retime(scene.skeleton, scene.clips.back(), options);
     scene.files_read.push_back(path);
     scene.clip_sources.push_back(pose.display_name());
     scene.clip_names.push_back(clip_name_of(pose.display_name()));
@@ -434,6 +442,12 @@ void compile(const CompileOptions& options) {
   // Refuse before reading anything, so an input is never replaced by its own output.
   refuse_overwrite(inputs, options.write.output_path);
   if (!options.write.poses_path.empty()) refuse_overwrite(inputs, options.write.poses_path);
+  // Two documents in one stream (or file) would read as neither.
+  if (!options.write.poses_path.empty() &&
+      (options.write.poses_path == options.write.output_path || same_file(options.write.poses_path, options.write.output_path))) {
+    throw InputError(in_file(options.write.poses_path == "-" ? "<stdout>" : options.write.poses_path,
+                             "-o and --poses would write two files into one; give --poses a file of its own"));
+  }
   if (!options.depfile.empty() && options.write.output_path == "-") {
     throw InputError(in_file(options.depfile, "a depfile names its output; -o - has none"));
   }
@@ -442,16 +456,16 @@ void compile(const CompileOptions& options) {
   std::string head;
   (void)input.read_more(head, kSniffBytes);
   const OutputFormat format = resolve_output_format(options.write.output_path, options.write.output_format);
-  const bool bvh = detect_input_format(options.skeleton_path, head) == InputFormat::Bvh;
+  const bool bvh = sniff_file(options.skeleton_path, head) == FileKind::Bvh;
   const bool gltf = format == OutputFormat::Glb || format == OutputFormat::Gltf;
   // Long clips go through without being held whole where the output allows: a BVH's own motion to
   // CSV or glTF, pose files to glTF. --bind-frame needs a frame before the rest is written.
-  const bool gltf_streamed = gltf && !options.write.gltf.bind_frame;
+  const bool gltf_streamed = gltf && !options.write.gltf.bind_frame && !options.read.resample_fps;
   // Streaming keeps memory flat whatever the clip's length; its reader thread pays off only with a
   // core to spare (not at -j 1, as in a batch of several workers) and more than one piece to read.
   const std::uint64_t size = input.size().value_or(UINT64_MAX);
   const bool long_clip = size >= kHoldAtMostBytes || (options.write.threads != 1 && size >= kOnePieceBytes);
-  if (options.pose_paths.empty() && options.write.poses_path.empty() && bvh && long_clip &&
+  if (options.pose_paths.empty() && options.write.poses_path.empty() && bvh && long_clip && !options.read.resample_fps &&
       (format == OutputFormat::WorldCsv || gltf_streamed)) {
     if (format == OutputFormat::WorldCsv) {
       stream_bvh_to_world_csv(input, std::move(head), options.read, options.write);

@@ -8,19 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "posec/input.hpp"
+#include "core/trs.hpp"
 #include "posec/number_format.hpp"
 
 namespace posec {
 
 namespace {
-
-// A .csv file is a world CSV (whose reader then says what is wrong with it); standard input is one
-// when it starts like one.
-bool is_world_csv(const std::string& path, std::string_view text) {
-  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0) return true;
-  return text.starts_with("frame,time,joint,");
-}
 
 struct Parts {
   double position[3];
@@ -39,15 +32,6 @@ Parts parts(const Affine& m) {
   return p;
 }
 
-std::string vec_text(const double* v, int n) {
-  std::string text = "(";
-  for (int i = 0; i < n; ++i) {
-    if (i > 0) text += ", ";
-    append_number(text, v[i], 9);
-  }
-  return text + ")";
-}
-
 double height_of(const WorldSeries& s) {
   if (s.frames == 0 || s.joints.empty()) return 0.0;
   double lo[3] = {1e300, 1e300, 1e300};
@@ -64,48 +48,39 @@ double height_of(const WorldSeries& s) {
 
 }  // namespace
 
-WorldSeries load_world_series(const std::string& path, const std::string& pose_path, const ReadOptions& options,
-                              std::optional<LengthUnit> unit) {
-  // The first bytes tell a world CSV from a skeleton; the input is opened once, so standard input
-  // works for either.
-  InputStream input(path);
-  std::string head;
-  (void)input.read_more(head, kSniffBytes);
-  if (is_world_csv(path, head)) {
-    if (!pose_path.empty()) throw InputError(in_file(pose_path, "a world CSV takes no pose file"));
-    input.read_rest(head);
-    WorldSeries series = read_world_csv(head, input.display_name());
-    series.length_unit = unit;
-    return series;
-  }
-  const bool bvh = detect_input_format(path, head) == InputFormat::Bvh;
-  const Scene scene = load_scene(input, std::move(head),
-                                 pose_path.empty() ? std::vector<std::string>{} : std::vector<std::string>{pose_path},
-                                 options);
-  if (unit && *unit != scene.skeleton.length_unit && !bvh) {
-    throw InputError(in_file(input.display_name(), "its lengths are in " + std::string(to_string(scene.skeleton.length_unit)) +
-                                                       ", as the file says; a unit given for it must agree"));
-  }
-  WorldSeries series;
-  const Clip& clip = scene.clips.front();
-  for (const Joint& joint : scene.skeleton.joints) series.joints.push_back(joint.name);
-  series.frames = clip.frame_count();
-  for (std::size_t f = 0; f < series.frames; ++f) series.times.push_back(clip.rate.time(f));
-  series.length_unit = scene.skeleton.length_unit;
-  series.world.resize(series.frames * series.joints.size());
-  evaluate_clip(scene.skeleton, clip, 0, series.frames, series.world);
-  return series;
+namespace {
+
+std::string plural(std::size_t n, const char* word) {
+  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
-DiffReport diff_worlds(const WorldSeries& a, const WorldSeries& b_in, const DiffOptions& options) {
+// The unit quaternion (x, y, z, w), w ≥ 0, of a rotation given as its normalised columns.
+std::vector<double> quaternion_of(const double rotation[9]) {
+  const Quat q = quaternion_from_rotation(rotation);
+  const double sign = q[3] < 0 ? -1.0 : 1.0;
+  return {sign * q[0], sign * q[1], sign * q[2], sign * q[3]};
+}
+
+}  // namespace
+
+double time_tolerance(const WorldSeries& a, const WorldSeries& b, const DiffOptions& options) {
+  if (options.time_tol) return *options.time_tol;
+  for (const WorldSeries* s : {&a, &b}) {
+    if (s->frames > 1) return 1e-3 * (s->times.back() - s->times.front()) / static_cast<double>(s->frames - 1);
+  }
+  return 1e-3;
+}
+
+DiffReport diff_worlds(const WorldSeries& a, const WorldSeries& b, const DiffOptions& options) {
   DiffReport report;
   // B in A's length unit, when both are known.
   double to_a = 1.0;
-  if (a.length_unit && b_in.length_unit) to_a = metres_per(*b_in.length_unit) / metres_per(*a.length_unit);
-  const WorldSeries& b = b_in;
+  if (a.length_unit && b.length_unit) to_a = metres_per(*b.length_unit) / metres_per(*a.length_unit);
   report.pos_tol = options.pos_tol.value_or(1e-6 * std::max(height_of(a), 1e-300));
-  const double rot_tol = options.rot_tol;
-  const double scale_tol = options.scale_tol;
+  report.rot_tol = options.rot_tol;
+  report.scale_tol = options.scale_tol;
+  report.float32 = a.float32 || b.float32;
+  report.time_tol = time_tolerance(a, b, options);
   report.frames_a = a.frames;
   report.frames_b = b.frames;
   std::map<std::string, std::size_t, std::less<>> b_index;
@@ -124,28 +99,38 @@ DiffReport diff_worlds(const WorldSeries& a, const WorldSeries& b_in, const Diff
     if (!a_index.contains(name)) report.only_in_b.push_back(name);
   }
   const std::size_t frames = std::min(a.frames, b.frames);
-  const bool compare_rotation = !a.positions_only && !b.positions_only;
+  report.rotations_compared = !a.positions_only && !b.positions_only;
   report.frames_compared = frames;
   report.joints_compared = pairs.size();
 
-  // The worst frame per (joint, quantity).
+  // The worst frame per (joint, quantity); times are per frame, under the joint "".
+  enum Quantity { kPosition, kRotation, kScale, kTime };
+  static const char* const kNames[] = {"position", "rotation", "scale", "time"};
   std::map<std::pair<std::size_t, int>, DiffEntry> worst;
   std::vector<bool> frame_differs(frames, false);
   std::vector<bool> joint_differs(pairs.size(), false);
-  auto consider = [&](std::size_t p, std::size_t f, int quantity, double difference, double tolerance,
-                      std::string va, std::string vb) {
+  auto consider = [&](std::size_t p, std::size_t f, Quantity quantity, double difference, double tolerance,
+                      const auto& values_a, const auto& values_b) {
     if (difference <= tolerance) return;
     frame_differs[f] = true;
-    joint_differs[p] = true;
+    if (quantity != kTime) joint_differs[p] = true;
     const double excess = tolerance > 0 ? difference / tolerance : INFINITY;
-    auto key = std::make_pair(p, quantity);
+    const auto key = std::make_pair(quantity == kTime ? pairs.size() : p, static_cast<int>(quantity));
     auto it = worst.find(key);
     if (it == worst.end() || excess > it->second.excess) {
-      static const char* names[] = {"position", "rotation", "scale"};
-      worst[key] = DiffEntry{a.joints[pairs[p].first], f, names[quantity], std::move(va), std::move(vb), difference, excess};
+      worst[key] = DiffEntry{quantity == kTime ? std::string() : a.joints[pairs[p].first], f, kNames[quantity],
+                             values_a(), values_b(), difference, excess};
     }
   };
   for (std::size_t f = 0; f < frames; ++f) {
+    // A glTF's key times are float32: one step of the time is allowed on top.
+    const double ta = a.times[f];
+    const double tb = b.times[f];
+    const double dt = std::abs(ta - tb);
+    report.max_time = std::max(report.max_time, dt);
+    const double time_tol = report.time_tol + (report.float32 ? std::ldexp(std::max(std::abs(ta), std::abs(tb)), -23) : 0.0);
+    if (dt > time_tol) ++report.times_differing;
+    consider(0, f, kTime, dt, time_tol, [&] { return std::vector<double>{ta}; }, [&] { return std::vector<double>{tb}; });
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       const Parts pa = parts(a.world[f * a.joints.size() + pairs[p].first]);
       Parts pb = parts(b.world[f * b.joints.size() + pairs[p].second]);
@@ -154,27 +139,28 @@ DiffReport diff_worlds(const WorldSeries& a, const WorldSeries& b_in, const Diff
                                   (pa.position[1] - pb.position[1]) * (pa.position[1] - pb.position[1]) +
                                   (pa.position[2] - pb.position[2]) * (pa.position[2] - pb.position[2]));
       report.max_position = std::max(report.max_position, dp);
-      consider(p, f, 0, dp, report.pos_tol, [&] { return vec_text(pa.position, 3); }(), vec_text(pb.position, 3));
-      if (!compare_rotation) continue;
+      // float32 keys: a point within 4 float32 steps of its distance from the origin passes too.
+      const double float32_floor =
+          report.float32 ? 4 * std::ldexp(std::hypot(pa.position[0], pa.position[1], pa.position[2]), -24) : 0.0;
+      consider(p, f, kPosition, dp, std::max(report.pos_tol, float32_floor),
+               [&] { return std::vector<double>(pa.position, pa.position + 3); },
+               [&] { return std::vector<double>(pb.position, pb.position + 3); });
+      if (!report.rotations_compared) continue;
       // ‖Ra − Rb‖_F = 2√2 · sin(θ/2): accurate for small angles, unlike acos of the trace.
       double f2 = 0.0;
       for (int k = 0; k < 9; ++k) f2 += (pa.rotation[k] - pb.rotation[k]) * (pa.rotation[k] - pb.rotation[k]);
       const double angle = 2.0 * std::asin(std::min(1.0, std::sqrt(f2) / (2.0 * std::sqrt(2.0)))) * 180.0 / std::numbers::pi;
       report.max_rotation = std::max(report.max_rotation, angle);
-      if (angle > rot_tol) consider(p, f, 1, angle, rot_tol, "", "");
+      consider(p, f, kRotation, angle, report.rot_tol, [&] { return quaternion_of(pa.rotation); },
+               [&] { return quaternion_of(pb.rotation); });
       double ds = 0.0;
       for (int k = 0; k < 3; ++k) ds = std::max(ds, std::abs(pa.scale[k] - pb.scale[k]) / std::max(std::abs(pa.scale[k]), 1e-300));
       report.max_scale = std::max(report.max_scale, ds);
-      if (ds > scale_tol) consider(p, f, 2, ds, scale_tol, vec_text(pa.scale, 3), vec_text(pb.scale, 3));
+      consider(p, f, kScale, ds, report.scale_tol, [&] { return std::vector<double>(pa.scale, pa.scale + 3); },
+               [&] { return std::vector<double>(pb.scale, pb.scale + 3); });
     }
   }
-  for (auto& [key, entry] : worst) {
-    if (entry.quantity == "rotation") {
-      entry.a = "-";
-      entry.b = "-";
-    }
-    report.worst.push_back(entry);
-  }
+  for (auto& [key, entry] : worst) report.worst.push_back(std::move(entry));
   std::stable_sort(report.worst.begin(), report.worst.end(),
                    [](const DiffEntry& x, const DiffEntry& y) { return x.excess > y.excess; });
   if (report.worst.size() > options.max_report) report.worst.resize(options.max_report);
@@ -186,27 +172,46 @@ DiffReport diff_worlds(const WorldSeries& a, const WorldSeries& b_in, const Diff
 }
 
 std::string DiffReport::summary() const {
+  const std::string rotation = rotations_compared ? format_number(max_rotation, 3) + "°" : std::string("not compared");
+  const std::string scale = rotations_compared ? format_number(max_scale, 3) : std::string("not compared");
   if (same) {
-    return "same: " + std::to_string(frames_compared) + " frames, " + std::to_string(joints_compared) +
-           " joints (max differences: position " + format_number(max_position, 3) + ", rotation " +
-           format_number(max_rotation, 3) + "°, scale " + format_number(max_scale, 3) + ")";
+    return "same: " + plural(frames_compared, "frame") + ", " + plural(joints_compared, "joint") +
+           " (max differences: position " + format_number(max_position, 3) + ", rotation " + rotation + ", scale " +
+           scale + ", time " + format_number(max_time, 3) + " s)";
   }
-  std::string text = "different: " + std::to_string(frames_differing) + " of " + std::to_string(frames_compared) +
-                     " frames and " + std::to_string(joints_differing) + " of " + std::to_string(joints_compared) +
-                     " joints differ";
-  if (frames_a != frames_b) text += "; A has " + std::to_string(frames_a) + " frames, B " + std::to_string(frames_b);
-  if (!only_in_a.empty()) text += "; " + std::to_string(only_in_a.size()) + " joints only in A";
-  if (!only_in_b.empty()) text += "; " + std::to_string(only_in_b.size()) + " joints only in B";
+  std::string text = "different: " + std::to_string(frames_differing) + " of " + plural(frames_compared, "frame") +
+                     " and " + std::to_string(joints_differing) + " of " + plural(joints_compared, "joint") + " differ";
+  if (times_differing > 0) text += "; frame times differ in " + plural(times_differing, "frame");
+  if (frames_a != frames_b) text += "; A has " + plural(frames_a, "frame") + ", B " + std::to_string(frames_b);
+  if (!only_in_a.empty()) text += "; " + plural(only_in_a.size(), "joint") + " only in A";
+  if (!only_in_b.empty()) text += "; " + plural(only_in_b.size(), "joint") + " only in B";
+  for (const std::string& note : notes) {
+    if (note.find(" ends at ") != std::string::npos) text += "; " + note;
+  }
   return text;
 }
 
+namespace {
+std::string values_text(const std::vector<double>& v) {
+  std::string text = v.size() == 1 ? "" : "(";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i > 0) text += ", ";
+    append_number(text, v[i], 9);
+  }
+  return text + (v.size() == 1 ? "" : ")");
+}
+}  // namespace
+
 std::string DiffReport::text() const {
   std::string out = summary() + "\n";
+  for (const std::string& note : notes) out += "  note: " + note + "\n";
   for (const std::string& j : only_in_a) out += "  only in A: " + j + "\n";
   for (const std::string& j : only_in_b) out += "  only in B: " + j + "\n";
   for (const DiffEntry& e : worst) {
-    out += "  " + e.joint + "  frame " + std::to_string(e.frame) + "  " + e.quantity + "  A " + e.a + "  B " + e.b +
-           "  difference " + format_number(e.difference, 6) + (e.quantity == "rotation" ? "°" : "") + "\n";
+    const char* unit = e.quantity == "rotation" ? "°" : e.quantity == "time" ? " s" : "";
+    out += "  " + (e.joint.empty() ? std::string() : e.joint + "  ") + "frame " + std::to_string(e.frame) + "  " +
+           e.quantity + "  A " + values_text(e.a) + "  B " + values_text(e.b) + "  difference " +
+           format_number(e.difference, 6) + unit + "\n";
   }
   return out;
 }
@@ -215,13 +220,30 @@ std::string DiffReport::json() const {
   nlohmann::ordered_json doc;
   doc["same"] = same;
   doc["summary"] = summary();
-  doc["frames"] = {{"a", frames_a}, {"b", frames_b}, {"compared", frames_compared}, {"differing", frames_differing}};
+  doc["frames"] = {{"a", frames_a}, {"b", frames_b}, {"compared", frames_compared}, {"differing", frames_differing},
+                   {"times_differing", times_differing}};
   doc["joints"] = {{"compared", joints_compared}, {"differing", joints_differing}, {"only_in_a", only_in_a}, {"only_in_b", only_in_b}};
-  doc["tolerances"] = {{"position", pos_tol}};
-  doc["max"] = {{"position", max_position}, {"rotation_degrees", max_rotation}, {"scale_relative", max_scale}};
+  nlohmann::ordered_json tolerances = {{"position", pos_tol}};
+  if (float32) tolerances["position_float32_steps"] = 4;
+  tolerances["rotation_degrees"] = rot_tol;
+  tolerances["scale_relative"] = scale_tol;
+  tolerances["time_seconds"] = time_tol;
+  if (float32) tolerances["time_float32_steps"] = 1;
+  doc["tolerances"] = std::move(tolerances);
+  doc["rotations_compared"] = rotations_compared;
+  nlohmann::ordered_json max = {{"position", max_position}};
+  max["rotation_degrees"] = rotations_compared ? nlohmann::ordered_json(max_rotation) : nlohmann::ordered_json(nullptr);
+  max["scale_relative"] = rotations_compared ? nlohmann::ordered_json(max_scale) : nlohmann::ordered_json(nullptr);
+  max["time_seconds"] = max_time;
+  doc["max"] = std::move(max);
+  doc["notes"] = notes;
   nlohmann::ordered_json entries = nlohmann::ordered_json::array();
   for (const DiffEntry& e : worst) {
-    entries.push_back({{"joint", e.joint}, {"frame", e.frame}, {"quantity", e.quantity}, {"a", e.a}, {"b", e.b}, {"difference", e.difference}});
+    nlohmann::ordered_json entry = {{"joint", e.joint}, {"frame", e.frame}, {"quantity", e.quantity}};
+    entry["a"] = e.a;
+    entry["b"] = e.b;
+    entry["difference"] = e.difference;
+    entries.push_back(std::move(entry));
   }
   doc["worst"] = std::move(entries);
   return doc.dump(2) + "\n";

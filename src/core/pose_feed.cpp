@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "posec/formats.hpp"
+
 namespace posec {
 
 PoseFeed::PoseFeed(std::string path, const Skeleton& skeleton, const ReadOptions& options)
@@ -12,6 +14,17 @@ void PoseFeed::open() {
   input_ = std::make_unique<InputStream>(path_);
   std::string head;
   (void)input_->read_more(head, kSniffBytes);
+  const FileKind kind = sniff_file(path_, head);
+  if (kind != FileKind::PoseJson && kind != FileKind::PoseCsv && !head.empty()) {
+    std::string hint;
+    if (kind == FileKind::Bvh || kind == FileKind::Glb || kind == FileKind::GltfJson) {
+      hint = ": to convert several clips, give --out-dir DIR (one output each), or convert them one at a time";
+    } else if (kind == FileKind::SkeletonJson) {
+      hint = ": the skeleton comes first, then its pose files";
+    }
+    throw InputError(in_file(input_->display_name(), "this is " + std::string(describe(kind)) +
+                                                         "; a pose file (JSON or CSV) was expected here" + hint));
+  }
   stream_ = open_pose_stream(*input_, std::move(head), skeleton_, options_.pose, options_.warnings);
   limits_.emplace(skeleton_, options_.limits, stream_->source(), options_.warnings);
 }

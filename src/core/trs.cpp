@@ -284,9 +284,6 @@ bool trs_by_construction(const Skeleton& skeleton, const Joint& joint) {
   return true;
 }
 
-namespace {
-
-// a ⊗ b: the rotation a·b.
 Quat multiply(const Quat& a, const Quat& b) {
   return {a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
           a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
@@ -294,7 +291,26 @@ Quat multiply(const Quat& a, const Quat& b) {
           a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2]};
 }
 
-}  // namespace
+Quat slerp(const Quat& a, const Quat& b, double s) {
+  double d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+  const double sign = d < 0 ? -1.0 : 1.0;
+  d = std::abs(d);
+  double wa = 1.0 - s;
+  double wb = s;
+  // Close quaternions interpolate linearly (then normalised), where sin θ would lose precision.
+  if (d < 0.9995) {
+    const double theta = std::acos(std::min(d, 1.0));
+    wa = std::sin((1.0 - s) * theta) / std::sin(theta);
+    wb = std::sin(s * theta) / std::sin(theta);
+  }
+  Quat out;
+  for (int i = 0; i < 4; ++i) out[i] = wa * a[i] + sign * wb * b[i];
+  const double n = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3]);
+  if (n > 0) {
+    for (double& x : out) x /= n;
+  }
+  return out;
+}
 
 Trs local_trs(const Skeleton& skeleton, std::size_t joint_index, std::span<const double> phi) {
   const Joint& joint = skeleton.joints[joint_index];

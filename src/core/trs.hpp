@@ -57,6 +57,13 @@ struct Split {
   return d < 0.0 ? Quat{-q[0], -q[1], -q[2], -q[3]} : q;
 }
 
+// Spherical linear interpolation from unit quaternion a (s = 0) to b (s = 1), the shorter way
+// round; the result is normalised.
+[[nodiscard]] Quat slerp(const Quat& a, const Quat& b, double s);
+
+// a ⊗ b: the rotation a·b.
+[[nodiscard]] Quat multiply(const Quat& a, const Quat& b);
+
 // Whether a joint's local matrix is T·R·S whatever its DoFs: its channels are translations, then
 // rotations (about any axis, or quaternions), then scales along its own X, Y or Z (BVH joints,
 // hinges, balls, free joints, scale joints).

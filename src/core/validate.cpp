@@ -1,14 +1,17 @@
-// `validate`: reads each file with the same readers as every other command, keeps all errors.
+// `validate`: reads each file with the same readers as every other command (the file's kind told
+// by the one sniffing rule), going on past every error the reader can recover from.
 #include "posec/validate.hpp"
 
 #include <optional>
 #include <span>
 #include <vector>
 
-#include "io/json_pull.hpp"
-#include "io/text_window.hpp"
+#include "io/pose_finish.hpp"
 #include "posec/bvh.hpp"
 #include "posec/compile.hpp"
+#include "posec/diff.hpp"
+#include "posec/formats.hpp"
+#include "posec/gltf.hpp"
 #include "posec/input.hpp"
 #include "posec/pose_reader.hpp"
 #include "posec/skeleton_json.hpp"
@@ -16,21 +19,6 @@
 namespace posec {
 
 namespace {
-// A JSON file is a pose file when it says so; anything else is read as a skeleton, whose reader
-// then names what is wrong. The top-level "format" is found token by token, without a DOM of
-// the document (for a long pose file that DOM cost as much as the reading that follows); errors
-// after it are left to the reader.
-bool declares_pose(const std::string& text, const std::string& source) {
-  TextWindow window(text);
-  json::PullParser parser(window, source);
-  if (parser.next() != json::Token::BeginObject) return false;
-  for (json::Token token = parser.next(); token != json::Token::End; token = parser.next()) {
-    if (token == json::Token::Key && parser.depth() == 1 && parser.text() == "format") {
-      return parser.next() == json::Token::String && parser.text() == "posec-pose";
-    }
-  }
-  return false;
-}
 
 // Checking a BVH needs every frame read, none kept.
 class DiscardedFrames final : public BvhFrameSink {
@@ -38,6 +26,63 @@ class DiscardedFrames final : public BvhFrameSink {
   void begin(const BvhDocument&) override {}
   void frames(std::span<const double>, std::size_t) override {}
 };
+
+// Reads one file as what it is, adding what the readers found to `problems`. BVH and pose CSV are
+// read as they are parsed, so a long clip is checked in little memory.
+void validate_file(const std::string& path, const ValidateOptions& options, const Skeleton* skeleton,
+                   ProblemList& problems) {
+  InputStream stream(path);
+  std::string text;
+  (void)stream.read_more(text, kSniffBytes);
+  const FileKind kind = sniff_file(path, text);
+  switch (kind) {
+    case FileKind::Bvh: {
+      BvhReadOptions bvh = options.bvh;
+      bvh.keep_going = &problems;
+      DiscardedFrames discarded;
+      (void)read_bvh(stream, std::move(text), bvh, options.warnings, &discarded);
+      return;
+    }
+    case FileKind::PoseCsv: {
+      if (skeleton == nullptr) {
+        check_pose_csv_structure(stream, std::move(text), &problems);
+        return;
+      }
+      PoseReadOptions pose;
+      pose.keep_going = &problems;
+      const auto poses = open_pose_stream(stream, std::move(text), *skeleton, pose, options.warnings);
+      std::vector<double> frames;
+      while (poses->next(frames) != 0) {
+      }
+      return;
+    }
+    default:
+      break;
+  }
+  stream.read_rest(text);
+  switch (kind) {
+    case FileKind::Glb:
+    case FileKind::GltfJson:
+      (void)read_gltf(text, stream.display_name(), options.gltf, options.warnings);
+      return;
+    case FileKind::SkeletonJson:
+      (void)read_skeleton_json(text, stream.display_name());
+      return;
+    case FileKind::PoseJson:
+      if (skeleton != nullptr) {
+        (void)read_pose(PoseFormat::Json, text, stream.display_name(), *skeleton, {}, options.warnings);
+      } else {
+        check_pose_structure(PoseFormat::Json, text, stream.display_name());
+      }
+      return;
+    case FileKind::WorldCsv:
+      (void)read_world_csv(text, stream.display_name());
+      return;
+    default:
+      throw InputError(in_file(stream.display_name(), text.empty() ? "the file is empty" : "not a file posec reads"));
+  }
+}
+
 }  // namespace
 
 ValidateReport validate_files(const ValidateOptions& options) {
@@ -45,46 +90,35 @@ ValidateReport validate_files(const ValidateOptions& options) {
   std::optional<Skeleton> skeleton;
   if (!options.skeleton_path.empty()) {
     try {
-      skeleton = load_skeleton(options.skeleton_path);
+      ReadOptions read;
+      read.bvh = options.bvh;
+      read.gltf = options.gltf;
+      read.bvh.trust_frame_data = true;  // only the skeleton is wanted
+      read.limits = LimitPolicy::Ignore;
+      read.warnings = options.warnings;
+      skeleton = load_scene(options.skeleton_path, {}, read).skeleton;
     } catch (const InputError& e) {
       report.diagnostics = e.diagnostics();
       return report;
     }
   }
   for (const std::string& path : options.files) {
+    ProblemList problems(options.max_errors_per_file);
     try {
-      // BVH and pose CSV are read as they are parsed, so a long clip is checked in little memory.
-      InputStream stream(path);
-      TextInput input{path, stream.display_name(), {}};
-      (void)stream.read_more(input.text, kSniffBytes);
-      const PoseFormat format = detect_pose_format(path, input.text);
-      if (format == PoseFormat::Csv && detect_input_format(path, input.text) == InputFormat::Bvh) {
-        DiscardedFrames discarded;
-        (void)read_bvh(stream, std::move(input.text), options.bvh, options.warnings, &discarded);
-        ++report.valid_files;
-        continue;
-      }
-      if (format == PoseFormat::Csv && skeleton) {
-        const auto poses = open_pose_stream(stream, std::move(input.text), *skeleton, PoseReadOptions{}, options.warnings);
-        std::vector<double> frames;
-        while (poses->next(frames) != 0) {
-        }
-        ++report.valid_files;
-        continue;
-      }
-      stream.read_rest(input.text);
-      if (format == PoseFormat::Json && !declares_pose(input.text, input.display_name)) {
-        (void)read_skeleton_json(input.text, input.display_name);
-      } else if (skeleton) {
-        (void)read_pose(format, input.text, input.display_name, *skeleton, PoseReadOptions{},
-                        options.warnings);
-      } else {
-        check_pose_structure(format, input.text, input.display_name);
-      }
-      ++report.valid_files;
+      validate_file(path, options, skeleton ? &*skeleton : nullptr, problems);
     } catch (const InputError& e) {
-      report.diagnostics.insert(report.diagnostics.end(), e.diagnostics().begin(),
-                                e.diagnostics().end());
+      for (const Diagnostic& d : e.diagnostics()) problems.add(d);
+    }
+    if (problems.empty()) {
+      ++report.valid_files;
+      continue;
+    }
+    report.diagnostics.insert(report.diagnostics.end(), problems.kept().begin(), problems.kept().end());
+    if (problems.more() > 0) {
+      const std::string name = path == "-" ? "<stdin>" : path;
+      report.diagnostics.push_back(in_file(name, "and " + std::to_string(problems.more()) + " more error" +
+                                                     (problems.more() == 1 ? "" : "s") + " (the first " +
+                                                     std::to_string(problems.kept().size()) + " are listed)"));
     }
   }
   return report;

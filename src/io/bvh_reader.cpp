@@ -405,8 +405,9 @@ MotionHeader read_motion_header(Cursor& cursor) {
 class MotionParser {
  public:
   MotionParser(std::size_t first_line, std::vector<std::uint32_t> column_to_dof, double declared_frames,
-               const std::string& source)
+               const std::string& source, ProblemList* keep_going)
       : column_to_dof_(std::move(column_to_dof)),
+        keep_going_(keep_going),
         declared_frames_(declared_frames),
         source_(source),
         line_(first_line) {}
@@ -476,8 +477,16 @@ class MotionParser {
     used_ += channels;
     if (const char* line_end = fenced_ ? parse_plain_line<true>(p, end, row) : parse_plain_line<false>(p, end, row)) {
       p = line_end;
-    } else {
+    } else if (keep_going_ == nullptr) {
       p = parse_general_line(line_start, end, row);
+    } else {
+      try {
+        p = parse_general_line(line_start, end, row);
+      } catch (const InputError& error) {
+        // The line counts as a frame (for the Frames: check) and the reading goes on after it.
+        for (const Diagnostic& d : error.diagnostics()) keep_going_->add(d);
+        while (p < end && *p != '\n' && *p != '\r') ++p;
+      }
     }
     count_row();
     if (p < end) {
@@ -610,6 +619,7 @@ class MotionParser {
   static constexpr std::size_t kRowsPerBlock = 1024;
   static constexpr std::size_t kBlockValues = std::size_t{1} << 17;
   std::vector<std::uint32_t> column_to_dof_;
+  ProblemList* keep_going_;
   bool fenced_ = false;  // the text being parsed ends with a line break
   std::size_t used_ = 0;  // values.size() up to here are parsed rows
   double declared_frames_;
@@ -783,7 +793,7 @@ BvhDocument read_bvh_text(TextWindow& text, const std::string& source, const Bvh
   clip.dof_count = channel_count;
   if (sink != nullptr) sink->begin(document);
 
-  MotionParser parser(header.motion_line, column_to_dof, header.motion.declared_frames, source);
+  MotionParser parser(header.motion_line, column_to_dof, header.motion.declared_frames, source, options.keep_going);
   text.consume(header.motion_start);
   if (sink == nullptr && channel_count > 0) {
     // Reserve what the data can hold at most (two bytes per number), never what the header claims.
@@ -816,10 +826,13 @@ BvhDocument read_bvh_text(TextWindow& text, const std::string& source, const Bvh
                                 (rows == 1 ? "" : "s");
     if (!options.trust_frame_data) {
       const std::size_t at = parser.first_extra_line() != 0 ? parser.first_extra_line() : header.motion.frames_line;
-      throw InputError(at_position(source, at, 1, message + " (--trust-frame-data takes the lines as they are)"));
+      const Diagnostic error = at_position(source, at, 1, message + " (--trust-frame-data takes the lines as they are)");
+      if (options.keep_going == nullptr) throw InputError(error);
+      options.keep_going->add(error);
+    } else {
+      warnings(source + ":" + std::to_string(header.motion.frames_line) + ": " + message + "; using the " +
+               std::to_string(rows) + " lines present");
     }
-    warnings(source + ":" + std::to_string(header.motion.frames_line) + ": " + message + "; using the " +
-             std::to_string(rows) + " lines present");
   }
   // Frames that are not motion lines: the rest pose for a clip of none (posec needs a pose), and
   // empty frames for a skeleton without channels.

@@ -48,7 +48,7 @@ bool is_end_site(const Skeleton& skeleton, std::size_t j, const std::vector<int>
 }
 
 JointPlan plan_joint(const std::string& output, const Skeleton& skeleton, std::size_t j,
-                     const std::string& order,
+                     const std::string& order, bool reexpress,
                      const std::vector<int>& child_count) {
   const Joint& joint = skeleton.joints[j];
   JointPlan plan;
@@ -57,6 +57,7 @@ JointPlan plan_joint(const std::string& output, const Skeleton& skeleton, std::s
   bool direct = true;
   bool rotations_started = false;
   std::uint8_t seen = 0;
+  std::string rotation_letters;  // in multiplication order
   for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
     const Channel& ch = skeleton.channels[joint.first_channel + c];
     if (ch.op == ChannelOp::Scale || ch.op == ChannelOp::Volume || ch.op == ChannelOp::Shear) {
@@ -71,11 +72,13 @@ JointPlan plan_joint(const std::string& output, const Skeleton& skeleton, std::s
       continue;
     }
     const bool rotation = ch.op == ChannelOp::Rotate;
+    if (rotation) rotation_letters += static_cast<char>('x' + ch.axis.index);
     const auto bit = static_cast<std::uint8_t>(1u << (ch.axis.index + (rotation ? 3 : 0)));
     if ((seen & bit) != 0 || (!rotation && rotations_started)) direct = false;
     seen |= bit;
     rotations_started |= rotation;
   }
+  if (reexpress && !rotation_letters.empty() && rotation_letters != order) direct = false;
   if (direct) {
     plan.direct = true;
     // In the source file's order when it had one (rotations before positions), else the product's.
@@ -131,7 +134,9 @@ void write_bvh(OutputFile& out, const Skeleton& skeleton, const Clip& clip,
   }
   std::vector<JointPlan> plans;
   plans.reserve(n);
-  for (std::size_t j = 0; j < n; ++j) plans.push_back(plan_joint(out.path(), skeleton, j, order, child_count));
+  for (std::size_t j = 0; j < n; ++j) {
+    plans.push_back(plan_joint(out.path(), skeleton, j, order, options.reexpress, child_count));
+  }
 
   // HIERARCHY, depth first in declaration order, with an explicit stack. BVH lists joints in that
   // order, which is also the order of the motion columns below.

@@ -4,6 +4,7 @@
 namespace posec {
 
 std::string Diagnostic::to_string() const {
+  if (file.empty() && line == 0 && !has_pointer) return message;
   std::string text = file;
   if (line > 0) {
     text += ":" + std::to_string(line) + ":" + std::to_string(column);
@@ -31,6 +32,8 @@ Diagnostic at_pointer(std::string file, std::string pointer, std::string message
   d.message = std::move(message);
   return d;
 }
+
+Diagnostic in_options(std::string message) { return in_file("", std::move(message)); }
 
 Diagnostic in_file(std::string file, std::string message) {
   Diagnostic d;

@@ -178,25 +178,12 @@ struct Sampler {
                  (s3 - s2) * dt * in_tangent[i];
       }
     } else if (rotation) {
-      // Spherical linear interpolation, the shorter way.
-      double d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-      double sign = 1.0;
-      if (d < 0) {
-        d = -d;
-        sign = -1.0;
-      }
-      double wa = 1.0 - s;
-      double wb = s;
-      if (d < 0.9995) {
-        const double theta = std::acos(std::min(d, 1.0));
-        wa = std::sin((1.0 - s) * theta) / std::sin(theta);
-        wb = std::sin(s * theta) / std::sin(theta);
-      }
-      for (int i = 0; i < 4; ++i) out[i] = wa * a[i] + sign * wb * b[i];
+      const Quat q = slerp({a[0], a[1], a[2], a[3]}, {b[0], b[1], b[2], b[3]}, s);
+      std::copy(q.begin(), q.end(), out);
     } else {
       for (int i = 0; i < width; ++i) out[i] = a[i] + s * (b[i] - a[i]);
     }
-    if (rotation) {
+    if (rotation && interpolation != "LINEAR") {  // slerp's result is unit already
       const double n = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3]);
       if (n > 0) {
         for (int i = 0; i < 4; ++i) out[i] /= n;
@@ -586,8 +573,7 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
     uniform = false;
     if (options.resample) rate = *options.resample;
   } else if (!uniform && reference != nullptr && reference->size() > 1) {
-    warnings(path + ": the keyframes are not evenly spaced or differ between channels; resampled at 30 fps "
-                    "(--resample FPS sets another rate)");
+    warnings(path + ": the keyframes are not evenly spaced or differ between channels; resampled at 30 fps");
   }
   // Resampling must not make more frames than the data can justify (and the count must fit).
   std::size_t keyframes = 0;
@@ -601,7 +587,7 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   if (!uniform && any && !(resampled_frames <= std::max(limit, 1.0))) {
     fail_at(path, animation_at, "resampling " + format_number(end - start) + " s at " + format_number(rate.fps()) +
                    " fps would make " + format_number(resampled_frames, 3) + " frames from " +
-                   std::to_string(keyframes) + " keyframes; give a lower --resample");
+                   std::to_string(keyframes) + " keyframes; resample at a lower rate");
   }
   std::size_t frames = 1;
   if (options.sample_times) {
@@ -609,7 +595,7 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   } else if (any) {
     // The last frame is kept when it falls on the grid, up to the rounding of the times.
     frames = uniform ? reference->size()
-                     : static_cast<std::size_t>(std::floor((end - start) * rate.fps() + 1e-6)) + 1;
+                     : static_cast<std::size_t>(std::floor((end - start) * rate.fps() + kOnTheGrid)) + 1;
     if (!uniform && reference == nullptr) frames = 1;
   }
   clip.rate = rate;

@@ -135,11 +135,14 @@ double parse_number(const Field& field, const Line& line, const std::string& sou
 // are checked.
 class PoseCsvReader {
  public:
-  PoseCsvReader(TextWindow text, std::string source, const Skeleton* skeleton, std::vector<double> rest)
-      : text_(std::move(text)), source_(std::move(source)), rest_(std::move(rest)) {
+  PoseCsvReader(TextWindow text, std::string source, const Skeleton* skeleton, std::vector<double> rest,
+                ProblemList* keep_going)
+      : text_(std::move(text)), source_(std::move(source)), rest_(std::move(rest)), keep_going_(keep_going) {
     Line line;
     bool have_header = false;
     while (next_line(line)) {
+      // A UTF-8 byte order mark, as spreadsheets write, is not part of the first name.
+      if (line.number == 1 && line.text.starts_with("\xEF\xBB\xBF")) line.text.remove_prefix(3);
       if (is_blank(line.text)) continue;
       have_header = true;
       break;
@@ -173,8 +176,12 @@ class PoseCsvReader {
         if (c == 0 && hint.empty() && (name == "Time" || name == "Frame" || name == "t")) {
           hint = " (a leading index column is named \"time\" or \"frame\")";
         }
-        throw InputError(at_position(source_, line.number, header[c].column,
-                                     "unknown DoF \"" + shown(name) + "\"" + hint));
+        const Diagnostic error = at_position(source_, line.number, header[c].column,
+                                             "unknown DoF \"" + shown(name) + "\"" + hint);
+        if (keep_going_ == nullptr) throw InputError(error);
+        keep_going_->add(error);
+        parsed_.columns.push_back(-1);
+        continue;
       }
       if (used[*index]) {
         throw InputError(at_position(source_, line.number, header[c].column,
@@ -194,33 +201,24 @@ class PoseCsvReader {
     Line line;
     while (count < kPieceFrames && next_line(line)) {
       if (is_blank(line.text)) continue;
-      split(line, source_, fields_);
-      if (fields_.size() != columns_in_row_) {
-        throw InputError(at_position(source_, line.number, 1,
-                                     "expected " + std::to_string(columns_in_row_) +
-                                         " fields as in the header, got " + std::to_string(fields_.size())));
-      }
-      double* const frame = values.data() + count * n;
-      std::copy(rest_.begin(), rest_.end(), frame);
-      if (parsed_.index != IndexColumn::None) {
-        if (fields_[0].value().empty()) {
-          throw InputError(at_position(source_, line.number, fields_[0].column,
-                                       std::string("missing ") +
-                                           (parsed_.index == IndexColumn::Time ? "time" : "frame")));
+      if (keep_going_ == nullptr) {
+        read_row(line, values.data() + count * n);
+      } else {
+        try {
+          read_row(line, values.data() + count * n);
+        } catch (const InputError& error) {
+          // The row is left out, and the reading goes on.
+          for (const Diagnostic& d : error.diagnostics()) keep_going_->add(d);
+          if (parsed_.index_values.size() > parsed_.row_lines.size()) parsed_.index_values.pop_back();
+          rows_left_out_ = true;
+          continue;
         }
-        parsed_.index_values.push_back(parse_number(fields_[0], line, source_));
-      }
-      for (std::size_t c = first_; c < fields_.size(); ++c) {
-        if (fields_[c].value().empty()) continue;  // the DoF's rest value
-        const double value = parse_number(fields_[c], line, source_);
-        const std::int64_t dof = parsed_.columns[c - first_];
-        if (dof >= 0) frame[static_cast<std::size_t>(dof)] = value;
       }
       parsed_.row_lines.push_back(line.number);
       ++count;
     }
     values.resize(count * n);
-    if (count == 0 && parsed_.row_lines.empty()) {
+    if (count == 0 && parsed_.row_lines.empty() && !saw_rows_) {
       throw InputError(at_position(source_, parsed_.header_line, 1, "no frames after the header"));
     }
     return count;
@@ -229,9 +227,36 @@ class PoseCsvReader {
   [[nodiscard]] const ParsedCsv& parsed() const { return parsed_; }
   [[nodiscard]] const std::string& source() const { return source_; }
   [[nodiscard]] std::uint64_t bytes_read() const { return text_.consumed() + position_; }
+  [[nodiscard]] ProblemList* keep_going() const { return keep_going_; }
+  [[nodiscard]] bool rows_left_out() const { return rows_left_out_; }
 
  private:
   static constexpr std::size_t kPieceFrames = 1024;
+
+  // One row into `frame` (n values): its index, if any, into parsed_.index_values.
+  void read_row(const Line& line, double* const frame) {
+    saw_rows_ = true;
+    split(line, source_, fields_);
+    if (fields_.size() != columns_in_row_) {
+      throw InputError(at_position(source_, line.number, 1,
+                                   "expected " + std::to_string(columns_in_row_) +
+                                       " fields as in the header, got " + std::to_string(fields_.size())));
+    }
+    std::copy(rest_.begin(), rest_.end(), frame);
+    if (parsed_.index != IndexColumn::None) {
+      if (fields_[0].value().empty()) {
+        throw InputError(at_position(source_, line.number, fields_[0].column,
+                                     std::string("missing ") + (parsed_.index == IndexColumn::Time ? "time" : "frame")));
+      }
+      parsed_.index_values.push_back(parse_number(fields_[0], line, source_));
+    }
+    for (std::size_t c = first_; c < fields_.size(); ++c) {
+      if (fields_[c].value().empty()) continue;  // the DoF's rest value
+      const double value = parse_number(fields_[c], line, source_);
+      const std::int64_t dof = parsed_.columns[c - first_];
+      if (dof >= 0) frame[static_cast<std::size_t>(dof)] = value;
+    }
+  }
 
   // The next line (LF or CRLF) of the text, read in as needed; its view lasts until the next call.
   bool next_line(Line& line) {
@@ -262,6 +287,9 @@ class PoseCsvReader {
   std::size_t first_ = 0;  // the first DoF column
   std::size_t columns_in_row_ = 0;
   std::vector<Field> fields_;
+  ProblemList* keep_going_;
+  bool saw_rows_ = false;  // a row was read, even one left out for its errors
+  bool rows_left_out_ = false;
 };
 
 // The rate of evenly spaced times from 0 that are exactly what a writer makes of it, frame / fps
@@ -319,11 +347,25 @@ FrameRate check_index(const ParsedCsv& parsed, const std::string& source, FrameR
   return rate;
 }
 
+// check_index once every row is read. A reader that went on past bad rows reports the index's
+// problem with the others, and none when rows were left out (their absence would be one).
+FrameRate checked_index(const PoseCsvReader& reader, FrameRate rate) {
+  ProblemList* const keep_going = reader.keep_going();
+  if (keep_going == nullptr) return check_index(reader.parsed(), reader.source(), rate);
+  if (reader.rows_left_out()) return rate;
+  try {
+    return check_index(reader.parsed(), reader.source(), rate);
+  } catch (const InputError& error) {
+    for (const Diagnostic& d : error.diagnostics()) keep_going->add(d);
+    return rate;
+  }
+}
+
 class PoseCsvStream final : public PoseStream {
  public:
   PoseCsvStream(TextWindow text, std::string source, const Skeleton& skeleton, const PoseReadOptions& options,
                 const Warnings& warnings)
-      : reader_(std::move(text), source, &skeleton, skeleton.rest_pose()),
+      : reader_(std::move(text), source, &skeleton, skeleton.rest_pose(), options.keep_going),
         finisher_(skeleton, std::move(source), warnings),
         options_(options) {}
 
@@ -331,7 +373,7 @@ class PoseCsvStream final : public PoseStream {
   std::size_t next(std::vector<double>& values) override {
     const std::size_t count = reader_.next(values);
     if (count == 0) {
-      rate_ = check_index(reader_.parsed(), reader_.source(), FrameRate::per_second(options_.default_fps));
+      rate_ = checked_index(reader_, FrameRate::per_second(options_.default_fps));
       if (options_.fps_override) rate_ = FrameRate::per_second(*options_.fps_override);
       return 0;
     }
@@ -372,12 +414,22 @@ Clip read_pose_csv(std::string_view text, const std::string& source, const Skele
   return clip;
 }
 
-void check_pose_csv_structure(std::string_view text, const std::string& source) {
-  PoseCsvReader reader(TextWindow(text), source, nullptr, {});
+namespace {
+void check_structure(TextWindow window, const std::string& source, ProblemList* keep_going) {
+  PoseCsvReader reader(std::move(window), source, nullptr, {}, keep_going);
   std::vector<double> values;
   while (reader.next(values) != 0) {
   }
-  (void)check_index(reader.parsed(), source, FrameRate::per_second(30.0));
+  (void)checked_index(reader, FrameRate::per_second(30.0));
+}
+}  // namespace
+
+void check_pose_csv_structure(std::string_view text, const std::string& source) {
+  check_structure(TextWindow(text), source, nullptr);
+}
+
+void check_pose_csv_structure(InputStream& input, std::string head, ProblemList* keep_going) {
+  check_structure(TextWindow(input, std::move(head)), input.display_name(), keep_going);
 }
 
 }  // namespace posec

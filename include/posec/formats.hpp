@@ -1,0 +1,48 @@
+// The file formats posec knows, in one table: what it writes (chosen by the output's extension or
+// --to) and what it reads (told by one rule for every command from the file's first bytes).
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace posec {
+
+enum class OutputFormat { WorldCsv, Bvh, SkeletonJson, Glb, Gltf };
+
+struct OutputFormatInfo {
+  OutputFormat format;
+  std::string_view name;  // for --to, and the extension that picks it
+  std::string_view what;  // for messages and --help
+};
+
+// Every format posec writes, in the order --help lists them.
+[[nodiscard]] std::span<const OutputFormatInfo> output_formats();
+[[nodiscard]] std::string_view format_name(OutputFormat format);
+[[nodiscard]] std::optional<OutputFormat> parse_output_format(std::string_view name);
+// "csv, bvh, json, glb and gltf", for messages.
+[[nodiscard]] std::string output_format_list();
+
+// The output format for a path and --to (empty: not given): --to, or else the extension. A --to
+// that contradicts the path's known extension is refused, as is a path that says no format.
+[[nodiscard]] OutputFormat resolve_output_format(const std::string& path, const std::string& explicit_format);
+
+// What a file is, as its first bytes tell.
+enum class FileKind { Bvh, Glb, GltfJson, SkeletonJson, PoseJson, PoseCsv, WorldCsv, Unknown };
+
+// "a BVH file", "a posec pose file (JSON)", … for messages that say what a file is.
+[[nodiscard]] std::string_view describe(FileKind kind);
+
+// One rule for every command, from the first bytes of the file (`head`, after a UTF-8 byte order
+// mark and blanks): the GLB magic; JSON whose top level has "asset" (glTF) or "format"
+// ("posec-skeleton", "posec-pose"); HIERARCHY (BVH); a CSV whose header starts
+// "frame,time,joint," (world CSV). Only when the bytes do not say (an empty file, JSON that names
+// none of these, bytes of no known format) does the extension decide; text with no known
+// extension is a pose CSV.
+[[nodiscard]] FileKind sniff_file(std::string_view path, std::string_view head);
+
+// The path's extension in lower case, without the dot ("" for none).
+[[nodiscard]] std::string lower_extension(std::string_view path);
+
+}  // namespace posec

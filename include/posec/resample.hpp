@@ -1,0 +1,26 @@
+// Resampling a clip at other times: what `--resample FPS` does to any input, and what `diff` does
+// to a side whose frame times are not the other side's.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "posec/clip.hpp"
+#include "posec/skeleton.hpp"
+
+namespace posec {
+
+// The clip's frames at `times` (seconds from its first frame). A time between two frames
+// interpolates them: a joint's rotation by slerp where it is one (a quaternion, or three Euler
+// angles about distinct coordinate axes, re-expressed in the same order and kept continuous with
+// the frames around it), every other DoF linearly. A time on a frame (within a millionth of a
+// frame) gives that frame exactly; times before the first frame or after the last give those.
+// The result's rate is `rate`.
+[[nodiscard]] Clip resample_clip(const Skeleton& skeleton, const Clip& clip, std::span<const double> times,
+                                 FrameRate rate);
+
+// The times of frames at `rate` from the clip's first frame to its last: the last is kept when it
+// falls on the grid, within kOnTheGrid of a frame.
+[[nodiscard]] std::vector<double> resample_times(const Clip& clip, FrameRate rate);
+
+}  // namespace posec

@@ -1,0 +1,61 @@
+// Numeric option checks, with messages in posec's own number format.
+#include "cli/option_checks.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "posec/number_format.hpp"
+
+namespace posec::cli {
+
+namespace {
+// The text as a whole finite number, or an error message.
+std::string parse(const std::string& text, double& value) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(begin, &end);
+  if (end == begin || *end != '\0') return "expected a number, got \"" + text + "\"";
+  if (!std::isfinite(value) || errno == ERANGE) return "\"" + text + "\" is not a finite number";
+  return "";
+}
+}  // namespace
+
+CLI::Validator number_in(double min, double max) {
+  const std::string range = format_number(min) + " to " + format_number(max);
+  return {[min, max, range](std::string& text) {
+            double value = 0.0;
+            std::string error = parse(text, value);
+            if (error.empty() && !(value >= min && value <= max)) error = text + " is outside " + range;
+            return error;
+          },
+          "NUMBER in " + range};
+}
+
+CLI::Validator non_negative_number() {
+  return {[](std::string& text) {
+            double value = 0.0;
+            std::string error = parse(text, value);
+            if (error.empty() && value < 0) error = text + " is negative; a number ≥ 0 is expected";
+            return error;
+          },
+          "NUMBER ≥ 0"};
+}
+
+CLI::Validator whole_number_in(long long min, long long max) {
+  const std::string range = std::to_string(min) + " to " + std::to_string(max);
+  return {[min, max, range](std::string& text) {
+            double value = 0.0;
+            std::string error = parse(text, value);
+            if (error.empty() && value != std::floor(value)) error = text + " is not a whole number";
+            if (error.empty() && !(value >= static_cast<double>(min) && value <= static_cast<double>(max))) {
+              error = text + " is outside " + range;
+            }
+            return error;
+          },
+          "INTEGER in " + range};
+}
+
+}  // namespace posec::cli

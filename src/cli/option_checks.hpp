@@ -1,0 +1,17 @@
+// Checks for numeric options: every number an option takes is finite and within a range that
+// posec's readers also accept, and a value outside it is refused with the range written as a
+// person would write it.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace posec::cli {
+
+// A finite number in [min, max].
+[[nodiscard]] CLI::Validator number_in(double min, double max);
+// A finite number ≥ 0.
+[[nodiscard]] CLI::Validator non_negative_number();
+// A whole number in [min, max].
+[[nodiscard]] CLI::Validator whole_number_in(long long min, long long max);
+
+}  // namespace posec::cli
