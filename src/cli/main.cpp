@@ -1,4 +1,5 @@
 // posec's entry point: the command table, and exit statuses that mean something.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 
@@ -49,6 +50,13 @@ Run `posec COMMAND --help` for a command's options. File formats: docs/formats.m
     if (e.get_exit_code() == 0) {
       app.exit(e);
       return kExitOk;
+    }
+    // A first word that is no command: say so, rather than that a command is missing.
+    const char* const* word = std::find_if(argv + 1, argv + argc, [](const char* arg) { return arg[0] != '-'; });
+    if (app.get_subcommands().empty() && word != argv + argc) {
+      print_error(std::string("unknown command \"") + *word + "\"; the commands are compile, convert, diff, info and validate");
+      std::fputs("Run `posec --help` for usage.\n", stderr);
+      return kExitError;
     }
     print_error(e.what());
     // The help of the command whose options were being read, when there was one.

@@ -1,6 +1,8 @@
 // Options shared by `compile` and `convert`, mapped onto CompileOptions.
 #include "cli/pipeline_options.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -190,7 +192,13 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
       o.write.warnings = o.read.warnings;
       if (!s.out_dir.empty()) return run_batch_command(*cmd, s, global, shared_skeleton);
       if (o.write.output_path.empty()) throw InputError(in_options("an output is required: -o FILE, -o -, or --out-dir DIR"));
-      warn_options_without_effect(*cmd, resolve_output_format(o.write.output_path, o.write.output_format), o.write.warnings);
+      const OutputFormat format = resolve_output_format(o.write.output_path, o.write.output_format);
+      warn_options_without_effect(*cmd, format, o.write.warnings);
+      // Binary on a terminal is noise that can upset it, as other binary tools say.
+      if (o.write.output_path == "-" && format == OutputFormat::Glb && ::isatty(STDOUT_FILENO) != 0) {
+        throw InputError(in_options("a GLB is binary and standard output is a terminal: redirect it (-o - > out.glb, "
+                                    "or a pipe), give -o FILE, or write --to gltf --buffers embed"));
+      }
       if (o.depfile == "-") o.depfile = o.write.output_path + ".d";
       ProgressBar progress(global.quiet);
       if (progress.enabled()) {

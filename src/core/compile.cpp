@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <deque>
 #include <optional>
+#include <set>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -282,6 +283,24 @@ GltfWriteOptions gltf_options(const WriteOptions& write) {
   return gltf;
 }
 
+// Animations named after their files' stems: two files of one stem (walk.csv in two folders) would
+// give two animations of one name, which no player can tell apart, so the later ones get _2, _3, …
+void make_clip_names_unique(std::vector<GltfClip>& clips, const Warnings& warnings) {
+  std::set<std::string> taken;
+  for (const GltfClip& clip : clips) taken.insert(clip.name);
+  std::set<std::string> seen;
+  for (GltfClip& clip : clips) {
+    if (seen.insert(clip.name).second) continue;
+    std::string name;
+    for (int n = 2; taken.contains(name = clip.name + "_" + std::to_string(n)); ++n) {
+    }
+    warnings("two clips are named \"" + clip.name + "\"; this one is written as \"" + name + "\"");
+    clip.name = name;
+    taken.insert(name);
+    seen.insert(name);
+  }
+}
+
 // --name renames the one clip there is.
 void apply_clip_name(std::vector<GltfClip>& clips, const WriteOptions& write) {
   if (write.clip_name.empty()) return;
@@ -349,6 +368,7 @@ void stream_poses_to_gltf(const Skeleton& source, const std::vector<std::string>
                         : static_cast<FrameFeed*>(&pose);
     clips.push_back(clip);
   }
+  make_clip_names_unique(clips, write.warnings);
   apply_clip_name(clips, write);
   write_gltf(write.output_path, skeleton, clips, gltf_options(write));
 }
@@ -374,6 +394,7 @@ void write_scene(const Scene& original, const WriteOptions& options) {
     for (std::size_t c = 0; c < scene.clips.size(); ++c) {
       clips.push_back({&scene.clips[c], scene.clip_names[c]});
     }
+    make_clip_names_unique(clips, options.warnings);
     apply_clip_name(clips, options);
     write_gltf(options.output_path, scene.skeleton, clips, gltf_options(options));
     return;

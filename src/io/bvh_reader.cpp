@@ -196,6 +196,11 @@ struct RawJoint {
   std::size_t column = 0;
 };
 
+std::string raw_name(const std::vector<RawJoint>& joints, int index) {
+  const RawJoint& joint = joints[static_cast<std::size_t>(index)];
+  return joint.end_site ? std::string("End Site") : joint.name;
+}
+
 void expect(Cursor& cursor, std::string_view what, const char* context) {
   const Token token = cursor.next();
   if (token.text != what) {
@@ -337,6 +342,10 @@ std::vector<RawJoint> read_hierarchy(Cursor& cursor) {
       }
       if (joints.empty()) cursor.fail(token, "no ROOT in HIERARCHY");
       return joints;
+    } else if (cursor.at_end()) {
+      // The last word of a file cut short: say so, rather than that the word is unknown.
+      cursor.fail(token, "the file ends at \"" + shown(word) + "\", in the middle of the hierarchy" +
+                             (open.empty() ? std::string() : " (\"" + raw_name(joints, open.back()) + "\" is not closed)"));
     } else {
       cursor.fail(token, "unknown keyword \"" + shown(word) + "\"" +
                              suggestion_suffix(word, kKeywords));
@@ -691,6 +700,18 @@ BvhLayout build_document(const std::vector<RawJoint>& raw, const std::string& so
                                    "duplicate joint name \"" + joint.name + "\""));
     }
   }
+  // An End Site at OFFSET 0 0 0 that is the only child of a joint without channels marks that joint
+  // as a leaf (posec writes one under each fixed leaf, as many readers want an End Site there) and
+  // adds no point of its own: it is not kept.
+  std::vector<std::size_t> children(raw.size(), 0);
+  for (const RawJoint& joint : raw) {
+    if (joint.parent >= 0) ++children[static_cast<std::size_t>(joint.parent)];
+  }
+  auto leaf_marker = [&](const RawJoint& joint) {
+    if (!joint.end_site || joint.offset != glm::dvec3(0.0)) return false;
+    const auto parent = static_cast<std::size_t>(joint.parent);
+    return raw[parent].channels.empty() && children[parent] == 1 && !raw[parent].end_site;
+  };
   std::vector<JointSpec> specs;
   std::vector<int> spec_of_raw(raw.size(), -1);
   std::vector<std::uint32_t> column_to_dof;  // file column → Φ index
@@ -698,7 +719,7 @@ BvhLayout build_document(const std::vector<RawJoint>& raw, const std::string& so
   std::size_t channel_count = 0;
   for (std::size_t i = 0; i < raw.size(); ++i) {
     const RawJoint& joint = raw[i];
-    if (joint.end_site && !options.end_sites) continue;
+    if (joint.end_site && (!options.end_sites || leaf_marker(joint))) continue;
     JointSpec spec;
     spec.name = joint.end_site ? unique_end_name(raw[static_cast<std::size_t>(joint.parent)].name, taken)
                                : joint.name;

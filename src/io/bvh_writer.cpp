@@ -135,7 +135,15 @@ void write_bvh(OutputFile& out, const Skeleton& skeleton, const Clip& clip,
   std::vector<JointPlan> plans;
   plans.reserve(n);
   for (std::size_t j = 0; j < n; ++j) {
-    plans.push_back(plan_joint(out.path(), skeleton, j, order, options.reexpress, child_count));
+    JointPlan plan = plan_joint(out.path(), skeleton, j, order, options.reexpress, child_count);
+    // An End Site at OFFSET 0 0 0, alone under a joint without channels, reads back as the leaf
+    // marker posec writes under such joints (nothing of its own), so that one is written as the
+    // JOINT it is, with the marker under it.
+    if (plan.end_site && plan.offset == glm::dvec3(0.0)) {
+      const auto parent = static_cast<std::size_t>(skeleton.joints[j].parent);
+      if (plans[parent].channel_names.empty() && child_count[parent] == 1) plan.end_site = false;
+    }
+    plans.push_back(std::move(plan));
   }
 
   // HIERARCHY, depth first in declaration order, with an explicit stack. BVH lists joints in that
@@ -173,6 +181,11 @@ void write_bvh(OutputFile& out, const Skeleton& skeleton, const Clip& clip,
           for (const std::string& name : plan.channel_names) text += " " + name;
           text += "\n";
           column_joints.push_back(j);
+          // A leaf without channels gets the End Site many readers want under every leaf; posec
+          // reads it back as nothing new.
+          if (plan.channel_names.empty() && children[j].empty()) {
+            text += indent + "\tEnd Site\n" + indent + "\t{\n" + indent + "\t\tOFFSET 0 0 0\n" + indent + "\t}\n";
+          }
         }
       }
       if (top.next_child < children[j].size()) {

@@ -192,6 +192,29 @@ struct Sampler {
   }
 };
 
+// The animation a name or index picks. A name two animations share is refused, as is one no
+// animation has; both messages list what the file holds.
+const tinygltf::Animation* find_animation(const tinygltf::Model& model, const std::string& wanted, const std::string& path) {
+  std::string listing;
+  std::vector<std::size_t> named;
+  for (std::size_t i = 0; i < model.animations.size(); ++i) {
+    if (model.animations[i].name == wanted) named.push_back(i);
+    listing += (i > 0 ? ", " : "") + std::to_string(i) + " \"" + model.animations[i].name + "\"";
+  }
+  const std::string holds = "; the file has " + std::to_string(model.animations.size()) + ": " + listing;
+  if (named.size() > 1) {
+    fail(path, std::to_string(named.size()) + " animations are named \"" + wanted + "\"" + holds +
+                   "; choose one by its index");
+  }
+  if (named.size() == 1) return &model.animations[named.front()];
+  if (!wanted.empty() && std::all_of(wanted.begin(), wanted.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+      wanted.size() < 10) {
+    const std::size_t index = std::stoul(wanted);
+    if (index < model.animations.size()) return &model.animations[index];
+  }
+  fail(path, "no animation \"" + wanted + "\"" + holds);
+}
+
 struct NodeTrs {
   Trs trs;
   bool matrix = false;  // the node has a matrix instead of TRS
@@ -330,15 +353,7 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
     if (options.animation.empty()) {
       animation = &model.animations.front();
     } else {
-      for (const auto& a : model.animations) {
-        if (a.name == options.animation) animation = &a;
-      }
-      if (animation == nullptr && !options.animation.empty() &&
-          std::all_of(options.animation.begin(), options.animation.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-        const std::size_t index = std::stoul(options.animation);
-        if (index < model.animations.size()) animation = &model.animations[index];
-      }
-      if (animation == nullptr) fail(path, "no animation \"" + options.animation + "\"");
+      animation = find_animation(model, options.animation, path);
     }
   } else if (!options.animation.empty()) {
     fail(path, "the file has no animations");

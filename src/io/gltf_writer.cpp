@@ -337,8 +337,11 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
       throw InputError(in_file(path, "--bind-frame needs the whole clip; this one is streamed"));
     }
     if (clips.empty() || *options.bind_frame >= clips.front().clip->frame_count()) {
+      const std::size_t frames = clips.empty() ? 0 : clips.front().clip->frame_count();
       throw InputError(in_file(path, "--bind-frame " + std::to_string(*options.bind_frame) +
-                                         " is past the first clip's last frame"));
+                                         " is past the first clip's last frame (it has " + std::to_string(frames) +
+                                         " frame" + (frames == 1 ? "" : "s") + ", 0 to " +
+                                         std::to_string(frames == 0 ? 0 : frames - 1) + ")"));
     }
     const auto frame = clips.front().clip->frame(*options.bind_frame);
     bind_phi.assign(frame.begin(), frame.end());
