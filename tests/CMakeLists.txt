@@ -36,6 +36,8 @@ add_executable(posec_cli_tests
   cli/batch_test.cpp
   cli/exact_values_test.cpp
   cli/units_test.cpp
+  cli/roundtrip_matrix_test.cpp
+  cli/diff_time_test.cpp
 )
 target_link_libraries(posec_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_include_directories(posec_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
