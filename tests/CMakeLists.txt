@@ -38,6 +38,9 @@ add_executable(posec_cli_tests
   cli/units_test.cpp
   cli/roundtrip_matrix_test.cpp
   cli/diff_time_test.cpp
+  cli/options_test.cpp
+  cli/sniff_test.cpp
+  cli/messages_test.cpp
 )
 target_link_libraries(posec_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_include_directories(posec_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

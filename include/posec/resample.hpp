@@ -19,8 +19,8 @@ namespace posec {
 [[nodiscard]] Clip resample_clip(const Skeleton& skeleton, const Clip& clip, std::span<const double> times,
                                  FrameRate rate);
 
-// The times of frames at `rate` from the clip's first frame to its last: the last is kept when it
-// falls on the grid, within kOnTheGrid of a frame.
-[[nodiscard]] std::vector<double> resample_times(const Clip& clip, FrameRate rate);
+// The clip at `rate`, from its first frame to its last: the last is kept when it falls on the new
+// grid, within kOnTheGrid of a frame. New frame k falls at k · (old fps / new fps) old frames.
+[[nodiscard]] Clip resample_clip(const Skeleton& skeleton, const Clip& clip, FrameRate rate);
 
 }  // namespace posec

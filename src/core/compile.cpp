@@ -42,7 +42,7 @@ FrameRate relabelled(FrameRate source, const ReadOptions& read) {
 void retime(const Skeleton& skeleton, Clip& clip, const ReadOptions& read, bool resampled_already = false) {
   if (read.resample_fps && !resampled_already) {
     const FrameRate rate = FrameRate::per_second(*read.resample_fps);
-    clip = resample_clip(skeleton, clip, resample_times(clip, rate), rate);
+    clip = resample_clip(skeleton, clip, rate);
   }
   clip.rate = relabelled(clip.rate, read);
 }

@@ -81,8 +81,15 @@ Quat euler_quaternion(const EulerRotation& euler, const double* phi) {
 
 // The Euler angles of the slerped rotation, in DoF units, nearest the linear blend of the two
 // frames' angles: of the two triples every rotation has, the one closer to it, each angle in the
-// turn closest to it.
+// turn closest to it. When only one angle moves, the two frames differ by a turn about one fixed
+// axis, along which slerp is the linear blend: that is taken as it is, free of rounding.
 void interpolate_euler(const EulerRotation& euler, const double* a, const double* b, double s, double* out) {
+  int moving = 0;
+  for (const std::uint32_t d : euler.dofs) moving += a[d] != b[d] ? 1 : 0;
+  if (moving <= 1) {
+    for (const std::uint32_t d : euler.dofs) out[d] = a[d] + s * (b[d] - a[d]);
+    return;
+  }
   const Quat q = slerp(euler_quaternion(euler, a), euler_quaternion(euler, b), s);
   const std::array<double, 3> e = euler_from_matrix(trs_matrix({{0, 0, 0}, q, {1, 1, 1}}), euler.order);
   const double pi = std::numbers::pi;
@@ -107,17 +114,8 @@ void interpolate_euler(const EulerRotation& euler, const double* a, const double
   }
 }
 
-}  // namespace
-
-std::vector<double> resample_times(const Clip& clip, FrameRate rate) {
-  const double duration = clip.frame_count() > 0 ? clip.rate.time(clip.frame_count() - 1) : 0.0;
-  const auto count = static_cast<std::size_t>(std::floor(duration * rate.fps() + kOnTheGrid)) + 1;
-  std::vector<double> times(count);
-  for (std::size_t k = 0; k < count; ++k) times[k] = rate.time(k);
-  return times;
-}
-
-Clip resample_clip(const Skeleton& skeleton, const Clip& clip, std::span<const double> times, FrameRate rate) {
+// The clip at positions in its own frames (7.5: halfway from frame 7 to 8).
+Clip resample_at(const Skeleton& skeleton, const Clip& clip, std::span<const double> positions, FrameRate rate) {
   const Plan plan = plan_rotations(skeleton);
   const std::size_t n = clip.dof_count;
   const std::size_t frames = clip.frame_count();
@@ -125,11 +123,10 @@ Clip resample_clip(const Skeleton& skeleton, const Clip& clip, std::span<const d
   out.name = clip.name;
   out.rate = rate;
   out.dof_count = n;
-  out.values.reserve(times.size() * n);
-  const double fps = clip.rate.fps();
-  for (const double t : times) {
-    // Where t falls, in frames of the source; on a frame (to a millionth of one), that frame.
-    const double at = frames > 0 ? std::clamp(t * fps, 0.0, static_cast<double>(frames - 1)) : 0.0;
+  out.values.reserve(positions.size() * n);
+  for (const double position : positions) {
+    // On a frame (to a millionth of one), that frame.
+    const double at = frames > 0 ? std::clamp(position, 0.0, static_cast<double>(frames - 1)) : 0.0;
     const double nearest = std::round(at);
     if (frames < 2 || std::abs(at - nearest) <= 1e-6) {
       (void)out.append_frame(clip.frame(static_cast<std::size_t>(nearest)));
@@ -148,6 +145,24 @@ Clip resample_clip(const Skeleton& skeleton, const Clip& clip, std::span<const d
     for (const EulerRotation& euler : plan.eulers) interpolate_euler(euler, a, b, s, phi.data());
   }
   return out;
+}
+
+}  // namespace
+
+Clip resample_clip(const Skeleton& skeleton, const Clip& clip, std::span<const double> times, FrameRate rate) {
+  std::vector<double> positions(times.begin(), times.end());
+  const double fps = clip.rate.fps();
+  for (double& p : positions) p *= fps;
+  return resample_at(skeleton, clip, positions, rate);
+}
+
+Clip resample_clip(const Skeleton& skeleton, const Clip& clip, FrameRate rate) {
+  const double duration = clip.frame_count() > 0 ? clip.rate.time(clip.frame_count() - 1) : 0.0;
+  const auto count = static_cast<std::size_t>(std::floor(duration * rate.fps() + kOnTheGrid)) + 1;
+  const double ratio = clip.rate.fps() / rate.fps();
+  std::vector<double> positions(count);
+  for (std::size_t k = 0; k < count; ++k) positions[k] = static_cast<double>(k) * ratio;
+  return resample_at(skeleton, clip, positions, rate);
 }
 
 }  // namespace posec
