@@ -15,9 +15,10 @@ _posec() {
       compile|convert|diff|info|validate) command=${words[i]}; break ;;
     esac
   done
+  local input="--bvh-position --bvh-units --no-end-sites --trust-frame-data --root --animation"
   local pipeline="-o --output --to --csv --precision --poses --euler-order --mesh --buffers --bind-frame
-    --keep-constant --no-split --scale --up --name --root --animation --limits --fps --bvh-position
-    --length-unit --bvh-units --no-end-sites --trust-frame-data --out-dir --fail-fast --depfile -j --threads --help"
+    --keep-constant --no-split --scale --up --name --limits --fps --resample
+    --length-unit --out-dir --fail-fast --depfile -j --threads --help $input"
   case $prev in
     --to) COMPREPLY=($(compgen -W "csv glb gltf bvh json" -- "$cur")); return ;;
     --csv) COMPREPLY=($(compgen -W "matrices positions" -- "$cur")); return ;;
@@ -26,7 +27,7 @@ _posec() {
     --buffers) COMPREPLY=($(compgen -W "external embed" -- "$cur")); return ;;
     --up) COMPREPLY=($(compgen -W "y z" -- "$cur")); return ;;
     --bvh-position) COMPREPLY=($(compgen -W "replace add" -- "$cur")); return ;;
-    --bvh-units|--length-unit) COMPREPLY=($(compgen -W "cm m mm in ft" -- "$cur")); return ;;
+    --bvh-units|--length-unit|--units-a|--units-b) COMPREPLY=($(compgen -W "cm m mm in ft" -- "$cur")); return ;;
     --euler-order) COMPREPLY=($(compgen -W "xyz xzy yxz yzx zxy zyx" -- "$cur")); return ;;
     --out-dir) COMPREPLY=($(compgen -d -- "$cur")); return ;;
     -o|--output|--poses|--depfile|--pose-a|--pose-b|-s|--skeleton) COMPREPLY=($(compgen -f -- "$cur")); return ;;
@@ -39,9 +40,10 @@ _posec() {
     local options
     case $command in
       compile|convert) options=$pipeline ;;
-      diff) options="--pose-a --pose-b --pos-tol --rot-tol --scale-tol --max-report --json --bvh-units --trust-frame-data --help" ;;
-      info) options="--json --help" ;;
-      validate) options="--skeleton --help" ;;
+      diff) options="--pose-a --pose-b --pos-tol --rot-tol --scale-tol --time-tol --resample --units-a --units-b
+        --max-report --json --help $input" ;;
+      info) options="--json --help $input" ;;
+      validate) options="--skeleton --help $input" ;;
     esac
     COMPREPLY=($(compgen -W "$options" -- "$cur"))
     return

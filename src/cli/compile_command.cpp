@@ -17,6 +17,11 @@ void add_compile_command(CLI::App& app, const GlobalOptions& global, Runner& run
   posec compile arm.skeleton.json wave.pose.json -o - --to csv --csv positions
   cat wave.pose.csv | posec compile arm.skeleton.json - -o arm.csv --limits error
   posec compile sk.skeleton.json poses/*.csv --out-dir baked --to glb -j 4   # batch
+  posec compile clip.bvh -o clip30.glb --resample 30            # resampled at 30 fps
+  posec compile clip.bvh -o slow.csv --fps 60                   # the same frames, said to be 60 fps
+
+--fps relabels the input's frames (any input); --resample resamples them (slerp for rotations).
+A BVH is written in --bvh-units (cm by default), converted from the source's unit.
 
 Exit status: 0 success, 2 error (nothing is written on error; in a batch, 2 if any input failed).)");
 }
@@ -28,10 +33,15 @@ void add_convert_command(CLI::App& app, const GlobalOptions& global, Runner& run
   cmd->footer(R"(Examples:
   posec convert clip.bvh -o clip.skeleton.json --poses clip.pose.csv   # BVH → posec JSON
   posec convert clip.skeleton.json clip.pose.csv -o clip.bvh           # posec JSON → BVH
-  posec convert clip.bvh -o clean.bvh --euler-order zxy                # BVH → BVH
+  posec convert clip.bvh -o clean.bvh --euler-order zxy                # BVH → BVH, rotations re-expressed
+  posec convert arm.skeleton.json wave.pose.csv -o arm.bvh             # metres → a BVH in cm (--bvh-units)
+  posec convert clip.glb -o clip.bvh --resample 120                    # glTF sampled at 120 fps
   posec convert clip.bvh -o - --to csv --csv positions | head          # BVH → world CSV
   posec convert character.glb -o character.bvh                         # glTF → BVH
   posec convert mocap/*.bvh --out-dir baked --to glb --depfile          # batch, with depfiles
+
+--fps relabels the input's frames (any input); --resample resamples them (slerp for rotations).
+A BVH is written in --bvh-units (cm by default), converted from the source's unit.
 
 Exit status: 0 success, 2 error (nothing is written on error; in a batch, 2 if any input failed).)");
 }
