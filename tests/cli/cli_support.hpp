@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -52,9 +53,10 @@ inline std::string quote(const std::string& arg) {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("posec-cli-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    // A parameterised test's name holds a slash.
+    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(name.begin(), name.end(), '/', '_');
+    dir_ = fs::temp_directory_path() / ("posec-cli-" + std::to_string(::getpid()) + "-" + name);
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -104,18 +106,37 @@ inline std::vector<std::vector<std::string>> parse_csv(const std::string& text) 
   return rows;
 }
 
-// The real mocap files (../shared/data/bvh beside the checkout, or $POSEC_TEST_DATA); empty when
-// the folder is absent, for tests that then skip.
-inline std::vector<fs::path> real_bvh_files() {
+// The real mocap folder: ../shared/data/bvh beside the checkout, or $POSEC_TEST_DATA.
+inline fs::path real_bvh_dir() {
   const char* env = std::getenv("POSEC_TEST_DATA");
-  const fs::path dir = env != nullptr && *env != '\0' ? fs::path(env) : kSource / ".." / "shared" / "data" / "bvh";
+  return env != nullptr && *env != '\0' ? fs::path(env) : kSource / ".." / "shared" / "data" / "bvh";
+}
+
+// Its BVH files; empty when the folder is absent, for tests that then skip.
+inline std::vector<fs::path> real_bvh_files() {
   std::vector<fs::path> files;
   std::error_code error;
-  for (const auto& entry : fs::directory_iterator(dir, error)) {
+  for (const auto& entry : fs::directory_iterator(real_bvh_dir(), error)) {
     if (entry.path().extension() == ".bvh") files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   return files;
+}
+
+// The real files' names, or one empty name when there are none, for a test parameterised over them
+// (one ctest test a file, so that they run side by side) that then reports itself skipped.
+inline std::vector<std::string> real_bvh_names_or_none() {
+  std::vector<std::string> names;
+  for (const fs::path& file : real_bvh_files()) names.push_back(file.filename().string());
+  if (names.empty()) names.emplace_back();
+  return names;
+}
+
+// A test name for a file name: its letters and digits.
+inline std::string test_name_of(const std::string& file) {
+  std::string name;
+  for (char c : file.substr(0, file.rfind('.'))) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return name.empty() ? "none" : name;
 }
 
 }  // namespace posec_test

@@ -177,11 +177,16 @@ class ExactValues : public Cli {
   }
 };
 
-TEST_F(ExactValues, RealBvhFilesComeBackWithTheirNumbers) {
-  const std::vector<fs::path> files = real_bvh_files();
-  if (files.empty()) GTEST_SKIP() << "no real BVH files (../shared/data/bvh or POSEC_TEST_DATA)";
-  for (const fs::path& file : files) check_bvh(file);
+// One test a real file, so that ctest runs them side by side.
+class ExactValuesReal : public ExactValues, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(ExactValuesReal, ComeBackWithTheirNumbers) {
+  if (GetParam().empty()) GTEST_SKIP() << "no real BVH files (../shared/data/bvh or POSEC_TEST_DATA)";
+  check_bvh(real_bvh_dir() / GetParam());
 }
+
+INSTANTIATE_TEST_SUITE_P(RealBvhFiles, ExactValuesReal, ::testing::ValuesIn(real_bvh_names_or_none()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return test_name_of(info.param); });
 
 TEST_F(ExactValues, SampleBvhComesBackWithItsNumbers) { check_bvh(kSource / "samples/bvh/odd_forms.bvh"); }
 

@@ -88,19 +88,22 @@ class RoundTrip : public Cli {
   }
 };
 
-TEST_F(RoundTrip, RealBvhFilesThroughEveryFormat) {
-  const std::vector<fs::path> files = real_bvh_files();
-  if (files.empty()) GTEST_SKIP() << "no real BVH files (../shared/data/bvh or POSEC_TEST_DATA)";
-  for (const fs::path& file : files) {
-    SCOPED_TRACE(file.filename().string());
-    // A Frames: count that disagrees with the lines is read as the lines say, on both sides.
-    const Result check = posec({"validate", file.string()});
-    const std::vector<std::string> read =
-        check.err.find("--trust-frame-data") != std::string::npos ? std::vector<std::string>{"--trust-frame-data"}
-                                                                   : std::vector<std::string>{};
-    check_all({"bvh", {file.string()}, {file.string()}}, read, true);
-  }
+// One test a real file, so that ctest runs them side by side.
+class RoundTripReal : public RoundTrip, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(RoundTripReal, ThroughEveryFormat) {
+  if (GetParam().empty()) GTEST_SKIP() << "no real BVH files (../shared/data/bvh or POSEC_TEST_DATA)";
+  const fs::path file = real_bvh_dir() / GetParam();
+  // A Frames: count that disagrees with the lines is read as the lines say, on both sides.
+  const Result check = posec({"validate", file.string()});
+  const std::vector<std::string> read =
+      check.err.find("--trust-frame-data") != std::string::npos ? std::vector<std::string>{"--trust-frame-data"}
+                                                                 : std::vector<std::string>{};
+  check_all({"bvh", {file.string()}, {file.string()}}, read, true);
 }
+
+INSTANTIATE_TEST_SUITE_P(RealBvhFiles, RoundTripReal, ::testing::ValuesIn(real_bvh_names_or_none()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return test_name_of(info.param); });
 
 TEST_F(RoundTrip, SamplesThroughEveryFormat) {
   check_all({"bvh", {sample("bvh/odd_forms.bvh")}, {sample("bvh/odd_forms.bvh")}}, {}, true);

@@ -93,7 +93,7 @@ inline void check_skeleton(const posec::Skeleton& skeleton) {
 inline void check_clip(const posec::Skeleton& skeleton, const posec::Clip& clip) {
   POSEC_FUZZ_CHECK("clip-dof-count", clip.dof_count == skeleton.dof_count());
   POSEC_FUZZ_CHECK("clip-size", clip.values.size() == clip.frames * clip.dof_count);
-  POSEC_FUZZ_CHECK("clip-fps", std::isfinite(clip.fps) && clip.fps > 0.0);
+  POSEC_FUZZ_CHECK("clip-fps", std::isfinite(clip.rate.fps()) && clip.rate.fps() > 0.0);
   for (double v : clip.values) POSEC_FUZZ_CHECK("clip-value-not-finite", std::isfinite(v));
   std::vector<posec::Affine> world(skeleton.joint_count());
   posec::evaluate_pose(skeleton, skeleton.rest_pose(), world);

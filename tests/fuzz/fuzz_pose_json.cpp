@@ -22,7 +22,8 @@ std::string outcome(const std::function<posec::Clip()>& read) {
   try {
     const posec::Clip clip = read();
     std::string bits = "frames " + std::to_string(clip.frames) + "\n";
-    bits.append(reinterpret_cast<const char*>(&clip.fps), sizeof clip.fps);
+    const double rate[] = {clip.rate.fps(), clip.rate.given_per_second() ? 1.0 : 0.0};
+    bits.append(reinterpret_cast<const char*>(rate), sizeof rate);
     bits.append(reinterpret_cast<const char*>(clip.values.data()), clip.values.size() * sizeof(double));
     return bits;
   } catch (const posec::InputError& error) {
