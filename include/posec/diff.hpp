@@ -79,6 +79,7 @@ struct DiffReport {
   double max_scale = 0.0;
   double max_time = 0.0;
   std::vector<std::string> notes;  // how the sides were matched (a side evaluated at the other's times)
+  std::string ended_early;         // "B ends at … s, A at … s" when the side evaluated so is shorter
   std::vector<DiffEntry> worst;    // at most max_report, worst first
 
   [[nodiscard]] std::string summary() const;
@@ -94,6 +95,10 @@ struct DiffReport {
 // The time tolerance diff uses: options.time_tol, else a thousandth of A's frame time (B's when A
 // has one frame, a millisecond when neither has more).
 [[nodiscard]] double time_tolerance(const WorldSeries& a, const WorldSeries& b, const DiffOptions& options);
+
+// What two frame times may differ by: `tolerance`, plus one float32 step of the time when a side
+// is a glTF animation (its key times are float32).
+[[nodiscard]] double allowed_time_difference(double tolerance, bool float32, double ta, double tb);
 
 // Compares two world series frame by frame.
 [[nodiscard]] DiffReport diff_worlds(const WorldSeries& a, const WorldSeries& b, const DiffOptions& options);

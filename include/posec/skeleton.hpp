@@ -65,8 +65,9 @@ struct Dof {
 
 // A primitive factor of a joint's local matrix. Its value is coefficient · Φ[dof] when it drives a
 // DoF, else the constant; values are radians for rotations and the skeleton's length unit for
-// translations, so the coefficient of a rotation includes the angle unit's radians. A quaternion reads four consecutive DoFs (x, y, z, w) or constant_quat; a
-// shear reads one DoF per term, consecutive from dof.
+// translations, so the coefficient of a rotation includes the angle unit's radians. A quaternion
+// reads four consecutive DoFs (x, y, z, w) or constant_quat; a shear reads one DoF per term,
+// consecutive from dof.
 struct Channel {
   ChannelOp op = ChannelOp::Translate;
   Axis axis;

@@ -71,6 +71,10 @@ double time_tolerance(const WorldSeries& a, const WorldSeries& b, const DiffOpti
   return 1e-3;
 }
 
+double allowed_time_difference(double tolerance, bool float32, double ta, double tb) {
+  return tolerance + (float32 ? std::ldexp(std::max({std::abs(ta), std::abs(tb), 1e-30}), -23) : 0.0);
+}
+
 DiffReport diff_worlds(const WorldSeries& a, const WorldSeries& b, const DiffOptions& options) {
   DiffReport report;
   // B in A's length unit, when both are known.
@@ -123,12 +127,11 @@ DiffReport diff_worlds(const WorldSeries& a, const WorldSeries& b, const DiffOpt
     }
   };
   for (std::size_t f = 0; f < frames; ++f) {
-    // A glTF's key times are float32: one step of the time is allowed on top.
     const double ta = a.times[f];
     const double tb = b.times[f];
     const double dt = std::abs(ta - tb);
     report.max_time = std::max(report.max_time, dt);
-    const double time_tol = report.time_tol + (report.float32 ? std::ldexp(std::max(std::abs(ta), std::abs(tb)), -23) : 0.0);
+    const double time_tol = allowed_time_difference(report.time_tol, report.float32, ta, tb);
     if (dt > time_tol) ++report.times_differing;
     consider(0, f, kTime, dt, time_tol, [&] { return std::vector<double>{ta}; }, [&] { return std::vector<double>{tb}; });
     for (std::size_t p = 0; p < pairs.size(); ++p) {
@@ -185,9 +188,7 @@ std::string DiffReport::summary() const {
   if (frames_a != frames_b) text += "; A has " + plural(frames_a, "frame") + ", B " + std::to_string(frames_b);
   if (!only_in_a.empty()) text += "; " + plural(only_in_a.size(), "joint") + " only in A";
   if (!only_in_b.empty()) text += "; " + plural(only_in_b.size(), "joint") + " only in B";
-  for (const std::string& note : notes) {
-    if (note.find(" ends at ") != std::string::npos) text += "; " + note;
-  }
+  if (!ended_early.empty()) text += "; " + ended_early;
   return text;
 }
 
@@ -205,6 +206,7 @@ std::string values_text(const std::vector<double>& v) {
 std::string DiffReport::text() const {
   std::string out = summary() + "\n";
   for (const std::string& note : notes) out += "  note: " + note + "\n";
+  if (!ended_early.empty()) out += "  note: " + ended_early + "\n";
   for (const std::string& j : only_in_a) out += "  only in A: " + j + "\n";
   for (const std::string& j : only_in_b) out += "  only in B: " + j + "\n";
   for (const DiffEntry& e : worst) {
@@ -237,6 +239,7 @@ std::string DiffReport::json() const {
   max["time_seconds"] = max_time;
   doc["max"] = std::move(max);
   doc["notes"] = notes;
+  if (!ended_early.empty()) doc["notes"].push_back(ended_early);
   nlohmann::ordered_json entries = nlohmann::ordered_json::array();
   for (const DiffEntry& e : worst) {
     nlohmann::ordered_json entry = {{"joint", e.joint}, {"frame", e.frame}, {"quantity", e.quantity}};

@@ -98,15 +98,13 @@ WorldSeries series_of(const Side& side, const DiffInput& input, const std::vecto
   return evaluate(side.scene.skeleton, resampled, *times);
 }
 
-// One float32 step of a time, the most a glTF's key time is off the time it was written from.
-double float32_step(double t) { return std::ldexp(std::max(std::abs(t), 1e-30), -23); }
-
 bool same_times(const WorldSeries& a, const WorldSeries& b, double tolerance) {
   if (a.frames != b.frames) return false;
   const bool float32 = a.float32 || b.float32;
   for (std::size_t f = 0; f < a.frames; ++f) {
-    const double allowed = tolerance + (float32 ? float32_step(std::max(std::abs(a.times[f]), std::abs(b.times[f]))) : 0.0);
-    if (!(std::abs(a.times[f] - b.times[f]) <= allowed)) return false;
+    if (!(std::abs(a.times[f] - b.times[f]) <= allowed_time_difference(tolerance, float32, a.times[f], b.times[f]))) {
+      return false;
+    }
   }
   return true;
 }
@@ -125,7 +123,9 @@ DiffReport diff_inputs(const DiffInput& a_input, const DiffInput& b_input, const
   WorldSeries a = series_of(a_side, a_input, nullptr);
   WorldSeries b = series_of(b_side, b_input, nullptr);
   std::vector<std::string> notes;
-  if (!same_times(a, b, time_tolerance(a, b, options))) {
+  std::string ended_early;
+  const double tolerance = time_tolerance(a, b, options);
+  if (!same_times(a, b, tolerance)) {
     // The side that can be evaluated at any time is: a glTF by its samplers, or with --resample B.
     const bool b_moves = b_side.gltf || (options.resample && !a_side.gltf);
     if (b_moves || a_side.gltf) {
@@ -140,17 +140,16 @@ DiffReport diff_inputs(const DiffInput& a_input, const DiffInput& b_input, const
       (b_moves ? b : a) = std::move(evaluated);
       notes.push_back(words);
       // Past its end a side holds its last frame: a shorter clip is a difference of its own.
-      if (!fixed.times.empty() && fixed.times.back() > end + time_tolerance(a, b, options) + float32_step(end)) {
-        notes.push_back(std::string(b_moves ? "B" : "A") + " ends at " + format_number(end, 6) + " s, " +
-                        (b_moves ? "A" : "B") + " at " + format_number(fixed.times.back(), 6) + " s");
+      if (!fixed.times.empty() && fixed.times.back() > end + allowed_time_difference(tolerance, true, end, end)) {
+        ended_early = std::string(b_moves ? "B" : "A") + " ends at " + format_number(end, 6) + " s, " +
+                      (b_moves ? "A" : "B") + " at " + format_number(fixed.times.back(), 6) + " s";
       }
     }
   }
   DiffReport report = diff_worlds(a, b, options);
-  for (std::string& note : notes) {
-    if (note.find(" ends at ") != std::string::npos) report.same = false;
-    report.notes.push_back(std::move(note));
-  }
+  report.notes = std::move(notes);
+  report.ended_early = std::move(ended_early);
+  report.same = report.same && report.ended_early.empty();
   return report;
 }
 

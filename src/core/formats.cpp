@@ -79,14 +79,20 @@ std::optional<OutputFormat> parse_output_format(std::string_view name) {
   return std::nullopt;
 }
 
-std::string output_format_list() {
+namespace {
+// The formats' names, each after `prefix`, the last after `conjunction`: "csv, bvh … and gltf".
+std::string listed(const char* prefix, const char* conjunction) {
   std::string list;
   for (std::size_t i = 0; i < kOutputFormats.size(); ++i) {
-    if (i > 0) list += i + 1 == kOutputFormats.size() ? " and " : ", ";
+    if (i > 0) list += i + 1 == kOutputFormats.size() ? conjunction : ", ";
+    list += prefix;
     list += kOutputFormats[i].name;
   }
   return list;
 }
+}  // namespace
+
+std::string output_format_list() { return listed("", " and "); }
 
 std::string lower_extension(std::string_view path) {
   const auto slash = path.find_last_of('/');
@@ -115,8 +121,8 @@ OutputFormat resolve_output_format(const std::string& path, const std::string& e
   if (by_name) return *by_name;
   if (path == "-") throw InputError(in_file("<stdout>", "writing to standard output needs --to FORMAT (" + output_format_list() + ")"));
   if (ext.empty()) {
-    throw InputError(in_file(path, "cannot tell the output format from the file name; use a .csv, .bvh, .json, "
-                                   ".glb or .gltf extension, or --to"));
+    throw InputError(in_file(path, "cannot tell the output format from the file name; use a " + listed(".", " or ") +
+                                   " extension, or --to"));
   }
   throw InputError(in_file(path, "unknown output format \"" + ext + "\"; this posec writes " + output_format_list()));
 }

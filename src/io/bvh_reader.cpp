@@ -546,9 +546,10 @@ class MotionParser {
   //
   // The loop is written for few instructions per number, which is what bounds it: each byte's
   // digit value is computed once and also tells what follows the digits, the one space after a
-  // number is taken with the number, and the sign is put into the quotient's sign bit. SIMD tokenizers (token starts from bit masks
-  // of 64-byte chunks, digits joined by shuffles and multiply-adds, one or two numbers per vector)
-  // measured slower than this loop: their per-number bookkeeping costs as many instructions.
+  // number is taken with the number, and the sign is put into the quotient's sign bit. SIMD
+  // tokenizers (token starts from bit masks of 64-byte chunks, digits joined by shuffles and
+  // multiply-adds, one or two numbers per vector) measured slower than this loop: their per-number
+  // bookkeeping costs as many instructions.
   template <bool kFenced>
   const char* parse_plain_line(const char* p, const char* end, double* row) const {
     // In a fenced text the last byte is a line break, which stops every scan below before `end`.

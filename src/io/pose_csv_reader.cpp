@@ -131,8 +131,8 @@ double parse_number(const Field& field, const Line& line, const std::string& sou
 }
 
 // Reads the header, then the rows a piece at a time, as the text arrives. Values are in the file's
-// units (angles in the skeleton's); `rest` fills empty cells. Without a skeleton only the shape and the numbers
-// are checked.
+// units (angles in the skeleton's); `rest` fills empty cells. Without a skeleton only the shape and
+// the numbers are checked.
 class PoseCsvReader {
  public:
   PoseCsvReader(TextWindow text, std::string source, const Skeleton* skeleton, std::vector<double> rest,
