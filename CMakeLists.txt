@@ -38,49 +38,49 @@ if(POSEC_WARNINGS_AS_ERRORS)
   add_compile_options(-Werror)
 endif()
 
-configure_file(src/core/version.hpp.in ${PROJECT_BINARY_DIR}/generated/posec/version.hpp @ONLY)
+configure_file(src/cli/version.hpp.in ${PROJECT_BINARY_DIR}/generated/posec/version.hpp @ONLY)
 
 add_library(posec
-  src/core/skeleton.cpp
-  src/core/joint_builder.cpp
-  src/core/fk.cpp
-  src/core/fk_batch.cpp
-  src/core/trs_batch.cpp
-  src/core/simd_targets.cpp
-  src/core/limits.cpp
-  src/core/describe.cpp
-  src/core/suggest.cpp
-  src/io/diagnostics.cpp
-  src/io/text_input.cpp
-  src/io/json_document.cpp
-  src/io/skeleton_json_reader.cpp
-  src/io/pose_json_reader.cpp
-  src/io/json_pull.cpp
-  src/io/pose_csv_reader.cpp
-  src/io/pose_reader.cpp
-  src/io/number_format.cpp
-  src/io/output_file.cpp
-  src/io/world_csv_writer.cpp
-  src/core/compile.cpp
-  src/core/pose_feed.cpp
-  src/core/euler.cpp
-  src/core/trs.cpp
-  src/io/gltf_writer.cpp
-  src/io/gltf_reader.cpp
-  src/io/gltf_input.cpp
-  src/io/gltf_files.cpp
-  src/io/bvh_reader.cpp
-  src/io/bvh_writer.cpp
-  src/io/skeleton_json_writer.cpp
-  src/io/pose_writer.cpp
-  src/core/validate.cpp
-  src/core/diff.cpp
-  src/core/diff_inputs.cpp
-  src/core/batch.cpp
-  src/core/length_units.cpp
-  src/core/formats.cpp
-  src/core/resample.cpp
-  src/io/world_csv_reader.cpp
+  src/model/skeleton.cpp
+  src/model/joint_builder.cpp
+  src/model/fk.cpp
+  src/model/fk_batch.cpp
+  src/model/trs_batch.cpp
+  src/model/simd_targets.cpp
+  src/model/limits.cpp
+  src/pipeline/describe.cpp
+  src/base/suggest.cpp
+  src/base/diagnostics.cpp
+  src/formats/text_input.cpp
+  src/formats/json_document.cpp
+  src/formats/skeleton_json_reader.cpp
+  src/formats/pose_json_reader.cpp
+  src/formats/json_pull.cpp
+  src/formats/pose_csv_reader.cpp
+  src/formats/pose_reader.cpp
+  src/base/number_format.cpp
+  src/formats/output_file.cpp
+  src/formats/world_csv_writer.cpp
+  src/pipeline/compile.cpp
+  src/pipeline/pose_feed.cpp
+  src/model/euler.cpp
+  src/model/trs.cpp
+  src/formats/gltf_writer.cpp
+  src/formats/gltf_reader.cpp
+  src/formats/gltf_input.cpp
+  src/formats/gltf_files.cpp
+  src/formats/bvh_reader.cpp
+  src/formats/bvh_writer.cpp
+  src/formats/skeleton_json_writer.cpp
+  src/formats/pose_writer.cpp
+  src/pipeline/validate.cpp
+  src/pipeline/diff.cpp
+  src/pipeline/diff_inputs.cpp
+  src/pipeline/batch.cpp
+  src/model/length_units.cpp
+  src/formats/formats.cpp
+  src/model/resample.cpp
+  src/formats/world_csv_reader.cpp
 )
 add_library(posec::posec ALIAS posec)
 target_include_directories(posec
@@ -92,7 +92,7 @@ target_include_directories(posec
 target_link_libraries(posec
   PUBLIC glm::glm
   PRIVATE nlohmann_json::nlohmann_json FastFloat::fast_float TinyGLTF::TinyGLTF Threads::Threads)
-# Highway's headers only: posec chooses the instruction set itself (src/core/simd_targets.hpp), so it
+# Highway's headers only: posec chooses the instruction set itself (src/model/simd_targets.hpp), so it
 # does not load libhwy.so, whose static initializer costs about 8 ms per process.
 target_include_directories(posec SYSTEM PRIVATE $<TARGET_PROPERTY:hwy::hwy,INTERFACE_INCLUDE_DIRECTORIES>)
 set_target_properties(posec PROPERTIES EXPORT_NAME posec POSITION_INDEPENDENT_CODE ON)

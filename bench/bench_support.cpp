@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "posec/error.hpp"
-#include "posec/input.hpp"
+#include "posec/base/error.hpp"
+#include "posec/formats/input.hpp"
 
 namespace posec::bench {
 

@@ -8,7 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "posec/bvh.hpp"
+#include "posec/formats/bvh.hpp"
 
 namespace posec::bench {
 

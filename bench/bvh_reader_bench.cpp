@@ -15,8 +15,8 @@
 #include <fast_float/fast_float.h>
 
 #include "bench_support.hpp"
-#include "posec/error.hpp"
-#include "posec/fk.hpp"
+#include "posec/base/error.hpp"
+#include "posec/model/fk.hpp"
 
 namespace {
 

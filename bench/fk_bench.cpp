@@ -26,8 +26,8 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_support.hpp"
-#include "posec/fk.hpp"
-#include "posec/skeleton_json.hpp"
+#include "posec/model/fk.hpp"
+#include "posec/formats/skeleton_json.hpp"
 
 namespace {
 

@@ -14,8 +14,8 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_support.hpp"
-#include "posec/compile.hpp"
-#include "posec/error.hpp"
+#include "posec/pipeline/compile.hpp"
+#include "posec/base/error.hpp"
 
 namespace {
 

@@ -59,3 +59,6 @@ set_tests_properties(install.consumer PROPERTIES LABELS install)
 
 add_test(NAME cli.nothing_lost COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/nothing_lost.sh $<TARGET_FILE:posec_cli>)
 set_tests_properties(cli.nothing_lost PROPERTIES TIMEOUT 300)
+
+# The layers: base ← model ← formats ← pipeline ← cli, no include reaching up.
+add_test(NAME layers COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})

@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "posec/error.hpp"
+#include "posec/base/error.hpp"
 
 namespace posec::cli {
 

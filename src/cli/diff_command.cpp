@@ -4,7 +4,7 @@
 #include "cli/commands.hpp"
 #include "cli/input_options.hpp"
 #include "cli/option_checks.hpp"
-#include "posec/diff.hpp"
+#include "posec/pipeline/diff.hpp"
 
 namespace posec::cli {
 

@@ -3,8 +3,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/input_options.hpp"
-#include "posec/compile.hpp"
-#include "posec/describe.hpp"
+#include "posec/pipeline/compile.hpp"
+#include "posec/pipeline/describe.hpp"
 
 namespace posec::cli {
 

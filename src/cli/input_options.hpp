@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "posec/compile.hpp"
+#include "posec/pipeline/compile.hpp"
 
 namespace posec::cli {
 

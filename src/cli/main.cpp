@@ -4,7 +4,7 @@
 #include <exception>
 
 #include "cli/commands.hpp"
-#include "posec/output_file.hpp"
+#include "posec/formats/output_file.hpp"
 #include "posec/version.hpp"
 
 int main(int argc, char** argv) {

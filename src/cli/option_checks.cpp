@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "posec/number_format.hpp"
+#include "posec/base/number_format.hpp"
 
 namespace posec::cli {
 

@@ -9,7 +9,7 @@
 
 #include "cli/option_checks.hpp"
 #include "cli/progress.hpp"
-#include "posec/batch.hpp"
+#include "posec/pipeline/batch.hpp"
 
 namespace posec::cli {
 

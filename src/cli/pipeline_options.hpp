@@ -5,7 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/input_options.hpp"
-#include "posec/compile.hpp"
+#include "posec/pipeline/compile.hpp"
 
 namespace posec::cli {
 

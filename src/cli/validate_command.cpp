@@ -3,7 +3,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/input_options.hpp"
-#include "posec/validate.hpp"
+#include "posec/pipeline/validate.hpp"
 
 namespace posec::cli {
 

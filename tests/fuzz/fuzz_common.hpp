@@ -13,10 +13,10 @@
 #include <string_view>
 #include <vector>
 
-#include "posec/clip.hpp"
-#include "posec/error.hpp"
-#include "posec/fk.hpp"
-#include "posec/skeleton.hpp"
+#include "posec/model/clip.hpp"
+#include "posec/base/error.hpp"
+#include "posec/model/fk.hpp"
+#include "posec/model/skeleton.hpp"
 
 namespace posec_fuzz {
 

@@ -4,7 +4,7 @@
 // No file-system access. read_gltf never lets tinygltf touch the disk: it installs its own tinygltf
 // file-system callbacks, which serve only the buffers posec read before (and a dummy byte for each
 // image), and it reads external buffer files itself through one replaceable function
-// (src/io/gltf_input.hpp). This target replaces that function with one that reads nothing and counts
+// (src/formats/gltf_input.hpp). This target replaces that function with one that reads nothing and counts
 // the lookups; LLVMFuzzerInitialize checks that a .gltf naming a real file beside it reaches the
 // replacement, and aborts if not, rather than fuzz a reader that can open files.
 #include <cstddef>
@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "fuzz_common.hpp"
-#include "posec/gltf.hpp"
+#include "posec/formats/gltf.hpp"
 
-// From src/io/gltf_input.hpp (declared here so that the target also builds against the plain
+// From src/formats/gltf_input.hpp (declared here so that the target also builds against the plain
 // posec::posec, whose interface does not include src/).
 namespace posec::gltf_input {
 using BufferFileReader = std::optional<std::string> (*)(const std::string& folder, const std::string& name,

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "fuzz_common.hpp"
-#include "posec/pose_reader.hpp"
-#include "posec/skeleton_json.hpp"
+#include "posec/formats/pose_reader.hpp"
+#include "posec/formats/skeleton_json.hpp"
 
 namespace posec_fuzz {
 

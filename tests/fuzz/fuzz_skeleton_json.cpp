@@ -3,7 +3,7 @@
 #include <cstdint>
 
 #include "fuzz_common.hpp"
-#include "posec/skeleton_json.hpp"
+#include "posec/formats/skeleton_json.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text = posec_fuzz::as_text(data, size);

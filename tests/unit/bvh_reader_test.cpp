@@ -11,8 +11,8 @@
 #include <vector>
 #include <numbers>
 
-#include "posec/bvh.hpp"
-#include "posec/fk.hpp"
+#include "posec/formats/bvh.hpp"
+#include "posec/model/fk.hpp"
 
 namespace posec {
 namespace {

@@ -9,11 +9,11 @@
 
 #include <glm/geometric.hpp>
 
-#include "core/euler.hpp"
-#include "posec/bvh.hpp"
-#include "posec/fk.hpp"
-#include "posec/pose_reader.hpp"
-#include "posec/skeleton_json.hpp"
+#include "model/euler.hpp"
+#include "posec/formats/bvh.hpp"
+#include "posec/model/fk.hpp"
+#include "posec/formats/pose_reader.hpp"
+#include "posec/formats/skeleton_json.hpp"
 #include "unit/test_support.hpp"
 
 namespace posec {

@@ -12,9 +12,9 @@
 #include <random>
 #include <string>
 
-#include "posec/bvh.hpp"
-#include "posec/compile.hpp"
-#include "posec/input.hpp"
+#include "posec/formats/bvh.hpp"
+#include "posec/pipeline/compile.hpp"
+#include "posec/formats/input.hpp"
 #include "unit/test_support.hpp"
 
 namespace posec {

@@ -20,13 +20,13 @@
 
 #include <hwy/targets.h>
 
-#include "core/simd_targets.hpp"
-#include "posec/clip.hpp"
-#include "posec/error.hpp"
-#include "posec/fk.hpp"
-#include "posec/pose_reader.hpp"
-#include "posec/skeleton.hpp"
-#include "posec/skeleton_json.hpp"
+#include "model/simd_targets.hpp"
+#include "posec/model/clip.hpp"
+#include "posec/base/error.hpp"
+#include "posec/model/fk.hpp"
+#include "posec/formats/pose_reader.hpp"
+#include "posec/model/skeleton.hpp"
+#include "posec/formats/skeleton_json.hpp"
 #include "unit/simd_test_support.hpp"
 #include "unit/test_support.hpp"
 

@@ -16,10 +16,10 @@
 #include <utility>
 #include <vector>
 
-#include "posec/clip.hpp"
-#include "posec/fk.hpp"
-#include "posec/skeleton.hpp"
-#include "posec/skeleton_json.hpp"
+#include "posec/model/clip.hpp"
+#include "posec/model/fk.hpp"
+#include "posec/model/skeleton.hpp"
+#include "posec/formats/skeleton_json.hpp"
 
 namespace {
 

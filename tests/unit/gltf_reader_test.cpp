@@ -16,10 +16,10 @@
 #include <numbers>
 #include <thread>
 
-#include "posec/fk.hpp"
-#include "posec/gltf.hpp"
-#include "posec/pose_reader.hpp"
-#include "posec/skeleton_json.hpp"
+#include "posec/model/fk.hpp"
+#include "posec/formats/gltf.hpp"
+#include "posec/formats/pose_reader.hpp"
+#include "posec/formats/skeleton_json.hpp"
 #include "unit/test_support.hpp"
 
 namespace posec {

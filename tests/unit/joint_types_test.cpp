@@ -14,9 +14,9 @@
 #include <utility>
 #include <vector>
 
-#include "posec/fk.hpp"
-#include "posec/skeleton.hpp"
-#include "posec/skeleton_json.hpp"
+#include "posec/model/fk.hpp"
+#include "posec/model/skeleton.hpp"
+#include "posec/formats/skeleton_json.hpp"
 
 namespace {
 

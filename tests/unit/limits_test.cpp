@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "posec/clip.hpp"
-#include "posec/error.hpp"
-#include "posec/limits.hpp"
-#include "posec/skeleton.hpp"
-#include "posec/skeleton_json.hpp"
+#include "posec/model/clip.hpp"
+#include "posec/base/error.hpp"
+#include "posec/model/limits.hpp"
+#include "posec/model/skeleton.hpp"
+#include "posec/formats/skeleton_json.hpp"
 
 namespace {
 

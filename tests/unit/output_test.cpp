@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "posec/error.hpp"
-#include "posec/number_format.hpp"
-#include "posec/output_file.hpp"
-#include "posec/skeleton_json.hpp"
-#include "posec/world_csv.hpp"
+#include "posec/base/error.hpp"
+#include "posec/base/number_format.hpp"
+#include "posec/formats/output_file.hpp"
+#include "posec/formats/skeleton_json.hpp"
+#include "posec/formats/world_csv.hpp"
 #include "unit/test_support.hpp"
 
 namespace posec {

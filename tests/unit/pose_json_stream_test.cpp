@@ -15,9 +15,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "posec/input.hpp"
-#include "posec/pose_reader.hpp"
-#include "posec/skeleton_json.hpp"
+#include "posec/formats/input.hpp"
+#include "posec/formats/pose_reader.hpp"
+#include "posec/formats/skeleton_json.hpp"
 #include "unit/test_support.hpp"
 
 namespace posec {

@@ -3,8 +3,8 @@
 
 #include <numbers>
 
-#include "posec/pose_reader.hpp"
-#include "posec/skeleton_json.hpp"
+#include "posec/formats/pose_reader.hpp"
+#include "posec/formats/skeleton_json.hpp"
 
 namespace posec {
 namespace {

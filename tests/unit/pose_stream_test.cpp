@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "posec/compile.hpp"
-#include "posec/input.hpp"
-#include "posec/pose_reader.hpp"
-#include "posec/skeleton_json.hpp"
+#include "posec/pipeline/compile.hpp"
+#include "posec/formats/input.hpp"
+#include "posec/formats/pose_reader.hpp"
+#include "posec/formats/skeleton_json.hpp"
 #include "unit/test_support.hpp"
 
 namespace posec {

@@ -4,8 +4,8 @@
 
 #include <fstream>
 
-#include "posec/pose_reader.hpp"
-#include "posec/skeleton_json.hpp"
+#include "posec/formats/pose_reader.hpp"
+#include "posec/formats/skeleton_json.hpp"
 #include "unit/test_support.hpp"
 
 namespace posec {

@@ -8,8 +8,8 @@
 
 #include <hwy/targets.h>
 
-#include "core/simd_targets.hpp"
-#include "posec/fk.hpp"
+#include "model/simd_targets.hpp"
+#include "posec/model/fk.hpp"
 
 namespace posec::test {
 

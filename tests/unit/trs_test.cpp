@@ -9,10 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/trs.hpp"
-#include "posec/gltf.hpp"
-#include "posec/pose_reader.hpp"
-#include "posec/skeleton_json.hpp"
+#include "model/trs.hpp"
+#include "posec/formats/gltf.hpp"
+#include "posec/formats/pose_reader.hpp"
+#include "posec/formats/skeleton_json.hpp"
 #include "unit/simd_test_support.hpp"
 #include "unit/test_support.hpp"
 

@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <vector>
 
-#include <posec/compile.hpp>
-#include <posec/fk.hpp>
+#include <posec/pipeline/compile.hpp>
+#include <posec/model/fk.hpp>
 #include <posec/version.hpp>
 
 int main(int argc, char** argv) {

@@ -1,0 +1,87 @@
+// glTF 2.0: a baked-animation writer (GLB or .gltf) and a reader of skins and TRS animations.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "posec/model/clip.hpp"
+#include "posec/base/error.hpp"
+#include "posec/model/skeleton.hpp"
+
+namespace posec {
+
+enum class GltfMesh { Bones, Boxes, None };
+enum class GltfBuffers { External, Embed };
+enum class UpAxis { Y, Z };
+
+struct GltfWriteOptions {
+  bool binary = true;                       // .glb; false: .gltf JSON
+  GltfBuffers buffers = GltfBuffers::External;  // .gltf only: a .bin beside it, or a data URI
+  std::optional<std::size_t> bind_frame;    // frame of the first clip used as bind pose (default rest)
+  bool keep_constant = false;               // keep channels that never leave the rest value
+  bool split = true;                        // false: a joint that is not T·R·S is an error
+  GltfMesh mesh = GltfMesh::Bones;
+  double scale = 1.0;                       // on top of the unit conversion to metres
+  UpAxis up = UpAxis::Y;                    // UpAxis::Z turns a Z-up source into glTF's Y-up
+  unsigned threads = 0;
+  std::function<void(std::size_t, std::size_t)> progress;  // frames done, frames in all
+};
+
+// A clip's frames arriving in order, some at a time, for a clip too long to hold whole (a BVH or a
+// pose CSV read as it is parsed).
+class FrameFeed {
+ public:
+  virtual ~FrameFeed() = default;
+  // Replaces `values` with the next frames (its first count × dof_count values; it may be longer)
+  // and returns the count; 0 at the end. Throws InputError when the input turns out broken.
+  virtual std::size_t next(std::vector<double>& values) = 0;
+  // How many frames are likely to come, to size the tracks once (0: unknown). Asked before next().
+  [[nodiscard]] virtual std::size_t expected_frames() { return 0; }
+  // The clip's frame rate when only the whole input tells it (a pose CSV's time column); asked
+  // after next() has returned 0. Empty: GltfClip::rate.
+  [[nodiscard]] virtual std::optional<FrameRate> rate() const { return std::nullopt; }
+};
+
+struct GltfClip {
+  const Clip* clip = nullptr;  // the frames; or, when null, `feed` gives them (at `rate`)
+  std::string name;
+  FrameFeed* feed = nullptr;
+  FrameRate rate = FrameRate::per_second(30.0);
+};
+
+// Whether write_gltf can take this skeleton's clips as feeds: every joint is T·R·S by construction,
+// so no helper nodes have to be decided from the frames beforehand.
+[[nodiscard]] bool gltf_streamable(const Skeleton& skeleton);
+
+// Writes the skeleton and its clips (one animation each) to `path` (and, for an external .gltf,
+// `<stem>.bin` beside it). Throws InputError; writes nothing on error. A clip given by a feed is
+// read once, in order, and never held whole: the skeleton must then be gltf_streamable, and
+// --bind-frame cannot refer to it.
+void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<const GltfClip> clips,
+                const GltfWriteOptions& options);
+
+struct GltfReadOptions {
+  std::string root;                 // a node name: read that node tree instead of the first skin
+  std::string animation;            // name or index; default the first
+  // The frames are the keyframes when every channel shares the same evenly spaced ones, else the
+  // animation resampled at 30 fps. `resample` resamples at its rate instead, from the animation's
+  // start (the last frame kept when it falls on the grid, within kOnTheGrid); `sample_times` samples at these times
+  // from the start instead (for diff, at the other side's frame times).
+  std::optional<FrameRate> resample;
+  std::optional<std::vector<double>> sample_times;
+};
+
+struct GltfDocument {
+  Skeleton skeleton;
+  Clip clip;
+  std::vector<std::string> external_files;  // buffers read from beside the file
+};
+
+// Reads a GLB or .gltf (external buffers are looked up beside `path`).
+[[nodiscard]] GltfDocument read_gltf(std::string_view bytes, const std::string& path,
+                                     const GltfReadOptions& options, const Warnings& warnings);
+
+}  // namespace posec

@@ -1,0 +1,60 @@
+// World-matrix CSV output: one row per frame and joint; see docs/formats.md.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "posec/model/fk.hpp"
+#include "posec/formats/output_file.hpp"
+#include "posec/model/length_units.hpp"
+#include "posec/model/skeleton.hpp"
+
+namespace posec {
+
+enum class CsvLayout { Matrices, Positions };
+
+struct WorldCsvOptions {
+  CsvLayout layout = CsvLayout::Matrices;
+  int precision = 0;  // significant digits; 0: shortest round-trip
+  unsigned threads = 1;  // frames are turned into text on this many threads (0: one per core)
+};
+
+// Streams frames of world matrices as CSV to an output; frames arrive in chunks, in order.
+class WorldCsvWriter {
+ public:
+  WorldCsvWriter(OutputFile& out, const Skeleton& skeleton, FrameRate rate, WorldCsvOptions options);
+  // world holds frame_count × joints matrices for frames first_frame, first_frame + 1, …
+  void write_frames(std::size_t first_frame, std::size_t frame_count,
+                    std::span<const Affine> world);
+
+ private:
+  void format_frames(std::size_t first_frame, std::size_t frame_count, std::span<const Affine> world,
+                     std::string& text) const;
+
+  OutputFile& out_;
+  const Skeleton& skeleton_;
+  FrameRate rate_;
+  WorldCsvOptions options_;
+  std::vector<std::string> quoted_names_;
+  std::vector<std::string> texts_;  // one per thread, kept between calls for their capacity
+};
+
+// A world series as read back: every frame's world matrices, for `diff`.
+struct WorldSeries {
+  std::vector<std::string> joints;
+  std::vector<Affine> world;
+  std::size_t frames = 0;
+  std::vector<double> times;                // each frame's time in seconds
+  bool positions_only = false;              // a `--csv positions` file: no rotations or scales
+  bool float32 = false;                     // from a glTF animation: key times and values are float32
+  std::optional<LengthUnit> length_unit;    // unknown for world CSV files
+};
+
+// Reads a world-matrix (or positions) CSV as posec writes it.
+[[nodiscard]] WorldSeries read_world_csv(std::string_view text, const std::string& source);
+
+}  // namespace posec

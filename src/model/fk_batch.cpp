@@ -1,0 +1,513 @@
+// The batched forward-kinematics kernel: one SIMD lane per frame, several frames per pass, matrices
+// held as structure of arrays (12 vectors, entry-major). Compiled once per instruction set with
+// Highway's foreach_target (plain x86-64 as SCALAR, one frame per pass, or EMU128 with clang;
+// SSSE3 and SSE4, 2 frames; AVX2, 4; AVX-512, 8) and chosen at run time (simd_targets.hpp), so
+// one binary runs on any x86-64 and uses the best the processor has.
+//
+// It computes, per frame, W_j = W_parent · T(offset_j) · C1 · … · Cn: the channels right-multiply
+// the parent's world matrix directly instead of building L_j first and multiplying it in, the same
+// product associated differently (the scalar reference is evaluate_pose in fk.cpp). Sines and
+// cosines come from Highway's contrib/math (see simd_sin_cos-inl.h for the lanes it leaves to the
+// standard library). Lanes never
+// interact: a frame's result depends only on its own Φ, not on its neighbours in the batch or on
+// where the batch starts, so splitting a clip over threads cannot change any bit.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "model/fk_batch.cpp"
+#include "hwy/foreach_target.h"  // must precede highway.h
+
+#include "hwy/highway.h"
+#include "model/simd_sin_cos-inl.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#include "model/fk_batch.hpp"
+#include "posec/model/fk.hpp"
+#include "posec/model/skeleton.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace posec {
+namespace HWY_NAMESPACE {
+namespace {
+
+namespace hn = hwy::HWY_NAMESPACE;
+using D = hn::ScalableTag<double>;
+using V = hn::Vec<D>;
+
+constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(double);
+
+// The 12 entries of a 3×4 affine matrix, m[r * 4 + c], one frame per lane.
+struct Mat {
+  V m[12];
+};
+
+// M ← M · R about coordinate axis k, with p = (k + 1) % 3 and q = (k + 2) % 3: R[p][p] = c,
+// R[p][q] = -s, R[q][p] = s, R[q][q] = c.
+template <int P, int Q>
+HWY_INLINE void rotate_plane(Mat& a, V c, V s) {
+  for (int row = 0; row < 3; ++row) {
+    const V mp = a.m[row * 4 + P];
+    const V mq = a.m[row * 4 + Q];
+    a.m[row * 4 + P] = hn::MulAdd(mq, s, hn::Mul(mp, c));
+    a.m[row * 4 + Q] = hn::NegMulAdd(mp, s, hn::Mul(mq, c));
+  }
+}
+
+HWY_INLINE void rotate_coordinate(Mat& a, int k, V c, V s) {
+  switch (k) {
+    case 0: rotate_plane<1, 2>(a, c, s); break;
+    case 1: rotate_plane<2, 0>(a, c, s); break;
+    default: rotate_plane<0, 1>(a, c, s); break;
+  }
+}
+
+// M ← M · T(v).
+HWY_INLINE void translate(Mat& a, V vx, V vy, V vz) {
+  for (int row = 0; row < 3; ++row) {
+    a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4 + 2], vz,
+                                  hn::MulAdd(a.m[row * 4 + 1], vy,
+                                             hn::MulAdd(a.m[row * 4 + 0], vx, a.m[row * 4 + 3])));
+  }
+}
+
+// M ← M · T(value along coordinate axis K).
+template <int K>
+HWY_INLINE void translate_along(Mat& a, V value) {
+  for (int row = 0; row < 3; ++row) a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4 + K], value, a.m[row * 4 + 3]);
+}
+
+// The same about axis k, by a switch: a column index known only at run time would keep the
+// matrix in memory.
+HWY_INLINE void translate_coordinate(Mat& a, int k, V value) {
+  switch (k) {
+    case 0: translate_along<0>(a, value); break;
+    case 1: translate_along<1>(a, value); break;
+    default: translate_along<2>(a, value); break;
+  }
+}
+
+// M ← M · R3 (row-major 3×3); the translation column is unchanged.
+HWY_INLINE void multiply_linear(Mat& a, const V r[9]) {
+  for (int row = 0; row < 3; ++row) {
+    const V a0 = a.m[row * 4 + 0];
+    const V a1 = a.m[row * 4 + 1];
+    const V a2 = a.m[row * 4 + 2];
+    for (int col = 0; col < 3; ++col) {
+      a.m[row * 4 + col] = hn::MulAdd(a2, r[6 + col], hn::MulAdd(a1, r[3 + col], hn::Mul(a0, r[col])));
+    }
+  }
+}
+
+HWY_INLINE void rotate_axis(D d, Mat& a, const glm::dvec3& axis, V c, V s) {
+  const V t = hn::Sub(hn::Set(d, 1.0), c);
+  const V x = hn::Set(d, axis.x);
+  const V y = hn::Set(d, axis.y);
+  const V z = hn::Set(d, axis.z);
+  const V xs = hn::Mul(x, s);
+  const V ys = hn::Mul(y, s);
+  const V zs = hn::Mul(z, s);
+  const V xyt = hn::Mul(hn::Set(d, axis.x * axis.y), t);
+  const V xzt = hn::Mul(hn::Set(d, axis.x * axis.z), t);
+  const V yzt = hn::Mul(hn::Set(d, axis.y * axis.z), t);
+  const V r[9] = {hn::MulAdd(hn::Set(d, axis.x * axis.x), t, c), hn::Sub(xyt, zs), hn::Add(xzt, ys),
+                  hn::Add(xyt, zs), hn::MulAdd(hn::Set(d, axis.y * axis.y), t, c), hn::Sub(yzt, xs),
+                  hn::Sub(xzt, ys), hn::Add(yzt, xs), hn::MulAdd(hn::Set(d, axis.z * axis.z), t, c)};
+  multiply_linear(a, r);
+}
+
+// M ← M · (k·I + (s − k)·a·aᵀ).
+HWY_INLINE void axial_scale(D d, Mat& a, const Axis& axis, V along, V across, bool unit_across) {
+  if (axis.index >= 0) {
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) {
+        if (col == axis.index) {
+          a.m[row * 4 + col] = hn::Mul(a.m[row * 4 + col], along);
+        } else if (!unit_across) {
+          a.m[row * 4 + col] = hn::Mul(a.m[row * 4 + col], across);
+        }
+      }
+    }
+    return;
+  }
+  const glm::dvec3& u = axis.direction;
+  const V dd = hn::Sub(along, across);
+  const double uu[9] = {u.x * u.x, u.x * u.y, u.x * u.z, u.y * u.x, u.y * u.y,
+                        u.y * u.z, u.z * u.x, u.z * u.y, u.z * u.z};
+  V r[9];
+  for (int i = 0; i < 9; ++i) {
+    const V term = hn::Mul(dd, hn::Set(d, uu[i]));
+    r[i] = i % 4 == 0 ? hn::Add(across, term) : term;
+  }
+  multiply_linear(a, r);
+}
+
+HWY_INLINE void quaternion(D d, Mat& a, V x, V y, V z, V w) {
+  const V norm = hn::Sqrt(hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)))));
+  // Readers reject zero quaternions; like the scalar path, leave M unchanged rather than divide.
+  const auto ok = hn::Gt(norm, hn::Zero(d));
+  const V safe = hn::IfThenElse(ok, norm, hn::Set(d, 1.0));
+  x = hn::Div(x, safe);
+  y = hn::Div(y, safe);
+  z = hn::Div(z, safe);
+  w = hn::Div(w, safe);
+  const V one = hn::Set(d, 1.0);
+  const V two = hn::Set(d, 2.0);
+  const V x2 = hn::Mul(two, x);
+  const V y2 = hn::Mul(two, y);
+  const V z2 = hn::Mul(two, z);
+  const V r[9] = {
+      hn::Sub(hn::Sub(one, hn::Mul(y2, y)), hn::Mul(z2, z)), hn::Sub(hn::Mul(x2, y), hn::Mul(hn::Mul(two, w), z)),
+      hn::Add(hn::Mul(x2, z), hn::Mul(hn::Mul(two, w), y)),  hn::Add(hn::Mul(x2, y), hn::Mul(hn::Mul(two, w), z)),
+      hn::Sub(hn::Sub(one, hn::Mul(x2, x)), hn::Mul(z2, z)), hn::Sub(hn::Mul(y2, z), hn::Mul(hn::Mul(two, w), x)),
+      hn::Sub(hn::Mul(x2, z), hn::Mul(hn::Mul(two, w), y)),  hn::Add(hn::Mul(y2, z), hn::Mul(hn::Mul(two, w), x)),
+      hn::Sub(hn::Sub(one, hn::Mul(x2, x)), hn::Mul(y2, y))};
+  Mat b = a;
+  multiply_linear(b, r);
+  for (int i = 0; i < 12; ++i) a.m[i] = hn::IfThenElse(ok, b.m[i], a.m[i]);
+}
+
+// Column `column` of M·H gains k times column `row` of M, for every term (rows and columns read
+// from the matrix as it was before the channel).
+HWY_INLINE void shear(Mat& a, const Channel& ch, const V* ks) {
+  V before[12];
+  V after[12];
+  for (int i = 0; i < 12; ++i) before[i] = after[i] = a.m[i];
+  for (int t = 0; t < ch.shear_term_count; ++t) {
+    const int row = ch.shear_terms[static_cast<std::size_t>(t)] / 3;
+    const int column = ch.shear_terms[static_cast<std::size_t>(t)] % 3;
+    for (int r = 0; r < 3; ++r) {
+      after[r * 4 + column] = hn::MulAdd(ks[t], before[r * 4 + row], after[r * 4 + column]);
+    }
+  }
+  for (int i = 0; i < 12; ++i) a.m[i] = after[i];
+}
+
+// Φ of one batch as structure of arrays: DoF k of lane i at soa[k * lanes + i]. Lane i holds frame
+// min(i, valid - 1) of the rows at `values` (stride doubles apart), so a partial batch repeats its
+// last frame. Copied with plain loads and stores: hardware gathers are slow on many processors.
+class PhiBatch {
+ public:
+  PhiBatch(const double* values, std::size_t stride, std::size_t valid, std::size_t lanes,
+           double* soa)
+      : soa_(soa), lanes_(lanes) {
+    const double* rows[kMaxLanes];
+    for (std::size_t i = 0; i < lanes; ++i) rows[i] = values + std::min(i, valid - 1) * stride;
+    for (std::size_t k = 0; k < stride; ++k) {
+      for (std::size_t i = 0; i < lanes; ++i) soa[k * lanes + i] = rows[i][k];
+    }
+  }
+  [[nodiscard]] HWY_INLINE V get(D d, std::int32_t dof) const {
+    return hn::Load(d, soa_ + static_cast<std::size_t>(dof) * lanes_);
+  }
+
+ private:
+  const double* soa_;
+  std::size_t lanes_;
+};
+
+// A coordinate op's angle or distance for every lane.
+HWY_INLINE V op_value(D d, const detail::FkOp& op, const PhiBatch& phi) {
+  return hn::Mul(hn::Set(d, op.coefficient), phi.get(d, op.dof));
+}
+
+HWY_INLINE V channel_value(D d, const Channel& ch, const PhiBatch& phi) {
+  return ch.dof >= 0 ? hn::Mul(hn::Set(d, ch.coefficient), phi.get(d, ch.dof)) : hn::Set(d, ch.constant);
+}
+
+HWY_INLINE void apply_channel(D d, Mat& a, const Channel& ch, const PhiBatch& phi) {
+  switch (ch.op) {
+    case ChannelOp::Translate: {
+      const V value = channel_value(d, ch, phi);
+      if (ch.axis.index >= 0) {
+        translate_coordinate(a, ch.axis.index, value);
+      } else {
+        const glm::dvec3& u = ch.axis.direction;
+        translate(a, hn::Mul(hn::Set(d, u.x), value), hn::Mul(hn::Set(d, u.y), value),
+                  hn::Mul(hn::Set(d, u.z), value));
+      }
+      break;
+    }
+    case ChannelOp::Rotate: {
+      V s;
+      V c;
+      if (ch.dof >= 0) {
+        simd::sin_cos(d, channel_value(d, ch, phi), s, c);
+      } else {
+        s = hn::Set(d, std::sin(ch.constant));
+        c = hn::Set(d, std::cos(ch.constant));
+      }
+      if (ch.axis.index >= 0) {
+        rotate_coordinate(a, ch.axis.index, c, s);
+      } else {
+        rotate_axis(d, a, ch.axis.direction, c, s);
+      }
+      break;
+    }
+    case ChannelOp::Scale:
+      axial_scale(d, a, ch.axis, channel_value(d, ch, phi), hn::Set(d, 1.0), true);
+      break;
+    case ChannelOp::Volume: {
+      const V value = channel_value(d, ch, phi);
+      axial_scale(d, a, ch.axis, value, hn::Div(hn::Set(d, 1.0), hn::Sqrt(value)), false);
+      break;
+    }
+    case ChannelOp::Shear: {
+      V ks[6];
+      for (int t = 0; t < ch.shear_term_count; ++t) {
+        ks[t] = ch.dof >= 0 ? phi.get(d, ch.dof + t) : hn::Set(d, ch.constant);
+      }
+      shear(a, ch, ks);
+      break;
+    }
+    case ChannelOp::Quaternion:
+      if (ch.dof >= 0) {
+        quaternion(d, a, phi.get(d, ch.dof), phi.get(d, ch.dof + 1), phi.get(d, ch.dof + 2),
+                   phi.get(d, ch.dof + 3));
+      } else {
+        const auto& q = ch.constant_quat;
+        quaternion(d, a, hn::Set(d, q[0]), hn::Set(d, q[1]), hn::Set(d, q[2]), hn::Set(d, q[3]));
+      }
+      break;
+  }
+}
+
+// The parent's world matrix (from the batch's scratch) times T(offset), or T(offset) for a root.
+HWY_INLINE Mat joint_start(D d, const detail::FkJointPlan& joint, const double* scratch, std::size_t lanes) {
+  const V ox = hn::Set(d, joint.offset[0]);
+  const V oy = hn::Set(d, joint.offset[1]);
+  const V oz = hn::Set(d, joint.offset[2]);
+  if (joint.parent < 0) {
+    const V zero = hn::Zero(d);
+    const V one = hn::Set(d, 1.0);
+    return Mat{{one, zero, zero, ox, zero, one, zero, oy, zero, zero, one, oz}};
+  }
+  Mat a;
+  const double* p = scratch + static_cast<std::size_t>(joint.parent) * 12 * lanes;
+  for (int i = 0; i < 12; ++i) a.m[i] = hn::Load(d, p + static_cast<std::size_t>(i) * lanes);
+  translate(a, ox, oy, oz);
+  return a;
+}
+
+// M ← M · R or M · T for one coordinate-axis op; value is the translation, (c, s) the rotation's.
+HWY_INLINE void coordinate_op(Mat& a, detail::FkOpKind kind, V value, V c, V s) {
+  const int k = static_cast<int>(kind);
+  if (kind <= detail::FkOpKind::RotateZ) {
+    rotate_coordinate(a, k, c, s);
+  } else if (kind <= detail::FkOpKind::TranslateZ) {
+    translate_coordinate(a, k - static_cast<int>(detail::FkOpKind::TranslateX), value);
+  }
+}
+
+// A joint whose ops are all coordinate-axis rotations and translations (every BVH joint): all its
+// sines and cosines first, then the products. Sin and Cos need some twenty constants and
+// temporaries; computed while the matrix is live, they pushed its twelve vectors out to the stack.
+HWY_INLINE Mat coordinate_joint(D d, const detail::FkJointPlan& joint, const detail::FkOp* ops,
+                                const PhiBatch& phi, const double* scratch, std::size_t lanes) {
+  V sines[detail::kFastRotations];
+  V cosines[detail::kFastRotations];
+  std::size_t r = 0;
+  for (std::uint32_t k = 0; k < joint.op_count; ++k) {
+    if (ops[k].kind <= detail::FkOpKind::RotateZ) {
+      simd::sin_cos(d, op_value(d, ops[k], phi), sines[r], cosines[r]);
+      ++r;
+    }
+  }
+  Mat a = joint_start(d, joint, scratch, lanes);
+  r = 0;
+  for (std::uint32_t k = 0; k < joint.op_count; ++k) {
+    const detail::FkOp& op = ops[k];
+    if (op.kind <= detail::FkOpKind::RotateZ) {
+      coordinate_op(a, op.kind, hn::Zero(d), cosines[r], sines[r]);
+      ++r;
+    } else {
+      coordinate_op(a, op.kind, op_value(d, op, phi), hn::Zero(d), hn::Zero(d));
+    }
+  }
+  return a;
+}
+
+// The lanes' matrices written as one Affine per lane, at target[0], target[stride], … (lanes ≥
+// valid are dropped). With 4 or 8 lanes each matrix row is a 4 × lanes transpose in registers:
+// InterleaveLower/Upper pair the lanes' entries within 128-bit blocks, OddEvenBlocks joins the
+// blocks into 4-entry rows; a vector then holds the rows of lanes k and k + 4. Going through
+// memory instead (StoreInterleaved4, then copies) stalls on store forwarding.
+HWY_INLINE void store_affines(D d, const Mat& a, Affine* target, std::size_t stride, std::size_t valid) {
+#if HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+  constexpr std::size_t kLanes = hn::MaxLanes(D());
+  for (int r = 0; r < 3; ++r) {
+    const V* m = a.m + r * 4;
+    const V lo01 = hn::InterleaveLower(d, m[0], m[1]);
+    const V hi01 = hn::InterleaveUpper(d, m[0], m[1]);
+    const V lo23 = hn::InterleaveLower(d, m[2], m[3]);
+    const V hi23 = hn::InterleaveUpper(d, m[2], m[3]);
+    const V rows[4] = {hn::OddEvenBlocks(hn::SwapAdjacentBlocks(lo23), lo01),
+                       hn::OddEvenBlocks(hn::SwapAdjacentBlocks(hi23), hi01),
+                       hn::OddEvenBlocks(lo23, hn::SwapAdjacentBlocks(lo01)),
+                       hn::OddEvenBlocks(hi23, hn::SwapAdjacentBlocks(hi01))};
+    for (std::size_t k = 0; k < 4; ++k) {
+      if constexpr (kLanes == 4) {
+        if (k < valid) hn::StoreU(rows[k], d, target[k * stride].m + r * 4);
+      } else {
+        const hn::Half<D> dh;
+        if (k < valid) hn::StoreU(hn::LowerHalf(dh, rows[k]), dh, target[k * stride].m + r * 4);
+        if (k + 4 < valid) hn::StoreU(hn::UpperHalf(dh, rows[k]), dh, target[(k + 4) * stride].m + r * 4);
+      }
+    }
+  }
+#else
+  HWY_ALIGN double rows[3][4 * kMaxLanes];
+  for (int r = 0; r < 3; ++r) {
+    hn::StoreInterleaved4(a.m[r * 4], a.m[r * 4 + 1], a.m[r * 4 + 2], a.m[r * 4 + 3], d, rows[r]);
+  }
+  for (std::size_t i = 0; i < valid; ++i) {
+    for (int r = 0; r < 3; ++r) std::memcpy(target[i * stride].m + r * 4, rows[r] + 4 * i, 4 * sizeof(double));
+  }
+#endif
+}
+
+}  // namespace
+
+// World matrices for `count` frames whose Φ rows start at `values`, `stride` doubles apart, into
+// world (count × joints, frame-major). `scratch` holds (joints × 12 + stride) × Lanes doubles,
+// aligned.
+void EvaluatePosesBatched(const detail::FkPlan* plan, const double* values, std::size_t stride,
+                          std::size_t count, Affine* world, double* scratch) {
+  const D d;
+  const std::size_t lanes = hn::Lanes(d);
+  const std::size_t joints = plan->joints.size();
+  const detail::FkOp* ops = plan->ops.data();
+  for (std::size_t first = 0; first < count; first += lanes) {
+    const std::size_t valid = std::min(lanes, count - first);
+    const PhiBatch phi(values + first * stride, stride, valid, lanes, scratch + joints * 12 * lanes);
+    // The next batch's rows, fetched while this one computes: a whole batch's Φ (lanes × stride
+    // doubles) is read in one burst before the joints, too late for the hardware prefetcher.
+    if (first + 2 * lanes <= count) {
+      const char* next = reinterpret_cast<const char*>(values + (first + lanes) * stride);
+      for (std::size_t b = 0; b < lanes * stride * sizeof(double); b += 64) __builtin_prefetch(next + b);
+    }
+    for (std::size_t j = 0; j < joints; ++j) {
+      const detail::FkJointPlan& joint = plan->joints[j];
+      const detail::FkOp* joint_ops = ops + joint.first_op;
+      Mat a;
+      if (joint.coordinate) {
+        a = coordinate_joint(d, joint, joint_ops, phi, scratch, lanes);
+      } else {
+        a = joint_start(d, joint, scratch, lanes);
+        for (std::uint32_t k = 0; k < joint.op_count; ++k) {
+          const detail::FkOp& op = joint_ops[k];
+          if (op.kind == detail::FkOpKind::Other) {
+            apply_channel(d, a, *op.channel, phi);
+            continue;
+          }
+          const V value = op_value(d, op, phi);
+          V s = hn::Zero(d);
+          V c = s;
+          if (op.kind <= detail::FkOpKind::RotateZ) simd::sin_cos(d, value, s, c);
+          coordinate_op(a, op.kind, value, c, s);
+        }
+      }
+      if (joint.has_children) {  // leaves (end sites, fingertips) are nobody's parent
+        double* out = scratch + j * 12 * lanes;
+        for (int i = 0; i < 12; ++i) hn::Store(a.m[i], d, out + static_cast<std::size_t>(i) * lanes);
+      }
+      store_affines(d, a, world + first * joints + j, joints, valid);
+    }
+  }
+}
+
+std::size_t BatchLanes() { return hn::Lanes(D()); }
+const char* BatchTargetName() { return hwy::TargetName(HWY_TARGET); }
+
+}  // namespace HWY_NAMESPACE
+}  // namespace posec
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+
+#include <cstdlib>
+#include <memory>
+
+#include "model/simd_targets.hpp"
+
+namespace posec {
+
+namespace {
+
+const simd::Kernel<decltype(&HWY_STATIC_DISPATCH(EvaluatePosesBatched))> kEvaluatePosesBatched =
+    POSEC_SIMD_KERNEL(EvaluatePosesBatched);
+const simd::Kernel<decltype(&HWY_STATIC_DISPATCH(BatchLanes))> kBatchLanes = POSEC_SIMD_KERNEL(BatchLanes);
+const simd::Kernel<decltype(&HWY_STATIC_DISPATCH(BatchTargetName))> kBatchTargetName =
+    POSEC_SIMD_KERNEL(BatchTargetName);
+
+// The kernel's scratch: aligned for the widest vector (Highway's Load and Store need that).
+struct FreeAligned {
+  void operator()(double* p) const { std::free(p); }
+};
+std::unique_ptr<double[], FreeAligned> allocate_scratch(std::size_t count) {
+  constexpr std::size_t kAlign = 64;
+  const std::size_t bytes = (count * sizeof(double) + kAlign - 1) / kAlign * kAlign;
+  auto* p = static_cast<double*>(std::aligned_alloc(kAlign, bytes));
+  if (p == nullptr) throw std::bad_alloc();
+  return std::unique_ptr<double[], FreeAligned>(p);
+}
+
+}  // namespace
+
+namespace detail {
+
+FkPlan make_fk_plan(const Skeleton& skeleton) {
+  FkPlan plan;
+  plan.joints.reserve(skeleton.joints.size());
+  plan.ops.reserve(skeleton.channels.size());
+  for (const Joint& joint : skeleton.joints) {
+    FkJointPlan& j = plan.joints.emplace_back();
+    j.parent = joint.parent;
+    j.first_op = static_cast<std::uint32_t>(plan.ops.size());
+    j.op_count = joint.channel_count;
+    j.offset[0] = joint.offset.x;
+    j.offset[1] = joint.offset.y;
+    j.offset[2] = joint.offset.z;
+    std::size_t rotations = 0;
+    bool coordinate = true;
+    for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
+      const Channel& ch = skeleton.channels[joint.first_channel + c];
+      FkOp& op = plan.ops.emplace_back();
+      op.channel = &ch;
+      op.dof = ch.dof;
+      op.coefficient = ch.coefficient;
+      if (ch.dof >= 0 && ch.axis.index >= 0) {
+        const auto axis = static_cast<std::uint8_t>(ch.axis.index);
+        if (ch.op == ChannelOp::Rotate) {
+          op.kind = static_cast<FkOpKind>(static_cast<std::uint8_t>(FkOpKind::RotateX) + axis);
+        } else if (ch.op == ChannelOp::Translate) {
+          op.kind = static_cast<FkOpKind>(static_cast<std::uint8_t>(FkOpKind::TranslateX) + axis);
+        }
+      }
+      coordinate = coordinate && op.kind != FkOpKind::Other;
+      rotations += op.kind <= FkOpKind::RotateZ ? 1 : 0;
+    }
+    j.coordinate = coordinate && rotations <= kFastRotations;
+    if (joint.parent >= 0) plan.joints[static_cast<std::size_t>(joint.parent)].has_children = true;
+  }
+  return plan;
+}
+
+void evaluate_poses_batched(const Skeleton& skeleton, const double* values, std::size_t stride,
+                            std::size_t count, Affine* world) {
+  if (count == 0 || skeleton.joints.empty()) return;
+  const FkPlan plan = make_fk_plan(skeleton);
+  const std::size_t lanes = kBatchLanes.choose()();
+  const auto scratch = allocate_scratch((skeleton.joints.size() * 12 + stride) * lanes);
+  kEvaluatePosesBatched.choose()(&plan, values, stride, count, world, scratch.get());
+}
+
+std::size_t batch_lanes() { return kBatchLanes.choose()(); }
+const char* batch_target_name() { return kBatchTargetName.choose()(); }
+
+}  // namespace detail
+}  // namespace posec
+
+#endif  // HWY_ONCE

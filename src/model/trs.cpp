@@ -1,0 +1,377 @@
+// TRS decomposition, a Jacobi SVD for 3×3 matrices, and the continuity rules that keep animated
+// decompositions smooth.
+#include "model/trs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace posec {
+
+namespace {
+
+void linear_part(const Affine& m, double out[9]) {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out[r * 3 + c] = m(r, c);
+  }
+}
+
+double det3(const double a[9]) {
+  return a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) +
+         a[2] * (a[3] * a[7] - a[4] * a[6]);
+}
+
+// Symmetric eigen decomposition by cyclic Jacobi rotations: s = v · diag(e) · vᵀ.
+void jacobi_eigen(double s[9], double v[9], double e[3]) {
+  for (int i = 0; i < 9; ++i) v[i] = (i % 4 == 0) ? 1.0 : 0.0;
+  for (int sweep = 0; sweep < 64; ++sweep) {
+    const double off = s[1] * s[1] + s[2] * s[2] + s[5] * s[5];
+    const double diag = s[0] * s[0] + s[4] * s[4] + s[8] * s[8];
+    if (off <= 1e-40 * std::max(diag, 1e-300)) break;
+    for (int p = 0; p < 2; ++p) {
+      for (int q = p + 1; q < 3; ++q) {
+        const double apq = s[p * 3 + q];
+        if (apq == 0.0) continue;
+        const double app = s[p * 3 + p];
+        const double aqq = s[q * 3 + q];
+        const double theta = (aqq - app) / (2.0 * apq);
+        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+        const double c = 1.0 / std::sqrt(t * t + 1.0);
+        const double sn = t * c;
+        for (int k = 0; k < 3; ++k) {  // s ← Jᵀ s J
+          const double skp = s[k * 3 + p];
+          const double skq = s[k * 3 + q];
+          s[k * 3 + p] = c * skp - sn * skq;
+          s[k * 3 + q] = sn * skp + c * skq;
+        }
+        for (int k = 0; k < 3; ++k) {
+          const double spk = s[p * 3 + k];
+          const double sqk = s[q * 3 + k];
+          s[p * 3 + k] = c * spk - sn * sqk;
+          s[q * 3 + k] = sn * spk + c * sqk;
+        }
+        for (int k = 0; k < 3; ++k) {
+          const double vkp = v[k * 3 + p];
+          const double vkq = v[k * 3 + q];
+          v[k * 3 + p] = c * vkp - sn * vkq;
+          v[k * 3 + q] = sn * vkp + c * vkq;
+        }
+      }
+    }
+  }
+  for (int i = 0; i < 3; ++i) e[i] = s[i * 4];
+}
+
+// Column k of a row-major 3×3.
+Vec3 column(const double a[9], int k) { return {a[k], a[3 + k], a[6 + k]}; }
+void set_column(double a[9], int k, const Vec3& c) {
+  a[k] = c[0];
+  a[3 + k] = c[1];
+  a[6 + k] = c[2];
+}
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+Vec3 scaled(const Vec3& a, double k) { return {a[0] * k, a[1] * k, a[2] * k}; }
+
+// A unit vector orthogonal to a (unit).
+Vec3 orthogonal(const Vec3& a) {
+  const Vec3 axis = std::abs(a[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 c = cross(a, axis);
+  return scaled(c, 1.0 / norm(c));
+}
+
+void transpose(const double a[9], double out[9]) {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out[c * 3 + r] = a[r * 3 + c];
+  }
+}
+
+}  // namespace
+
+Quat quaternion_from_rotation(const double r[9]) {
+  const double trace = r[0] + r[4] + r[8];
+  Quat q;
+  if (trace > 0.0) {
+    const double s = 0.5 / std::sqrt(trace + 1.0);
+    q = {(r[7] - r[5]) * s, (r[2] - r[6]) * s, (r[3] - r[1]) * s, 0.25 / s};
+  } else if (r[0] > r[4] && r[0] > r[8]) {
+    const double s = 2.0 * std::sqrt(1.0 + r[0] - r[4] - r[8]);
+    q = {0.25 * s, (r[1] + r[3]) / s, (r[2] + r[6]) / s, (r[7] - r[5]) / s};
+  } else if (r[4] > r[8]) {
+    const double s = 2.0 * std::sqrt(1.0 + r[4] - r[0] - r[8]);
+    q = {(r[1] + r[3]) / s, 0.25 * s, (r[5] + r[7]) / s, (r[2] - r[6]) / s};
+  } else {
+    const double s = 2.0 * std::sqrt(1.0 + r[8] - r[0] - r[4]);
+    q = {(r[2] + r[6]) / s, (r[5] + r[7]) / s, 0.25 * s, (r[3] - r[1]) / s};
+  }
+  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  for (double& x : q) x /= n;
+  return q;
+}
+
+double trs_residual(const Affine& m) {
+  double a[9];
+  linear_part(m, a);
+  double worst = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i + 1; j < 3; ++j) {
+      const Vec3 ci = column(a, i);
+      const Vec3 cj = column(a, j);
+      const double ni = norm(ci);
+      const double nj = norm(cj);
+      if (ni == 0.0 || nj == 0.0) continue;
+      worst = std::max(worst, std::abs(dot(ci, cj)) / (ni * nj));
+    }
+  }
+  return worst;
+}
+
+std::optional<Trs> decompose_trs(const Affine& m, double tolerance) {
+  if (trs_residual(m) > tolerance) return std::nullopt;
+  double a[9];
+  linear_part(m, a);
+  Trs trs;
+  trs.translation = {m(0, 3), m(1, 3), m(2, 3)};
+  double r[9];
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 c = column(a, k);
+    const double n = norm(c);
+    if (n == 0.0) return std::nullopt;  // a zero scale has no rotation to speak of
+    // A rotation's columns have length 1 up to rounding: say 1, so that rest scales read as none.
+    trs.scale[k] = std::abs(n - 1.0) <= 4e-16 * 4 ? 1.0 : n;
+    set_column(r, k, scaled(c, 1.0 / n));
+  }
+  if (det3(r) < 0.0) {
+    trs.scale[0] = -trs.scale[0];
+    set_column(r, 0, scaled(column(r, 0), -1.0));
+  }
+  trs.rotation = quaternion_from_rotation(r);
+  return trs;
+}
+
+Svd3 svd3(const double a[9]) {
+  // aᵀa = v · diag(σ²) · vᵀ; then u = a · v · diag(1/σ), completed where σ is zero.
+  double ata[9];
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      ata[r * 3 + c] = a[r] * a[c] + a[3 + r] * a[3 + c] + a[6 + r] * a[6 + c];
+    }
+  }
+  double v[9];
+  double e[3];
+  jacobi_eigen(ata, v, e);
+  std::array<int, 3> order{0, 1, 2};
+  std::sort(order.begin(), order.end(), [&](int x, int y) { return e[x] > e[y]; });
+  Svd3 out{};
+  for (int k = 0; k < 3; ++k) set_column(out.v, k, column(v, order[k]));
+  if (det3(out.v) < 0.0) set_column(out.v, 2, scaled(column(out.v, 2), -1.0));
+  const double largest = std::sqrt(std::max(e[order[0]], 0.0));
+  int filled = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 vk = column(out.v, k);
+    const Vec3 avk = {a[0] * vk[0] + a[1] * vk[1] + a[2] * vk[2], a[3] * vk[0] + a[4] * vk[1] + a[5] * vk[2],
+                      a[6] * vk[0] + a[7] * vk[1] + a[8] * vk[2]};
+    const double s = norm(avk);
+    out.sigma[k] = s;
+    if (s > 1e-14 * std::max(largest, 1e-300)) {
+      set_column(out.u, k, scaled(avk, 1.0 / s));
+      filled = k + 1;
+    }
+  }
+  // Complete u to an orthonormal basis where singular values vanish.
+  if (filled == 0) {
+    for (int i = 0; i < 9; ++i) out.u[i] = (i % 4 == 0) ? 1.0 : 0.0;
+    out.sigma = {0, 0, 0};
+  } else if (filled == 1) {
+    const Vec3 u0 = column(out.u, 0);
+    const Vec3 u1 = orthogonal(u0);
+    set_column(out.u, 1, u1);
+    set_column(out.u, 2, cross(u0, u1));
+    out.sigma[1] = out.sigma[2] = 0.0;
+  } else if (filled == 2) {
+    set_column(out.u, 2, cross(column(out.u, 0), column(out.u, 1)));
+    out.sigma[2] = 0.0;
+  }
+  // u must be a rotation too: a reflection moves into the sign of the last singular value.
+  if (det3(out.u) < 0.0) {
+    set_column(out.u, 2, scaled(column(out.u, 2), -1.0));
+    out.sigma[2] = -out.sigma[2];
+  }
+  return out;
+}
+
+Split split_matrix(const Affine& m, const Split* previous) {
+  double a[9];
+  linear_part(m, a);
+  Svd3 svd = svd3(a);
+  if (previous != nullptr) {
+    // Follow the previous frame: the permutation of singular vectors that best matches its v, then
+    // signs that keep each pair of columns pointing the same way (flipping a column of u and of v
+    // together leaves the product unchanged).
+    std::array<int, 3> best{0, 1, 2};
+    double best_score = -1.0;
+    std::array<int, 3> perm{0, 1, 2};
+    do {
+      double score = 0.0;
+      for (int k = 0; k < 3; ++k) score += std::abs(dot(column(svd.v, perm[k]), column(previous->svd.v, k)));
+      if (score > best_score + 1e-12) {
+        best_score = score;
+        best = perm;
+      }
+    } while (std::next_permutation(perm.begin(), perm.end()));
+    Svd3 ordered = svd;
+    for (int k = 0; k < 3; ++k) {
+      set_column(ordered.u, k, column(svd.u, best[k]));
+      set_column(ordered.v, k, column(svd.v, best[k]));
+      ordered.sigma[k] = svd.sigma[best[k]];
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (dot(column(ordered.v, k), column(previous->svd.v, k)) < 0.0) {
+        set_column(ordered.u, k, scaled(column(ordered.u, k), -1.0));
+        set_column(ordered.v, k, scaled(column(ordered.v, k), -1.0));
+      }
+    }
+    // Reordering and flips may have made u or v a reflection; fold it into a singular value's sign.
+    if (det3(ordered.v) < 0.0) {
+      const int k = 2;
+      set_column(ordered.v, k, scaled(column(ordered.v, k), -1.0));
+      ordered.sigma[k] = -ordered.sigma[k];
+    }
+    if (det3(ordered.u) < 0.0) {
+      const int k = 2;
+      set_column(ordered.u, k, scaled(column(ordered.u, k), -1.0));
+      ordered.sigma[k] = -ordered.sigma[k];
+    }
+    svd = ordered;
+  }
+  Split split;
+  split.svd = svd;
+  split.outer.translation = {m(0, 3), m(1, 3), m(2, 3)};
+  split.outer.rotation = quaternion_from_rotation(svd.u);
+  split.outer.scale = svd.sigma;
+  double vt[9];
+  transpose(svd.v, vt);
+  split.inner = quaternion_from_rotation(vt);
+  if (previous != nullptr) {
+    split.outer.rotation = continuous(split.outer.rotation, previous->outer.rotation);
+    split.inner = continuous(split.inner, previous->inner);
+  }
+  return split;
+}
+
+bool trs_by_construction(const Skeleton& skeleton, const Joint& joint) {
+  int stage = 0;  // 0 translations, 1 rotations, 2 axis scales
+  for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
+    const Channel& ch = skeleton.channels[joint.first_channel + c];
+    int needed = 0;
+    switch (ch.op) {
+      case ChannelOp::Translate: needed = 0; break;
+      case ChannelOp::Rotate:
+      case ChannelOp::Quaternion: needed = 1; break;
+      case ChannelOp::Scale:
+      case ChannelOp::Volume:
+        if (ch.axis.index < 0) return false;
+        needed = 2;
+        break;
+      case ChannelOp::Shear: return false;
+    }
+    if (needed < stage) return false;
+    stage = needed;
+  }
+  return true;
+}
+
+Quat multiply(const Quat& a, const Quat& b) {
+  return {a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
+          a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
+          a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
+          a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2]};
+}
+
+Quat slerp(const Quat& a, const Quat& b, double s) {
+  double d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+  const double sign = d < 0 ? -1.0 : 1.0;
+  d = std::abs(d);
+  double wa = 1.0 - s;
+  double wb = s;
+  // Close quaternions interpolate linearly (then normalised), where sin θ would lose precision.
+  if (d < 0.9995) {
+    const double theta = std::acos(std::min(d, 1.0));
+    wa = std::sin((1.0 - s) * theta) / std::sin(theta);
+    wb = std::sin(s * theta) / std::sin(theta);
+  }
+  Quat out;
+  for (int i = 0; i < 4; ++i) out[i] = wa * a[i] + sign * wb * b[i];
+  const double n = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3]);
+  if (n > 0) {
+    for (double& x : out) x /= n;
+  }
+  return out;
+}
+
+Trs local_trs(const Skeleton& skeleton, std::size_t joint_index, std::span<const double> phi) {
+  const Joint& joint = skeleton.joints[joint_index];
+  Trs trs;
+  trs.translation = {joint.offset.x, joint.offset.y, joint.offset.z};
+  bool rotated = false;
+  for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
+    const Channel& ch = skeleton.channels[joint.first_channel + c];
+    const double value = ch.dof >= 0 ? ch.coefficient * phi[static_cast<std::size_t>(ch.dof)] : ch.constant;
+    switch (ch.op) {
+      case ChannelOp::Translate:
+        for (int i = 0; i < 3; ++i) trs.translation[static_cast<std::size_t>(i)] += ch.axis.direction[i] * value;
+        break;
+      case ChannelOp::Rotate: {
+        const double s = std::sin(0.5 * value);
+        const Quat q = {ch.axis.direction.x * s, ch.axis.direction.y * s, ch.axis.direction.z * s, std::cos(0.5 * value)};
+        trs.rotation = rotated ? multiply(trs.rotation, q) : q;
+        rotated = true;
+        break;
+      }
+      case ChannelOp::Quaternion: {
+        Quat q = ch.constant_quat;
+        if (ch.dof >= 0) {
+          const auto d = static_cast<std::size_t>(ch.dof);
+          q = {phi[d], phi[d + 1], phi[d + 2], phi[d + 3]};
+        }
+        const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        if (!(norm > 0.0)) break;  // as local_matrix: a zero quaternion leaves the matrix alone
+        trs.rotation = rotated ? multiply(trs.rotation, q) : q;
+        rotated = true;
+        break;
+      }
+      case ChannelOp::Scale:
+        trs.scale[static_cast<std::size_t>(ch.axis.index)] *= value;
+        break;
+      case ChannelOp::Volume: {
+        const double across = 1.0 / std::sqrt(value);
+        for (std::size_t i = 0; i < 3; ++i) trs.scale[i] *= static_cast<int>(i) == ch.axis.index ? value : across;
+        break;
+      }
+      case ChannelOp::Shear:
+        break;  // not T·R·S: trs_by_construction keeps such joints away
+    }
+  }
+  const double norm = std::sqrt(trs.rotation[0] * trs.rotation[0] + trs.rotation[1] * trs.rotation[1] +
+                                trs.rotation[2] * trs.rotation[2] + trs.rotation[3] * trs.rotation[3]);
+  for (double& x : trs.rotation) x /= norm;
+  return trs;
+}
+
+Affine trs_matrix(const Trs& trs) {
+  const auto& [x, y, z, w] = trs.rotation;
+  const double r[9] = {1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * w * z, 2 * x * z + 2 * w * y,
+                       2 * x * y + 2 * w * z, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * w * x,
+                       2 * x * z - 2 * w * y, 2 * y * z + 2 * w * x, 1 - 2 * x * x - 2 * y * y};
+  Affine m;
+  for (int row = 0; row < 3; ++row) {
+    for (int c = 0; c < 3; ++c) m(row, c) = r[row * 3 + c] * trs.scale[c];
+    m(row, 3) = trs.translation[row];
+  }
+  return m;
+}
+
+}  // namespace posec
