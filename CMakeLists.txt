@@ -48,6 +48,8 @@ add_library(posec
   src/model/trs_batch.cpp
   src/model/simd_targets.cpp
   src/model/limits.cpp
+  src/model/joint_channels.cpp
+  src/model/joint_edits.cpp
   src/pipeline/describe.cpp
   src/base/suggest.cpp
   src/base/diagnostics.cpp
