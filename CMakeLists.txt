@@ -83,6 +83,7 @@ add_library(posec
   src/formats/formats.cpp
   src/model/resample.cpp
   src/formats/world_csv_reader.cpp
+  src/formats/rename_map_reader.cpp
 )
 add_library(posec::posec ALIAS posec)
 target_include_directories(posec
