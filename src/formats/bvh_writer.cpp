@@ -32,10 +32,15 @@ struct JointPlan {
   glm::dvec3 offset{0.0};  // the OFFSET line
 };
 
+// Whether the joint's translation can change with Φ: a translation driven by a DoF, or a constant
+// one after a channel that turns or scales the frame it moves in (as a joint folded into its child
+// by joint edits has).
 bool can_translate(const Skeleton& skeleton, const Joint& joint) {
+  bool frame_moved = false;
   for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
     const Channel& ch = skeleton.channels[joint.first_channel + c];
-    if (ch.op == ChannelOp::Translate && ch.dof >= 0) return true;
+    if (ch.op == ChannelOp::Translate && (ch.dof >= 0 || frame_moved)) return true;
+    if (ch.op != ChannelOp::Translate) frame_moved = true;
   }
   return false;
 }

@@ -12,6 +12,7 @@
 #include "model/euler.hpp"
 #include "posec/formats/bvh.hpp"
 #include "posec/model/fk.hpp"
+#include "posec/model/joint_edits.hpp"
 #include "posec/formats/pose_reader.hpp"
 #include "posec/formats/skeleton_json.hpp"
 #include "unit/test_support.hpp"
@@ -134,6 +135,54 @@ TEST(BvhRoundTrip, NonBvhJointsBecomeEulerChannelsInEveryOrder) {
     SCOPED_TRACE(order);
     const BvhDocument doc = write_and_read_bvh(scratch, skeleton, clip, order);
     EXPECT_LE(max_difference(expected, evaluate(doc.skeleton, doc.clip)), 1e-9);
+  }
+}
+
+// A constant translation after a rotation moves with it (the shape joint edits give a joint that
+// takes in a dropped parent): the joint is written with position channels, not as a fixed OFFSET.
+TEST(BvhRoundTrip, ConstantTranslationsAfterARotationAreWrittenAsPositions) {
+  const Skeleton skeleton = read_skeleton_json(R"({"format": "posec-skeleton", "version": 1, "joints": [
+      {"name": "root", "type": "ball", "rotation": "zxy", "offset": [0, 1, 0]},
+      {"name": "folded", "parent": "root", "type": "custom", "offset": [0, 0.5, 0],
+       "channels": ["rz", {"op": "translate", "axis": "y", "value": 0.25}, "rx"]},
+      {"name": "tip", "parent": "folded", "type": "fixed", "offset": [0, 0.2, 0]}]})", "folded.json");
+  const Clip clip = read_pose_csv("root.rx,root.ry,root.rz,folded.rz,folded.rx\n0,0,0,0,0\n10,20,30,40,50\n-60,5,-15,90,-30\n",
+                                  "folded.csv", skeleton, {}, {});
+  Scratch scratch;
+  const BvhDocument doc = write_and_read_bvh(scratch, skeleton, clip, "zxy");
+  EXPECT_LE(max_difference(evaluate(skeleton, clip), evaluate(doc.skeleton, doc.clip)), 1e-12);
+}
+
+TEST(BvhRoundTrip, RealFilesWithAJointDroppedKeepTheirWorldMatrices) {
+  const auto files = test::bvh_data_files();
+  if (files.empty()) GTEST_SKIP() << "no BVH data folder (set POSEC_TEST_DATA)";
+  Scratch scratch;
+  BvhReadOptions options;
+  options.trust_frame_data = true;  // one real file declares one frame fewer than it has
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const BvhDocument original = read_bvh(test::read_text(file), file.string(), options, {});
+    // The joint in the middle of the longest chain, which rotates and has a child that moves.
+    const Skeleton& s = original.skeleton;
+    std::vector<int> depth(s.joint_count(), 0);
+    std::size_t deepest = 0;
+    for (std::size_t j = 1; j < s.joint_count(); ++j) {
+      depth[j] = depth[static_cast<std::size_t>(s.joints[j].parent)] + 1;
+      if (depth[j] > depth[deepest]) deepest = j;
+    }
+    if (depth[deepest] < 2) continue;
+    std::size_t middle = deepest;
+    for (int up = depth[deepest] / 2; up > 0; --up) middle = static_cast<std::size_t>(s.joints[middle].parent);
+    JointEdits edits;
+    edits.drop = {s.joints[middle].name};
+    const EditedSkeleton edited = edit_joints(s, edits);
+    Clip clip = original.clip;
+    clip.dof_count = edited.skeleton.dof_count();
+    edited_frames(edited, original.clip.values, original.clip.frame_count(), clip.values);
+    const auto expected = evaluate(edited.skeleton, clip);
+    const BvhDocument back = write_and_read_bvh(scratch, edited.skeleton, clip, original.euler_order);
+    EXPECT_LE(max_difference(expected, evaluate(back.skeleton, back.clip)),
+              1e-9 * height(expected, edited.skeleton.joint_count()));
   }
 }
 
