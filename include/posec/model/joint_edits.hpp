@@ -27,10 +27,12 @@
 // What folds exactly: every channel whose DoF drives it as a custom channel would (once, with the
 // plain coefficient): the fixed, hinge, universal, ball (Euler or quaternion), prismatic,
 // translation, free, planar, scale, scale3, volume and custom types, a screw of pitch 0, and a
-// shear whose terms can be ordered as a product of one-term shears (no term's column is another's
-// row both ways round, e.g. "xy" with "yx"). A screw of non-zero pitch drives a translation and a
-// rotation from one DoF, which custom channels cannot say: folding it, or folding a joint into it,
-// is an error naming the joint, never an approximation.
+// shear whose terms can be put in an order where no term's column is a later term's row (then the
+// one-term shears multiply to the same matrix; "xy" with "yx", or "xy", "yz", "zx", cannot). A
+// screw of non-zero pitch drives a translation and a rotation from one DoF, which custom channels
+// cannot say: folding it, or folding a joint into it, is an error naming the joint, never an
+// approximation. (A folded volume joint is a custom volume channel, which the model runs but
+// posec-skeleton JSON cannot yet read back.)
 //
 // Errors are posec::InputError with in_options diagnostics that speak of joints and edits.
 #pragma once
