@@ -59,3 +59,14 @@ set_tests_properties(install.consumer PROPERTIES LABELS install)
 
 add_test(NAME cli.nothing_lost COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/nothing_lost.sh $<TARGET_FILE:posec_cli>)
 set_tests_properties(cli.nothing_lost PROPERTIES TIMEOUT 300)
+
+# bytes.samples, bytes.real: every output of a matrix of inputs x formats x options, byte for byte
+# as the committed sha256 manifests (made with the posec of 3914ecd; see tests/bytes/check.sh,
+# POSEC_BYTES_UPDATE=1 rewrites them). Skipped (77) on another FK SIMD target than the manifest's
+# and, for bytes.real, without ../shared/data/bvh (or $POSEC_TEST_DATA). Label `bytes`.
+foreach(set samples real)
+  add_test(NAME bytes.${set}
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bytes/check.sh $<TARGET_FILE:posec_cli>
+            ${PROJECT_SOURCE_DIR}/../shared/data/bvh ${PROJECT_SOURCE_DIR}/tests/bytes/manifest-${set}.txt --only ${set})
+  set_tests_properties(bytes.${set} PROPERTIES SKIP_RETURN_CODE 77 LABELS bytes TIMEOUT 600)
+endforeach()
