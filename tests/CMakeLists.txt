@@ -64,3 +64,14 @@ set_tests_properties(cli.nothing_lost PROPERTIES TIMEOUT 300)
 
 # The layers: base ← model ← formats ← pipeline ← cli, no include reaching up.
 add_test(NAME layers COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})
+
+# bytes.samples, bytes.real: every output of a matrix of inputs x formats x options, byte for byte
+# as the committed sha256 manifests (made with the posec of 3914ecd; see tests/bytes/check.sh,
+# POSEC_BYTES_UPDATE=1 rewrites them). Skipped (77) on another FK SIMD target than the manifest's
+# and, for bytes.real, without ../shared/data/bvh (or $POSEC_TEST_DATA). Label `bytes`.
+foreach(set samples real)
+  add_test(NAME bytes.${set}
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bytes/check.sh $<TARGET_FILE:posec_cli>
+            ${PROJECT_SOURCE_DIR}/../shared/data/bvh ${PROJECT_SOURCE_DIR}/tests/bytes/manifest-${set}.txt --only ${set})
+  set_tests_properties(bytes.${set} PROPERTIES SKIP_RETURN_CODE 77 LABELS bytes TIMEOUT 600)
+endforeach()
