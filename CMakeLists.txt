@@ -63,8 +63,26 @@ add_library(posec
   src/base/number_format.cpp
   src/formats/output_file.cpp
   src/formats/world_csv_writer.cpp
+  src/base/parallel.cpp
+  src/model/frame_source.cpp
+  src/model/skeleton_compare.cpp
+  src/formats/format_table.cpp
+  src/formats/open_input.cpp
+  src/formats/bvh_source.cpp
+  src/formats/gltf_source.cpp
+  src/formats/skeleton_json_source.cpp
+  src/formats/pose_source.cpp
+  src/formats/world_csv_output.cpp
+  src/formats/bvh_output.cpp
+  src/formats/skeleton_json_output.cpp
+  src/formats/gltf_output.cpp
+  src/pipeline/adapters/relabel_rate.cpp
+  src/pipeline/adapters/resample.cpp
+  src/pipeline/adapters/limits.cpp
+  src/pipeline/adapters/length_units.cpp
+  src/pipeline/adapters/frame_range.cpp
+  src/pipeline/adapters/joint_edits.cpp
   src/pipeline/compile.cpp
-  src/pipeline/pose_feed.cpp
   src/model/euler.cpp
   src/model/trs.cpp
   src/formats/gltf_writer.cpp
@@ -105,6 +123,7 @@ add_executable(posec_cli
   src/cli/common_options.cpp
   src/cli/option_checks.cpp
   src/cli/input_options.cpp
+  src/cli/clip_options.cpp
   src/cli/pipeline_options.cpp
   src/cli/progress.cpp
   src/cli/compile_command.cpp

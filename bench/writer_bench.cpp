@@ -1,5 +1,6 @@
 // Writer throughput, in MB/s of output: the world-matrix CSV (positions and matrices layouts) and
-// GLB, from a clip already in memory, through write_scene as `posec compile`/`convert` call it.
+// GLB, from a clip already in memory, through the format's writer as `posec compile`/`convert` call
+// it (pulling the clip block by block where the writer streams).
 // Output goes to /dev/null (written in place, never renamed), so the disk is not what is timed.
 //
 //   *_Small: the small BVH generated in memory; always available (ctest bench.smoke).
@@ -16,26 +17,26 @@
 #include "bench_support.hpp"
 #include "posec/pipeline/compile.hpp"
 #include "posec/base/error.hpp"
+#include "posec/base/parallel.hpp"
 
 namespace {
 
 struct Output {
-  const char* format;     // write_scene's output_format
+  const char* format;     // the output format's name
   posec::CsvLayout layout = posec::CsvLayout::Matrices;
 };
 
-posec::Scene scene_of(const posec::BvhDocument& document) {
-  posec::Scene scene;
-  scene.skeleton = document.skeleton;
-  scene.clips.push_back(document.clip);
-  scene.clip_names.push_back("clip");
-  scene.clip_sources.push_back("clip.bvh");
-  scene.euler_order = document.euler_order;
-  return scene;
+// What write_clips does for one clip already in memory.
+void write_clip(const posec::BvhDocument& document, const posec::WriteOptions& options) {
+  const std::unique_ptr<posec::ClipWriter> writer = posec::make_writer(options);
+  posec::ClipSource source(document.skeleton, document.clip);
+  const bool whole = writer->needs_whole_clips(document.skeleton);
+  const posec::WriterClip clip{"clip", &source, whole ? &document.clip : nullptr};
+  writer->set_threads(posec::resolve_threads(options.threads));
+  writer->write(document.skeleton, {&clip, 1});
 }
 
 void write_benchmark(benchmark::State& state, const posec::BvhDocument& document, const Output& output) {
-  const posec::Scene scene = scene_of(document);
   posec::WriteOptions options;
   options.output_format = output.format;
   options.csv.layout = output.layout;
@@ -45,11 +46,11 @@ void write_benchmark(benchmark::State& state, const posec::BvhDocument& document
     const auto probe = std::filesystem::temp_directory_path() /
                        ("posec_writer_bench_" + std::to_string(::getpid()) + "." + output.format);
     options.output_path = probe.string();
-    posec::write_scene(scene, options);
+    write_clip(document, options);
     bytes = std::filesystem::file_size(probe);
     std::filesystem::remove(probe);
     options.output_path = "/dev/null";
-    for (auto _ : state) posec::write_scene(scene, options);
+    for (auto _ : state) write_clip(document, options);
   } catch (const posec::InputError& e) {
     state.SkipWithError(e.diagnostics().front().to_string().c_str());
     return;

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
+#include "cli/clip_options.hpp"
 #include "cli/input_options.hpp"
 #include "cli/option_checks.hpp"
 #include "posec/pipeline/diff.hpp"
@@ -13,6 +14,7 @@ void add_diff_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
   struct State {
     std::string a, b, pose_a, pose_b, units_a, units_b;
     InputOptions input;
+    ClipEditOptions edits;
     double pos_tol = -1, rot_tol = 1e-4, scale_tol = 1e-6, time_tol = -1;
     std::size_t max_report = 10;
     bool json = false;
@@ -40,6 +42,7 @@ void add_diff_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
       ->check(whole_number_in(0, 1000000))->default_str("10");
   cmd->add_flag("--json", state->json, "Write the report as JSON");
   add_input_options(cmd, state->input);
+  add_clip_edit_options(cmd, state->edits);
   cmd->add_option("--units-a", state->units_a,
                   "A's length unit when A is a BVH (instead of --bvh-units) or a world CSV (which carries none)")
       ->check(CLI::IsMember({"cm", "m", "mm", "in", "ft"}));
@@ -66,8 +69,9 @@ Exit status: 0 same, 1 different, 2 error.)");
         input.path = path;
         input.pose_path = pose;
         input.read.warnings = stderr_warnings(global);
-        input.read.limits = LimitPolicy::Ignore;  // compare what the files say
+        input.clip.limits = LimitPolicy::Ignore;  // compare what the files say
         state->input.apply(input.read);
+        state->edits.apply(input.clip);
         if (!units.empty()) {
           input.unit = parse_length_unit(units);
           input.read.bvh.units = *input.unit;

@@ -31,8 +31,7 @@ Exit status: 0 success, 2 error.)");
       ReadOptions read;
       state->input.apply(read);
       read.bvh.trust_frame_data = true;  // info describes the skeleton; the motion is not its business
-      read.limits = LimitPolicy::Ignore;
-      const Skeleton skeleton = load_scene(state->path, {}, read).skeleton;
+      const Skeleton skeleton = load_skeleton(state->path, read);
       const std::string name = state->path == "-" ? "<stdin>" : state->path;
       const std::string text = state->json ? describe_skeleton_json(skeleton, name)
                                            : describe_skeleton_text(skeleton, name);

@@ -9,15 +9,17 @@
 
 #include "cli/option_checks.hpp"
 #include "cli/progress.hpp"
+#include "posec/formats/format_table.hpp"
+#include "posec/formats/input.hpp"
 #include "posec/pipeline/batch.hpp"
 
 namespace posec::cli {
 
 namespace {
 
-std::vector<std::string> output_format_names() {
+std::vector<std::string> output_format_strings() {
   std::vector<std::string> names;
-  for (const OutputFormatInfo& info : output_formats()) names.emplace_back(info.name);
+  for (const std::string_view name : output_format_names()) names.emplace_back(name);
   return names;
 }
 
@@ -46,6 +48,20 @@ void warn_options_without_effect(const CLI::App& cmd, OutputFormat format, const
     warnings(std::string(option.name) + " applies to " + option.takes + " output only; it has no effect on " +
              std::string(format_name(format)) + " output");
   }
+}
+
+// Whether a file is a pose file, as its first bytes tell (standard input, which can be read once,
+// is taken for one).
+bool is_pose_file(const std::string& path) {
+  if (path == "-") return true;
+  InputStream input(path);
+  std::string head;
+  try {
+    (void)input.read_more(head, kSniffBytes);
+  } catch (const InputError&) {
+    return true;  // the pose reader says what is wrong with it
+  }
+  return format_entry(sniff_file(path, head)).open_poses != nullptr;
 }
 
 // A batch: one job per input, progress on a terminal, one summary line, exit 2 if any failed.
@@ -116,7 +132,7 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
       ->default_str("-");
   cmd->add_option("--to", s.options.write.output_format,
                   "Output format when the file name does not say (needed with -o -)")
-      ->check(CLI::IsMember(output_format_names()));
+      ->check(CLI::IsMember(output_format_strings()));
   cmd->add_option("--csv", s.layout, "CSV layout: world matrices, or world positions only")
       ->check(CLI::IsMember({"matrices", "positions"}))
       ->default_str("matrices");
@@ -163,6 +179,7 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
                   "own samplers); the last frame is kept when it falls on the new grid")
       ->check(number_in(kMinFps, kMaxFps));
   add_input_options(cmd, s.input);
+  add_clip_edit_options(cmd, s.edits);
   cmd->add_option("-j,--threads", s.options.write.threads,
                   "Workers for a batch, threads for forward kinematics otherwise (default 0: one per core); "
                   "the output is the same for any number")
@@ -173,9 +190,12 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
       PipelineState& s = *state;
       CompileOptions& o = s.options;
       o.skeleton_path = s.inputs.front();
-      o.pose_paths.assign(s.inputs.begin() + 1, s.inputs.end());
-      o.read.limits = *parse_limit_policy(s.limits);
+      // convert takes a skeleton's pose files too (convert SKELETON POSE…), else clips of their own.
+      const bool poses = shared_skeleton || (s.inputs.size() > 1 && is_pose_file(s.inputs[1]));
+      (poses ? o.pose_paths : o.more_inputs).assign(s.inputs.begin() + 1, s.inputs.end());
+      o.clip.limits = *parse_limit_policy(s.limits);
       s.input.apply(o.read);
+      s.edits.apply(o.clip);
       o.write.bvh_units = o.read.bvh.units;
       o.write.csv.layout = s.layout == "positions" ? CsvLayout::Positions : CsvLayout::Matrices;
       o.write.bvh.precision = o.write.csv.precision;
@@ -186,14 +206,20 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
       o.write.gltf.split = !s.no_split;
       if (!s.length_unit.empty()) o.write.length_unit = parse_length_unit(s.length_unit);
       if (s.bind_frame >= 0) o.write.gltf.bind_frame = static_cast<std::size_t>(s.bind_frame);
-      if (s.fps > 0.0) o.read.pose.fps_override = s.fps;
-      if (s.resample > 0.0) o.read.resample_fps = s.resample;
+      if (s.fps > 0.0) o.clip.fps = s.fps;
+      if (s.resample > 0.0) o.clip.resample_fps = s.resample;
       o.read.warnings = stderr_warnings(global);
       o.write.warnings = o.read.warnings;
       if (!s.out_dir.empty()) return run_batch_command(*cmd, s, global, shared_skeleton);
       if (o.write.output_path.empty()) throw InputError(in_options("an output is required: -o FILE, -o -, or --out-dir DIR"));
       const OutputFormat format = resolve_output_format(o.write.output_path, o.write.output_format);
       warn_options_without_effect(*cmd, format, o.write.warnings);
+      if (!o.more_inputs.empty() && format_entry(format).make_writer(o.write)->max_clips() == 1) {
+        throw InputError(in_file(o.write.output_path, std::string(format_name(format)) + " holds one clip and " +
+                                                          std::to_string(s.inputs.size()) + " inputs were given: "
+                                                          "give --out-dir DIR (one output each), or convert them "
+                                                          "one at a time"));
+      }
       // Binary on a terminal is noise that can upset it, as other binary tools say.
       if (o.write.output_path == "-" && format == OutputFormat::Glb && ::isatty(STDOUT_FILENO) != 0) {
         throw InputError(in_options("a GLB is binary and standard output is a terminal: redirect it (-o - > out.glb, "

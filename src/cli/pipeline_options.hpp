@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/clip_options.hpp"
 #include "cli/input_options.hpp"
 #include "posec/pipeline/compile.hpp"
 
@@ -15,6 +16,7 @@ struct PipelineState {
   std::string limits = "clamp";
   std::string layout = "matrices";
   InputOptions input;
+  ClipEditOptions edits;
   double fps = 0.0;       // 0: not given
   double resample = 0.0;  // 0: not given
   std::string mesh = "bones";

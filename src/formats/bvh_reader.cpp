@@ -12,6 +12,7 @@
 
 #include "base/huge_pages.hpp"
 #include "base/suggest.hpp"
+#include "formats/bvh_frame_sink.hpp"
 #include "formats/shown_text.hpp"
 #include "formats/text_window.hpp"
 #include "posec/formats/bvh.hpp"

@@ -1,23 +1,16 @@
 // The format table and the one sniffing rule.
 #include "posec/formats/formats.hpp"
 
-#include <array>
+#include <vector>
 
 #include "formats/json_pull.hpp"
 #include "formats/text_window.hpp"
 #include "posec/base/error.hpp"
+#include "posec/formats/format_table.hpp"
 
 namespace posec {
 
 namespace {
-
-constexpr std::array<OutputFormatInfo, 5> kOutputFormats = {{
-    {OutputFormat::WorldCsv, "csv", "world-matrix CSV"},
-    {OutputFormat::Bvh, "bvh", "BVH"},
-    {OutputFormat::SkeletonJson, "json", "posec skeleton JSON (with --poses, a pose file too)"},
-    {OutputFormat::Glb, "glb", "binary glTF"},
-    {OutputFormat::Gltf, "gltf", "glTF JSON with a .bin or embedded buffers"},
-}};
 
 std::string_view skip_bom_and_blanks(std::string_view text) {
   if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
@@ -51,42 +44,62 @@ FileKind sniff_json(std::string_view head) {
   return FileKind::Unknown;
 }
 
+// The kind the path's extension names, the longest of the table's that matches.
 FileKind by_extension(std::string_view path) {
-  const std::string ext = lower_extension(path);
-  if (ext == "bvh") return FileKind::Bvh;
-  if (ext == "glb") return FileKind::Glb;
-  if (ext == "gltf") return FileKind::GltfJson;
-  if (ext == "json") return path.ends_with(".pose.json") ? FileKind::PoseJson : FileKind::SkeletonJson;
-  if (ext == "csv") return FileKind::PoseCsv;
-  return FileKind::Unknown;
+  const std::string lower = [&] {
+    std::string text(path);
+    for (char& c : text) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c + 32 : c);
+    return text;
+  }();
+  FileKind best = FileKind::Unknown;
+  std::size_t best_length = 0;
+  for (const FormatEntry& entry : format_table()) {
+    for (const std::string_view ext : entry.read_extensions) {
+      if (ext.size() > best_length && lower.size() > ext.size() && lower.ends_with(ext) &&
+          lower[lower.size() - ext.size() - 1] == '.') {
+        best = entry.kind;
+        best_length = ext.size();
+      }
+    }
+  }
+  return best;
+}
+
+// The output formats, in the table's order.
+std::vector<const FormatEntry*> outputs() {
+  std::vector<const FormatEntry*> list;
+  for (const FormatEntry& entry : format_table()) {
+    if (entry.output) list.push_back(&entry);
+  }
+  return list;
 }
 
 }  // namespace
 
-std::span<const OutputFormatInfo> output_formats() { return kOutputFormats; }
-
-std::string_view format_name(OutputFormat format) {
-  for (const OutputFormatInfo& info : kOutputFormats) {
-    if (info.format == format) return info.name;
-  }
-  return "?";
-}
+std::string_view format_name(OutputFormat format) { return format_entry(format).name; }
 
 std::optional<OutputFormat> parse_output_format(std::string_view name) {
-  for (const OutputFormatInfo& info : kOutputFormats) {
-    if (info.name == name) return info.format;
+  for (const FormatEntry* entry : outputs()) {
+    if (entry->name == name) return entry->output;
   }
   return std::nullopt;
+}
+
+std::vector<std::string_view> output_format_names() {
+  std::vector<std::string_view> names;
+  for (const FormatEntry* entry : outputs()) names.push_back(entry->name);
+  return names;
 }
 
 namespace {
 // The formats' names, each after `prefix`, the last after `conjunction`: "csv, bvh … and gltf".
 std::string listed(const char* prefix, const char* conjunction) {
+  const std::vector<const FormatEntry*> list_of = outputs();
   std::string list;
-  for (std::size_t i = 0; i < kOutputFormats.size(); ++i) {
-    if (i > 0) list += i + 1 == kOutputFormats.size() ? conjunction : ", ";
+  for (std::size_t i = 0; i < list_of.size(); ++i) {
+    if (i > 0) list += i + 1 == list_of.size() ? conjunction : ", ";
     list += prefix;
-    list += kOutputFormats[i].name;
+    list += list_of[i]->name;
   }
   return list;
 }
@@ -127,19 +140,7 @@ OutputFormat resolve_output_format(const std::string& path, const std::string& e
   throw InputError(in_file(path, "unknown output format \"" + ext + "\"; this posec writes " + output_format_list()));
 }
 
-std::string_view describe(FileKind kind) {
-  switch (kind) {
-    case FileKind::Bvh: return "a BVH file";
-    case FileKind::Glb: return "a GLB (binary glTF) file";
-    case FileKind::GltfJson: return "a glTF file";
-    case FileKind::SkeletonJson: return "a posec skeleton (JSON)";
-    case FileKind::PoseJson: return "a posec pose file (JSON)";
-    case FileKind::PoseCsv: return "a pose CSV";
-    case FileKind::WorldCsv: return "a world CSV (posec's world matrices or positions)";
-    case FileKind::Unknown: break;
-  }
-  return "a file of no format posec knows";
-}
+std::string_view describe(FileKind kind) { return format_entry(kind).what; }
 
 FileKind sniff_file(std::string_view path, std::string_view head) {
   if (head.starts_with("glTF")) return FileKind::Glb;

@@ -661,7 +661,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
       }
     }
     const std::size_t frames = block_first;
-    const FrameRate rate = whole != nullptr ? whole->rate : clips[a].feed->rate().value_or(clips[a].rate);
+    const FrameRate rate = whole != nullptr ? whole->rate : clips[a].feed->rate();
     times[a].resize(frames);
     for (std::size_t f = 0; f < frames; ++f) times[a][f] = static_cast<float>(rate.time(f));
     std::vector<float> tmin = {times[a].front()}, tmax = {times[a].back()};

@@ -373,6 +373,7 @@ class PoseCsvStream final : public PoseStream {
   std::size_t next(std::vector<double>& values) override {
     const std::size_t count = reader_.next(values);
     if (count == 0) {
+      ended_ = true;
       rate_ = checked_index(reader_, FrameRate::per_second(options_.default_fps));
       if (options_.fps_override) rate_ = FrameRate::per_second(*options_.fps_override);
       return 0;
@@ -383,7 +384,17 @@ class PoseCsvStream final : public PoseStream {
     frames_ += count;
     return count;
   }
-  [[nodiscard]] FrameRate rate() const override { return rate_; }
+  // Without a time column the rate is the default (or --fps's) from the first row on.
+  [[nodiscard]] FrameRate rate() const override {
+    if (!ended_ && frames_ > 0 && reader_.parsed().index != IndexColumn::Time) {
+      return options_.fps_override ? FrameRate::per_second(*options_.fps_override)
+                                   : FrameRate::per_second(options_.default_fps);
+    }
+    return rate_;
+  }
+  [[nodiscard]] bool rate_final() const override {
+    return ended_ || (frames_ > 0 && reader_.parsed().index != IndexColumn::Time);
+  }
   [[nodiscard]] Diagnostic locate(std::size_t frame, std::string message) const override {
     return at_position(reader_.source(), reader_.parsed().row_lines.at(frame), 1, std::move(message));
   }
@@ -395,6 +406,7 @@ class PoseCsvStream final : public PoseStream {
   FrameFinisher finisher_;
   PoseReadOptions options_;
   std::size_t frames_ = 0;
+  bool ended_ = false;
   FrameRate rate_ = FrameRate::per_second(30.0);
 };
 

@@ -33,6 +33,7 @@ std::vector<BatchJob> batch_jobs(const CompileOptions& base, const std::vector<s
     BatchJob job;
     job.options = base;
     job.label = inputs[i];
+    job.options.more_inputs.clear();
     if (inputs[i] == "-") throw InputError(in_file("<stdin>", "a batch reads files, not standard input"));
     if (shared_skeleton) {
       job.options.skeleton_path = inputs.front();

@@ -7,7 +7,9 @@
 #include "posec/formats/formats.hpp"
 #include "posec/formats/input.hpp"
 #include "posec/base/number_format.hpp"
+#include "posec/model/fk.hpp"
 #include "posec/model/resample.hpp"
+#include "posec/pipeline/compile.hpp"
 
 namespace posec {
 
@@ -18,7 +20,8 @@ namespace {
 struct Side {
   std::string name;
   std::optional<WorldSeries> csv;
-  Scene scene;
+  Skeleton skeleton;
+  Clip clip;
   std::string gltf_bytes;
   bool gltf = false;
 };
@@ -44,15 +47,21 @@ Side read_side(const DiffInput& input) {
     stream.read_rest(head);
     side.gltf_bytes = head;
     GltfDocument document = read_gltf(side.gltf_bytes, side.name, input.read.gltf, input.read.warnings);
-    side.scene.skeleton = std::move(document.skeleton);
-    side.scene.clips.push_back(std::move(document.clip));
+    side.skeleton = std::move(document.skeleton);
+    side.clip = std::move(document.clip);
   } else {
-    std::vector<std::string> poses;
-    if (!input.pose_path.empty()) poses.push_back(input.pose_path);
-    side.scene = load_scene(stream, std::move(head), poses, input.read);
+    CompileOptions options;
+    options.skeleton_path = input.path;
+    if (!input.pose_path.empty()) options.pose_paths.push_back(input.pose_path);
+    options.read = input.read;
+    options.clip = input.clip;
+    OpenedClips opened = open_clips(stream, std::move(head), options, std::nullopt);
+    const std::unique_ptr<HeldClip> held = hold_whole(std::move(opened.clips.front()));
+    side.skeleton = held->skeleton();
+    side.clip = held->clip();
   }
-  if (input.unit && *input.unit != side.scene.skeleton.length_unit && kind != FileKind::Bvh) {
-    throw InputError(in_file(side.name, "its lengths are in " + std::string(to_string(side.scene.skeleton.length_unit)) +
+  if (input.unit && *input.unit != side.skeleton.length_unit && kind != FileKind::Bvh) {
+    throw InputError(in_file(side.name, "its lengths are in " + std::string(to_string(side.skeleton.length_unit)) +
                                             ", as the file says; a unit given for it must agree"));
   }
   return side;
@@ -78,11 +87,11 @@ WorldSeries series_of(const Side& side, const DiffInput& input, const std::vecto
     }
     return *side.csv;
   }
-  const Clip& clip = side.scene.clips.front();
+  const Clip& clip = side.clip;
   if (times == nullptr) {
     std::vector<double> own;
     for (std::size_t f = 0; f < clip.frame_count(); ++f) own.push_back(clip.rate.time(f));
-    WorldSeries series = evaluate(side.scene.skeleton, clip, std::move(own));
+    WorldSeries series = evaluate(side.skeleton, clip, std::move(own));
     series.float32 = side.gltf;
     return series;
   }
@@ -94,8 +103,8 @@ WorldSeries series_of(const Side& side, const DiffInput& input, const std::vecto
     series.float32 = true;
     return series;
   }
-  const Clip resampled = resample_clip(side.scene.skeleton, clip, *times, clip.rate);
-  return evaluate(side.scene.skeleton, resampled, *times);
+  const Clip resampled = resample_clip(side.skeleton, clip, *times, clip.rate);
+  return evaluate(side.skeleton, resampled, *times);
 }
 
 bool same_times(const WorldSeries& a, const WorldSeries& b, double tolerance) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "formats/pose_finish.hpp"
+#include "formats/bvh_frame_sink.hpp"
 #include "posec/formats/bvh.hpp"
 #include "posec/pipeline/compile.hpp"
 #include "posec/pipeline/diff.hpp"
@@ -94,9 +95,9 @@ ValidateReport validate_files(const ValidateOptions& options) {
       read.bvh = options.bvh;
       read.gltf = options.gltf;
       read.bvh.trust_frame_data = true;  // only the skeleton is wanted
-      read.limits = LimitPolicy::Ignore;
       read.warnings = options.warnings;
-      skeleton = load_scene(options.skeleton_path, {}, read).skeleton;
+      read.threads = 1;
+      skeleton = load_skeleton(options.skeleton_path, read);
     } catch (const InputError& e) {
       report.diagnostics = e.diagnostics();
       return report;

@@ -45,11 +45,16 @@ TEST_F(Cli, TheWrongKindOfInputIsNamed) {
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find("out.csv: this is a world CSV"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("posec diff"), std::string::npos) << run.err;
-  run = posec({"convert", "a.bvh", "b.bvh", "-o", "two.glb"});
+  // A BVH after a skeleton is a clip of its own, not a pose file: one output per clip where the
+  // format holds one, …
+  run = posec({"convert", "a.bvh", "b.bvh", "-o", "two.csv"});
   EXPECT_EQ(run.status, 2);
-  EXPECT_NE(run.err.find("b.bvh: this is a BVH file; a pose file (JSON or CSV) was expected here: to convert several "
-                         "clips, give --out-dir DIR"),
-            std::string::npos)
+  EXPECT_NE(run.err.find("two.csv: csv holds one clip and 2 inputs were given: give --out-dir DIR"), std::string::npos)
+      << run.err;
+  // … and a pose file given as a skeleton input is named.
+  run = posec({"compile", "a.bvh", "b.bvh", "-o", "two.glb"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("b.bvh: this is a BVH file; a pose file (JSON or CSV) was expected here"), std::string::npos)
       << run.err;
   run = posec({"info", sample("arm/wave.pose.json")});
   EXPECT_EQ(run.status, 2);

@@ -12,6 +12,7 @@
 #include <random>
 #include <string>
 
+#include "formats/bvh_frame_sink.hpp"
 #include "posec/formats/bvh.hpp"
 #include "posec/pipeline/compile.hpp"
 #include "posec/formats/input.hpp"
@@ -162,9 +163,9 @@ TEST_F(BvhStream, FindsAFrameCountThatLiesAfterTheLastPiece) {
   }
 }
 
-// stream_bvh_to_world_csv and stream_bvh_to_gltf (reader, FK and writer a piece at a time, as
-// compile() runs long files); load_scene and write_scene hold the whole clip. Both must write the
-// same bytes, for every option that touches the streamed path.
+// compile() with the BVH read ahead and its frames pulled a block at a time (as it runs long
+// files), and with the clip read on the caller's thread and held whole, must write the same bytes,
+// for every option that touches the streamed path.
 std::string bytes_of(const std::filesystem::path& path) { return test::read_text(path); }
 
 TEST_F(BvhStream, CompileWritesWhatTheWholeClipPathWrites) {
@@ -193,7 +194,7 @@ TEST_F(BvhStream, CompileWritesWhatTheWholeClipPathWrites) {
          o.write.length_unit = LengthUnit::Millimetre;
          o.write.gltf.up = UpAxis::Z;
          o.write.clip_name = "take";
-         o.read.pose.fps_override = 24.0;
+         o.clip.fps = 24.0;
          o.write.threads = 1;
        }},
       {"gltf with its .bin, keeping constants, no end sites", ".gltf",
@@ -211,18 +212,15 @@ TEST_F(BvhStream, CompileWritesWhatTheWholeClipPathWrites) {
       options.skeleton_path = input.string();
       variant.set(options);
       options.write.output_path = (out / ("streamed" + variant.extension)).string();
-      // compile() streams only long files; the streamed paths are called here for every file.
-      InputStream stream(options.skeleton_path);
-      std::string head;
-      (void)stream.read_more(head, kSniffBytes);
-      if (variant.extension == ".csv") {
-        stream_bvh_to_world_csv(stream, std::move(head), options.read, options.write);
-      } else {
-        stream_bvh_to_gltf(stream, std::move(head), options.read, options.write);
-      }
-      WriteOptions whole = options.write;
-      whole.output_path = (out / ("whole" + variant.extension)).string();
-      write_scene(load_scene(options.skeleton_path, {}, options.read), whole);
+      // compile() reads ahead only long files; here it does for every file, and then holds none.
+      options.read.read_ahead_from_bytes = 0;
+      if (options.write.threads == 1) options.write.threads = 2;
+      compile(options);
+      CompileOptions whole = options;
+      whole.read.read_ahead_from_bytes = UINT64_MAX;
+      whole.hold_whole = true;
+      whole.write.output_path = (out / ("whole" + variant.extension)).string();
+      compile(whole);
       std::string streamed = bytes_of(out / ("streamed" + variant.extension));
       if (variant.extension == ".gltf") {
         // Each .gltf names its own .bin; apart from that name, every byte must agree.

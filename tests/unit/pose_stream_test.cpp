@@ -124,8 +124,8 @@ void collect(void* context, const std::string& message) {
   static_cast<std::vector<std::string>*>(context)->push_back(message);
 }
 
-// compile() streams pose files into glTF when the skeleton allows; load_scene + write_scene read
-// them whole. Both must write the same bytes and warn the same, for every option on that path.
+// compile() streams pose files into glTF when the skeleton allows, and holds them whole when told
+// to. Both must write the same bytes and warn the same, for every option on that path.
 TEST_F(PoseStreamTest, CompileWritesWhatTheWholeClipPathWrites) {
   const std::string walk = write("walk.pose.csv", long_walk_csv(6000));
   const std::string sample_json = (humanoid_dir() / "walk.pose.json").string();
@@ -147,9 +147,9 @@ TEST_F(PoseStreamTest, CompileWritesWhatTheWholeClipPathWrites) {
          o.write.length_unit = LengthUnit::Millimetre;
          o.write.gltf.up = UpAxis::Z;
          o.write.clip_name = "take";
-         o.read.pose.fps_override = 24.0;
+         o.clip.fps = 24.0;
          o.write.threads = 1;
-         o.read.limits = LimitPolicy::Warn;
+         o.clip.limits = LimitPolicy::Warn;
        }},
       {"gltf with its .bin, keeping constants", humanoid, {walk}, ".gltf",
        [](CompileOptions& o) { o.write.gltf.keep_constant = true; }},
@@ -165,11 +165,11 @@ TEST_F(PoseStreamTest, CompileWritesWhatTheWholeClipPathWrites) {
     options.write.output_path = (dir_ / ("streamed" + variant.extension)).string();
     options.read.warnings = {collect, &warned[0]};
     compile(options);
-    WriteOptions whole = options.write;
-    whole.output_path = (dir_ / ("whole" + variant.extension)).string();
-    ReadOptions read = options.read;
-    read.warnings = {collect, &warned[1]};
-    write_scene(load_scene(options.skeleton_path, options.pose_paths, read), whole);
+    CompileOptions whole = options;
+    whole.hold_whole = true;
+    whole.write.output_path = (dir_ / ("whole" + variant.extension)).string();
+    whole.read.warnings = {collect, &warned[1]};
+    compile(whole);
     std::string streamed = test::read_text(dir_ / ("streamed" + variant.extension));
     if (variant.extension == ".gltf") {
       const auto uri = streamed.find("\"streamed.bin\"");
@@ -188,7 +188,7 @@ TEST_F(PoseStreamTest, ALimitErrorInAStreamedRunNamesItsLineAndWritesNothing) {
   CompileOptions options;
   options.skeleton_path = (humanoid_dir() / "humanoid.skeleton.json").string();
   options.pose_paths = {walk};
-  options.read.limits = LimitPolicy::Error;
+  options.clip.limits = LimitPolicy::Error;
   options.write.output_path = (dir_ / "out.glb").string();
   const Diagnostic d = first_diagnostic([&] { compile(options); });
   EXPECT_EQ(d.file, walk);

@@ -44,22 +44,7 @@ struct BvhDocument {
 [[nodiscard]] BvhDocument read_bvh(std::string_view text, const std::string& source,
                                    const BvhReadOptions& options, const Warnings& warnings);
 
-// Takes a BVH's motion while it is read, some whole frames at a time, so that a long clip need not be
-// held in memory.
-class BvhFrameSink {
- public:
-  virtual ~BvhFrameSink() = default;
-  // Once, before any frame: the document's skeleton, euler_order, and its clip's fps and dof_count.
-  virtual void begin(const BvhDocument& document) = 0;
-  // The next `count` frames of the clip: count × dof_count values, Φ order, as written.
-  virtual void frames(std::span<const double> values, std::size_t count) = 0;
-  // The same, as the vector the reader parsed them into: its first value_count values (it may be
-  // longer). A sink that keeps the frames may take the vector and leave another in its place (of
-  // any size) for the reader to parse into next, instead of copying. By default, frames().
-  virtual void take_frames(std::vector<double>& values, std::size_t value_count, std::size_t count) {
-    frames({values.data(), value_count}, count);
-  }
-};
+class BvhFrameSink;  // formats/bvh_frame_sink.hpp: the reader's own interface for its frames
 
 // Reads a BVH from a stream whose first bytes, `head`, have already been read from it, a piece at a
 // time: memory holds the motion array (or, with a sink, a piece of it), not the file's text. With

@@ -1,26 +1,22 @@
-// The file formats posec knows, in one table: what it writes (chosen by the output's extension or
-// --to) and what it reads (told by one rule for every command from the file's first bytes).
+// The kinds of file posec knows (see format_table.hpp for the table itself): what it writes (chosen
+// by the output's extension or --to) and what it reads (told by one rule for every command from the
+// file's first bytes).
 #pragma once
 
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace posec {
 
 enum class OutputFormat { WorldCsv, Bvh, SkeletonJson, Glb, Gltf };
 
-struct OutputFormatInfo {
-  OutputFormat format;
-  std::string_view name;  // for --to, and the extension that picks it
-  std::string_view what;  // for messages and --help
-};
-
-// Every format posec writes, in the order --help lists them.
-[[nodiscard]] std::span<const OutputFormatInfo> output_formats();
 [[nodiscard]] std::string_view format_name(OutputFormat format);
 [[nodiscard]] std::optional<OutputFormat> parse_output_format(std::string_view name);
+// Every format posec writes, in the order --help lists them (the format table's).
+[[nodiscard]] std::vector<std::string_view> output_format_names();
 // "csv, bvh, json, glb and gltf", for messages.
 [[nodiscard]] std::string output_format_list();
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "posec/model/clip.hpp"
+#include "posec/model/frame_source.hpp"
 #include "posec/base/error.hpp"
 #include "posec/model/skeleton.hpp"
 
@@ -30,26 +31,10 @@ struct GltfWriteOptions {
   std::function<void(std::size_t, std::size_t)> progress;  // frames done, frames in all
 };
 
-// A clip's frames arriving in order, some at a time, for a clip too long to hold whole (a BVH or a
-// pose CSV read as it is parsed).
-class FrameFeed {
- public:
-  virtual ~FrameFeed() = default;
-  // Replaces `values` with the next frames (its first count × dof_count values; it may be longer)
-  // and returns the count; 0 at the end. Throws InputError when the input turns out broken.
-  virtual std::size_t next(std::vector<double>& values) = 0;
-  // How many frames are likely to come, to size the tracks once (0: unknown). Asked before next().
-  [[nodiscard]] virtual std::size_t expected_frames() { return 0; }
-  // The clip's frame rate when only the whole input tells it (a pose CSV's time column); asked
-  // after next() has returned 0. Empty: GltfClip::rate.
-  [[nodiscard]] virtual std::optional<FrameRate> rate() const { return std::nullopt; }
-};
-
 struct GltfClip {
-  const Clip* clip = nullptr;  // the frames; or, when null, `feed` gives them (at `rate`)
+  const Clip* clip = nullptr;  // the frames; or, when null, `feed` gives them
   std::string name;
-  FrameFeed* feed = nullptr;
-  FrameRate rate = FrameRate::per_second(30.0);
+  FrameSource* feed = nullptr;
 };
 
 // Whether write_gltf can take this skeleton's clips as feeds: every joint is T·R·S by construction,

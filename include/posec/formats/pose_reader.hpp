@@ -54,6 +54,9 @@ class PoseStream {
   // The clip's frame rate. A CSV with a time column tells it only at its end: ask after next()
   // has returned 0.
   [[nodiscard]] virtual FrameRate rate() const = 0;
+  // Whether rate() can change no more (asked after the first next()): a CSV without a time column
+  // knows its rate from its header on; other files may tell it only at their end.
+  [[nodiscard]] virtual bool rate_final() const { return false; }
   // An error about a frame already read, where the file holds it: its line, or its JSON pointer.
   [[nodiscard]] virtual Diagnostic locate(std::size_t frame, std::string message) const = 0;
   // Bytes of the input consumed so far, for estimates of the frames to come.

@@ -20,6 +20,7 @@ struct DiffInput {
   std::string path;
   std::string pose_path;
   ReadOptions read;
+  ClipOptions clip;
   std::optional<LengthUnit> unit;
 };
 

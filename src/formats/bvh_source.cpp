@@ -1,7 +1,6 @@
-// A BVH's motion as a FrameFeed: the reader runs on its own thread, a few pieces ahead of the
-// consumer (the glTF writer, the world-CSV writer), so parsing overlaps their work and the motion
-// is never held whole.
-#pragma once
+// A BVH as a frame source. A long one is parsed on a thread of its own, a few pieces ahead of the
+// consumer (FK, a writer), so parsing overlaps their work and the motion is never held whole; a
+// short one is read whole on the caller's thread, where a thread would cost more than it saves.
 
 #include <algorithm>
 #include <condition_variable>
@@ -14,15 +13,17 @@
 #include <utility>
 #include <vector>
 
+#include "formats/bvh_frame_sink.hpp"
 #include "posec/formats/bvh.hpp"
-#include "posec/pipeline/compile.hpp"
-#include "posec/formats/gltf.hpp"
+#include "posec/formats/format_table.hpp"
 
 namespace posec {
 
-class BvhFeed final : public FrameFeed, public BvhFrameSink {
+namespace {
+
+class BvhReadAhead final : public FrameSource, public BvhFrameSink {
  public:
-  BvhFeed(InputStream& input, std::string head, const ReadOptions& options) : input_size_(input.size()) {
+  BvhReadAhead(InputStream& input, std::string head, const ReadOptions& options) : input_size_(input.size()) {
     reader_ = std::jthread([this, &input, head = std::move(head), &options]() mutable {
       try {
         (void)read_bvh(input, std::move(head), options.bvh, options.warnings, this);
@@ -36,7 +37,7 @@ class BvhFeed final : public FrameFeed, public BvhFrameSink {
       changed_.notify_all();
     });
   }
-  ~BvhFeed() override {
+  ~BvhReadAhead() override {
     {
       std::lock_guard lock(mutex_);
       cancelled_ = true;
@@ -44,8 +45,8 @@ class BvhFeed final : public FrameFeed, public BvhFrameSink {
     }
     reader_.join();
   }
-  BvhFeed(const BvhFeed&) = delete;
-  BvhFeed& operator=(const BvhFeed&) = delete;
+  BvhReadAhead(const BvhReadAhead&) = delete;
+  BvhReadAhead& operator=(const BvhReadAhead&) = delete;
 
   // The document without its frames, once the header is read; throws what the reader threw.
   const BvhDocument& document() {
@@ -54,6 +55,8 @@ class BvhFeed final : public FrameFeed, public BvhFrameSink {
     if (!document_) rethrow_or_fail();
     return *document_;
   }
+  [[nodiscard]] const Skeleton& skeleton() override { return document().skeleton; }
+  [[nodiscard]] FrameRate rate() override { return document().clip.rate; }
 
   // The tracks are sized from the Frames: line, bounded by what the file's size can hold (two bytes
   // a number), never by the claim alone.
@@ -122,5 +125,31 @@ class BvhFeed final : public FrameFeed, public BvhFrameSink {
   bool cancelled_ = false;
   std::jthread reader_;  // last: joined before the members it uses go
 };
+
+// A BVH this long is always read ahead, so that its motion is never held; a shorter one is when
+// longer than ReadOptions::read_ahead_from_bytes (by default the reader's one-megabyte piece) and
+// a core is free for the reader.
+constexpr std::uint64_t kReadAheadAlways = std::uint64_t{64} << 20;
+
+}  // namespace
+
+OpenedInput open_bvh_input(InputStream& input, std::string head, const ReadOptions& options) {
+  OpenedInput opened;
+  opened.clip_name = clip_name_of(input.display_name());
+  opened.files_read.push_back(input.path());
+  const std::uint64_t size = input.size().value_or(UINT64_MAX);
+  if (options.bvh.keep_going == nullptr &&
+      (size >= kReadAheadAlways || (options.threads != 1 && size >= options.read_ahead_from_bytes))) {
+    auto ahead = std::make_unique<BvhReadAhead>(input, std::move(head), options);
+    opened.euler_order = ahead->document().euler_order;
+    opened.reads_ahead = true;
+    opened.frames = std::move(ahead);
+    return opened;
+  }
+  BvhDocument document = read_bvh(input, std::move(head), options.bvh, options.warnings);
+  opened.euler_order = document.euler_order;
+  opened.frames = std::make_unique<HeldClip>(std::move(document.skeleton), std::move(document.clip));
+  return opened;
+}
 
 }  // namespace posec

@@ -1,0 +1,88 @@
+// The world CSV writer as a clip writer: frames pulled a block at a time through FK to the text, so
+// memory stays the same for any clip length.
+#include <algorithm>
+
+#include "posec/formats/format_table.hpp"
+#include "posec/formats/output_file.hpp"
+#include "posec/formats/world_csv.hpp"
+#include "posec/model/fk.hpp"
+
+namespace posec {
+
+namespace {
+
+// Frames evaluated per pass: enough to keep every core busy, small enough that memory does not
+// grow with the clip.
+constexpr std::size_t kBlockFrames = 2048;
+
+class WorldCsvOutput final : public ClipWriter {
+ public:
+  explicit WorldCsvOutput(const WriteOptions& options) : options_(options) {}
+
+  [[nodiscard]] bool needs_whole_clips(const Skeleton&) const override { return false; }
+  [[nodiscard]] bool needs_rate_first() const override { return true; }  // a time on every row
+  void set_threads(unsigned threads) override { threads_ = threads; }
+
+  void write(const Skeleton& skeleton, std::span<const WriterClip> clips) override {
+    FrameSource& source = *clips.front().frames;
+    OutputFile out(options_.output_path);
+    WorldCsvOptions csv = options_.csv;
+    csv.threads = threads_;  // the text is formatted on as many threads as FK runs on
+    WorldCsvWriter writer(out, skeleton, source.rate(), csv);
+    const std::size_t expected = source.expected_frames();
+    Clip block;
+    block.dof_count = skeleton.dof_count();
+    std::vector<Affine> world;
+    std::size_t written = 0;
+    while (true) {
+      // A block as FK takes it: kBlockFrames at most, however the source cuts its pieces.
+      const std::size_t count = fill(source, block);
+      if (count == 0) break;
+      world.resize(count * skeleton.joint_count());
+      evaluate_clip(skeleton, block, 0, count, world, threads_);
+      writer.write_frames(written, count, world);
+      written += count;
+      if (options_.progress) options_.progress(written, std::max(written, expected));
+    }
+    out.commit();
+  }
+
+ private:
+  // Up to kBlockFrames frames from the source into `block`; the source's pieces carried over.
+  std::size_t fill(FrameSource& source, Clip& block) {
+    const std::size_t dofs = block.dof_count;
+    block.values.clear();
+    block.frames = 0;
+    while (block.frames < kBlockFrames) {
+      if (carried_offset_ == carried_count_) {
+        carried_offset_ = 0;
+        carried_count_ = ended_ ? 0 : source.next(carried_);
+        if (carried_count_ == 0) {
+          ended_ = true;
+          break;
+        }
+      }
+      const std::size_t take = std::min(kBlockFrames - block.frames, carried_count_ - carried_offset_);
+      const auto first = carried_.begin() + static_cast<std::ptrdiff_t>(carried_offset_ * dofs);
+      block.values.insert(block.values.end(), first, first + static_cast<std::ptrdiff_t>(take * dofs));
+      block.frames += take;
+      carried_offset_ += take;
+    }
+    return block.frames;
+  }
+
+  const WriteOptions& options_;
+  unsigned threads_ = 0;
+  std::vector<double> carried_;
+  std::size_t carried_count_ = 0;
+  std::size_t carried_offset_ = 0;
+  bool ended_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<ClipWriter> make_world_csv_writer(const WriteOptions& options) {
+  return std::make_unique<WorldCsvOutput>(options);
+}
+
+}  // namespace posec

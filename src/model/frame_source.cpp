@@ -1,0 +1,46 @@
+#include "posec/model/frame_source.hpp"
+
+#include <algorithm>
+
+namespace posec {
+
+Diagnostic FrameSource::locate(std::size_t /*frame*/, std::string message) const {
+  return in_options(std::move(message));
+}
+
+std::size_t ClipSource::next(std::vector<double>& values) {
+  const std::size_t count = std::min(block_frames_, clip_.frame_count() - next_frame_);
+  if (count == 0) return 0;
+  const std::size_t dofs = clip_.dof_count;
+  const auto first = clip_.values.begin() + static_cast<std::ptrdiff_t>(next_frame_ * dofs);
+  values.assign(first, first + static_cast<std::ptrdiff_t>(count * dofs));
+  next_frame_ += count;
+  return count;
+}
+
+Diagnostic ClipSource::locate(std::size_t frame, std::string message) const {
+  if (frame < clip_.frame_lines.size()) {
+    if (clip_.json_frames) return at_pointer(clip_.name, "/frames/" + std::to_string(clip_.frame_lines[frame]), std::move(message));
+  }
+  return in_options(std::move(message));
+}
+
+HeldClip::HeldClip(Skeleton skeleton, Clip clip)
+    : skeleton_(std::move(skeleton)), clip_(std::move(clip)), frames_(skeleton_, clip_) {}
+
+Clip read_whole(FrameSource& source) {
+  Clip clip;
+  clip.dof_count = source.skeleton().dof_count();
+  std::vector<double> piece;
+  while (const std::size_t count = source.next(piece)) {
+    if (clip.dof_count == 0) {
+      clip.frames += count;
+    } else {
+      clip.append_piece(piece, count);
+    }
+  }
+  clip.rate = source.rate();
+  return clip;
+}
+
+}  // namespace posec
