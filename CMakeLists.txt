@@ -51,6 +51,7 @@ add_library(posec
   src/model/joint_channels.cpp
   src/model/joint_edits.cpp
   src/pipeline/describe.cpp
+  src/pipeline/describe_input.cpp
   src/base/suggest.cpp
   src/base/diagnostics.cpp
   src/formats/text_input.cpp
@@ -70,6 +71,7 @@ add_library(posec
   src/formats/open_input.cpp
   src/formats/bvh_source.cpp
   src/formats/gltf_source.cpp
+  src/formats/gltf_facts.cpp
   src/formats/skeleton_json_source.cpp
   src/formats/pose_source.cpp
   src/formats/world_csv_output.cpp

@@ -41,6 +41,7 @@ add_executable(posec_cli_tests
   cli/roundtrip_matrix_test.cpp
   cli/diff_time_test.cpp
   cli/options_test.cpp
+  cli/clip_edit_test.cpp
   cli/sniff_test.cpp
   cli/messages_test.cpp
 )

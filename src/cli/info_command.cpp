@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
+#include "cli/clip_options.hpp"
 #include "cli/input_options.hpp"
 #include "posec/pipeline/compile.hpp"
 #include "posec/pipeline/describe.hpp"
@@ -9,17 +10,19 @@
 namespace posec::cli {
 
 void add_info_command(CLI::App& app, const GlobalOptions& /*global*/, Runner& run) {
-  CLI::App* cmd = app.add_subcommand("info", "Describe a skeleton: joint tree, pose vector, matrices");
+  CLI::App* cmd = app.add_subcommand("info", "Describe a skeleton and its clip: joint tree, pose vector, matrices, frames, a glTF's animations");
   struct State {
     std::string path;
     bool json = false;
     InputOptions input;
+    ClipEditOptions edits;
   };
   auto state = std::make_shared<State>();
   cmd->add_option("file", state->path, "Skeleton file (posec JSON, BVH or glTF/GLB); `-` reads standard input")
       ->required();
   cmd->add_flag("--json", state->json, "Print the description as JSON");
   add_input_options(cmd, state->input);
+  add_clip_edit_options(cmd, state->edits);
   cmd->footer(R"(Examples:
   posec info samples/arm/arm.skeleton.json
   posec info samples/showcase/showcase.skeleton.json --json
@@ -28,13 +31,15 @@ void add_info_command(CLI::App& app, const GlobalOptions& /*global*/, Runner& ru
 Exit status: 0 success, 2 error.)");
   cmd->callback([state, &run] {
     run = [state] {
-      ReadOptions read;
-      state->input.apply(read);
-      read.bvh.trust_frame_data = true;  // info describes the skeleton; the motion is not its business
-      const Skeleton skeleton = load_skeleton(state->path, read);
+      CompileOptions options;
+      options.skeleton_path = state->path;
+      state->input.apply(options.read);
+      state->edits.apply(options.clip);
+      options.clip.limits = LimitPolicy::Ignore;  // info describes the clip as the file has it
       const std::string name = state->path == "-" ? "<stdin>" : state->path;
-      const std::string text = state->json ? describe_skeleton_json(skeleton, name)
-                                           : describe_skeleton_text(skeleton, name);
+      const InputDescription described = describe_input(options);
+      const std::string text = state->json ? describe_skeleton_json(described.skeleton, name, described.facts)
+                                           : describe_skeleton_text(described.skeleton, name, described.facts);
       std::fwrite(text.data(), 1, text.size(), stdout);
       return std::fflush(stdout) == 0 ? kExitOk : kExitError;
     };

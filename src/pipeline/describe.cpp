@@ -141,13 +141,68 @@ std::string describe_local_product(const Skeleton& skeleton, std::size_t joint_i
   return text;
 }
 
-std::string describe_skeleton_text(const Skeleton& skeleton, const std::string& source) {
+namespace {
+std::string plural(std::size_t count, const char* word) {
+  return std::to_string(count) + " " + word + (count == 1 ? "" : "s");
+}
+
+std::string facts_text(const InputFacts& facts) {
+  std::string out;
+  if (facts.clip) {
+    const ClipFacts& clip = *facts.clip;
+    out += "clip " + clip.name + ": " + plural(clip.frames, "frame") + " at " + format_number(clip.rate.fps(), 9) +
+           " fps (" + format_number(clip.rate.seconds_per_frame(), 9) + " s a frame), " +
+           format_number(clip.duration(), 9) + " s from the first frame to the last\n";
+  }
+  if (facts.gltf) {
+    const GltfFacts& gltf = *facts.gltf;
+    out += "glTF: " + plural(gltf.nodes, "node") + ", " + plural(gltf.skins.size(), "skin") + ", " +
+           plural(gltf.animations.size(), "animation") + "\n";
+    for (const GltfSkinFacts& skin : gltf.skins) {
+      out += "  skin " + std::to_string(skin.index) + " \"" + skin.name + "\": " + plural(skin.joints, "joint") + "\n";
+    }
+    for (const GltfAnimationFacts& animation : gltf.animations) {
+      out += "  animation " + std::to_string(animation.index) + " \"" + animation.name + "\": " +
+             format_number(animation.duration, 9) + " s, " + plural(animation.channels, "channel") + "\n";
+    }
+  }
+  return out;
+}
+
+void add_facts(nlohmann::ordered_json& doc, const InputFacts& facts) {
+  using nlohmann::ordered_json;
+  if (facts.clip) {
+    const ClipFacts& clip = *facts.clip;
+    doc["clip"] = {{"name", clip.name},
+                   {"frames", clip.frames},
+                   {"fps", clip.rate.fps()},
+                   {"frame_time", clip.rate.seconds_per_frame()},
+                   {"duration", clip.duration()}};
+  }
+  if (facts.gltf) {
+    ordered_json skins = ordered_json::array();
+    for (const GltfSkinFacts& skin : facts.gltf->skins) {
+      skins.push_back({{"index", skin.index}, {"name", skin.name}, {"joints", skin.joints}});
+    }
+    ordered_json animations = ordered_json::array();
+    for (const GltfAnimationFacts& animation : facts.gltf->animations) {
+      animations.push_back({{"index", animation.index},
+                            {"name", animation.name},
+                            {"duration", animation.duration},
+                            {"channels", animation.channels}});
+    }
+    doc["gltf"] = {{"nodes", facts.gltf->nodes}, {"skins", std::move(skins)}, {"animations", std::move(animations)}};
+  }
+}
+}  // namespace
+
+std::string describe_skeleton_text(const Skeleton& skeleton, const std::string& source, const InputFacts& facts) {
   std::string out;
   out += "skeleton " + (skeleton.name.empty() ? std::string("(unnamed)") : skeleton.name) + " (" +
          source + "): " + std::to_string(skeleton.joints.size()) + " joints, " +
          std::to_string(skeleton.dofs.size()) + " DoFs, lengths in " +
          std::string(to_string(skeleton.length_unit)) + ", angles in " +
-         std::string(to_string(skeleton.angle_unit)) + "\n\njoints:\n";
+         std::string(to_string(skeleton.angle_unit)) + "\n" + facts_text(facts) + "\njoints:\n";
   const auto depth = depths(skeleton);
   for (std::size_t j : tree_order(skeleton)) {
     const Joint& joint = skeleton.joints[j];
@@ -178,7 +233,7 @@ std::string describe_skeleton_text(const Skeleton& skeleton, const std::string& 
   return out;
 }
 
-std::string describe_skeleton_json(const Skeleton& skeleton, const std::string& source) {
+std::string describe_skeleton_json(const Skeleton& skeleton, const std::string& source, const InputFacts& facts) {
   using nlohmann::ordered_json;
   ordered_json doc;
   doc["file"] = source;
@@ -187,6 +242,7 @@ std::string describe_skeleton_json(const Skeleton& skeleton, const std::string& 
                   {"angle", to_string(skeleton.angle_unit)}};
   doc["joint_count"] = skeleton.joints.size();
   doc["dof_count"] = skeleton.dofs.size();
+  add_facts(doc, facts);
   ordered_json joints = ordered_json::array();
   for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
     const Joint& joint = skeleton.joints[j];
