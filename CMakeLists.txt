@@ -130,6 +130,7 @@ add_executable(posec_cli
   src/cli/progress.cpp
   src/cli/compile_command.cpp
   src/cli/info_command.cpp
+  src/cli/formats_command.cpp
   src/cli/diff_command.cpp
   src/cli/validate_command.cpp
 )

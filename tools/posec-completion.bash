@@ -7,20 +7,21 @@ _posec() {
     cword=$COMP_CWORD
     words=("${COMP_WORDS[@]}")
   }
-  local commands="compile convert diff info validate"
+  local commands="compile convert diff info validate formats"
   local command=""
   local i
   for ((i = 1; i < cword; i++)); do
     case ${words[i]} in
-      compile|convert|diff|info|validate) command=${words[i]}; break ;;
+      compile|convert|diff|info|validate|formats) command=${words[i]}; break ;;
     esac
   done
   local input="--bvh-position --bvh-units --no-end-sites --trust-frame-data --root --animation"
+  local edits="--frames --time --rename --rename-map --strip-prefix --drop --keep"
   local pipeline="-o --output --to --csv --precision --poses --euler-order --mesh --buffers --bind-frame
     --keep-constant --no-split --scale --up --name --limits --fps --resample
-    --length-unit --out-dir --fail-fast --depfile -j --threads --help $input"
+    --length-unit --out-dir --fail-fast --depfile -j --threads --help $input $edits"
   case $prev in
-    --to) COMPREPLY=($(compgen -W "csv glb gltf bvh json" -- "$cur")); return ;;
+    --to) COMPREPLY=($(compgen -W "$(${words[0]} formats --names 2>/dev/null)" -- "$cur")); return ;;
     --csv) COMPREPLY=($(compgen -W "matrices positions" -- "$cur")); return ;;
     --limits) COMPREPLY=($(compgen -W "clamp warn error ignore" -- "$cur")); return ;;
     --mesh) COMPREPLY=($(compgen -W "bones boxes none" -- "$cur")); return ;;
@@ -30,7 +31,7 @@ _posec() {
     --bvh-units|--length-unit|--units-a|--units-b) COMPREPLY=($(compgen -W "cm m mm in ft" -- "$cur")); return ;;
     --euler-order) COMPREPLY=($(compgen -W "xyz xzy yxz yzx zxy zyx" -- "$cur")); return ;;
     --out-dir) COMPREPLY=($(compgen -d -- "$cur")); return ;;
-    -o|--output|--poses|--depfile|--pose-a|--pose-b|-s|--skeleton) COMPREPLY=($(compgen -f -- "$cur")); return ;;
+    -o|--output|--poses|--depfile|--pose-a|--pose-b|-s|--skeleton|--rename-map) COMPREPLY=($(compgen -f -- "$cur")); return ;;
   esac
   if [[ -z $command ]]; then
     COMPREPLY=($(compgen -W "$commands --help --version --quiet" -- "$cur"))
@@ -41,8 +42,9 @@ _posec() {
     case $command in
       compile|convert) options=$pipeline ;;
       diff) options="--pose-a --pose-b --pos-tol --rot-tol --scale-tol --time-tol --resample --units-a --units-b
-        --max-report --json --help $input" ;;
-      info) options="--json --help $input" ;;
+        --max-report --json --help $input $edits" ;;
+      info) options="--json --help $input $edits" ;;
+      formats) options="--names --help" ;;
       validate) options="--skeleton --help $input" ;;
     esac
     COMPREPLY=($(compgen -W "$options" -- "$cur"))

@@ -31,6 +31,7 @@ void add_compile_command(CLI::App& app, const GlobalOptions& global, Runner& run
 void add_convert_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_diff_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_info_command(CLI::App& app, const GlobalOptions& global, Runner& run);
+void add_formats_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_validate_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 
 }  // namespace posec::cli

@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "posec/formats/output_file.hpp"
+#include "posec/model/fk.hpp"
 #include "posec/version.hpp"
 
 int main(int argc, char** argv) {
@@ -33,6 +34,7 @@ Run `posec COMMAND --help` for a command's options. File formats: docs/formats.m
   add_diff_command(app, global, run);
   add_info_command(app, global, run);
   add_validate_command(app, global, run);
+  add_formats_command(app, global, run);
 
   try {
     app.parse(argc, argv);
@@ -43,7 +45,8 @@ Run `posec COMMAND --help` for a command's options. File formats: docs/formats.m
     std::fputs(app.help("", CLI::AppFormatMode::All).c_str(), stdout);
     return kExitOk;
   } catch (const CLI::CallForVersion&) {
-    std::printf("posec %s\n", posec::kVersion);
+    // The FK kernels' instruction set is part of the version: their last bits may differ by it.
+    std::printf("posec %s (FK: %s)\n", posec::kVersion, posec::fk_simd_target());
     return kExitOk;
   } catch (const CLI::ParseError& e) {
     // Subcommand help is handled by CLI11 through the same exceptions, with the subcommand's text.
@@ -54,7 +57,7 @@ Run `posec COMMAND --help` for a command's options. File formats: docs/formats.m
     // A first word that is no command: say so, rather than that a command is missing.
     const char* const* word = std::find_if(argv + 1, argv + argc, [](const char* arg) { return arg[0] != '-'; });
     if (app.get_subcommands().empty() && word != argv + argc) {
-      print_error(std::string("unknown command \"") + *word + "\"; the commands are compile, convert, diff, info and validate");
+      print_error(std::string("unknown command \"") + *word + "\"; the commands are compile, convert, diff, info, validate and formats");
       std::fputs("Run `posec --help` for usage.\n", stderr);
       return kExitError;
     }

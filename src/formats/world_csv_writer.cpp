@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "formats/csv_text.hpp"
+#include "posec/base/parallel.hpp"
 #include "posec/base/number_format.hpp"
 
 namespace posec {
@@ -25,8 +26,7 @@ void WorldCsvWriter::write_frames(std::size_t first_frame, std::size_t frame_cou
   // Number formatting is most of the cost of a CSV, so frames are formatted on several threads,
   // each into its own text, and written in order: the bytes do not depend on the thread count.
   const std::size_t joints = skeleton_.joints.size();
-  const unsigned threads = options_.threads == 0 ? std::max(1u, std::thread::hardware_concurrency())
-                                                 : options_.threads;
+  const unsigned threads = resolve_threads(options_.threads);
   const std::size_t rows = frame_count * std::max<std::size_t>(joints, 1);
   const std::size_t workers = std::min<std::size_t>({threads, frame_count, std::max<std::size_t>(1, rows / 2048)});
   if (texts_.size() < workers) texts_.resize(workers);
@@ -41,11 +41,7 @@ void WorldCsvWriter::write_frames(std::size_t first_frame, std::size_t frame_cou
     format_frames(first_frame + begin, end - begin, world.subspan(begin * joints, (end - begin) * joints), text);
     texts_[w] = std::move(text);
   };
-  {
-    std::vector<std::jthread> pool;
-    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(run, w);
-    if (workers > 0) run(0);
-  }
+  parallel_for(workers, static_cast<unsigned>(workers), run);
   for (std::size_t w = 0; w < workers; ++w) out_.write(texts_[w]);
 }
 

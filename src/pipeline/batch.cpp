@@ -2,12 +2,13 @@
 // is byte for byte what that run writes, whatever the number of workers.
 #include "posec/pipeline/batch.hpp"
 
+#include "posec/base/parallel.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <mutex>
 #include <numeric>
-#include <thread>
 
 namespace posec {
 
@@ -82,7 +83,7 @@ std::vector<BatchResult> run_batch(std::vector<BatchJob> jobs, const BatchOption
   const std::size_t total = jobs.size();
   std::vector<BatchResult> results(total);
   for (std::size_t i = 0; i < total; ++i) results[i].label = jobs[i].label;
-  unsigned workers = options.workers == 0 ? std::max(1u, std::thread::hardware_concurrency()) : options.workers;
+  unsigned workers = resolve_threads(options.workers);
   workers = static_cast<unsigned>(std::min<std::size_t>(workers, std::max<std::size_t>(total, 1)));
   const std::vector<std::size_t> order = start_order(jobs, workers);
 
@@ -133,11 +134,7 @@ std::vector<BatchResult> run_batch(std::vector<BatchJob> jobs, const BatchOption
       report_settled();
     }
   };
-  {
-    std::vector<std::jthread> pool;
-    for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
-    work();
-  }
+  parallel_for(workers, workers, [&](std::size_t) { work(); });
   return results;
 }
 

@@ -34,7 +34,7 @@ if [ $only = real ] && [ ! -d "$data" ]; then
 fi
 
 # The skip is decided before anything runs.
-have=$(bash "$here/outputs.sh" --print-simd)
+have=$(bash "$here/outputs.sh" --print-simd "$posec")
 if [ "${POSEC_BYTES_UPDATE:-0}" != 1 ]; then
   [ -f "$manifest" ] || { echo "check.sh: no manifest $manifest (POSEC_BYTES_UPDATE=1 makes it)" >&2; exit 2; }
   want=$(head -1 "$manifest")

@@ -10,7 +10,7 @@
 #   OUT_MANIFEST  written: the header `# simd: TARGET`, then the lines sorted by case id and file
 #                 (LC_ALL=C), so that a diff shows related cases together
 #   --only        one set (default: both, in one manifest)
-# `bash outputs.sh --print-simd` prints the header line only (check.sh's skip test).
+# `bash outputs.sh --print-simd POSEC` prints the header line only (check.sh's skip test).
 #
 # Case ids: `<set>/<input>/<format>/<options>`, e.g. `real/cmu_12_01_walk/glb/j=2`, where
 #   set      samples (samples/, tests/bytes/inputs/, inputs derived from them with POSEC itself and
@@ -33,39 +33,24 @@
 # one). A real file whose Frames: count disagrees with its motion lines (as `posec validate` says)
 # is read with --trust-frame-data, which then shows in its option names, plus a few cases without.
 #
-# SIMD header: bits of the batched FK path may differ between instruction sets. The CLI does not
-# print posec::fk_simd_target(), so TARGET is a PROXY: `uname -m`/the best Highway target among
-# AVX3_DL, AVX3, AVX2, SSE4, SSSE3 whose CPU features /proc/cpuinfo lists, following the feature
-# lists of src/core/simd_targets.cpp (which also checks XCR0; Linux drops the flags the OS does not
-# enable). It assumes every one of those targets is compiled in.
+# SIMD header: bits of the batched FK path may differ between instruction sets, so the header
+# records the one `posec --version` names (posec::fk_simd_target(), "posec 0.1.0 (FK: AVX2)").
 set -euo pipefail
 export LC_ALL=C
 
 simd_target() {
-  local arch flags target=baseline
-  arch=$(uname -m)
-  if [ "$arch" = x86_64 ] && [ -r /proc/cpuinfo ]; then
-    flags=" $(grep -m1 '^flags' /proc/cpuinfo | cut -d: -f2) "
-    has() { local f; for f in "$@"; do [[ $flags == *" $f "* ]] || return 1; done; }
-    if has sse2 ssse3; then target=SSSE3; fi
-    if [ $target = SSSE3 ] && has sse4_1 sse4_2 pclmulqdq aes; then target=SSE4; fi
-    if [ $target = SSE4 ] && has avx fma f16c avx2 bmi1 bmi2; then target=AVX2; fi
-    if [ $target = AVX2 ] && has avx512f avx512vl avx512dq avx512bw; then target=AVX3; fi
-    if [ $target = AVX3 ] && has vpclmulqdq avx512vbmi avx512_vbmi2 vaes avx512_bitalg avx512_vpopcntdq avx_vnni; then
-      target=AVX3_DL
-    fi
-  elif [ "$arch" = x86_64 ]; then
-    target=unknown
-  fi
-  echo "$arch/$target (proxy: /proc/cpuinfo)"
+  local version
+  version=$("$1" --version)
+  version=${version##*(FK: }
+  echo "$(uname -m)/${version%)}"
 }
 
 usage() {
   echo "usage: bash outputs.sh POSEC DATA_DIR OUT_MANIFEST [--only samples|real]" >&2
   exit 2
 }
-if [ $# -eq 1 ] && [ "$1" = --print-simd ]; then
-  echo "# simd: $(simd_target)"
+if [ $# -eq 2 ] && [ "$1" = --print-simd ]; then
+  echo "# simd: $(simd_target "$2")"
   exit 0
 fi
 [ $# -eq 3 ] || [ $# -eq 5 ] || usage
@@ -341,7 +326,7 @@ if [ -n "$duplicates" ]; then
   exit 2
 fi
 {
-  bash "${BASH_SOURCE[0]}" --print-simd
+  bash "${BASH_SOURCE[0]}" --print-simd "$posec"
   sort -b -k2,2 "$body"
 } >"$work/manifest"
 mv "$work/manifest" "$manifest"
