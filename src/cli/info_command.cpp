@@ -34,6 +34,8 @@ Exit status: 0 success, 2 error.)");
       CompileOptions options;
       options.skeleton_path = state->path;
       state->input.apply(options.read);
+      // info reports the lines a motion has, with a warning when its Frames: count says otherwise.
+      options.read.bvh.trust_frame_data = true;
       state->edits.apply(options.clip);
       options.clip.limits = LimitPolicy::Ignore;  // info describes the clip as the file has it
       const std::string name = state->path == "-" ? "<stdin>" : state->path;

@@ -153,3 +153,23 @@ OpenedInput open_bvh_input(InputStream& input, std::string head, const ReadOptio
 }
 
 }  // namespace posec
+
+namespace posec {
+
+namespace {
+// Checking a BVH needs every frame read, none kept.
+class DiscardedFrames final : public BvhFrameSink {
+ public:
+  void begin(const BvhDocument&) override {}
+  void frames(std::span<const double>, std::size_t) override {}
+};
+}  // namespace
+
+void check_bvh_file(InputStream& input, std::string head, const CheckOptions& options) {
+  BvhReadOptions bvh = options.read.bvh;
+  bvh.keep_going = options.problems;
+  DiscardedFrames discarded;
+  (void)read_bvh(input, std::move(head), bvh, options.read.warnings, &discarded);
+}
+
+}  // namespace posec

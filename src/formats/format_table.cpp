@@ -18,21 +18,24 @@ constexpr std::array<std::string_view, 1> kGltf = {"gltf"};
 // Outputs first, in the order --help lists them.
 const std::array<FormatEntry, 7> kTable = {{
     {FileKind::WorldCsv, "csv", "a world CSV (posec's world matrices or positions)", "world-matrix CSV", {},
-     OutputFormat::WorldCsv, nullptr, nullptr, &make_world_csv_writer},
-    {FileKind::Bvh, "bvh", "a BVH file", "BVH", kBvh, OutputFormat::Bvh, &open_bvh_input, nullptr, &make_bvh_writer},
+     OutputFormat::WorldCsv, nullptr, nullptr, &make_world_csv_writer, &check_world_csv_file},
+    {FileKind::Bvh, "bvh", "a BVH file", "BVH", kBvh, OutputFormat::Bvh, &open_bvh_input, nullptr, &make_bvh_writer,
+     &check_bvh_file},
     {FileKind::SkeletonJson, "json", "a posec skeleton (JSON)", "posec skeleton JSON (with --poses, a pose file too)",
-     kJson, OutputFormat::SkeletonJson, &open_skeleton_json_input, nullptr, &make_skeleton_json_writer},
+     kJson, OutputFormat::SkeletonJson, &open_skeleton_json_input, nullptr, &make_skeleton_json_writer,
+     &check_skeleton_json_file},
     {FileKind::Glb, "glb", "a GLB (binary glTF) file", "binary glTF", kGlb, OutputFormat::Glb, &open_gltf_input,
-     nullptr, &make_gltf_writer},
+     nullptr, &make_gltf_writer, &check_gltf_file},
     {FileKind::GltfJson, "gltf", "a glTF file", "glTF JSON with a .bin or embedded buffers", kGltf,
-     OutputFormat::Gltf, &open_gltf_input, nullptr, &make_gltf_writer},
+     OutputFormat::Gltf, &open_gltf_input, nullptr, &make_gltf_writer, &check_gltf_file},
     {FileKind::PoseJson, "", "a posec pose file (JSON)", "", kPoseJson, std::nullopt, nullptr, &open_pose_file,
-     nullptr},
-    {FileKind::PoseCsv, "", "a pose CSV", "", kCsv, std::nullopt, nullptr, &open_pose_file, nullptr},
+     nullptr, &check_pose_json_file},
+    {FileKind::PoseCsv, "", "a pose CSV", "", kCsv, std::nullopt, nullptr, &open_pose_file, nullptr,
+     &check_pose_csv_file},
 }};
 
 const FormatEntry kUnknown = {FileKind::Unknown, "", "a file of no format posec knows", "", {}, std::nullopt,
-                              nullptr, nullptr, nullptr};
+                              nullptr, nullptr, nullptr, nullptr};
 
 }  // namespace
 

@@ -17,3 +17,12 @@ OpenedInput open_gltf_input(InputStream& input, std::string head, const ReadOpti
 }
 
 }  // namespace posec
+
+namespace posec {
+
+void check_gltf_file(InputStream& input, std::string head, const CheckOptions& options) {
+  input.read_rest(head);
+  (void)read_gltf(head, input.display_name(), options.read.gltf, options.read.warnings);
+}
+
+}  // namespace posec

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "posec/formats/format_table.hpp"
+#include "formats/pose_finish.hpp"
 #include "posec/formats/pose_reader.hpp"
 
 namespace posec {
@@ -75,6 +76,33 @@ class PoseSource final : public FrameSource {
 std::unique_ptr<FrameSource> open_pose_file(InputStream& input, std::string head, const Skeleton& skeleton,
                                             const ReadOptions& options) {
   return std::make_unique<PoseSource>(input, std::move(head), skeleton, options);
+}
+
+}  // namespace posec
+
+namespace posec {
+
+// A pose CSV is read as it is parsed, so a long clip is checked in little memory.
+void check_pose_csv_file(InputStream& input, std::string head, const CheckOptions& options) {
+  if (options.skeleton == nullptr) {
+    check_pose_csv_structure(input, std::move(head), options.problems);
+    return;
+  }
+  PoseReadOptions pose;
+  pose.keep_going = options.problems;
+  const auto poses = open_pose_stream(input, std::move(head), *options.skeleton, pose, options.read.warnings);
+  std::vector<double> frames;
+  while (poses->next(frames) != 0) {
+  }
+}
+
+void check_pose_json_file(InputStream& input, std::string head, const CheckOptions& options) {
+  input.read_rest(head);
+  if (options.skeleton != nullptr) {
+    (void)read_pose(PoseFormat::Json, head, input.display_name(), *options.skeleton, {}, options.read.warnings);
+  } else {
+    check_pose_structure(PoseFormat::Json, head, input.display_name());
+  }
 }
 
 }  // namespace posec

@@ -20,3 +20,12 @@ OpenedInput open_skeleton_json_input(InputStream& input, std::string head, const
 }
 
 }  // namespace posec
+
+namespace posec {
+
+void check_skeleton_json_file(InputStream& input, std::string head, const CheckOptions& /*options*/) {
+  input.read_rest(head);
+  (void)read_skeleton_json(head, input.display_name());
+}
+
+}  // namespace posec

@@ -164,3 +164,14 @@ WorldSeries read_world_csv(std::string_view text, const std::string& source) {
 }
 
 }  // namespace posec
+
+#include "posec/formats/format_table.hpp"
+
+namespace posec {
+
+void check_world_csv_file(InputStream& input, std::string head, const CheckOptions& /*options*/) {
+  input.read_rest(head);
+  (void)read_world_csv(head, input.display_name());
+}
+
+}  // namespace posec

@@ -6,11 +6,10 @@
 #include <span>
 #include <vector>
 
-#include "formats/pose_finish.hpp"
-#include "formats/bvh_frame_sink.hpp"
 #include "posec/formats/bvh.hpp"
 #include "posec/pipeline/compile.hpp"
 #include "posec/pipeline/diff.hpp"
+#include "posec/formats/format_table.hpp"
 #include "posec/formats/formats.hpp"
 #include "posec/formats/gltf.hpp"
 #include "posec/formats/input.hpp"
@@ -21,67 +20,25 @@ namespace posec {
 
 namespace {
 
-// Checking a BVH needs every frame read, none kept.
-class DiscardedFrames final : public BvhFrameSink {
- public:
-  void begin(const BvhDocument&) override {}
-  void frames(std::span<const double>, std::size_t) override {}
-};
-
-// Reads one file as what it is, adding what the readers found to `problems`. BVH and pose CSV are
-// read as they are parsed, so a long clip is checked in little memory.
+// Reads one file as what its bytes say, with its format's check, adding what it found to
+// `problems`.
 void validate_file(const std::string& path, const ValidateOptions& options, const Skeleton* skeleton,
                    ProblemList& problems) {
   InputStream stream(path);
-  std::string text;
-  (void)stream.read_more(text, kSniffBytes);
-  const FileKind kind = sniff_file(path, text);
-  switch (kind) {
-    case FileKind::Bvh: {
-      BvhReadOptions bvh = options.bvh;
-      bvh.keep_going = &problems;
-      DiscardedFrames discarded;
-      (void)read_bvh(stream, std::move(text), bvh, options.warnings, &discarded);
-      return;
-    }
-    case FileKind::PoseCsv: {
-      if (skeleton == nullptr) {
-        check_pose_csv_structure(stream, std::move(text), &problems);
-        return;
-      }
-      PoseReadOptions pose;
-      pose.keep_going = &problems;
-      const auto poses = open_pose_stream(stream, std::move(text), *skeleton, pose, options.warnings);
-      std::vector<double> frames;
-      while (poses->next(frames) != 0) {
-      }
-      return;
-    }
-    default:
-      break;
+  std::string head;
+  (void)stream.read_more(head, kSniffBytes);
+  const FormatEntry& entry = format_entry(sniff_file(path, head));
+  if (entry.check == nullptr) {
+    stream.read_rest(head);
+    throw InputError(in_file(stream.display_name(), head.empty() ? "the file is empty" : "not a file posec reads"));
   }
-  stream.read_rest(text);
-  switch (kind) {
-    case FileKind::Glb:
-    case FileKind::GltfJson:
-      (void)read_gltf(text, stream.display_name(), options.gltf, options.warnings);
-      return;
-    case FileKind::SkeletonJson:
-      (void)read_skeleton_json(text, stream.display_name());
-      return;
-    case FileKind::PoseJson:
-      if (skeleton != nullptr) {
-        (void)read_pose(PoseFormat::Json, text, stream.display_name(), *skeleton, {}, options.warnings);
-      } else {
-        check_pose_structure(PoseFormat::Json, text, stream.display_name());
-      }
-      return;
-    case FileKind::WorldCsv:
-      (void)read_world_csv(text, stream.display_name());
-      return;
-    default:
-      throw InputError(in_file(stream.display_name(), text.empty() ? "the file is empty" : "not a file posec reads"));
-  }
+  CheckOptions check;
+  check.skeleton = skeleton;
+  check.read.bvh = options.bvh;
+  check.read.gltf = options.gltf;
+  check.read.warnings = options.warnings;
+  check.problems = &problems;
+  entry.check(stream, std::move(head), check);
 }
 
 }  // namespace

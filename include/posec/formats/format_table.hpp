@@ -34,6 +34,15 @@ using OpenPoseInput = std::unique_ptr<FrameSource> (*)(InputStream& input, std::
                                                        const Skeleton& skeleton, const ReadOptions& options);
 using MakeWriter = std::unique_ptr<ClipWriter> (*)(const WriteOptions& options);
 
+// What `validate` checks a file with: every problem the reader can go on past goes to `problems`
+// (the others are thrown); a pose file is checked against `skeleton` when there is one.
+struct CheckOptions {
+  const Skeleton* skeleton = nullptr;
+  ReadOptions read;
+  ProblemList* problems = nullptr;
+};
+using CheckFile = void (*)(InputStream& input, std::string head, const CheckOptions& options);
+
 struct FormatEntry {
   FileKind kind;
   std::string_view name;         // --to's name and the written extension ("" when not written)
@@ -45,6 +54,7 @@ struct FormatEntry {
   OpenSkeletonInput open_skeleton = nullptr;  // set when it is a skeleton input
   OpenPoseInput open_poses = nullptr;         // set when it is a pose file
   MakeWriter make_writer = nullptr;           // set when posec writes it
+  CheckFile check = nullptr;                  // reads it whole for validate, keeping nothing
 };
 
 [[nodiscard]] std::span<const FormatEntry> format_table();
@@ -71,6 +81,12 @@ struct FormatEntry {
 [[nodiscard]] std::unique_ptr<ClipWriter> make_bvh_writer(const WriteOptions& options);
 [[nodiscard]] std::unique_ptr<ClipWriter> make_skeleton_json_writer(const WriteOptions& options);
 [[nodiscard]] std::unique_ptr<ClipWriter> make_gltf_writer(const WriteOptions& options);
+void check_bvh_file(InputStream& input, std::string head, const CheckOptions& options);
+void check_gltf_file(InputStream& input, std::string head, const CheckOptions& options);
+void check_skeleton_json_file(InputStream& input, std::string head, const CheckOptions& options);
+void check_pose_json_file(InputStream& input, std::string head, const CheckOptions& options);
+void check_pose_csv_file(InputStream& input, std::string head, const CheckOptions& options);
+void check_world_csv_file(InputStream& input, std::string head, const CheckOptions& options);
 
 // A clip's name from its file: the name up to the first dot ("walk" for clips/walk.pose.json).
 [[nodiscard]] std::string clip_name_of(const std::string& display_name);
