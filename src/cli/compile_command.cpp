@@ -19,6 +19,7 @@ void add_compile_command(CLI::App& app, const GlobalOptions& global, Runner& run
   posec compile sk.skeleton.json poses/*.csv --out-dir baked --to glb -j 4   # batch
   posec compile clip.bvh -o clip30.glb --resample 30            # resampled at 30 fps
   posec compile clip.bvh -o slow.csv --fps 60                   # the same frames, said to be 60 fps
+  posec compile clip.bvh -o part.csv --frames 100:200 --drop LeftHandThumb1   # a range, a joint less
 
 --fps relabels the input's frames (any input); --resample resamples them (slerp for rotations).
 A BVH is written in --bvh-units (cm by default), converted from the source's unit.
@@ -39,6 +40,8 @@ void add_convert_command(CLI::App& app, const GlobalOptions& global, Runner& run
   posec convert clip.bvh -o - --to csv --csv positions | head          # BVH → world CSV
   posec convert character.glb -o character.bvh                         # glTF → BVH
   posec convert mocap/*.bvh --out-dir baked --to glb --depfile          # batch, with depfiles
+  posec convert walk.bvh run.bvh -o moves.glb                          # one animation each, one GLB
+  posec convert take.bvh -o cut.glb --time 2:6.5 --strip-prefix mixamorig:   # 4.5 s, plain names
 
 --fps relabels the input's frames (any input); --resample resamples them (slerp for rotations).
 A BVH is written in --bvh-units (cm by default), converted from the source's unit.
