@@ -13,6 +13,11 @@ std::unique_ptr<FrameSource> resample(std::unique_ptr<FrameSource> source, Frame
 }
 
 std::unique_ptr<HeldClip> hold_whole(std::unique_ptr<FrameSource> source) {
+  // A clip in memory already (a reader that read it whole, an adapter that held it) is not copied.
+  if (auto* held = dynamic_cast<HeldClip*>(source.get())) {
+    (void)source.release();
+    return std::unique_ptr<HeldClip>(held);
+  }
   Clip clip = read_whole(*source);
   return std::make_unique<HeldClip>(source->skeleton(), std::move(clip));
 }
