@@ -6,16 +6,19 @@
 //
 // It computes, per frame, W_j = W_parent · T(offset_j) · C1 · … · Cn: the channels right-multiply
 // the parent's world matrix directly instead of building L_j first and multiplying it in, the same
-// product associated differently (the scalar reference is evaluate_pose in fk.cpp). Sines and
-// cosines come from Highway's contrib/math (see simd_sin_cos-inl.h for the lanes it leaves to the
-// standard library). Lanes never
-// interact: a frame's result depends only on its own Φ, not on its neighbours in the batch or on
-// where the batch starts, so splitting a clip over threads cannot change any bit.
+// product associated differently (the scalar reference is evaluate_pose in fk.cpp). The channel
+// ops are channel_ops-inl.h's, on vectors; this file holds what is the kernel's own: Φ in
+// structure of arrays, the fast path for joints of coordinate-axis ops, the parents' matrices in
+// scratch, the transposed stores. Sines and cosines come from Highway's contrib/math (see
+// simd_sin_cos-inl.h for the lanes it leaves to the standard library). Lanes never interact: a
+// frame's result depends only on its own Φ, not on its neighbours in the batch or on where the
+// batch starts, so splitting a clip over threads cannot change any bit.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "model/fk_batch.cpp"
 #include "hwy/foreach_target.h"  // must precede highway.h
 
 #include "hwy/highway.h"
+#include "model/channel_ops-inl.h"
 #include "model/simd_sin_cos-inl.h"
 
 #include <algorithm>
@@ -34,8 +37,10 @@ namespace HWY_NAMESPACE {
 namespace {
 
 namespace hn = hwy::HWY_NAMESPACE;
+namespace ops = channel_ops;
 using D = hn::ScalableTag<double>;
 using V = hn::Vec<D>;
+using Lanes = ops::VectorNumber<D>;
 
 constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(double);
 
@@ -43,147 +48,6 @@ constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(double);
 struct Mat {
   V m[12];
 };
-
-// M ← M · R about coordinate axis k, with p = (k + 1) % 3 and q = (k + 2) % 3: R[p][p] = c,
-// R[p][q] = -s, R[q][p] = s, R[q][q] = c.
-template <int P, int Q>
-HWY_INLINE void rotate_plane(Mat& a, V c, V s) {
-  for (int row = 0; row < 3; ++row) {
-    const V mp = a.m[row * 4 + P];
-    const V mq = a.m[row * 4 + Q];
-    a.m[row * 4 + P] = hn::MulAdd(mq, s, hn::Mul(mp, c));
-    a.m[row * 4 + Q] = hn::NegMulAdd(mp, s, hn::Mul(mq, c));
-  }
-}
-
-HWY_INLINE void rotate_coordinate(Mat& a, int k, V c, V s) {
-  switch (k) {
-    case 0: rotate_plane<1, 2>(a, c, s); break;
-    case 1: rotate_plane<2, 0>(a, c, s); break;
-    default: rotate_plane<0, 1>(a, c, s); break;
-  }
-}
-
-// M ← M · T(v).
-HWY_INLINE void translate(Mat& a, V vx, V vy, V vz) {
-  for (int row = 0; row < 3; ++row) {
-    a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4 + 2], vz,
-                                  hn::MulAdd(a.m[row * 4 + 1], vy,
-                                             hn::MulAdd(a.m[row * 4 + 0], vx, a.m[row * 4 + 3])));
-  }
-}
-
-// M ← M · T(value along coordinate axis K).
-template <int K>
-HWY_INLINE void translate_along(Mat& a, V value) {
-  for (int row = 0; row < 3; ++row) a.m[row * 4 + 3] = hn::MulAdd(a.m[row * 4 + K], value, a.m[row * 4 + 3]);
-}
-
-// The same about axis k, by a switch: a column index known only at run time would keep the
-// matrix in memory.
-HWY_INLINE void translate_coordinate(Mat& a, int k, V value) {
-  switch (k) {
-    case 0: translate_along<0>(a, value); break;
-    case 1: translate_along<1>(a, value); break;
-    default: translate_along<2>(a, value); break;
-  }
-}
-
-// M ← M · R3 (row-major 3×3); the translation column is unchanged.
-HWY_INLINE void multiply_linear(Mat& a, const V r[9]) {
-  for (int row = 0; row < 3; ++row) {
-    const V a0 = a.m[row * 4 + 0];
-    const V a1 = a.m[row * 4 + 1];
-    const V a2 = a.m[row * 4 + 2];
-    for (int col = 0; col < 3; ++col) {
-      a.m[row * 4 + col] = hn::MulAdd(a2, r[6 + col], hn::MulAdd(a1, r[3 + col], hn::Mul(a0, r[col])));
-    }
-  }
-}
-
-HWY_INLINE void rotate_axis(D d, Mat& a, const glm::dvec3& axis, V c, V s) {
-  const V t = hn::Sub(hn::Set(d, 1.0), c);
-  const V x = hn::Set(d, axis.x);
-  const V y = hn::Set(d, axis.y);
-  const V z = hn::Set(d, axis.z);
-  const V xs = hn::Mul(x, s);
-  const V ys = hn::Mul(y, s);
-  const V zs = hn::Mul(z, s);
-  const V xyt = hn::Mul(hn::Set(d, axis.x * axis.y), t);
-  const V xzt = hn::Mul(hn::Set(d, axis.x * axis.z), t);
-  const V yzt = hn::Mul(hn::Set(d, axis.y * axis.z), t);
-  const V r[9] = {hn::MulAdd(hn::Set(d, axis.x * axis.x), t, c), hn::Sub(xyt, zs), hn::Add(xzt, ys),
-                  hn::Add(xyt, zs), hn::MulAdd(hn::Set(d, axis.y * axis.y), t, c), hn::Sub(yzt, xs),
-                  hn::Sub(xzt, ys), hn::Add(yzt, xs), hn::MulAdd(hn::Set(d, axis.z * axis.z), t, c)};
-  multiply_linear(a, r);
-}
-
-// M ← M · (k·I + (s − k)·a·aᵀ).
-HWY_INLINE void axial_scale(D d, Mat& a, const Axis& axis, V along, V across, bool unit_across) {
-  if (axis.index >= 0) {
-    for (int row = 0; row < 3; ++row) {
-      for (int col = 0; col < 3; ++col) {
-        if (col == axis.index) {
-          a.m[row * 4 + col] = hn::Mul(a.m[row * 4 + col], along);
-        } else if (!unit_across) {
-          a.m[row * 4 + col] = hn::Mul(a.m[row * 4 + col], across);
-        }
-      }
-    }
-    return;
-  }
-  const glm::dvec3& u = axis.direction;
-  const V dd = hn::Sub(along, across);
-  const double uu[9] = {u.x * u.x, u.x * u.y, u.x * u.z, u.y * u.x, u.y * u.y,
-                        u.y * u.z, u.z * u.x, u.z * u.y, u.z * u.z};
-  V r[9];
-  for (int i = 0; i < 9; ++i) {
-    const V term = hn::Mul(dd, hn::Set(d, uu[i]));
-    r[i] = i % 4 == 0 ? hn::Add(across, term) : term;
-  }
-  multiply_linear(a, r);
-}
-
-HWY_INLINE void quaternion(D d, Mat& a, V x, V y, V z, V w) {
-  const V norm = hn::Sqrt(hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)))));
-  // Readers reject zero quaternions; like the scalar path, leave M unchanged rather than divide.
-  const auto ok = hn::Gt(norm, hn::Zero(d));
-  const V safe = hn::IfThenElse(ok, norm, hn::Set(d, 1.0));
-  x = hn::Div(x, safe);
-  y = hn::Div(y, safe);
-  z = hn::Div(z, safe);
-  w = hn::Div(w, safe);
-  const V one = hn::Set(d, 1.0);
-  const V two = hn::Set(d, 2.0);
-  const V x2 = hn::Mul(two, x);
-  const V y2 = hn::Mul(two, y);
-  const V z2 = hn::Mul(two, z);
-  const V r[9] = {
-      hn::Sub(hn::Sub(one, hn::Mul(y2, y)), hn::Mul(z2, z)), hn::Sub(hn::Mul(x2, y), hn::Mul(hn::Mul(two, w), z)),
-      hn::Add(hn::Mul(x2, z), hn::Mul(hn::Mul(two, w), y)),  hn::Add(hn::Mul(x2, y), hn::Mul(hn::Mul(two, w), z)),
-      hn::Sub(hn::Sub(one, hn::Mul(x2, x)), hn::Mul(z2, z)), hn::Sub(hn::Mul(y2, z), hn::Mul(hn::Mul(two, w), x)),
-      hn::Sub(hn::Mul(x2, z), hn::Mul(hn::Mul(two, w), y)),  hn::Add(hn::Mul(y2, z), hn::Mul(hn::Mul(two, w), x)),
-      hn::Sub(hn::Sub(one, hn::Mul(x2, x)), hn::Mul(y2, y))};
-  Mat b = a;
-  multiply_linear(b, r);
-  for (int i = 0; i < 12; ++i) a.m[i] = hn::IfThenElse(ok, b.m[i], a.m[i]);
-}
-
-// Column `column` of M·H gains k times column `row` of M, for every term (rows and columns read
-// from the matrix as it was before the channel).
-HWY_INLINE void shear(Mat& a, const Channel& ch, const V* ks) {
-  V before[12];
-  V after[12];
-  for (int i = 0; i < 12; ++i) before[i] = after[i] = a.m[i];
-  for (int t = 0; t < ch.shear_term_count; ++t) {
-    const int row = ch.shear_terms[static_cast<std::size_t>(t)] / 3;
-    const int column = ch.shear_terms[static_cast<std::size_t>(t)] % 3;
-    for (int r = 0; r < 3; ++r) {
-      after[r * 4 + column] = hn::MulAdd(ks[t], before[r * 4 + row], after[r * 4 + column]);
-    }
-  }
-  for (int i = 0; i < 12; ++i) a.m[i] = after[i];
-}
 
 // Φ of one batch as structure of arrays: DoF k of lane i at soa[k * lanes + i]. Lane i holds frame
 // min(i, valid - 1) of the rows at `values` (stride doubles apart), so a partial batch repeats its
@@ -199,8 +63,9 @@ class PhiBatch {
       for (std::size_t i = 0; i < lanes; ++i) soa[k * lanes + i] = rows[i][k];
     }
   }
-  [[nodiscard]] HWY_INLINE V get(D d, std::int32_t dof) const {
-    return hn::Load(d, soa_ + static_cast<std::size_t>(dof) * lanes_);
+  // DoF k of every lane, as the channel ops read Φ.
+  [[nodiscard]] HWY_INLINE V dof(std::int32_t k) const {
+    return hn::Load(D(), soa_ + static_cast<std::size_t>(k) * lanes_);
   }
 
  private:
@@ -210,68 +75,7 @@ class PhiBatch {
 
 // A coordinate op's angle or distance for every lane.
 HWY_INLINE V op_value(D d, const detail::FkOp& op, const PhiBatch& phi) {
-  return hn::Mul(hn::Set(d, op.coefficient), phi.get(d, op.dof));
-}
-
-HWY_INLINE V channel_value(D d, const Channel& ch, const PhiBatch& phi) {
-  return ch.dof >= 0 ? hn::Mul(hn::Set(d, ch.coefficient), phi.get(d, ch.dof)) : hn::Set(d, ch.constant);
-}
-
-HWY_INLINE void apply_channel(D d, Mat& a, const Channel& ch, const PhiBatch& phi) {
-  switch (ch.op) {
-    case ChannelOp::Translate: {
-      const V value = channel_value(d, ch, phi);
-      if (ch.axis.index >= 0) {
-        translate_coordinate(a, ch.axis.index, value);
-      } else {
-        const glm::dvec3& u = ch.axis.direction;
-        translate(a, hn::Mul(hn::Set(d, u.x), value), hn::Mul(hn::Set(d, u.y), value),
-                  hn::Mul(hn::Set(d, u.z), value));
-      }
-      break;
-    }
-    case ChannelOp::Rotate: {
-      V s;
-      V c;
-      if (ch.dof >= 0) {
-        simd::sin_cos(d, channel_value(d, ch, phi), s, c);
-      } else {
-        s = hn::Set(d, std::sin(ch.constant));
-        c = hn::Set(d, std::cos(ch.constant));
-      }
-      if (ch.axis.index >= 0) {
-        rotate_coordinate(a, ch.axis.index, c, s);
-      } else {
-        rotate_axis(d, a, ch.axis.direction, c, s);
-      }
-      break;
-    }
-    case ChannelOp::Scale:
-      axial_scale(d, a, ch.axis, channel_value(d, ch, phi), hn::Set(d, 1.0), true);
-      break;
-    case ChannelOp::Volume: {
-      const V value = channel_value(d, ch, phi);
-      axial_scale(d, a, ch.axis, value, hn::Div(hn::Set(d, 1.0), hn::Sqrt(value)), false);
-      break;
-    }
-    case ChannelOp::Shear: {
-      V ks[6];
-      for (int t = 0; t < ch.shear_term_count; ++t) {
-        ks[t] = ch.dof >= 0 ? phi.get(d, ch.dof + t) : hn::Set(d, ch.constant);
-      }
-      shear(a, ch, ks);
-      break;
-    }
-    case ChannelOp::Quaternion:
-      if (ch.dof >= 0) {
-        quaternion(d, a, phi.get(d, ch.dof), phi.get(d, ch.dof + 1), phi.get(d, ch.dof + 2),
-                   phi.get(d, ch.dof + 3));
-      } else {
-        const auto& q = ch.constant_quat;
-        quaternion(d, a, hn::Set(d, q[0]), hn::Set(d, q[1]), hn::Set(d, q[2]), hn::Set(d, q[3]));
-      }
-      break;
-  }
+  return hn::Mul(hn::Set(d, op.coefficient), phi.dof(op.dof));
 }
 
 // The parent's world matrix (from the batch's scratch) times T(offset), or T(offset) for a root.
@@ -287,7 +91,7 @@ HWY_INLINE Mat joint_start(D d, const detail::FkJointPlan& joint, const double* 
   Mat a;
   const double* p = scratch + static_cast<std::size_t>(joint.parent) * 12 * lanes;
   for (int i = 0; i < 12; ++i) a.m[i] = hn::Load(d, p + static_cast<std::size_t>(i) * lanes);
-  translate(a, ox, oy, oz);
+  ops::translate<Lanes>(a.m, ox, oy, oz);
   return a;
 }
 
@@ -295,9 +99,9 @@ HWY_INLINE Mat joint_start(D d, const detail::FkJointPlan& joint, const double* 
 HWY_INLINE void coordinate_op(Mat& a, detail::FkOpKind kind, V value, V c, V s) {
   const int k = static_cast<int>(kind);
   if (kind <= detail::FkOpKind::RotateZ) {
-    rotate_coordinate(a, k, c, s);
+    ops::rotate_coordinate<Lanes>(a.m, k, c, s);
   } else if (kind <= detail::FkOpKind::TranslateZ) {
-    translate_coordinate(a, k - static_cast<int>(detail::FkOpKind::TranslateX), value);
+    ops::translate_coordinate<Lanes>(a.m, k - static_cast<int>(detail::FkOpKind::TranslateX), value);
   }
 }
 
@@ -378,7 +182,7 @@ void EvaluatePosesBatched(const detail::FkPlan* plan, const double* values, std:
   const D d;
   const std::size_t lanes = hn::Lanes(d);
   const std::size_t joints = plan->joints.size();
-  const detail::FkOp* ops = plan->ops.data();
+  const detail::FkOp* all_ops = plan->ops.data();
   for (std::size_t first = 0; first < count; first += lanes) {
     const std::size_t valid = std::min(lanes, count - first);
     const PhiBatch phi(values + first * stride, stride, valid, lanes, scratch + joints * 12 * lanes);
@@ -390,7 +194,7 @@ void EvaluatePosesBatched(const detail::FkPlan* plan, const double* values, std:
     }
     for (std::size_t j = 0; j < joints; ++j) {
       const detail::FkJointPlan& joint = plan->joints[j];
-      const detail::FkOp* joint_ops = ops + joint.first_op;
+      const detail::FkOp* joint_ops = all_ops + joint.first_op;
       Mat a;
       if (joint.coordinate) {
         a = coordinate_joint(d, joint, joint_ops, phi, scratch, lanes);
@@ -399,7 +203,7 @@ void EvaluatePosesBatched(const detail::FkPlan* plan, const double* values, std:
         for (std::uint32_t k = 0; k < joint.op_count; ++k) {
           const detail::FkOp& op = joint_ops[k];
           if (op.kind == detail::FkOpKind::Other) {
-            apply_channel(d, a, *op.channel, phi);
+            ops::apply_channel<Lanes>(a.m, *op.channel, phi);
             continue;
           }
           const V value = op_value(d, op, phi);

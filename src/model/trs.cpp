@@ -1,12 +1,20 @@
-// TRS decomposition, a Jacobi SVD for 3×3 matrices, and the continuity rules that keep animated
-// decompositions smooth.
+// TRS decomposition, a Jacobi SVD for 3×3 matrices, the continuity rules that keep animated
+// decompositions smooth, and local_trs, the scalar TRS of a joint (channel_ops-inl.h's TRS ops on
+// plain doubles).
 #include "model/trs.hpp"
+
+#include "hwy/highway.h"
+#include "model/channel_ops-inl.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 namespace posec {
+
+namespace ops = HWY_NAMESPACE::channel_ops;
+using Scalar = ops::ScalarNumber;
 
 namespace {
 
@@ -285,10 +293,8 @@ bool trs_by_construction(const Skeleton& skeleton, const Joint& joint) {
 }
 
 Quat multiply(const Quat& a, const Quat& b) {
-  return {a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
-          a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
-          a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
-          a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2]};
+  const auto q = ops::quaternion_product<Scalar, double>({a[0], a[1], a[2], a[3]}, {b[0], b[1], b[2], b[3]});
+  return {q.x, q.y, q.z, q.w};
 }
 
 Quat slerp(const Quat& a, const Quat& b, double s) {
@@ -312,52 +318,29 @@ Quat slerp(const Quat& a, const Quat& b, double s) {
   return out;
 }
 
+namespace {
+
+// Φ of one frame, as the channel ops read it.
+struct FramePhi {
+  std::span<const double> phi;
+  [[nodiscard]] double dof(std::int32_t k) const { return phi[static_cast<std::size_t>(k)]; }
+};
+
+}  // namespace
+
 Trs local_trs(const Skeleton& skeleton, std::size_t joint_index, std::span<const double> phi) {
   const Joint& joint = skeleton.joints[joint_index];
-  Trs trs;
-  trs.translation = {joint.offset.x, joint.offset.y, joint.offset.z};
-  bool rotated = false;
+  ops::TrsAccumulator<Scalar> acc(joint.offset);
+  const FramePhi frame{phi};
   for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
-    const Channel& ch = skeleton.channels[joint.first_channel + c];
-    const double value = ch.dof >= 0 ? ch.coefficient * phi[static_cast<std::size_t>(ch.dof)] : ch.constant;
-    switch (ch.op) {
-      case ChannelOp::Translate:
-        for (int i = 0; i < 3; ++i) trs.translation[static_cast<std::size_t>(i)] += ch.axis.direction[i] * value;
-        break;
-      case ChannelOp::Rotate: {
-        const double s = std::sin(0.5 * value);
-        const Quat q = {ch.axis.direction.x * s, ch.axis.direction.y * s, ch.axis.direction.z * s, std::cos(0.5 * value)};
-        trs.rotation = rotated ? multiply(trs.rotation, q) : q;
-        rotated = true;
-        break;
-      }
-      case ChannelOp::Quaternion: {
-        Quat q = ch.constant_quat;
-        if (ch.dof >= 0) {
-          const auto d = static_cast<std::size_t>(ch.dof);
-          q = {phi[d], phi[d + 1], phi[d + 2], phi[d + 3]};
-        }
-        const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-        if (!(norm > 0.0)) break;  // as local_matrix: a zero quaternion leaves the matrix alone
-        trs.rotation = rotated ? multiply(trs.rotation, q) : q;
-        rotated = true;
-        break;
-      }
-      case ChannelOp::Scale:
-        trs.scale[static_cast<std::size_t>(ch.axis.index)] *= value;
-        break;
-      case ChannelOp::Volume: {
-        const double across = 1.0 / std::sqrt(value);
-        for (std::size_t i = 0; i < 3; ++i) trs.scale[i] *= static_cast<int>(i) == ch.axis.index ? value : across;
-        break;
-      }
-      case ChannelOp::Shear:
-        break;  // not T·R·S: trs_by_construction keeps such joints away
-    }
+    ops::accumulate_trs<Scalar>(acc, skeleton.channels[joint.first_channel + c], frame);
   }
-  const double norm = std::sqrt(trs.rotation[0] * trs.rotation[0] + trs.rotation[1] * trs.rotation[1] +
-                                trs.rotation[2] * trs.rotation[2] + trs.rotation[3] * trs.rotation[3]);
-  for (double& x : trs.rotation) x /= norm;
+  // Normalised by dividing each component (the batched path multiplies by one reciprocal).
+  const double norm = std::sqrt(acc.q.x * acc.q.x + acc.q.y * acc.q.y + acc.q.z * acc.q.z + acc.q.w * acc.q.w);
+  Trs trs;
+  trs.translation = {acc.t[0], acc.t[1], acc.t[2]};
+  trs.rotation = {acc.q.x / norm, acc.q.y / norm, acc.q.z / norm, acc.q.w / norm};
+  trs.scale = {acc.s[0], acc.s[1], acc.s[2]};
   return trs;
 }
 

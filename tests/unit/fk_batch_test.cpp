@@ -339,3 +339,32 @@ TEST(FkBatch, ReportsItsTarget) {
 }
 
 }  // namespace
+
+// Every channel op in the forms BVH and the joint types do not produce: constants (rotations,
+// translations, scales, shears, quaternions), general axes for every op, translations after
+// rotations, −0 offsets. The ops are one definition for both paths (channel_ops-inl.h); this is
+// where the two number types meet on all of them.
+TEST(FkBatch, ConstantAndGeneralAxisChannelsMatchScalar) {
+  const posec::Skeleton skeleton = posec::read_skeleton_json(
+      R"({"format": "posec-skeleton", "version": 1, "units": {"angle": "rad"}, "joints": [
+        {"name": "r", "type": "custom", "offset": [-0.0, -0.0, 0.0], "channels": [
+           {"op": "translate", "axis": [1, 2, -2], "name": "tv"}, "tx", "ry",
+           {"op": "rotate", "axis": [0, 0.6, 0.8], "value": 0.7},
+           {"op": "translate", "axis": [0.3, 0.4, 1.2], "value": 0.25},
+           {"op": "rotate", "axis": [3, -1, 2], "name": "tilt"}, "tz"]},
+        {"name": "a", "parent": "r", "type": "custom", "offset": [0.1, -0.0, 0.3], "channels": [
+           {"op": "scale", "axis": [1, 1, 1], "name": "s"}, {"op": "scale", "axis": [0, 3, 4], "value": 1.3},
+           {"op": "rotate", "axis": "x", "value": 0.3}, "rz", {"op": "quaternion", "value": [1, 2, 3, 4]},
+           {"op": "shear", "axis": "xz", "value": 0.25}, {"op": "shear", "axis": "zy", "name": "k"},
+           {"op": "quaternion", "name": "q"}, "sx", "tz"]},
+        {"name": "v", "parent": "a", "type": "volume", "axis": [1, -1, 2], "offset": [0, 0.2, 0]},
+        {"name": "c", "parent": "v", "type": "screw", "axis": [1, 1, 1], "pitch": 0.3, "offset": [0, 0.1, 0]},
+        {"name": "h", "parent": "c", "type": "shear", "terms": ["xy", "zx", "yz"], "offset": [0, 0.1, 0]},
+        {"name": "m", "parent": "h", "type": "scale", "axis": [0, 1, 1], "offset": [0, 0.1, 0]},
+        {"name": "tip", "parent": "m", "type": "fixed", "offset": [-0.0, 0.1, -0.0]}]})",
+      "channels.skeleton.json");
+  const posec::Clip clip = random_clip(skeleton, 37, 9);
+  posec::test::for_each_simd_target([&] {
+    EXPECT_EQ(compare_with_scalar(skeleton, clip, 0, 37, batched(skeleton, clip, 0, 37)).mismatches, 0U);
+  });
+}
