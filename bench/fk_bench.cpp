@@ -7,6 +7,11 @@
 //   BM_FkClip_Small/threads:2         the same on 2 threads
 //   BM_FkWholeClip_Small/threads:N    evaluate_clip over the whole 8192-frame clip in one call, where
 //                                     starting the second thread is paid once, not once a chunk
+//   BM_FkClipPlan_Small/threads:N     BM_FkClip_Small with an FkPlan and an FkWorkspace made once, as
+//                                     a caller that streams chunk after chunk keeps them
+//   BM_FkChunks_Small/frames:N        evaluate_clip over N-frame chunks on 1 thread, where the
+//                                     preparation each call on a Skeleton does weighs more
+//   BM_FkChunksPlan_Small/frames:N    the same with a plan and a workspace made once
 //
 // Counter ns_per_joint_frame is wall time per joint per frame (issue 7's target: ≤ 20 ns on one
 // core); compare the threads:1 and threads:2 rows of one run for the speed-up:
@@ -127,19 +132,25 @@ void BM_FkPose_Small(benchmark::State& state) {
   state.counters["ns_per_joint_frame"] = clock.ns_per(state, static_cast<double>(joints));
 }
 
-// The clip in chunks of chunk_frames, each evaluated by one evaluate_clip call on `threads`.
-void fk_clip_benchmark(benchmark::State& state, std::size_t chunk_frames) {
+// The clip in chunks of chunk_frames, each evaluated by one evaluate_clip call on `threads`: on the
+// skeleton (which prepares it every call), or with_plan on an FkPlan and FkWorkspace made once.
+void fk_clip_benchmark(benchmark::State& state, std::size_t chunk_frames, unsigned threads, bool with_plan) {
   const Humanoid& h = humanoid();
-  const auto threads = static_cast<unsigned>(state.range(0));
   const std::size_t joints = h.skeleton.joint_count();
   const std::size_t frames = h.clip.frame_count();
   std::vector<posec::Affine> world(chunk_frames * joints);
+  const posec::FkPlan plan(h.skeleton);
+  posec::FkWorkspace workspace;
   const LoopClock clock;
   for (auto _ : state) {
     for (std::size_t first = 0; first < frames; first += chunk_frames) {
       const std::size_t count = std::min(chunk_frames, frames - first);
-      posec::evaluate_clip(h.skeleton, h.clip, first, count, std::span(world.data(), count * joints),
-                           threads);
+      const std::span<posec::Affine> chunk(world.data(), count * joints);
+      if (with_plan) {
+        posec::evaluate_clip(plan, h.clip, first, count, chunk, workspace, threads);
+      } else {
+        posec::evaluate_clip(h.skeleton, h.clip, first, count, chunk, threads);
+      }
       benchmark::DoNotOptimize(world.data());
       benchmark::ClobberMemory();
     }
@@ -151,11 +162,28 @@ void fk_clip_benchmark(benchmark::State& state, std::size_t chunk_frames) {
   state.SetLabel(posec::fk_simd_target());  // the instruction set the batched path dispatched to
 }
 
-void BM_FkClip_Small(benchmark::State& state) { fk_clip_benchmark(state, kChunkFrames); }
-void BM_FkWholeClip_Small(benchmark::State& state) { fk_clip_benchmark(state, kClipFrames); }
+unsigned threads_arg(const benchmark::State& state) { return static_cast<unsigned>(state.range(0)); }
+
+void BM_FkClip_Small(benchmark::State& state) { fk_clip_benchmark(state, kChunkFrames, threads_arg(state), false); }
+void BM_FkWholeClip_Small(benchmark::State& state) {
+  fk_clip_benchmark(state, kClipFrames, threads_arg(state), false);
+}
+void BM_FkClipPlan_Small(benchmark::State& state) {
+  fk_clip_benchmark(state, kChunkFrames, threads_arg(state), true);
+}
+void BM_FkChunks_Small(benchmark::State& state) {
+  fk_clip_benchmark(state, static_cast<std::size_t>(state.range(0)), 1, false);
+}
+void BM_FkChunksPlan_Small(benchmark::State& state) {
+  fk_clip_benchmark(state, static_cast<std::size_t>(state.range(0)), 1, true);
+}
 
 }  // namespace
 
 BENCHMARK(BM_FkPose_Small)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_FkClip_Small)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FkWholeClip_Small)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FkClipPlan_Small)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Small chunks, as a caller streaming a clip piece by piece may use.
+BENCHMARK(BM_FkChunks_Small)->ArgName("frames")->Arg(16)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FkChunksPlan_Small)->ArgName("frames")->Arg(16)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime();

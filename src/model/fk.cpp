@@ -1,7 +1,7 @@
 // Forward kinematics, the scalar reference: each channel right-multiplies the joint's matrix in
 // place (the ops of channel_ops-inl.h on plain doubles), then W_joint = W_parent · L_joint in one
-// pass over joints in topological order. Whole clips go through the batched kernel in
-// fk_batch.cpp.
+// pass over joints in topological order. Also the public batched entry points: the plan, the
+// workspace and the split of a clip over threads; the kernel itself is fk_batch.cpp.
 #include "posec/model/fk.hpp"
 
 #include "hwy/highway.h"
@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -65,34 +66,81 @@ void evaluate_pose(const Skeleton& skeleton, std::span<const double> phi, std::s
   }
 }
 
-void evaluate_poses(const Skeleton& skeleton, std::span<const double> phis, std::span<Affine> world) {
-  const std::size_t dofs = skeleton.dofs.size();
-  const std::size_t joints = skeleton.joints.size();
+// ---------------------------------------------------------------------------------------------
+// The plan and the workspace
+
+FkPlan::FkPlan(const Skeleton& skeleton)
+    : program_(std::make_shared<const detail::FkProgram>(detail::make_fk_program(skeleton))) {}
+
+std::size_t FkPlan::joint_count() const { return program_->joints.size(); }
+std::size_t FkPlan::dof_count() const { return program_->dof_count; }
+
+FkWorkspace::FkWorkspace() = default;
+FkWorkspace::~FkWorkspace() = default;
+FkWorkspace::FkWorkspace(FkWorkspace&&) noexcept = default;
+FkWorkspace& FkWorkspace::operator=(FkWorkspace&&) noexcept = default;
+
+namespace detail {
+
+void FkWorkspaceAccess::reserve_workers(FkWorkspace& workspace, std::size_t workers) {
+  if (workspace.buffers_.size() < workers) workspace.buffers_.resize(workers);
+}
+
+double* FkWorkspaceAccess::scratch(FkWorkspace& workspace, std::size_t worker, std::size_t doubles) {
+  // Highway's aligned Load and Store need the widest vector's alignment (64 bytes for AVX-512); a
+  // vector's storage is only 16-aligned, so it is 7 doubles longer and used from its first
+  // 64-byte boundary.
+  constexpr std::size_t kAlignDoubles = 8;
+  std::vector<double>& buffer = workspace.buffers_[worker];
+  if (buffer.size() < doubles + kAlignDoubles - 1) buffer.resize(doubles + kAlignDoubles - 1);
+  const auto address = reinterpret_cast<std::uintptr_t>(buffer.data());
+  const std::size_t skip = (64 - address % 64) % 64 / sizeof(double);
+  return buffer.data() + skip;
+}
+
+}  // namespace detail
+
+// ---------------------------------------------------------------------------------------------
+// The batched entry points
+
+void evaluate_poses(const FkPlan& plan, std::span<const double> phis, std::span<Affine> world,
+                    FkWorkspace& workspace) {
+  const std::size_t dofs = plan.dof_count();
+  const std::size_t joints = plan.joint_count();
   if (joints == 0) return;
-  if (dofs == 0) {
-    // No Φ to read: every frame is the rest pose; the count comes from world.
-    const std::size_t frames = world.size() / joints;
-    static constexpr double kNone[1] = {0.0};
-    detail::evaluate_poses_batched(skeleton, kNone, 0, frames, world.data());
-    return;
-  }
-  detail::evaluate_poses_batched(skeleton, phis.data(), dofs, phis.size() / dofs, world.data());
+  // No Φ to read: every frame is the rest pose; the count comes from world.
+  static constexpr double kNone[1] = {0.0};
+  const double* values = dofs == 0 ? kNone : phis.data();
+  const std::size_t frames = dofs == 0 ? world.size() / joints : phis.size() / dofs;
+  if (frames == 0) return;
+  detail::FkWorkspaceAccess::reserve_workers(workspace, 1);
+  double* scratch =
+      detail::FkWorkspaceAccess::scratch(workspace, 0, detail::batch_scratch_doubles(plan.program(), dofs));
+  detail::evaluate_poses_batched(plan.program(), values, dofs, frames, world.data(), scratch);
+}
+
+void evaluate_poses(const Skeleton& skeleton, std::span<const double> phis, std::span<Affine> world) {
+  if (skeleton.joints.empty()) return;
+  FkWorkspace workspace;
+  evaluate_poses(FkPlan(skeleton), phis, world, workspace);
 }
 
 const char* fk_simd_target() { return detail::batch_target_name(); }
 std::size_t fk_batch_frames() { return detail::batch_lanes(); }
 
-void evaluate_clip(const Skeleton& skeleton, const Clip& clip, std::size_t first_frame,
-                   std::size_t frame_count, std::span<Affine> world, unsigned threads) {
-  const std::size_t joints = skeleton.joints.size();
+void evaluate_clip(const FkPlan& plan, const Clip& clip, std::size_t first_frame, std::size_t frame_count,
+                   std::span<Affine> world, FkWorkspace& workspace, unsigned threads) {
+  const std::size_t joints = plan.joint_count();
   if (frame_count == 0 || joints == 0) return;
   const std::size_t stride = clip.dof_count;
   static constexpr double kNone[1] = {0.0};
   const double* values = stride == 0 ? kNone : clip.values.data() + first_frame * stride;
-  auto run = [&](std::size_t begin, std::size_t end) {
+  const std::size_t scratch_doubles = detail::batch_scratch_doubles(plan.program(), stride);
+  auto run = [&](std::size_t worker, std::size_t begin, std::size_t end) {
     if (begin < end) {
-      detail::evaluate_poses_batched(skeleton, values + begin * stride, stride, end - begin,
-                                     world.data() + begin * joints);
+      double* scratch = detail::FkWorkspaceAccess::scratch(workspace, worker, scratch_doubles);
+      detail::evaluate_poses_batched(plan.program(), values + begin * stride, stride, end - begin,
+                                     world.data() + begin * joints, scratch);
     }
   };
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
@@ -102,8 +150,9 @@ void evaluate_clip(const Skeleton& skeleton, const Clip& clip, std::size_t first
   const std::size_t work = frame_count * joints;
   const std::size_t workers =
       std::min<std::size_t>({threads, frame_count, std::max<std::size_t>(1, work / 16384)});
+  detail::FkWorkspaceAccess::reserve_workers(workspace, workers);
   if (workers <= 1) {
-    run(0, frame_count);
+    run(0, 0, frame_count);
     return;
   }
   // Ranges in whole batches (the widest is 8 frames), so that only the last one has a partial pass.
@@ -113,9 +162,16 @@ void evaluate_clip(const Skeleton& skeleton, const Clip& clip, std::size_t first
   for (std::size_t w = 1; w < workers; ++w) {
     const std::size_t begin = std::min(frame_count, w * per);
     const std::size_t end = std::min(frame_count, begin + per);
-    if (begin < end) pool.emplace_back([&run, begin, end] { run(begin, end); });
+    if (begin < end) pool.emplace_back([&run, w, begin, end] { run(w, begin, end); });
   }
-  run(0, std::min(frame_count, per));
+  run(0, 0, std::min(frame_count, per));
+}
+
+void evaluate_clip(const Skeleton& skeleton, const Clip& clip, std::size_t first_frame,
+                   std::size_t frame_count, std::span<Affine> world, unsigned threads) {
+  if (frame_count == 0 || skeleton.joints.empty()) return;
+  FkWorkspace workspace;
+  evaluate_clip(FkPlan(skeleton), clip, first_frame, frame_count, world, workspace, threads);
 }
 
 }  // namespace posec

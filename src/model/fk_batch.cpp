@@ -175,14 +175,15 @@ HWY_INLINE void store_affines(D d, const Mat& a, Affine* target, std::size_t str
 }  // namespace
 
 // World matrices for `count` frames whose Φ rows start at `values`, `stride` doubles apart, into
-// world (count × joints, frame-major). `scratch` holds (joints × 12 + stride) × Lanes doubles,
-// aligned.
-void EvaluatePosesBatched(const detail::FkPlan* plan, const double* values, std::size_t stride,
+// world (count × joints, frame-major). `scratch` holds (joints × 12 + stride) × Lanes doubles
+// (batch_scratch_doubles), aligned to 64 bytes: the caller's, so that a chunk allocates nothing.
+void EvaluatePosesBatched(const detail::FkProgram* program, const double* values, std::size_t stride,
                           std::size_t count, Affine* world, double* scratch) {
   const D d;
   const std::size_t lanes = hn::Lanes(d);
-  const std::size_t joints = plan->joints.size();
-  const detail::FkOp* all_ops = plan->ops.data();
+  const std::size_t joints = program->joints.size();
+  const detail::FkOp* all_ops = program->ops.data();
+  const Channel* channels = program->channels.data();
   for (std::size_t first = 0; first < count; first += lanes) {
     const std::size_t valid = std::min(lanes, count - first);
     const PhiBatch phi(values + first * stride, stride, valid, lanes, scratch + joints * 12 * lanes);
@@ -193,7 +194,7 @@ void EvaluatePosesBatched(const detail::FkPlan* plan, const double* values, std:
       for (std::size_t b = 0; b < lanes * stride * sizeof(double); b += 64) __builtin_prefetch(next + b);
     }
     for (std::size_t j = 0; j < joints; ++j) {
-      const detail::FkJointPlan& joint = plan->joints[j];
+      const detail::FkJointPlan& joint = program->joints[j];
       const detail::FkOp* joint_ops = all_ops + joint.first_op;
       Mat a;
       if (joint.coordinate) {
@@ -203,7 +204,7 @@ void EvaluatePosesBatched(const detail::FkPlan* plan, const double* values, std:
         for (std::uint32_t k = 0; k < joint.op_count; ++k) {
           const detail::FkOp& op = joint_ops[k];
           if (op.kind == detail::FkOpKind::Other) {
-            ops::apply_channel<Lanes>(a.m, *op.channel, phi);
+            ops::apply_channel<Lanes>(a.m, channels[op.channel], phi);
             continue;
           }
           const V value = op_value(d, op, phi);
@@ -231,9 +232,6 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 
-#include <cstdlib>
-#include <memory>
-
 #include "model/simd_targets.hpp"
 
 namespace posec {
@@ -246,30 +244,20 @@ const simd::Kernel<decltype(&HWY_STATIC_DISPATCH(BatchLanes))> kBatchLanes = POS
 const simd::Kernel<decltype(&HWY_STATIC_DISPATCH(BatchTargetName))> kBatchTargetName =
     POSEC_SIMD_KERNEL(BatchTargetName);
 
-// The kernel's scratch: aligned for the widest vector (Highway's Load and Store need that).
-struct FreeAligned {
-  void operator()(double* p) const { std::free(p); }
-};
-std::unique_ptr<double[], FreeAligned> allocate_scratch(std::size_t count) {
-  constexpr std::size_t kAlign = 64;
-  const std::size_t bytes = (count * sizeof(double) + kAlign - 1) / kAlign * kAlign;
-  auto* p = static_cast<double*>(std::aligned_alloc(kAlign, bytes));
-  if (p == nullptr) throw std::bad_alloc();
-  return std::unique_ptr<double[], FreeAligned>(p);
-}
-
 }  // namespace
 
 namespace detail {
 
-FkPlan make_fk_plan(const Skeleton& skeleton) {
-  FkPlan plan;
-  plan.joints.reserve(skeleton.joints.size());
-  plan.ops.reserve(skeleton.channels.size());
+FkProgram make_fk_program(const Skeleton& skeleton) {
+  FkProgram program;
+  program.joints.reserve(skeleton.joints.size());
+  program.ops.reserve(skeleton.channels.size());
+  program.channels = skeleton.channels;
+  program.dof_count = skeleton.dofs.size();
   for (const Joint& joint : skeleton.joints) {
-    FkJointPlan& j = plan.joints.emplace_back();
+    FkJointPlan& j = program.joints.emplace_back();
     j.parent = joint.parent;
-    j.first_op = static_cast<std::uint32_t>(plan.ops.size());
+    j.first_op = static_cast<std::uint32_t>(program.ops.size());
     j.op_count = joint.channel_count;
     j.offset[0] = joint.offset.x;
     j.offset[1] = joint.offset.y;
@@ -278,8 +266,8 @@ FkPlan make_fk_plan(const Skeleton& skeleton) {
     bool coordinate = true;
     for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
       const Channel& ch = skeleton.channels[joint.first_channel + c];
-      FkOp& op = plan.ops.emplace_back();
-      op.channel = &ch;
+      FkOp& op = program.ops.emplace_back();
+      op.channel = joint.first_channel + c;
       op.dof = ch.dof;
       op.coefficient = ch.coefficient;
       if (ch.dof >= 0 && ch.axis.index >= 0) {
@@ -294,18 +282,19 @@ FkPlan make_fk_plan(const Skeleton& skeleton) {
       rotations += op.kind <= FkOpKind::RotateZ ? 1 : 0;
     }
     j.coordinate = coordinate && rotations <= kFastRotations;
-    if (joint.parent >= 0) plan.joints[static_cast<std::size_t>(joint.parent)].has_children = true;
+    if (joint.parent >= 0) program.joints[static_cast<std::size_t>(joint.parent)].has_children = true;
   }
-  return plan;
+  return program;
 }
 
-void evaluate_poses_batched(const Skeleton& skeleton, const double* values, std::size_t stride,
-                            std::size_t count, Affine* world) {
-  if (count == 0 || skeleton.joints.empty()) return;
-  const FkPlan plan = make_fk_plan(skeleton);
-  const std::size_t lanes = kBatchLanes.choose()();
-  const auto scratch = allocate_scratch((skeleton.joints.size() * 12 + stride) * lanes);
-  kEvaluatePosesBatched.choose()(&plan, values, stride, count, world, scratch.get());
+std::size_t batch_scratch_doubles(const FkProgram& program, std::size_t stride) {
+  return (program.joints.size() * 12 + stride) * kBatchLanes.choose()();
+}
+
+void evaluate_poses_batched(const FkProgram& program, const double* values, std::size_t stride,
+                            std::size_t count, Affine* world, double* scratch) {
+  if (count == 0 || program.joints.empty()) return;
+  kEvaluatePosesBatched.choose()(&program, values, stride, count, world, scratch);
 }
 
 std::size_t batch_lanes() { return kBatchLanes.choose()(); }

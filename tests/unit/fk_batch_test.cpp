@@ -1,7 +1,8 @@
 // The batched FK path (evaluate_poses, evaluate_clip) against the scalar reference evaluate_pose:
 // every joint type of samples/showcase, random and edge-case poses, partial batches, huge and
 // non-finite angles, on every instruction set compiled in that this processor has (Highway's
-// SetSupportedTargetsForTest), and the same bits whatever the thread count or batch position.
+// SetSupportedTargetsForTest), and the same bits whatever the thread count or batch position; and
+// FkPlan with FkWorkspace against the calls on a Skeleton, bit for bit.
 //
 // Tolerance: the two paths compute the same product associated differently, with sines and
 // cosines within 3 ulp, so entries agree to a few ulps of the matrix's scale (its largest entry, at
@@ -14,8 +15,11 @@
 #include <cstring>
 #include <iomanip>
 #include <limits>
+#include <memory>
 #include <numbers>
+#include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <hwy/targets.h>
@@ -367,4 +371,128 @@ TEST(FkBatch, ConstantAndGeneralAxisChannelsMatchScalar) {
   posec::test::for_each_simd_target([&] {
     EXPECT_EQ(compare_with_scalar(skeleton, clip, 0, 37, batched(skeleton, clip, 0, 37)).mismatches, 0U);
   });
+}
+
+// ---------------------------------------------------------------------------------------------
+// FkPlan and FkWorkspace: the same bits as the calls on a Skeleton, whatever the workspace served
+// before.
+
+std::vector<posec::Affine> planned(const posec::FkPlan& plan, const posec::Clip& clip, std::size_t first,
+                                   std::size_t count, posec::FkWorkspace& workspace) {
+  std::vector<posec::Affine> world(count * plan.joint_count());
+  posec::evaluate_poses(
+      plan, std::span(clip.values.data() + first * clip.dof_count, count * clip.dof_count), world, workspace);
+  return world;
+}
+
+bool same_bits(const std::vector<posec::Affine>& a, const std::vector<posec::Affine>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(posec::Affine)) == 0;
+}
+
+TEST(FkPlan, CountsTheSkeleton) {
+  const posec::FkPlan plan(showcase());
+  EXPECT_EQ(plan.joint_count(), showcase().joint_count());
+  EXPECT_EQ(plan.dof_count(), showcase().dof_count());
+}
+
+TEST(FkPlan, SameBitsAsTheSkeletonCallsOnEveryTarget) {
+  const posec::Skeleton& skeleton = showcase();
+  const posec::Clip clip = random_clip(skeleton, 203, 10);
+  const posec::FkPlan plan(skeleton);
+  posec::FkWorkspace workspace;
+  posec::test::for_each_simd_target([&] {
+    EXPECT_TRUE(same_bits(planned(plan, clip, 0, 203, workspace), batched(skeleton, clip, 0, 203)));
+    EXPECT_TRUE(same_bits(planned(plan, clip, 5, 3, workspace), batched(skeleton, clip, 5, 3)));
+  });
+}
+
+TEST(FkPlan, ClipOverThreadsGivesTheSameBits) {
+  const posec::Skeleton& skeleton = showcase();
+  const std::size_t frames = 4099;
+  const posec::Clip clip = random_clip(skeleton, frames, 11);
+  const std::size_t joints = skeleton.joint_count();
+  std::vector<posec::Affine> expected(frames * joints);
+  posec::evaluate_clip(skeleton, clip, 0, frames, expected, 1);
+  const posec::FkPlan plan(skeleton);
+  posec::FkWorkspace workspace;
+  for (unsigned threads : {1U, 2U, 3U, 7U, 0U, 1U}) {
+    SCOPED_TRACE(::testing::Message() << "threads " << threads);
+    std::vector<posec::Affine> world(frames * joints);
+    posec::evaluate_clip(plan, clip, 0, frames, world, workspace, threads);
+    EXPECT_TRUE(same_bits(world, expected));
+  }
+}
+
+// One workspace, chunk after chunk of varying sizes and thread counts, then a larger skeleton and
+// the first one again: it grows as needed and its history never shows in a result.
+TEST(FkPlan, WorkspaceServesChunksAndOtherSkeletons) {
+  const posec::Skeleton& small = showcase();
+  const posec::Skeleton large = posec::read_skeleton_json(
+      posec::test::read_text(posec::test::source_dir() / "samples/humanoid/humanoid.skeleton.json"),
+      "humanoid.skeleton.json");
+  const posec::Clip small_clip = random_clip(small, 3000, 12);
+  const posec::Clip large_clip = random_clip(large, 3000, 13);
+  const posec::FkPlan small_plan(small);
+  const posec::FkPlan large_plan(large);
+  posec::FkWorkspace workspace;
+  auto check = [&](const posec::Skeleton& skeleton, const posec::FkPlan& plan, const posec::Clip& clip) {
+    std::size_t first = 0;
+    for (std::size_t count : {1U, 7U, 64U, 2500U, 3U}) {
+      SCOPED_TRACE(::testing::Message() << skeleton.name << ", frames [" << first << ", " << first + count << ")");
+      std::vector<posec::Affine> expected(count * skeleton.joint_count());
+      posec::evaluate_clip(skeleton, clip, first, count, expected, 1);
+      std::vector<posec::Affine> world(expected.size());
+      posec::evaluate_clip(plan, clip, first, count, world, workspace, 2);
+      EXPECT_TRUE(same_bits(world, expected));
+      EXPECT_TRUE(same_bits(planned(plan, clip, first, count, workspace), expected));
+      first = (first + count) % 400;
+    }
+  };
+  check(small, small_plan, small_clip);
+  check(large, large_plan, large_clip);
+  check(small, small_plan, small_clip);
+}
+
+// The plan copies what it needs: it works after its skeleton is gone, and copies agree.
+TEST(FkPlan, OutlivesItsSkeleton) {
+  const posec::Clip clip = random_clip(showcase(), 21, 14);
+  const std::vector<posec::Affine> expected = batched(showcase(), clip, 0, 21);
+  auto skeleton = std::make_unique<posec::Skeleton>(showcase());
+  const posec::FkPlan plan(*skeleton);
+  skeleton.reset();
+  const posec::FkPlan copy = plan;
+  posec::FkWorkspace workspace;
+  EXPECT_TRUE(same_bits(planned(plan, clip, 0, 21, workspace), expected));
+  EXPECT_TRUE(same_bits(planned(copy, clip, 0, 21, workspace), expected));
+  posec::FkWorkspace moved = std::move(workspace);
+  EXPECT_TRUE(same_bits(planned(plan, clip, 0, 21, moved), expected));
+}
+
+// No DoFs: every frame is the rest pose, as many frames as world holds.
+TEST(FkPlan, SkeletonWithoutDofs) {
+  const posec::Skeleton skeleton = posec::read_skeleton_json(
+      R"({"format": "posec-skeleton", "version": 1, "joints": [
+           {"name": "a", "type": "fixed", "offset": [0, 1, 0]},
+           {"name": "b", "parent": "a", "type": "fixed", "offset": [0.5, 0, -0.0]}]})",
+      "fixed.skeleton.json");
+  const posec::FkPlan plan(skeleton);
+  EXPECT_EQ(plan.dof_count(), 0U);
+  posec::FkWorkspace workspace;
+  std::vector<posec::Affine> world(3 * 2);
+  posec::evaluate_poses(plan, {}, world, workspace);
+  std::vector<posec::Affine> rest(2);
+  posec::evaluate_pose(skeleton, {}, rest);
+  for (std::size_t f = 0; f < 3; ++f) {
+    EXPECT_EQ(std::memcmp(world.data() + f * 2, rest.data(), 2 * sizeof(posec::Affine)), 0) << "frame " << f;
+  }
+}
+
+TEST(FkPlan, ZeroFramesWritesNothing) {
+  const posec::FkPlan plan(showcase());
+  posec::FkWorkspace workspace;
+  std::vector<posec::Affine> none;
+  posec::evaluate_poses(plan, {}, none, workspace);
+  const posec::Clip clip = random_clip(showcase(), 3, 15);
+  posec::evaluate_clip(plan, clip, 1, 0, none, workspace, 2);
+  SUCCEED();
 }

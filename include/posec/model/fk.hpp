@@ -1,9 +1,25 @@
 // Forward kinematics: local matrices from Φ, and world matrices W_joint = W_parent · L_joint over
 // whole clips.
+//
+// Two ways to call the batched path. The plain one (evaluate_poses and evaluate_clip on a
+// Skeleton) prepares the skeleton and allocates scratch on every call. A caller that evaluates
+// chunk after chunk of one skeleton builds an FkPlan once and keeps an FkWorkspace, as with
+// Pinocchio's Model and Data or ozz's Skeleton and job context:
+//
+//   const posec::FkPlan plan(skeleton);   // immutable; share it between threads
+//   posec::FkWorkspace workspace;         // the caller's scratch, reused chunk after chunk
+//   for (std::size_t first = 0; first < frames; first += chunk) {
+//     const std::size_t count = std::min(chunk, frames - first);
+//     posec::evaluate_clip(plan, clip, first, count, world, workspace, threads);
+//   }
+//
+// Both give the same bits: the plain calls build a plan and a workspace and call the others.
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <span>
+#include <vector>
 
 #include "posec/model/clip.hpp"
 #include "posec/model/skeleton.hpp"
@@ -50,5 +66,61 @@ void evaluate_poses(const Skeleton& skeleton, std::span<const double> phis, std:
 // over up to `threads` threads (0: one per core); the result does not depend on the thread count.
 void evaluate_clip(const Skeleton& skeleton, const Clip& clip, std::size_t first_frame,
                    std::size_t frame_count, std::span<Affine> world, unsigned threads = 0);
+
+namespace detail {
+struct FkProgram;
+struct FkWorkspaceAccess;
+}  // namespace detail
+
+// A skeleton prepared for the batched path, once: its joints and channels flattened into the
+// kernel's program (the common channels, coordinate-axis rotations and translations driven by a
+// DoF, as small ops; joints made only of them marked for the kernel's fast path). It copies what
+// it needs, so it does not refer to the skeleton after construction. Immutable: one plan may serve
+// any number of threads at once, and copies share the program.
+class FkPlan {
+ public:
+  explicit FkPlan(const Skeleton& skeleton);
+
+  [[nodiscard]] std::size_t joint_count() const;
+  [[nodiscard]] std::size_t dof_count() const;
+  // What the kernel runs (src/model/fk_batch.hpp).
+  [[nodiscard]] const detail::FkProgram& program() const { return *program_; }
+
+ private:
+  std::shared_ptr<const detail::FkProgram> program_;
+};
+
+// The batched path's scratch (each worker's parents' world matrices and its batch of Φ, aligned
+// for the widest vector), owned by the caller so that a chunk after the first allocates nothing.
+// It grows to the largest skeleton, batch and thread count it has served. One workspace per
+// concurrent caller: two calls must not use one workspace at the same time.
+class FkWorkspace {
+ public:
+  FkWorkspace();
+  ~FkWorkspace();
+  FkWorkspace(FkWorkspace&&) noexcept;
+  FkWorkspace& operator=(FkWorkspace&&) noexcept;
+  FkWorkspace(const FkWorkspace&) = delete;
+  FkWorkspace& operator=(const FkWorkspace&) = delete;
+
+ private:
+  friend struct detail::FkWorkspaceAccess;
+  // One buffer per worker thread, used from its first 64-byte boundary.
+  std::vector<std::vector<double>> buffers_;
+};
+
+// evaluate_poses with a plan and the caller's scratch: the same bits, with nothing prepared or
+// allocated once the workspace has grown. phis holds frame_count rows of plan.dof_count() values;
+// world receives frame_count × plan.joint_count() matrices, frame-major. With no DoFs every
+// frame is the rest pose and the frame count comes from world.
+void evaluate_poses(const FkPlan& plan, std::span<const double> phis, std::span<Affine> world,
+                    FkWorkspace& workspace);
+
+// evaluate_clip with a plan and the caller's scratch (one buffer per worker thread inside the
+// workspace; the threads themselves are started per call, for work large enough to pay for it).
+// The clip's rows are Φ of the plan's skeleton. The result does not depend on the thread count,
+// nor on the workspace's history.
+void evaluate_clip(const FkPlan& plan, const Clip& clip, std::size_t first_frame, std::size_t frame_count,
+                   std::span<Affine> world, FkWorkspace& workspace, unsigned threads = 0);
 
 }  // namespace posec
