@@ -1,16 +1,24 @@
-// Forward kinematics: each channel right-multiplies the joint's matrix in place, then
-// W_joint = W_parent · L_joint in one pass over joints in topological order. This is the scalar
-// reference; whole clips go through the batched kernel in fk_batch.cpp.
+// Forward kinematics, the scalar reference: each channel right-multiplies the joint's matrix in
+// place (the ops of channel_ops-inl.h on plain doubles), then W_joint = W_parent · L_joint in one
+// pass over joints in topological order. Also the public batched entry points: the plan, the
+// workspace and the split of a clip over threads; the kernel itself is fk_batch.cpp.
 #include "posec/model/fk.hpp"
 
+#include "hwy/highway.h"
+#include "model/channel_ops-inl.h"
+
 #include <algorithm>
-#include <cmath>
+#include <cstdint>
+#include <memory>
 #include <thread>
 #include <vector>
 
 #include "model/fk_batch.hpp"
 
 namespace posec {
+
+namespace ops = HWY_NAMESPACE::channel_ops;
+using Scalar = ops::ScalarNumber;
 
 Affine operator*(const Affine& a, const Affine& b) {
   Affine r;
@@ -28,124 +36,11 @@ Affine operator*(const Affine& a, const Affine& b) {
 
 namespace {
 
-// M ← M · R3 where R3 is a 3×3 matrix (row-major); the translation column is unchanged.
-void multiply_linear(Affine& m, const double r[9]) {
-  for (int row = 0; row < 3; ++row) {
-    const double a0 = m.m[row * 4 + 0];
-    const double a1 = m.m[row * 4 + 1];
-    const double a2 = m.m[row * 4 + 2];
-    for (int c = 0; c < 3; ++c) m.m[row * 4 + c] = a0 * r[c] + a1 * r[3 + c] + a2 * r[6 + c];
-  }
-}
-
-// M ← M · T(v): the translation moves by M's linear part applied to v.
-void multiply_translate(Affine& m, double vx, double vy, double vz) {
-  for (int row = 0; row < 3; ++row) {
-    m.m[row * 4 + 3] += m.m[row * 4 + 0] * vx + m.m[row * 4 + 1] * vy + m.m[row * 4 + 2] * vz;
-  }
-}
-
-// M ← M · R about coordinate axis k: only the other two columns mix.
-void multiply_rotate_coordinate(Affine& m, int k, double angle) {
-  const double c = std::cos(angle);
-  const double s = std::sin(angle);
-  // For Rx the plane is (y, z); for Ry it is (z, x); for Rz (x, y): R[p][p] = c, R[p][q] = -s,
-  // R[q][p] = s, R[q][q] = c.
-  const int p = (k + 1) % 3;
-  const int q = (k + 2) % 3;
-  for (int row = 0; row < 3; ++row) {
-    const double mp = m.m[row * 4 + p];
-    const double mq = m.m[row * 4 + q];
-    m.m[row * 4 + p] = mp * c + mq * s;
-    m.m[row * 4 + q] = -mp * s + mq * c;
-  }
-}
-
-void multiply_rotate_axis(Affine& m, const glm::dvec3& a, double angle) {
-  const double c = std::cos(angle);
-  const double s = std::sin(angle);
-  const double t = 1.0 - c;
-  const double r[9] = {
-      a.x * a.x * t + c,       a.x * a.y * t - a.z * s, a.x * a.z * t + a.y * s,
-      a.x * a.y * t + a.z * s, a.y * a.y * t + c,       a.y * a.z * t - a.x * s,
-      a.x * a.z * t - a.y * s, a.y * a.z * t + a.x * s, a.z * a.z * t + c};
-  multiply_linear(m, r);
-}
-
-// M ← M · (k·I + (s − k)·a·aᵀ): s along a, k across.
-void multiply_axial_scale(Affine& m, const Axis& axis, double along, double across) {
-  if (axis.index >= 0) {
-    for (int row = 0; row < 3; ++row) {
-      for (int c = 0; c < 3; ++c) m.m[row * 4 + c] *= c == axis.index ? along : across;
-    }
-    return;
-  }
-  const glm::dvec3& a = axis.direction;
-  const double d = along - across;
-  const double r[9] = {across + d * a.x * a.x, d * a.x * a.y, d * a.x * a.z,
-                       d * a.y * a.x, across + d * a.y * a.y, d * a.y * a.z,
-                       d * a.z * a.x, d * a.z * a.y, across + d * a.z * a.z};
-  multiply_linear(m, r);
-}
-
-void multiply_quaternion(Affine& m, double x, double y, double z, double w) {
-  const double norm = std::sqrt(x * x + y * y + z * z + w * w);
-  if (!(norm > 0.0)) return;  // readers reject zero quaternions; stay finite regardless
-  x /= norm;
-  y /= norm;
-  z /= norm;
-  w /= norm;
-  const double r[9] = {1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * w * z, 2 * x * z + 2 * w * y,
-                       2 * x * y + 2 * w * z, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * w * x,
-                       2 * x * z - 2 * w * y, 2 * y * z + 2 * w * x, 1 - 2 * x * x - 2 * y * y};
-  multiply_linear(m, r);
-}
-
-void apply_channel(Affine& m, const Channel& ch, std::span<const double> phi) {
-  const double value = ch.dof >= 0 ? ch.coefficient * phi[static_cast<std::size_t>(ch.dof)]
-                                   : ch.constant;
-  switch (ch.op) {
-    case ChannelOp::Translate: {
-      const glm::dvec3 v = ch.axis.direction * value;
-      multiply_translate(m, v.x, v.y, v.z);
-      break;
-    }
-    case ChannelOp::Rotate:
-      if (ch.axis.index >= 0) {
-        multiply_rotate_coordinate(m, ch.axis.index, value);
-      } else {
-        multiply_rotate_axis(m, ch.axis.direction, value);
-      }
-      break;
-    case ChannelOp::Scale:
-      multiply_axial_scale(m, ch.axis, value, 1.0);
-      break;
-    case ChannelOp::Volume:
-      multiply_axial_scale(m, ch.axis, value, 1.0 / std::sqrt(value));
-      break;
-    case ChannelOp::Shear: {
-      // H = I + Σ k·E(row, column): column `column` of M·H gains k times column `row` of M.
-      const Affine before = m;
-      for (int t = 0; t < ch.shear_term_count; ++t) {
-        const int row = ch.shear_terms[t] / 3;
-        const int column = ch.shear_terms[t] % 3;
-        const double k = ch.dof >= 0 ? phi[static_cast<std::size_t>(ch.dof + t)] : ch.constant;
-        for (int r = 0; r < 3; ++r) m.m[r * 4 + column] += k * before.m[r * 4 + row];
-      }
-      break;
-    }
-    case ChannelOp::Quaternion: {
-      if (ch.dof >= 0) {
-        const auto d = static_cast<std::size_t>(ch.dof);
-        multiply_quaternion(m, phi[d], phi[d + 1], phi[d + 2], phi[d + 3]);
-      } else {
-        const auto& q = ch.constant_quat;
-        multiply_quaternion(m, q[0], q[1], q[2], q[3]);
-      }
-      break;
-    }
-  }
-}
+// Φ of one frame, as the channel ops read it.
+struct FramePhi {
+  std::span<const double> phi;
+  [[nodiscard]] double dof(std::int32_t k) const { return phi[static_cast<std::size_t>(k)]; }
+};
 
 }  // namespace
 
@@ -157,7 +52,8 @@ Affine local_matrix(const Skeleton& skeleton, std::size_t joint_index,
   m.m[7] = joint.offset.y;
   m.m[11] = joint.offset.z;
   const Channel* channels = skeleton.channels.data() + joint.first_channel;
-  for (std::uint32_t i = 0; i < joint.channel_count; ++i) apply_channel(m, channels[i], phi);
+  const FramePhi frame{phi};
+  for (std::uint32_t i = 0; i < joint.channel_count; ++i) ops::apply_channel<Scalar>(m.m, channels[i], frame);
   return m;
 }
 
@@ -170,34 +66,81 @@ void evaluate_pose(const Skeleton& skeleton, std::span<const double> phi, std::s
   }
 }
 
-void evaluate_poses(const Skeleton& skeleton, std::span<const double> phis, std::span<Affine> world) {
-  const std::size_t dofs = skeleton.dofs.size();
-  const std::size_t joints = skeleton.joints.size();
+// ---------------------------------------------------------------------------------------------
+// The plan and the workspace
+
+FkPlan::FkPlan(const Skeleton& skeleton)
+    : program_(std::make_shared<const detail::FkProgram>(detail::make_fk_program(skeleton))) {}
+
+std::size_t FkPlan::joint_count() const { return program_->joints.size(); }
+std::size_t FkPlan::dof_count() const { return program_->dof_count; }
+
+FkWorkspace::FkWorkspace() = default;
+FkWorkspace::~FkWorkspace() = default;
+FkWorkspace::FkWorkspace(FkWorkspace&&) noexcept = default;
+FkWorkspace& FkWorkspace::operator=(FkWorkspace&&) noexcept = default;
+
+namespace detail {
+
+void FkWorkspaceAccess::reserve_workers(FkWorkspace& workspace, std::size_t workers) {
+  if (workspace.buffers_.size() < workers) workspace.buffers_.resize(workers);
+}
+
+double* FkWorkspaceAccess::scratch(FkWorkspace& workspace, std::size_t worker, std::size_t doubles) {
+  // Highway's aligned Load and Store need the widest vector's alignment (64 bytes for AVX-512); a
+  // vector's storage is only 16-aligned, so it is 7 doubles longer and used from its first
+  // 64-byte boundary.
+  constexpr std::size_t kAlignDoubles = 8;
+  std::vector<double>& buffer = workspace.buffers_[worker];
+  if (buffer.size() < doubles + kAlignDoubles - 1) buffer.resize(doubles + kAlignDoubles - 1);
+  const auto address = reinterpret_cast<std::uintptr_t>(buffer.data());
+  const std::size_t skip = (64 - address % 64) % 64 / sizeof(double);
+  return buffer.data() + skip;
+}
+
+}  // namespace detail
+
+// ---------------------------------------------------------------------------------------------
+// The batched entry points
+
+void evaluate_poses(const FkPlan& plan, std::span<const double> phis, std::span<Affine> world,
+                    FkWorkspace& workspace) {
+  const std::size_t dofs = plan.dof_count();
+  const std::size_t joints = plan.joint_count();
   if (joints == 0) return;
-  if (dofs == 0) {
-    // No Φ to read: every frame is the rest pose; the count comes from world.
-    const std::size_t frames = world.size() / joints;
-    static constexpr double kNone[1] = {0.0};
-    detail::evaluate_poses_batched(skeleton, kNone, 0, frames, world.data());
-    return;
-  }
-  detail::evaluate_poses_batched(skeleton, phis.data(), dofs, phis.size() / dofs, world.data());
+  // No Φ to read: every frame is the rest pose; the count comes from world.
+  static constexpr double kNone[1] = {0.0};
+  const double* values = dofs == 0 ? kNone : phis.data();
+  const std::size_t frames = dofs == 0 ? world.size() / joints : phis.size() / dofs;
+  if (frames == 0) return;
+  detail::FkWorkspaceAccess::reserve_workers(workspace, 1);
+  double* scratch =
+      detail::FkWorkspaceAccess::scratch(workspace, 0, detail::batch_scratch_doubles(plan.program(), dofs));
+  detail::evaluate_poses_batched(plan.program(), values, dofs, frames, world.data(), scratch);
+}
+
+void evaluate_poses(const Skeleton& skeleton, std::span<const double> phis, std::span<Affine> world) {
+  if (skeleton.joints.empty()) return;
+  FkWorkspace workspace;
+  evaluate_poses(FkPlan(skeleton), phis, world, workspace);
 }
 
 const char* fk_simd_target() { return detail::batch_target_name(); }
 std::size_t fk_batch_frames() { return detail::batch_lanes(); }
 
-void evaluate_clip(const Skeleton& skeleton, const Clip& clip, std::size_t first_frame,
-                   std::size_t frame_count, std::span<Affine> world, unsigned threads) {
-  const std::size_t joints = skeleton.joints.size();
+void evaluate_clip(const FkPlan& plan, const Clip& clip, std::size_t first_frame, std::size_t frame_count,
+                   std::span<Affine> world, FkWorkspace& workspace, unsigned threads) {
+  const std::size_t joints = plan.joint_count();
   if (frame_count == 0 || joints == 0) return;
   const std::size_t stride = clip.dof_count;
   static constexpr double kNone[1] = {0.0};
   const double* values = stride == 0 ? kNone : clip.values.data() + first_frame * stride;
-  auto run = [&](std::size_t begin, std::size_t end) {
+  const std::size_t scratch_doubles = detail::batch_scratch_doubles(plan.program(), stride);
+  auto run = [&](std::size_t worker, std::size_t begin, std::size_t end) {
     if (begin < end) {
-      detail::evaluate_poses_batched(skeleton, values + begin * stride, stride, end - begin,
-                                     world.data() + begin * joints);
+      double* scratch = detail::FkWorkspaceAccess::scratch(workspace, worker, scratch_doubles);
+      detail::evaluate_poses_batched(plan.program(), values + begin * stride, stride, end - begin,
+                                     world.data() + begin * joints, scratch);
     }
   };
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
@@ -207,8 +150,9 @@ void evaluate_clip(const Skeleton& skeleton, const Clip& clip, std::size_t first
   const std::size_t work = frame_count * joints;
   const std::size_t workers =
       std::min<std::size_t>({threads, frame_count, std::max<std::size_t>(1, work / 16384)});
+  detail::FkWorkspaceAccess::reserve_workers(workspace, workers);
   if (workers <= 1) {
-    run(0, frame_count);
+    run(0, 0, frame_count);
     return;
   }
   // Ranges in whole batches (the widest is 8 frames), so that only the last one has a partial pass.
@@ -218,9 +162,16 @@ void evaluate_clip(const Skeleton& skeleton, const Clip& clip, std::size_t first
   for (std::size_t w = 1; w < workers; ++w) {
     const std::size_t begin = std::min(frame_count, w * per);
     const std::size_t end = std::min(frame_count, begin + per);
-    if (begin < end) pool.emplace_back([&run, begin, end] { run(begin, end); });
+    if (begin < end) pool.emplace_back([&run, w, begin, end] { run(w, begin, end); });
   }
-  run(0, std::min(frame_count, per));
+  run(0, 0, std::min(frame_count, per));
+}
+
+void evaluate_clip(const Skeleton& skeleton, const Clip& clip, std::size_t first_frame,
+                   std::size_t frame_count, std::span<Affine> world, unsigned threads) {
+  if (frame_count == 0 || skeleton.joints.empty()) return;
+  FkWorkspace workspace;
+  evaluate_clip(FkPlan(skeleton), clip, first_frame, frame_count, world, workspace, threads);
 }
 
 }  // namespace posec
