@@ -32,6 +32,8 @@ class WorldCsvOutput final : public ClipWriter {
     const std::size_t expected = source.expected_frames();
     Clip block;
     block.dof_count = skeleton.dof_count();
+    const FkPlan plan(skeleton);  // built once for the clip, its scratch kept between blocks
+    FkWorkspace workspace;
     std::vector<Affine> world;
     std::size_t written = 0;
     while (true) {
@@ -39,7 +41,7 @@ class WorldCsvOutput final : public ClipWriter {
       const std::size_t count = fill(source, block);
       if (count == 0) break;
       world.resize(count * skeleton.joint_count());
-      evaluate_clip(skeleton, block, 0, count, world, threads_);
+      evaluate_clip(plan, block, 0, count, world, workspace, threads_);
       writer.write_frames(written, count, world);
       written += count;
       if (options_.progress) options_.progress(written, std::max(written, expected));

@@ -4,6 +4,8 @@
 // workspace and the split of a clip over threads; the kernel itself is fk_batch.cpp.
 #include "posec/model/fk.hpp"
 
+#include "posec/base/parallel.hpp"
+
 #include "hwy/highway.h"
 #include "model/channel_ops-inl.h"
 
@@ -143,7 +145,7 @@ void evaluate_clip(const FkPlan& plan, const Clip& clip, std::size_t first_frame
                                      world.data() + begin * joints, scratch);
     }
   };
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = resolve_threads(threads);
   // A worker is worth starting for a few tens of microseconds of work (≥ 16384 joint-frames at a
   // few ns each). Frames are independent and each frame's result depends only on its own Φ, so the
   // split cannot change the result.
@@ -158,13 +160,10 @@ void evaluate_clip(const FkPlan& plan, const Clip& clip, std::size_t first_frame
   // Ranges in whole batches (the widest is 8 frames), so that only the last one has a partial pass.
   constexpr std::size_t kAlign = 8;
   const std::size_t per = ((frame_count + workers - 1) / workers + kAlign - 1) / kAlign * kAlign;
-  std::vector<std::jthread> pool;
-  for (std::size_t w = 1; w < workers; ++w) {
+  parallel_for(workers, static_cast<unsigned>(workers), [&](std::size_t w) {
     const std::size_t begin = std::min(frame_count, w * per);
-    const std::size_t end = std::min(frame_count, begin + per);
-    if (begin < end) pool.emplace_back([&run, w, begin, end] { run(w, begin, end); });
-  }
-  run(0, 0, std::min(frame_count, per));
+    run(w, begin, std::min(frame_count, begin + per));
+  });
 }
 
 void evaluate_clip(const Skeleton& skeleton, const Clip& clip, std::size_t first_frame,
