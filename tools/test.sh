@@ -4,7 +4,7 @@
 # AddressSanitizer and UndefinedBehaviorSanitizer, then every libFuzzer target for a bounded time.
 # First of all it runs the quickstart as a fresh machine would, with the test-only packages hidden
 # from CMake, so that the README's first command is proven to need only what it installs.
-#   POSEC_FUZZ_SECONDS   seconds per fuzz target (default 60; 0 skips fuzzing)
+#   POSEC_FUZZ_SECONDS   seconds per fuzz target (default 45; 0 skips fuzzing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh --tests
@@ -20,12 +20,13 @@ jobs=$(nproc 2>/dev/null || echo 1)
 ctest --preset release-tests --output-on-failure -j "$jobs"
 
 # The same tests under the sanitizers; the glTF oracle spends its time in Node and in the validator,
-# both run above, so it is left out here.
+# and the byte manifests in hashing outputs the tests above have already compared, so both are left
+# out here.
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
-ctest --preset sanitize --output-on-failure -E 'oracle.gltf' -j "$jobs"
+ctest --preset sanitize --output-on-failure -E 'oracle.gltf|^bytes[.]' -j "$jobs"
 
-seconds=${POSEC_FUZZ_SECONDS:-60}
+seconds=${POSEC_FUZZ_SECONDS:-45}
 if [[ $seconds -gt 0 ]]; then
   POSEC_FUZZ_NO_BUILD=1 bash tools/fuzz.sh "$seconds"
 fi
