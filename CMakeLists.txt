@@ -124,6 +124,7 @@ add_executable(posec_cli
   src/cli/main.cpp
   src/cli/common_options.cpp
   src/cli/option_checks.cpp
+  src/cli/option_names.cpp
   src/cli/input_options.cpp
   src/cli/clip_options.cpp
   src/cli/pipeline_options.cpp

@@ -17,6 +17,7 @@ add_executable(posec_unit_tests
   unit/fk_test.cpp
   unit/fk_batch_test.cpp
   unit/limits_test.cpp
+  unit/option_ref_test.cpp
   unit/joint_edits_test.cpp
   unit/rename_map_test.cpp
 )

@@ -3,7 +3,35 @@
 
 namespace posec {
 
-std::string Diagnostic::to_string() const {
+namespace {
+// Around an option's library name in a message: control characters no message text holds.
+constexpr char kOptionStart = '\x1e';
+constexpr char kOptionEnd = '\x1f';
+}  // namespace
+
+std::string option_ref(std::string_view library_name) {
+  return std::string(1, kOptionStart) + std::string(library_name) + kOptionEnd;
+}
+
+std::string render_options(std::string_view text, const OptionNames& names) {
+  std::string out;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t start = text.find(kOptionStart, at);
+    const std::size_t end = start == std::string_view::npos ? start : text.find(kOptionEnd, start);
+    if (end == std::string_view::npos) {
+      out += text.substr(at);
+      break;
+    }
+    out += text.substr(at, start - at);
+    const std::string_view name = text.substr(start + 1, end - start - 1);
+    out += names ? names(name) : std::string(name);
+    at = end + 1;
+  }
+  return out;
+}
+
+std::string Diagnostic::to_string(const OptionNames& names) const {
+  const std::string message = render_options(this->message, names);
   if (file.empty() && line == 0 && !has_pointer) return message;
   std::string text = file;
   if (line > 0) {

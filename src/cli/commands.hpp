@@ -30,6 +30,9 @@ using Runner = std::function<int()>;
 void add_compile_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_convert_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_diff_command(CLI::App& app, const GlobalOptions& global, Runner& run);
+// The CLI's name for a library option a message names ("trust_frame_data" → "--trust-frame-data").
+[[nodiscard]] std::string cli_option(std::string_view library_name);
+
 void add_info_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_formats_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_validate_command(CLI::App& app, const GlobalOptions& global, Runner& run);

@@ -7,7 +7,7 @@ namespace posec::cli {
 
 namespace {
 void print_warning(void* /*context*/, const std::string& message) {
-  std::fprintf(stderr, "posec: warning: %s\n", message.c_str());
+  std::fprintf(stderr, "posec: warning: %s\n", render_options(message, cli_option).c_str());
 }
 }  // namespace
 
@@ -17,7 +17,7 @@ Warnings stderr_warnings(const GlobalOptions& global) {
 
 void print_error(const InputError& error) {
   for (const Diagnostic& d : error.diagnostics()) {
-    std::fprintf(stderr, "posec: error: %s\n", d.to_string().c_str());
+    std::fprintf(stderr, "posec: error: %s\n", d.to_string(cli_option).c_str());
   }
 }
 

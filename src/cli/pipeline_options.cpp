@@ -88,9 +88,9 @@ int run_batch_command(const CLI::App& command, PipelineState& s, const GlobalOpt
   batch.on_result = [&](const BatchResult& result, std::size_t done, std::size_t total) {
     progress.clear();
     if (!global.quiet) {
-      for (const std::string& w : result.warnings) std::fprintf(stderr, "posec: warning: %s\n", w.c_str());
+      for (const std::string& w : result.warnings) std::fprintf(stderr, "posec: warning: %s\n", render_options(w, cli_option).c_str());
     }
-    for (const Diagnostic& d : result.errors) std::fprintf(stderr, "posec: error: %s\n", d.to_string().c_str());
+    for (const Diagnostic& d : result.errors) std::fprintf(stderr, "posec: error: %s\n", d.to_string(cli_option).c_str());
     progress.update(done, total, result.label);
   };
   const std::vector<BatchResult> results = run_batch(std::move(jobs), batch);

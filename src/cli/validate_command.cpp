@@ -42,7 +42,7 @@ Exit status: 0 every file is valid, 2 otherwise.)");
       options.warnings = stderr_warnings(global);
       const ValidateReport report = validate_files(options);
       for (const Diagnostic& d : report.diagnostics) {
-        std::fprintf(stderr, "posec: error: %s\n", d.to_string().c_str());
+        std::fprintf(stderr, "posec: error: %s\n", d.to_string(cli_option).c_str());
       }
       if (!global.quiet) {
         std::fprintf(stderr, "posec: %zu of %zu file%s valid\n", report.valid_files,

@@ -849,7 +849,7 @@ BvhDocument read_bvh_text(TextWindow& text, const std::string& source, const Bvh
                                 (rows == 1 ? "" : "s");
     if (!options.trust_frame_data) {
       const std::size_t at = parser.first_extra_line() != 0 ? parser.first_extra_line() : header.motion.frames_line;
-      const Diagnostic error = at_position(source, at, 1, message + " (--trust-frame-data takes the lines as they are)");
+      const Diagnostic error = at_position(source, at, 1, message + " (" + option_ref("trust_frame_data") + " takes the lines as they are)");
       if (options.keep_going == nullptr) throw InputError(error);
       options.keep_going->add(error);
     } else {

@@ -21,7 +21,7 @@ const std::array<FormatEntry, 7> kTable = {{
      OutputFormat::WorldCsv, nullptr, nullptr, &make_world_csv_writer, &check_world_csv_file},
     {FileKind::Bvh, "bvh", "a BVH file", "BVH", kBvh, OutputFormat::Bvh, &open_bvh_input, nullptr, &make_bvh_writer,
      &check_bvh_file},
-    {FileKind::SkeletonJson, "json", "a posec skeleton (JSON)", "posec skeleton JSON (with --poses, a pose file too)",
+    {FileKind::SkeletonJson, "json", "a posec skeleton (JSON)", "posec skeleton JSON (and a pose file beside it)",
      kJson, OutputFormat::SkeletonJson, &open_skeleton_json_input, nullptr, &make_skeleton_json_writer,
      &check_skeleton_json_file},
     {FileKind::Glb, "glb", "a GLB (binary glTF) file", "binary glTF", kGlb, OutputFormat::Glb, &open_gltf_input,

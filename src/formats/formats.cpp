@@ -126,16 +126,16 @@ OutputFormat resolve_output_format(const std::string& path, const std::string& e
                                   output_format_list()));
     }
     if (by_name && *by_name != *chosen) {
-      throw InputError(in_file(path, "--to " + explicit_format + " contradicts the name's ." + ext +
-                                         "; name the file ." + explicit_format + " or drop --to"));
+      throw InputError(in_file(path, option_ref("output_format") + " " + explicit_format + " contradicts the name's ." + ext +
+                                         "; name the file ." + explicit_format + " or drop " + option_ref("output_format")));
     }
     return *chosen;
   }
   if (by_name) return *by_name;
-  if (path == "-") throw InputError(in_file("<stdout>", "writing to standard output needs --to FORMAT (" + output_format_list() + ")"));
+  if (path == "-") throw InputError(in_file("<stdout>", "writing to standard output needs " + option_ref("output_format") + " FORMAT (" + output_format_list() + ")"));
   if (ext.empty()) {
     throw InputError(in_file(path, "cannot tell the output format from the file name; use a " + listed(".", " or ") +
-                                   " extension, or --to"));
+                                   " extension, or " + option_ref("output_format")));
   }
   throw InputError(in_file(path, "unknown output format \"" + ext + "\"; this posec writes " + output_format_list()));
 }

@@ -33,10 +33,10 @@ class GltfOutput final : public ClipWriter {
   explicit GltfOutput(const WriteOptions& options) : options_(options) {
     binary_ = resolve_output_format(options.output_path, options.output_format) == OutputFormat::Glb;
     if (options.output_path == "-" && !binary_ && options.gltf.buffers == GltfBuffers::External) {
-      throw InputError(in_file("<stdout>", "a .gltf on standard output needs --buffers embed"));
+      throw InputError(in_file("<stdout>", "a .gltf on standard output needs " + option_ref("embedded_buffers")));
     }
     if (!options.poses_path.empty()) {
-      throw InputError(in_file(options.poses_path, "--poses goes with a skeleton JSON output"));
+      throw InputError(in_file(options.poses_path, option_ref("poses_path") + " goes with a skeleton JSON output"));
     }
   }
 
@@ -53,7 +53,7 @@ class GltfOutput final : public ClipWriter {
     if (!options_.clip_name.empty()) {
       if (animations.size() != 1) {
         throw InputError(in_file(options_.output_path,
-                                 "--name names one clip; got " + std::to_string(animations.size())));
+                                 option_ref("clip_name") + " names one clip; got " + std::to_string(animations.size())));
       }
       animations.front().name = options_.clip_name;
     }

@@ -30,7 +30,7 @@ std::unique_ptr<FrameSource> open_pose_input(InputStream& input, std::string hea
   if (entry.open_poses == nullptr && !head.empty()) {
     std::string hint;
     if (entry.open_skeleton != nullptr && kind != FileKind::SkeletonJson) {
-      hint = ": to convert several clips, give --out-dir DIR (one output each), or convert them one at a time";
+      hint = ": to convert several clips, give " + option_ref("out_dir") + " (one output each), or convert them one at a time";
     } else if (kind == FileKind::SkeletonJson) {
       hint = ": the skeleton comes first, then its pose files";
     }

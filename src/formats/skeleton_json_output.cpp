@@ -44,7 +44,7 @@ class SkeletonJsonOutput final : public ClipWriter {
     if (clip.frame_count() != 1 || clip.rate == FrameRate::per_second(default_fps)) return;
     options_.warnings(options_.poses_path + ": a pose CSV of one frame holds no frame rate (this clip's is " +
                       format_number(clip.rate.fps()) + " fps); it reads back at " + format_number(default_fps) +
-                      " fps unless a rate is given for it; a pose JSON keeps it");
+                      " fps unless " + option_ref("fps") + " says otherwise; a pose JSON keeps it");
   }
 
   const WriteOptions& options_;

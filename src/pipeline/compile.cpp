@@ -184,11 +184,12 @@ void check_outputs(const CompileOptions& options) {
   refuse_overwrite(inputs, write.output_path);
   if (write.poses_path.empty()) {
   } else if (format != OutputFormat::SkeletonJson) {
-    throw InputError(in_file(write.poses_path, "--poses goes with a skeleton JSON output"));
+    throw InputError(in_file(write.poses_path, option_ref("poses_path") + " goes with a skeleton JSON output"));
   } else if (write.poses_path == write.output_path || same_file(write.poses_path, write.output_path)) {
     // Two documents in one stream (or file) would read as neither.
     throw InputError(in_file(write.poses_path == "-" ? "<stdout>" : write.poses_path,
-                             "-o and --poses would write two files into one; give --poses a file of its own"));
+                             option_ref("output_path") + " and " + option_ref("poses_path") + " would write two files into one; give " +
+                                 option_ref("poses_path") + " a file of its own"));
   } else {
     refuse_overwrite(inputs, write.poses_path);
   }

@@ -1,11 +1,21 @@
 // Errors posec reports about its inputs: where (file, line/column or JSON pointer) and what.
 #pragma once
 
+#include <functional>
 #include <stdexcept>
+#include <string_view>
 #include <string>
 #include <vector>
 
 namespace posec {
+
+// Messages speak of the library's options by their library names (the fields of ReadOptions,
+// WriteOptions, …): option_ref("trust_frame_data") marks one in a message's text, and a front end
+// shows it under its own name (the CLI as --trust-frame-data) by rendering the text with `names`.
+using OptionNames = std::function<std::string(std::string_view library_name)>;
+[[nodiscard]] std::string option_ref(std::string_view library_name);
+// The text with every marked option shown by `names`, or by its library name when names is empty.
+[[nodiscard]] std::string render_options(std::string_view text, const OptionNames& names = {});
 
 // One problem in one input. A text position (line, column, 1-based) or a JSON pointer says where;
 // neither is set for problems of a whole file (e.g. it cannot be opened).
@@ -17,8 +27,9 @@ struct Diagnostic {
   bool has_pointer = false;
   std::string message;
 
-  // "FILE:LINE:COL: message", "FILE: /pointer: message", "FILE: message", or (no file) "message".
-  [[nodiscard]] std::string to_string() const;
+  // "FILE:LINE:COL: message", "FILE: /pointer: message", "FILE: message", or (no file) "message",
+  // the options the message names (see option_ref) by `names`, else by their library names.
+  [[nodiscard]] std::string to_string(const OptionNames& names = {}) const;
 };
 
 [[nodiscard]] Diagnostic at_position(std::string file, std::size_t line, std::size_t column,

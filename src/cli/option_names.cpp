@@ -1,0 +1,28 @@
+// The CLI's names for the library options that messages name (see posec::option_ref).
+#include <array>
+#include <utility>
+
+#include "cli/commands.hpp"
+
+namespace posec::cli {
+
+std::string cli_option(std::string_view library_name) {
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 10> kNames = {{
+      {"trust_frame_data", "--trust-frame-data"},
+      {"out_dir", "--out-dir DIR"},
+      {"output_format", "--to"},
+      {"output_path", "-o"},
+      {"poses_path", "--poses"},
+      {"clip_name", "--name"},
+      {"root", "--root"},
+      {"bind_frame", "--bind-frame"},
+      {"embedded_buffers", "--buffers embed"},
+      {"fps", "--fps"},
+  }};
+  for (const auto& [library, cli] : kNames) {
+    if (library == library_name) return std::string(cli);
+  }
+  return std::string(library_name);
+}
+
+}  // namespace posec::cli
