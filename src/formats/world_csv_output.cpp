@@ -36,12 +36,19 @@ class WorldCsvOutput final : public ClipWriter {
     FkWorkspace workspace;
     std::vector<Affine> world;
     std::size_t written = 0;
+    const Clip* whole = clips.front().whole;
     while (true) {
-      // A block as FK takes it: kBlockFrames at most, however the source cuts its pieces.
-      const std::size_t count = fill(source, block);
+      // A block as FK takes it: kBlockFrames at most, however the source cuts its pieces; a clip in
+      // memory is read in place.
+      const std::size_t count = whole != nullptr ? std::min(kBlockFrames, whole->frame_count() - written)
+                                                 : fill(source, block);
       if (count == 0) break;
       world.resize(count * skeleton.joint_count());
-      evaluate_clip(plan, block, 0, count, world, workspace, threads_);
+      if (whole != nullptr) {
+        evaluate_clip(plan, *whole, written, count, world, workspace, threads_);
+      } else {
+        evaluate_clip(plan, block, 0, count, world, workspace, threads_);
+      }
       writer.write_frames(written, count, world);
       written += count;
       if (options_.progress) options_.progress(written, std::max(written, expected));
@@ -65,6 +72,14 @@ class WorldCsvOutput final : public ClipWriter {
         }
       }
       const std::size_t take = std::min(kBlockFrames - block.frames, carried_count_ - carried_offset_);
+      if (block.frames == 0 && carried_offset_ == 0 && take == carried_count_) {
+        // A whole piece that fits is the block itself: swapped, not copied.
+        std::swap(block.values, carried_);
+        block.values.resize(take * dofs);  // a source's piece may be longer than its frames
+        block.frames = take;
+        carried_offset_ = carried_count_;
+        continue;
+      }
       const auto first = carried_.begin() + static_cast<std::ptrdiff_t>(carried_offset_ * dofs);
       block.values.insert(block.values.end(), first, first + static_cast<std::ptrdiff_t>(take * dofs));
       block.frames += take;

@@ -154,6 +154,8 @@ void write_clips(OpenedClips& run, const WriteOptions& options, bool hold_all) {
       held[c] = hold_whole(std::move(run.clips[c]));
       clip.frames = held[c].get();
       clip.whole = &held[c]->clip();
+    } else if (const auto* in_memory = dynamic_cast<const HeldClip*>(clip.frames)) {
+      clip.whole = &in_memory->clip();  // read whole already: a writer may take it as it is
     }
     clips.push_back(clip);
   }

@@ -40,7 +40,9 @@ struct WriteOptions {
 struct WriterClip {
   std::string name;
   FrameSource* frames = nullptr;
-  const Clip* whole = nullptr;  // set when the writer's needs made the pipeline hold the clip
+  // Set when the clip is in memory: the writer's needs made the pipeline hold it, or its reader
+  // read it whole. A writer that streams may then read it in place rather than pull copies.
+  const Clip* whole = nullptr;
 };
 
 class ClipWriter {
