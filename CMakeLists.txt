@@ -86,6 +86,10 @@ add_library(posec
   src/model/euler.cpp
   src/model/trs.cpp
   src/formats/gltf_writer.cpp
+  src/formats/gltf_write_nodes.cpp
+  src/formats/gltf_write_skin.cpp
+  src/formats/gltf_write_tracks.cpp
+  src/formats/gltf_write_document.cpp
   src/formats/gltf_reader.cpp
   src/formats/gltf_input.cpp
   src/formats/gltf_files.cpp

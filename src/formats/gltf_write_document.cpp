@@ -1,0 +1,126 @@
+// The glTF writer's container (gltf_write_document.hpp): accessors over one buffer, and the JSON
+// and binary data written in one pass, as GLB chunks or as a .gltf with its buffer beside it or in it.
+#include "formats/gltf_write_document.hpp"
+
+#include <cstdint>
+
+#include "posec/formats/output_file.hpp"
+
+namespace posec::gltf_write {
+
+namespace {
+
+std::string base64(std::string_view bytes) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += table[(v >> 6) & 63];
+    out += table[v & 63];
+  }
+  if (i < bytes.size()) {
+    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? table[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+void append_u32(std::string& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
+}
+
+std::string stem_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  const auto dot = base.find_last_of('.');
+  return dot == std::string::npos ? base : base.substr(0, dot);
+}
+
+// GLB: the header, the JSON chunk (padded with spaces) and the BIN chunk.
+void write_glb(const std::string& path, ordered_json& doc, const BinaryLayout& layout, ordered_json buffer) {
+  const std::size_t bin_size = layout.size();
+  doc["buffers"] = ordered_json::array({std::move(buffer)});
+  std::string json = doc.dump();
+  while (json.size() % 4 != 0) json += ' ';
+  std::string header = "glTF";
+  append_u32(header, 2);
+  append_u32(header, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin_size));
+  append_u32(header, static_cast<std::uint32_t>(json.size()));
+  header += "JSON";
+  OutputFile out(path);
+  out.write(header);
+  out.write(json);
+  std::string bin_header;
+  append_u32(bin_header, static_cast<std::uint32_t>(bin_size));
+  bin_header += std::string("BIN\0", 4);
+  out.write(bin_header);
+  layout.write([&](std::string_view bytes) { out.write(bytes); });
+  out.commit();
+}
+
+// A .gltf whose buffer is a base64 data URI.
+void write_embedded(const std::string& path, ordered_json& doc, const BinaryLayout& layout, ordered_json buffer) {
+  std::string bin;
+  bin.reserve(layout.size());
+  layout.write([&](std::string_view bytes) { bin.append(bytes); });
+  buffer["uri"] = "data:application/octet-stream;base64," + base64(bin);
+  doc["buffers"] = ordered_json::array({std::move(buffer)});
+  OutputFile out(path);
+  out.write(doc.dump(1) + "\n");
+  out.commit();
+}
+
+// A .gltf and `<stem>.bin` beside it, both committed only once both are written.
+void write_with_bin(const std::string& path, ordered_json& doc, const BinaryLayout& layout, ordered_json buffer) {
+  const std::string bin_name = stem_of(path) + ".bin";
+  const auto slash = path.find_last_of('/');
+  const std::string bin_path = slash == std::string::npos ? bin_name : path.substr(0, slash + 1) + bin_name;
+  buffer["uri"] = bin_name;
+  doc["buffers"] = ordered_json::array({std::move(buffer)});
+  OutputFile bin(bin_path);
+  layout.write([&](std::string_view bytes) { bin.write(bytes); });
+  OutputFile out(path);
+  out.write(doc.dump(1) + "\n");
+  bin.commit();
+  out.commit();
+}
+
+}  // namespace
+
+int BinaryData::add_accessor(const void* data, std::size_t bytes, int target, int component, std::size_t count,
+                             const char* type, const std::vector<float>* min, const std::vector<float>* max) {
+  const int view = layout.add(data, bytes, target, views);
+  ordered_json accessor = {{"bufferView", view}, {"componentType", component}, {"count", count}, {"type", type}};
+  if (min != nullptr) {
+    accessor["min"] = ordered_json::array();
+    accessor["max"] = ordered_json::array();
+    for (float v : *min) accessor["min"].push_back(static_cast<double>(v));
+    for (float v : *max) accessor["max"].push_back(static_cast<double>(v));
+  }
+  accessors.push_back(std::move(accessor));
+  return static_cast<int>(accessors.size()) - 1;
+}
+
+void write_document(const std::string& path, ordered_json doc, BinaryData& data, const GltfWriteOptions& options) {
+  doc["accessors"] = std::move(data.accessors);
+  doc["bufferViews"] = std::move(data.views);
+  ordered_json buffer = {{"byteLength", data.layout.size()}};
+  if (options.binary) {
+    write_glb(path, doc, data.layout, std::move(buffer));
+  } else if (options.buffers == GltfBuffers::Embed) {
+    write_embedded(path, doc, data.layout, std::move(buffer));
+  } else {
+    write_with_bin(path, doc, data.layout, std::move(buffer));
+  }
+}
+
+}  // namespace posec::gltf_write

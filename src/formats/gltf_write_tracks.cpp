@@ -1,0 +1,310 @@
+// The glTF writer's animations (gltf_write_tracks.hpp). A track stores nothing while it stays at its
+// node's rest value; the first frame that leaves it fills in the frames before. So memory goes to
+// the channels that are written, and nothing else.
+#include "formats/gltf_write_tracks.hpp"
+
+#include <algorithm>
+#include <barrier>
+#include <exception>
+#include <thread>
+
+namespace posec::gltf_write {
+
+namespace {
+
+void push(std::vector<float>& out, const double* v, int n) {
+  for (int i = 0; i < n; ++i) out.push_back(static_cast<float>(v[i]));
+}
+
+// Runs work(w) for each worker w on every block next_block() makes, all workers on one block at a
+// time (worker 0 on this thread), then after_block(). Workers wait at the barrier for each block;
+// `finished` tells them there is none left. An exception anywhere ends the loop only after every
+// worker is out of it, and is then rethrown.
+template <typename NextBlock, typename Work, typename AfterBlock>
+void run_blocks(unsigned workers, NextBlock&& next_block, Work&& work, AfterBlock&& after_block) {
+  bool finished = false;
+  std::vector<std::exception_ptr> errors(workers);
+  std::barrier sync(static_cast<std::ptrdiff_t>(workers));
+  auto guarded_block = [&](unsigned w) {
+    try {
+      work(w);
+    } catch (...) {
+      errors[w] = std::current_exception();
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (unsigned w = 1; w < workers; ++w) {
+      pool.emplace_back([&, w] {
+        while (true) {
+          sync.arrive_and_wait();
+          if (finished) return;
+          guarded_block(w);
+          sync.arrive_and_wait();
+        }
+      });
+    }
+    while (true) {
+      bool more = false;
+      try {
+        more = next_block();
+      } catch (...) {
+        errors[0] = std::current_exception();
+      }
+      if (!more) break;
+      sync.arrive_and_wait();
+      guarded_block(0);
+      sync.arrive_and_wait();
+      if (std::any_of(errors.begin(), errors.end(), [](const auto& e) { return e != nullptr; })) break;
+      after_block();
+    }
+    finished = true;
+    sync.arrive_and_wait();
+  }
+  for (const auto& error : errors) {
+    if (error) std::rethrow_exception(error);
+  }
+}
+
+// One clip's sampling. Joints are independent of each other over a clip, so workers take joints;
+// each joint's frames run in order, which continuity needs. The clip goes a block of frames at a
+// time, all workers on each block while it is in cache (going joint by joint over the whole clip
+// would read the whole motion array once per joint). The result does not depend on the number of
+// workers.
+class ClipSampler {
+ public:
+  static constexpr std::size_t kBlockFrames = 256;
+
+  ClipSampler(const GltfClip& clip, const JointSpace& joints, const NodeTree& tree, const UndrivenTracks& undriven,
+              bool keep_constant, unsigned workers, std::vector<NodeTracks>& tracks)
+      : clip_(clip),
+        joints_(joints),
+        tree_(tree),
+        undriven_(undriven),
+        keep_constant_(keep_constant),
+        workers_(workers),
+        expected_(clip.clip != nullptr ? clip.clip->frame_count() : clip.feed->expected_frames()),
+        dofs_(joints.skeleton.dof_count()),
+        tracks_(tracks),
+        previous_split_(tree.rest_split.begin(), tree.rest_split.end()),
+        previous_(joints.skeleton.joints.size()),
+        block_trs_(workers, std::vector<double>(kTrsComponents * kBlockFrames)) {
+    for (std::size_t j = 0; j < previous_.size(); ++j) {
+      previous_[j] = tree.rest[static_cast<std::size_t>(tree.joint_node[j])].rotation;
+    }
+  }
+
+  // Samples every frame; returns how many there were.
+  std::size_t run(const std::function<void(std::size_t, std::size_t)>& progress) {
+    const std::size_t n = joints_.skeleton.joints.size();
+    run_blocks(
+        workers_, [&] { return next_block(); },
+        [&](unsigned w) {
+          for (std::size_t j = w; j < n; j += workers_) animate_joint(j, block_trs_[w]);
+        },
+        [&] {
+          if (progress) progress(block_first_ + block_count_, std::max(expected_, block_first_ + block_count_));
+        });
+    return block_first_;
+  }
+
+ private:
+  // Frames f0 … f0 + count − 1 of a track, component k of frame i at columns[k * stride + i],
+  // compared with the rest value as the floats they become.
+  template <int Width>
+  void record(Track& track, std::size_t count, const double* rest_value, std::size_t f0, const double* columns,
+              std::size_t stride) const {
+    std::size_t i = 0;
+    if (!track.varying) {
+      for (; i < count && !keep_constant_; ++i) {
+        bool same = true;
+        for (int k = 0; k < Width; ++k) {
+          same &= static_cast<float>(columns[k * stride + i]) == static_cast<float>(rest_value[k]);
+        }
+        if (!same) break;
+      }
+      if (i == count) return;
+      track.varying = true;
+      track.values.reserve(std::max(expected_, f0 + count) * static_cast<std::size_t>(Width));
+      for (std::size_t k = 0; k < f0 + i; ++k) push(track.values, rest_value, Width);
+    }
+    const std::size_t filled = track.values.size();
+    track.values.resize(filled + (count - i) * static_cast<std::size_t>(Width));
+    float* out = track.values.data() + filled;
+    for (; i < count; ++i) {
+      for (int k = 0; k < Width; ++k) *out++ = static_cast<float>(columns[k * stride + i]);
+    }
+  }
+  // One frame f, its components at v.
+  template <int Width>
+  void record_frame(Track& track, const double* v, const double* rest_value, std::size_t f) const {
+    record<Width>(track, 1, rest_value, f, v, 1);
+  }
+
+  void animate_joint(std::size_t j, std::vector<double>& direct_trs) {
+    if (undriven_.still[j]) return;
+    if (joints_.direct[j]) {
+      animate_from_channels(j, direct_trs);
+    } else {
+      animate_from_matrices(j);
+    }
+  }
+
+  // A T·R·S joint: the block's T·R·S straight from its channels, in local_trs_batch's layout.
+  void animate_from_channels(std::size_t j, std::vector<double>& direct_trs) {
+    const std::size_t node = static_cast<std::size_t>(tree_.joint_node[j]);
+    NodeTracks& own = tracks_[node];
+    const std::size_t stride = direct_trs.size() / kTrsComponents;
+    double* const trs = direct_trs.data();
+    local_trs_batch(joints_.skeleton, j, block_values_, dofs_, block_count_, trs, stride);
+    joints_.space.apply(trs, stride, block_count_, joints_.root(j));
+    double* const q = trs + 3 * stride;
+    Quat last = previous_[j];
+    for (std::size_t i = 0; i < block_count_; ++i) {
+      Quat r = {q[i], q[stride + i], q[2 * stride + i], q[3 * stride + i]};
+      r = continuous(r, last);
+      for (std::size_t k = 0; k < 4; ++k) q[k * stride + i] = r[k];
+      last = r;
+    }
+    previous_[j] = last;
+    const Trs& node_rest = tree_.rest[node];
+    if (!undriven_.fixed_translation[j]) {
+      record<3>(own.translation, block_count_, node_rest.translation.data(), block_first_, trs, stride);
+    }
+    record<4>(own.rotation, block_count_, node_rest.rotation.data(), block_first_, q, stride);
+    if (!undriven_.fixed_scale[j]) {
+      record<3>(own.scale, block_count_, node_rest.scale.data(), block_first_, trs + 7 * stride, stride);
+    }
+  }
+
+  // Any other joint, frame by frame from its local matrix: decomposed, or split over its helper
+  // node (T·R·S) and its own node (a rotation).
+  void animate_from_matrices(std::size_t j) {
+    static const double zero[3] = {0, 0, 0};
+    static const double one[3] = {1, 1, 1};
+    const std::size_t node = static_cast<std::size_t>(tree_.joint_node[j]);
+    NodeTracks& own = tracks_[node];
+    const Trs& rest = tree_.rest[node];
+    for (std::size_t i = 0; i < block_count_; ++i) {
+      const std::size_t f = block_first_ + i;
+      const std::span<const double> phi(block_values_ + i * dofs_, dofs_);
+      if (tree_.split[j]) {
+        const Split s = split_matrix(joints_.local(j, phi), &previous_split_[j]);
+        previous_split_[j] = s;
+        const Trs& outer_rest = tree_.rest[static_cast<std::size_t>(tree_.outer_node[j])];
+        NodeTracks& outer = tracks_[static_cast<std::size_t>(tree_.outer_node[j])];
+        record_frame<3>(outer.translation, s.outer.translation.data(), outer_rest.translation.data(), f);
+        record_frame<4>(outer.rotation, s.outer.rotation.data(), outer_rest.rotation.data(), f);
+        record_frame<3>(outer.scale, s.outer.scale.data(), outer_rest.scale.data(), f);
+        record_frame<3>(own.translation, zero, zero, f);
+        record_frame<4>(own.rotation, s.inner.data(), rest.rotation.data(), f);
+        record_frame<3>(own.scale, one, one, f);
+        continue;
+      }
+      Trs trs = joints_.local_trs(j, phi);
+      trs.rotation = continuous(trs.rotation, previous_[j]);
+      previous_[j] = trs.rotation;
+      record_frame<3>(own.translation, trs.translation.data(), rest.translation.data(), f);
+      record_frame<4>(own.rotation, trs.rotation.data(), rest.rotation.data(), f);
+      record_frame<3>(own.scale, trs.scale.data(), rest.scale.data(), f);
+    }
+  }
+
+  // The next block: of a whole clip, a cache-sized block; of a feed, the frames it gives next.
+  bool next_block() {
+    block_first_ += block_count_;
+    if (clip_.clip != nullptr) {
+      block_count_ = std::min(kBlockFrames, clip_.clip->frame_count() - block_first_);
+      block_values_ = clip_.clip->values.data() + block_first_ * dofs_;
+    } else {
+      block_count_ = clip_.feed->next(fed_);
+      block_values_ = fed_.data();
+    }
+    for (auto& buffer : block_trs_) buffer.resize(std::max(buffer.size(), kTrsComponents * block_count_));
+    return block_count_ > 0;
+  }
+
+  const GltfClip& clip_;
+  const JointSpace& joints_;
+  const NodeTree& tree_;
+  const UndrivenTracks& undriven_;
+  const bool keep_constant_;
+  const unsigned workers_;
+  const std::size_t expected_;  // frames the clip says it has (a feed's guess)
+  const std::size_t dofs_;
+  std::vector<NodeTracks>& tracks_;
+  std::vector<Split> previous_split_;  // per joint: the last frame's split, for continuity
+  std::vector<Quat> previous_;         // per joint: the last frame's rotation, for continuity
+  // The block in hand: frames [block_first_, block_first_ + block_count_), Φ rows from block_values_.
+  const double* block_values_ = nullptr;
+  std::size_t block_first_ = 0;
+  std::size_t block_count_ = 0;
+  std::vector<double> fed_;  // a feed's block
+  // Per worker, the block's TRS of the joint in hand, for joints that get it from their channels.
+  std::vector<std::vector<double>> block_trs_;
+};
+
+}  // namespace
+
+UndrivenTracks undriven_tracks(const Skeleton& skeleton, bool keep_constant) {
+  const std::size_t n = skeleton.joints.size();
+  UndrivenTracks out{std::vector<bool>(n), std::vector<bool>(n), std::vector<bool>(n)};
+  for (std::size_t j = 0; j < n; ++j) {
+    const Joint& joint = skeleton.joints[j];
+    const auto first = skeleton.channels.begin() + joint.first_channel;
+    const auto last = first + joint.channel_count;
+    const auto driven = [&](auto op_matches) {
+      return std::any_of(first, last, [&](const Channel& ch) { return ch.dof >= 0 && op_matches(ch.op); });
+    };
+    out.still[j] = !keep_constant && !driven([](ChannelOp) { return true; });
+    out.fixed_translation[j] = !keep_constant && !driven([](ChannelOp op) { return op == ChannelOp::Translate; });
+    out.fixed_scale[j] =
+        !keep_constant && !driven([](ChannelOp op) { return op == ChannelOp::Scale || op == ChannelOp::Volume; });
+  }
+  return out;
+}
+
+unsigned track_workers(unsigned threads, std::size_t joints) {
+  const unsigned workers = threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : threads;
+  return static_cast<unsigned>(std::min<std::size_t>(workers, joints));
+}
+
+void track_clip(const GltfClip& clip, const JointSpace& joints, const NodeTree& tree, const UndrivenTracks& undriven,
+                const GltfWriteOptions& options, unsigned workers, ClipTracks& out) {
+  out.nodes.resize(tree.size());
+  ClipSampler sampler(clip, joints, tree, undriven, options.keep_constant, workers, out.nodes);
+  const std::size_t frames = sampler.run(options.progress);
+  const FrameRate rate = clip.clip != nullptr ? clip.clip->rate : clip.feed->rate();
+  out.times.resize(frames);
+  for (std::size_t f = 0; f < frames; ++f) out.times[f] = static_cast<float>(rate.time(f));
+}
+
+ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTracks& tracks, BinaryData& data) {
+  const std::size_t frames = tracks.times.size();
+  std::vector<float> tmin = {tracks.times.front()}, tmax = {tracks.times.back()};
+  const int input = data.add_accessor(tracks.times.data(), frames * 4, 0, kFloat, frames, "SCALAR", &tmin, &tmax);
+  ordered_json samplers = ordered_json::array();
+  ordered_json channels = ordered_json::array();
+  auto add_channel = [&](std::size_t node, const char* target, const std::vector<float>& values, const char* type) {
+    const int output = data.add_accessor(values.data(), values.size() * 4, 0, kFloat, frames, type);
+    samplers.push_back({{"input", input}, {"interpolation", "LINEAR"}, {"output", output}});
+    channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", target}}}});
+  };
+  for (std::size_t node = 0; node < tree.size(); ++node) {
+    if (static_cast<int>(node) == tree.common_root) continue;
+    const NodeTracks& t = tracks.nodes[node];
+    if (t.translation.varying) add_channel(node, "translation", t.translation.values, "VEC3");
+    if (t.rotation.varying) add_channel(node, "rotation", t.rotation.values, "VEC4");
+    if (t.scale.varying) add_channel(node, "scale", t.scale.values, "VEC3");
+  }
+  if (channels.empty()) {
+    // A glTF animation needs a channel: keep the first joint's rotation, constant as it is.
+    const std::size_t node = static_cast<std::size_t>(tree.joint_node[0]);
+    Track& track = tracks.nodes[node].rotation;
+    for (std::size_t f = 0; f < frames; ++f) push(track.values, tree.rest[node].rotation.data(), 4);
+    add_channel(node, "rotation", track.values, "VEC4");
+  }
+  return {{"name", clip.name}, {"channels", channels}, {"samplers", samplers}};
+}
+
+}  // namespace posec::gltf_write
