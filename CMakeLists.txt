@@ -92,6 +92,12 @@ add_library(posec
   src/formats/gltf_write_document.cpp
   src/formats/gltf_reader.cpp
   src/formats/gltf_input.cpp
+  src/formats/gltf_glb.cpp
+  src/formats/gltf_check_data.cpp
+  src/formats/gltf_check_scene.cpp
+  src/formats/gltf_check_unread.cpp
+  src/formats/gltf_uri.cpp
+  src/formats/gltf_model_build.cpp
   src/formats/gltf_files.cpp
   src/formats/bvh_reader.cpp
   src/formats/bvh_writer.cpp

@@ -1,10 +1,8 @@
-// External files of a glTF: buffer URIs read safely by posec itself, and the tinygltf file-system
-// callbacks that serve what was read and touch no file.
+// External buffer files of a glTF, read safely (gltf_input.hpp: read_buffer_file), and the
+// replaceable reader the glTF reader reads them through.
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
-
-#include <tiny_gltf.h>
 
 #include <cerrno>
 #include <cstdlib>
@@ -45,35 +43,6 @@ std::string real_path(const std::string& path, int& error) {
   }
   error = 0;
   return resolved.get();
-}
-
-// tinygltf's callbacks. user_data is the Prepared of the load.
-bool file_exists(const std::string& path, void* user_data) {
-  const auto& prepared = *static_cast<const Prepared*>(user_data);
-  return prepared.files.contains(path) || prepared.images.contains(path);
-}
-
-std::string expand_file_path(const std::string& path, void*) { return path; }
-
-bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user_data) {
-  auto& prepared = *static_cast<Prepared*>(user_data);
-  const auto it = prepared.files.find(path);
-  if (it != prepared.files.end() && !it->second.empty()) {
-    *out = std::move(it->second.front());
-    it->second.pop_front();
-    return true;
-  }
-  if (prepared.images.contains(path)) {
-    out->assign(1, 0);  // posec reads no image: the no-op image loader ignores this byte
-    return true;
-  }
-  if (err != nullptr) *err += "posec reads no file here";
-  return false;
-}
-
-bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
-  if (err != nullptr) *err += "the glTF reader writes no file";
-  return false;
 }
 
 }  // namespace
@@ -119,15 +88,5 @@ std::optional<std::string> read_buffer_file(const std::string& folder, const std
 void set_buffer_file_reader(BufferFileReader reader) { g_reader = reader; }
 
 BufferFileReader buffer_file_reader() { return g_reader != nullptr ? g_reader : &read_buffer_file; }
-
-void install_callbacks(tinygltf::TinyGLTF& loader, Prepared& prepared) {
-  tinygltf::FsCallbacks callbacks{};
-  callbacks.FileExists = &file_exists;
-  callbacks.ExpandFilePath = &expand_file_path;
-  callbacks.ReadWholeFile = &read_whole_file;
-  callbacks.WriteWholeFile = &write_whole_file;
-  callbacks.user_data = &prepared;
-  loader.SetFsCallbacks(callbacks);
-}
 
 }  // namespace posec::gltf_input

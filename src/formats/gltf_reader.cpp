@@ -1,8 +1,6 @@
-// glTF reader (through tinygltf, after gltf_input.hpp's checks): a skin's joints (or a node tree) become posec joints whose channels
+// glTF reader (of the model gltf_input.hpp checks and reads): a skin's joints (or a node tree) become posec joints whose channels
 // are the T·R·S of every node between a joint and its parent joint, and the chosen animation is
 // resampled at a fixed frame rate into a clip.
-#include <tiny_gltf.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -41,90 +39,103 @@ std::optional<std::size_t> reach(std::size_t a, std::size_t b, std::size_t c) {
 
 std::string byte_text(const std::optional<std::size_t>& at) { return at ? "byte " + std::to_string(*at) : "past byte 2^64"; }
 
+// Bytes per component of a glTF component type; 0 for one posec does not read.
+int component_size(int type) {
+  switch (type) {
+    case gltf_input::kByte:
+    case gltf_input::kUnsignedByte: return 1;
+    case gltf_input::kShort:
+    case gltf_input::kUnsignedShort: return 2;
+    case gltf_input::kUnsignedInt:
+    case gltf_input::kFloat: return 4;
+    default: return 0;
+  }
+}
+
 // An accessor's elements as doubles, after checking that they lie inside their buffer. `reference`
 // is the pointer of the value that names the accessor.
-std::vector<double> read_accessor(const tinygltf::Model& model, int index, const std::string& path,
+std::vector<double> read_accessor(const gltf_input::Model& model, int index, const std::string& path,
                                   const std::string& what, const std::string& reference) {
   if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
     fail_at(path, reference, what + ": accessor " + std::to_string(index) + " does not exist");
   }
   const std::string at = item("accessors", static_cast<std::size_t>(index));
   const std::string where = "accessor " + std::to_string(index) + " (" + what + ")";
-  const tinygltf::Accessor& accessor = model.accessors[static_cast<std::size_t>(index)];
-  const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
-  const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(accessor.componentType));
+  const gltf_input::Accessor& accessor = model.accessors[static_cast<std::size_t>(index)];
+  const int components = accessor.components;
+  const int size = component_size(accessor.component_type);
   if (components <= 0) fail_at(path, at + "/type", where + " has an unknown type");
   if (size <= 0) fail_at(path, at + "/componentType", where + " has an unknown component type");
-  if (accessor.sparse.isSparse) fail_at(path, at + "/sparse", where + " is sparse, and posec reads no sparse accessor");
-  if (accessor.bufferView < 0 || static_cast<std::size_t>(accessor.bufferView) >= model.bufferViews.size()) {
+  if (accessor.sparse) fail_at(path, at + "/sparse", where + " is sparse, and posec reads no sparse accessor");
+  if (accessor.buffer_view < 0 || static_cast<std::size_t>(accessor.buffer_view) >= model.buffer_views.size()) {
     fail_at(path, at, where + " has no buffer view (sparse accessors are not read)");
   }
-  const auto view_index = static_cast<std::size_t>(accessor.bufferView);
+  const auto view_index = static_cast<std::size_t>(accessor.buffer_view);
   const std::string view_at = item("bufferViews", view_index);
-  const tinygltf::BufferView& view = model.bufferViews[view_index];
+  const gltf_input::BufferView& view = model.buffer_views[view_index];
   if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) {
     fail_at(path, view_at + "/buffer", where + ": its buffer view " + std::to_string(view_index) + " points to a missing buffer");
   }
-  const auto& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
+  const std::span<const unsigned char> data = model.buffers[static_cast<std::size_t>(view.buffer)].bytes();
   const std::size_t element = static_cast<std::size_t>(components) * static_cast<std::size_t>(size);
-  const std::size_t stride = view.byteStride != 0 ? view.byteStride : element;
+  const std::size_t stride = view.byte_stride != 0 ? view.byte_stride : element;
   const std::size_t count = accessor.count;
-  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) {
-    fail_at(path, view_at + (view.byteLength <= data.size() ? "/byteOffset" : "/byteLength"),
+  if (view.byte_offset > data.size() || view.byte_length > data.size() - view.byte_offset) {
+    fail_at(path, view_at + (view.byte_length <= data.size() ? "/byteOffset" : "/byteLength"),
             where + ": its buffer view lies outside its buffer: buffer view " + std::to_string(view_index) + " reaches " +
-                byte_text(reach(view.byteOffset, 1, view.byteLength)) + " of buffer " + std::to_string(view.buffer) +
+                byte_text(reach(view.byte_offset, 1, view.byte_length)) + " of buffer " + std::to_string(view.buffer) +
                 ", which has " + std::to_string(data.size()) + " bytes");
   }
   if (stride < element) {
     fail_at(path, view_at + "/byteStride",
             where + ": byteStride " + std::to_string(stride) + " is less than its " + std::to_string(element) + "-byte elements");
   }
-  if (count > 0 && (accessor.byteOffset > view.byteLength ||
-                    (count - 1) > (view.byteLength - accessor.byteOffset - std::min(element, view.byteLength - accessor.byteOffset)) / stride ||
-                    accessor.byteOffset + (count - 1) * stride + element > view.byteLength)) {
-    const auto end = reach(accessor.byteOffset, count - 1, stride);
+  if (count > 0 && (accessor.byte_offset > view.byte_length ||
+                    (count - 1) > (view.byte_length - accessor.byte_offset - std::min(element, view.byte_length - accessor.byte_offset)) / stride ||
+                    accessor.byte_offset + (count - 1) * stride + element > view.byte_length)) {
+    const auto end = reach(accessor.byte_offset, count - 1, stride);
     // The offset is at fault when the elements would fit from byte 0 of the view, else the count.
     const auto from_start = reach(0, count - 1, stride);
-    const bool fits_from_start = from_start && *from_start <= view.byteLength && element <= view.byteLength - *from_start;
+    const bool fits_from_start = from_start && *from_start <= view.byte_length && element <= view.byte_length - *from_start;
     fail_at(path, at + (fits_from_start ? "/byteOffset" : "/count"),
             where + ": " + std::to_string(count) + " elements do not fit in its buffer view: they reach " +
                 byte_text(end ? reach(*end, 1, element) : end) + " of buffer view " + std::to_string(view_index) +
-                ", which has " + std::to_string(view.byteLength) + " bytes");
+                ", which has " + std::to_string(view.byte_length) + " bytes");
   }
   std::vector<double> out;
   out.reserve(count * static_cast<std::size_t>(components));
-  const unsigned char* base = data.data() + view.byteOffset + accessor.byteOffset;
+  const unsigned char* base = data.data() + view.byte_offset + accessor.byte_offset;
   for (std::size_t i = 0; i < count; ++i) {
     const unsigned char* p = base + i * stride;
     for (int c = 0; c < components; ++c) {
       const unsigned char* q = p + static_cast<std::size_t>(c * size);
       double v = 0.0;
-      switch (accessor.componentType) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+      switch (accessor.component_type) {
+        case gltf_input::kFloat: {
           float f;
           std::memcpy(&f, q, 4);
           v = f;
           break;
         }
-        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        case gltf_input::kByte: {
           const auto x = static_cast<std::int8_t>(*q);
           v = accessor.normalized ? std::max(x / 127.0, -1.0) : x;
           break;
         }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = accessor.normalized ? *q / 255.0 : *q; break;
-        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        case gltf_input::kUnsignedByte: v = accessor.normalized ? *q / 255.0 : *q; break;
+        case gltf_input::kShort: {
           std::int16_t x;
           std::memcpy(&x, q, 2);
           v = accessor.normalized ? std::max(x / 32767.0, -1.0) : x;
           break;
         }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        case gltf_input::kUnsignedShort: {
           std::uint16_t x;
           std::memcpy(&x, q, 2);
           v = accessor.normalized ? x / 65535.0 : x;
           break;
         }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        case gltf_input::kUnsignedInt: {
           std::uint32_t x;
           std::memcpy(&x, q, 4);
           v = x;
@@ -194,7 +205,7 @@ struct Sampler {
 
 // The animation a name or index picks. A name two animations share is refused, as is one no
 // animation has; both messages list what the file holds.
-const tinygltf::Animation* find_animation(const tinygltf::Model& model, const std::string& wanted, const std::string& path) {
+const gltf_input::Animation* find_animation(const gltf_input::Model& model, const std::string& wanted, const std::string& path) {
   std::string listing;
   std::vector<std::size_t> named;
   for (std::size_t i = 0; i < model.animations.size(); ++i) {
@@ -221,7 +232,7 @@ struct NodeTrs {
   Affine m;
 };
 
-NodeTrs node_transform(const tinygltf::Node& node) {
+NodeTrs node_transform(const gltf_input::Node& node) {
   NodeTrs out;
   if (node.matrix.size() == 16) {
     out.matrix = true;
@@ -236,37 +247,15 @@ NodeTrs node_transform(const tinygltf::Node& node) {
   return out;
 }
 
-bool load_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
-  return true;  // posec reads no images
-}
-
 }  // namespace
 
 GltfDocument read_gltf(std::string_view bytes, const std::string& path, const GltfReadOptions& options,
                        const Warnings& warnings) {
-  // Container, JSON syntax and every value checked at its location, external buffers read safely;
-  // tinygltf then reads no file of its own (gltf_input.hpp).
-  gltf_input::Prepared prepared = gltf_input::prepare(bytes, path);
-  tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&load_image, nullptr);
-  gltf_input::install_callbacks(loader, prepared);
-  tinygltf::Model model;
-  std::string error;
-  std::string warning;
-  const std::string& base_dir = prepared.base_dir;
+  // Container, JSON syntax and every value checked at its location, external buffers read safely.
+  const gltf_input::Model model = gltf_input::load(bytes, path);
   const auto slash = path.find_last_of('/');
-  const bool ok = prepared.binary ? loader.LoadBinaryFromMemory(&model, &error, &warning,
-                                                                reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                                static_cast<unsigned int>(bytes.size()), base_dir)
-                                  : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
-                                                               static_cast<unsigned int>(bytes.size()), base_dir);
-  if (!ok) {
-    // What the checks before did not foresee.
-    while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
-    fail(path, "not a readable glTF: " + (error.empty() ? std::string("unknown error") : shown(error, 300)));
-  }
   GltfDocument document;
-  document.external_files = std::move(prepared.external_files);
+  document.external_files = model.external_files;
   const std::size_t node_count = model.nodes.size();
   std::vector<int> parent(node_count, -1);
   for (std::size_t i = 0; i < node_count; ++i) {
@@ -348,7 +337,7 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   }
 
   // The animation.
-  const tinygltf::Animation* animation = nullptr;
+  const gltf_input::Animation* animation = nullptr;
   if (!model.animations.empty()) {
     if (options.animation.empty()) {
       animation = &model.animations.front();
@@ -364,12 +353,9 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   if (animation != nullptr) {
     const auto a = static_cast<std::size_t>(animation - model.animations.data());
     animation_at = item("animations", a);
-    const std::vector<std::size_t>* kept = a < prepared.channels.size() ? &prepared.channels[a] : nullptr;
-    for (std::size_t k = 0; k < animation->channels.size(); ++k) {
-      const auto& channel = animation->channels[k];
-      // tinygltf drops channels without a target node: name the others by their JSON index.
-      const std::size_t json_k = kept != nullptr && kept->size() == animation->channels.size() ? (*kept)[k] : k;
-      const std::string channel_at = animation_at + "/channels/" + std::to_string(json_k);
+    for (const gltf_input::AnimationChannel& channel : animation->channels) {
+      // Named by its JSON index: the model leaves out the channels without a target node.
+      const std::string channel_at = animation_at + "/channels/" + std::to_string(channel.json_index);
       if (channel.target_path != "translation" && channel.target_path != "rotation" && channel.target_path != "scale") {
         continue;  // morph weights move no joint
       }
@@ -429,7 +415,7 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   std::set<std::string> names;
   for (int n : order) {
     if (!is_joint[static_cast<std::size_t>(n)]) continue;
-    const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(n)];
+    const gltf_input::Node& node = model.nodes[static_cast<std::size_t>(n)];
     JointSpec spec;
     spec.type = JointType::Custom;
     spec.name = node.name.empty() ? "node" + std::to_string(n) : node.name;
@@ -441,7 +427,7 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
     if (a >= 0) spec.parent = specs[static_cast<std::size_t>(joint_of_node[static_cast<std::size_t>(a)])].name;
     std::reverse(chain.begin(), chain.end());
     for (int c : chain) {
-      const tinygltf::Node& link = model.nodes[static_cast<std::size_t>(c)];
+      const gltf_input::Node& link = model.nodes[static_cast<std::size_t>(c)];
       const std::string prefix = c == n ? "" : (link.name.empty() ? "node" + std::to_string(c) : link.name) + ":";
       const NodeTrs t = node_transform(link);
       const bool animated_t = samplers.contains({c, "translation"});
@@ -641,10 +627,6 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
       }
       for (int i = 0; i < 4; ++i) v[i] /= n;
     }
-  }
-  if (!warning.empty() && warnings.sink != nullptr) {
-    while (!warning.empty() && warning.back() == '\n') warning.pop_back();
-    warnings(path + ": " + warning);
   }
   return document;
 }

@@ -1,0 +1,94 @@
+// What posec reads of a glTF document, as gltf_input::load leaves it: every index in range and every
+// required value present (checked at its JSON pointer before), each buffer's bytes at hand. Only the
+// parts that become a skeleton and a clip: nodes, skins, animations, accessors, buffer views, buffers.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace posec::gltf_input {
+
+// glTF's accessor component types.
+constexpr int kByte = 5120;
+constexpr int kUnsignedByte = 5121;
+constexpr int kShort = 5122;
+constexpr int kUnsignedShort = 5123;
+constexpr int kUnsignedInt = 5125;
+constexpr int kFloat = 5126;
+
+struct Node {
+  std::string name;
+  std::vector<int> children;
+  // As the file gives them (empty when absent): 16 numbers column-major, or T, R (x, y, z, w) and S.
+  std::vector<double> matrix;
+  std::vector<double> translation;
+  std::vector<double> rotation;
+  std::vector<double> scale;
+};
+
+struct Skin {
+  std::vector<int> joints;
+};
+
+struct AnimationSampler {
+  int input = -1;   // accessor
+  int output = -1;  // accessor
+  std::string interpolation = "LINEAR";
+};
+
+// A channel with a target node (one without, which glTF allows, moves nothing and is left out).
+struct AnimationChannel {
+  std::size_t json_index = 0;  // its index in the file's "channels", for error pointers
+  int sampler = -1;
+  int target_node = -1;
+  std::string target_path;
+};
+
+struct Animation {
+  std::string name;
+  std::vector<AnimationChannel> channels;
+  std::vector<AnimationSampler> samplers;
+};
+
+struct Accessor {
+  int buffer_view = -1;  // -1: none
+  std::size_t byte_offset = 0;
+  int component_type = 0;
+  int components = 0;  // per element: 1 for SCALAR … 16 for MAT4
+  std::size_t count = 0;
+  bool normalized = false;
+  bool sparse = false;
+};
+
+struct BufferView {
+  int buffer = -1;
+  std::size_t byte_offset = 0;
+  std::size_t byte_length = 0;
+  std::size_t byte_stride = 0;  // 0: tightly packed
+};
+
+// A buffer's bytes: decoded from a data URI or read from a file (owned), or a GLB's BIN chunk
+// (borrowed from the bytes given to load, which must outlive the model).
+struct Buffer {
+  std::vector<unsigned char> owned;
+  std::span<const unsigned char> borrowed;
+  bool is_borrowed = false;
+
+  [[nodiscard]] std::span<const unsigned char> bytes() const {
+    return is_borrowed ? borrowed : std::span<const unsigned char>(owned);
+  }
+};
+
+struct Model {
+  std::vector<Node> nodes;
+  std::vector<Skin> skins;
+  std::vector<Animation> animations;
+  std::vector<Accessor> accessors;
+  std::vector<BufferView> buffer_views;
+  std::vector<Buffer> buffers;
+  std::vector<std::string> external_files;  // the buffer files read, as <folder>/<name>
+};
+
+}  // namespace posec::gltf_input

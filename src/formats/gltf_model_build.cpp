@@ -1,0 +1,125 @@
+// The glTF reader's model of a checked document (gltf_model_build.hpp). The checks have made every
+// value read here valid; what is absent gets glTF's default.
+#include "formats/gltf_model_build.hpp"
+
+#include "formats/gltf_input.hpp"
+#include "formats/gltf_uri.hpp"
+#include "posec/base/error.hpp"
+
+namespace posec::gltf_input {
+
+namespace {
+
+const Json* member(const Json& object, std::string_view key) { return Checker::member(object, key); }
+
+const Json& array_of(const Json& doc, std::string_view key) {
+  static const Json kEmpty = Json::array();
+  const Json* v = member(doc, key);
+  return v != nullptr ? *v : kEmpty;
+}
+
+int index_at(const Json& object, std::string_view key, int absent = -1) {
+  const Json* v = member(object, key);
+  return v != nullptr ? static_cast<int>(v->get<std::uint64_t>()) : absent;
+}
+
+std::size_t whole_at(const Json& object, std::string_view key) {
+  const Json* v = member(object, key);
+  return v != nullptr ? static_cast<std::size_t>(v->get<std::uint64_t>()) : 0;
+}
+
+std::string string_at(const Json& object, std::string_view key, const char* absent = "") {
+  const Json* v = member(object, key);
+  return v != nullptr ? v->get<std::string>() : std::string(absent);
+}
+
+std::vector<double> numbers_at(const Json& object, std::string_view key) {
+  std::vector<double> out;
+  if (const Json* v = member(object, key)) {
+    out.reserve(v->size());
+    for (const Json& x : *v) out.push_back(x.get<double>());
+  }
+  return out;
+}
+
+std::vector<int> indices_at(const Json& object, std::string_view key) {
+  std::vector<int> out;
+  if (const Json* v = member(object, key)) {
+    out.reserve(v->size());
+    for (const Json& x : *v) out.push_back(static_cast<int>(x.get<std::uint64_t>()));
+  }
+  return out;
+}
+
+int components_of(const std::string& type) {
+  if (type == "SCALAR") return 1;
+  if (type == "VEC2") return 2;
+  if (type == "VEC3") return 3;
+  if (type == "VEC4" || type == "MAT2") return 4;
+  if (type == "MAT3") return 9;
+  return type == "MAT4" ? 16 : 0;
+}
+
+Animation animation_of(const Json& a) {
+  Animation animation;
+  animation.name = string_at(a, "name");
+  for (const Json& s : array_of(a, "samplers")) {
+    animation.samplers.push_back({index_at(s, "input"), index_at(s, "output"), string_at(s, "interpolation", "LINEAR")});
+  }
+  const Json& channels = array_of(a, "channels");
+  for (std::size_t k = 0; k < channels.size(); ++k) {
+    const Json& target = *member(channels[k], "target");
+    if (member(target, "node") == nullptr) continue;  // moves nothing
+    animation.channels.push_back({k, index_at(channels[k], "sampler"), index_at(target, "node"), string_at(target, "path")});
+  }
+  return animation;
+}
+
+}  // namespace
+
+Model build_model(const Json& doc) {
+  Model model;
+  for (const Json& n : array_of(doc, "nodes")) {
+    model.nodes.push_back({string_at(n, "name"), indices_at(n, "children"), numbers_at(n, "matrix"),
+                           numbers_at(n, "translation"), numbers_at(n, "rotation"), numbers_at(n, "scale")});
+  }
+  for (const Json& s : array_of(doc, "skins")) model.skins.push_back({indices_at(s, "joints")});
+  for (const Json& a : array_of(doc, "animations")) model.animations.push_back(animation_of(a));
+  for (const Json& a : array_of(doc, "accessors")) {
+    const Json* normalized = member(a, "normalized");
+    model.accessors.push_back({index_at(a, "bufferView"), whole_at(a, "byteOffset"), index_at(a, "componentType", 0),
+                               components_of(string_at(a, "type")), whole_at(a, "count"),
+                               normalized != nullptr && normalized->get<bool>(), member(a, "sparse") != nullptr});
+  }
+  for (const Json& v : array_of(doc, "bufferViews")) {
+    model.buffer_views.push_back(
+        {index_at(v, "buffer"), whole_at(v, "byteOffset"), whole_at(v, "byteLength"), whole_at(v, "byteStride")});
+  }
+  return model;
+}
+
+void read_buffers(std::string_view bytes, const Glb& glb, const std::vector<BufferSource>& sources,
+                  const std::string& path, const std::string& base_dir, Model& model) {
+  const BufferFileReader reader = buffer_file_reader();
+  model.buffers.resize(sources.size());
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    const BufferSource& source = sources[i];
+    Buffer& buffer = model.buffers[i];
+    const auto length = static_cast<std::size_t>(source.length);
+    switch (source.kind) {
+      case BufferSource::Kind::GlbChunk:
+        buffer.is_borrowed = true;
+        buffer.borrowed = {reinterpret_cast<const unsigned char*>(bytes.data()) + glb.bin_at, length};
+        break;
+      case BufferSource::Kind::DataUri: buffer.owned = base64_decode(source.payload); break;
+      case BufferSource::Kind::File:
+        if (auto why = reader(base_dir, source.file, length, buffer.owned)) {
+          throw InputError(at_pointer(path, "/buffers/" + std::to_string(i) + "/uri", *why));
+        }
+        model.external_files.push_back(join(base_dir, source.file));
+        break;
+    }
+  }
+}
+
+}  // namespace posec::gltf_input
