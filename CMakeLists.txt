@@ -91,6 +91,11 @@ add_library(posec
   src/formats/gltf_write_tracks.cpp
   src/formats/gltf_write_document.cpp
   src/formats/gltf_reader.cpp
+  src/formats/gltf_accessor.cpp
+  src/formats/gltf_node_forest.cpp
+  src/formats/gltf_animation_channels.cpp
+  src/formats/gltf_joint_chains.cpp
+  src/formats/gltf_clip_sampling.cpp
   src/formats/gltf_input.cpp
   src/formats/gltf_glb.cpp
   src/formats/gltf_check_data.cpp

@@ -12,6 +12,7 @@
 
 namespace posec::gltf_write {
 
+// A mesh's vertices (one joint influence each) and triangles, as written.
 struct MeshData {
   std::vector<float> positions;
   std::vector<std::uint16_t> joints;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <barrier>
 #include <exception>
+#include <functional>
 #include <thread>
 
 namespace posec::gltf_write {
