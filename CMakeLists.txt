@@ -88,8 +88,23 @@ add_library(posec
   src/model/euler.cpp
   src/model/trs.cpp
   src/formats/gltf_writer.cpp
+  src/formats/gltf_write_nodes.cpp
+  src/formats/gltf_write_skin.cpp
+  src/formats/gltf_write_tracks.cpp
+  src/formats/gltf_write_document.cpp
   src/formats/gltf_reader.cpp
+  src/formats/gltf_accessor.cpp
+  src/formats/gltf_node_forest.cpp
+  src/formats/gltf_animation_channels.cpp
+  src/formats/gltf_joint_chains.cpp
+  src/formats/gltf_clip_sampling.cpp
   src/formats/gltf_input.cpp
+  src/formats/gltf_glb.cpp
+  src/formats/gltf_check_data.cpp
+  src/formats/gltf_check_scene.cpp
+  src/formats/gltf_check_unread.cpp
+  src/formats/gltf_uri.cpp
+  src/formats/gltf_model_build.cpp
   src/formats/gltf_files.cpp
   src/formats/bvh_reader.cpp
   src/formats/bvh_writer.cpp
