@@ -1,6 +1,8 @@
 // glTF buffer URIs (gltf_uri.hpp): data URIs and their base64 payload, relative file names.
 #include "formats/gltf_uri.hpp"
 
+#include <tiny_gltf.h>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -39,13 +41,6 @@ bool in_base64_alphabet(char c) {
   return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/';
 }
 
-unsigned base64_value(char c) {
-  if (c >= 'A' && c <= 'Z') return static_cast<unsigned>(c - 'A');
-  if (c >= 'a' && c <= 'z') return static_cast<unsigned>(c - 'a' + 26);
-  if (c >= '0' && c <= '9') return static_cast<unsigned>(c - '0' + 52);
-  return c == '+' ? 62u : 63u;
-}
-
 // The leading run of alphabet bytes: where the decoder stops.
 std::size_t base64_run(std::string_view payload) {
   std::size_t k = 0;
@@ -67,19 +62,13 @@ std::size_t base64_length(std::string_view payload) {
   return k / 4 * 3 + (k % 4 > 1 ? k % 4 - 1 : 0);
 }
 
+// tinygltf decodes the payload, as it decodes every data URI it reads.
 std::vector<unsigned char> base64_decode(std::string_view payload) {
-  const std::size_t k = base64_run(payload);
   std::vector<unsigned char> out;
-  out.reserve(base64_length(payload));
-  // Whole groups of four letters make three bytes; a last group of r > 1 letters makes r − 1.
-  for (std::size_t i = 0; i < k; i += 4) {
-    const std::size_t letters = std::min<std::size_t>(4, k - i);
-    unsigned v = 0;
-    for (std::size_t l = 0; l < 4; ++l) v = v << 6 | (l < letters ? base64_value(payload[i + l]) : 0u);
-    const unsigned char bytes[3] = {static_cast<unsigned char>(v >> 16), static_cast<unsigned char>(v >> 8),
-                                    static_cast<unsigned char>(v)};
-    out.insert(out.end(), bytes, bytes + (letters == 4 ? 3 : letters > 1 ? letters - 1 : 0));
-  }
+  std::string mime;
+  std::string uri = "data:application/octet-stream;base64,";
+  uri += payload;
+  (void)tinygltf::DecodeDataURI(&out, mime, uri, 0, false);
   return out;
 }
 
