@@ -77,3 +77,9 @@ foreach(set samples real)
             ${PROJECT_SOURCE_DIR}/../shared/data/bvh ${PROJECT_SOURCE_DIR}/tests/bytes/manifest-${set}.txt --only ${set})
   set_tests_properties(bytes.${set} PROPERTIES SKIP_RETURN_CODE 77 LABELS bytes TIMEOUT 600)
 endforeach()
+
+# No function in src/ longer than 150 lines (universal-ctags measures them).
+find_program(POSEC_CTAGS ctags)
+if(POSEC_CTAGS)
+  add_test(NAME function_lengths COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_function_lengths.sh ${PROJECT_SOURCE_DIR} 150)
+endif()

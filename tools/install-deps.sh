@@ -7,7 +7,7 @@ packages=(cmake ninja-build g++ pkg-config libglm-dev nlohmann-json3-dev libcli1
           libtinygltf-dev libfast-float-dev libhwy-dev)
 if [[ "${1:-}" == "--tests" ]]; then
   # clang and its runtime for the sanitizer build and libFuzzer; script(1) for the terminal test.
-  packages+=(libgtest-dev libbenchmark-dev clang libclang-rt-dev bsdutils)
+  packages+=(libgtest-dev libbenchmark-dev clang libclang-rt-dev bsdutils universal-ctags)
   # The test oracles (ajv, three.js, glTF-Validator) run in Node; a Node from elsewhere will do.
   command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)
 fi
