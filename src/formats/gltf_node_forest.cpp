@@ -94,7 +94,7 @@ std::vector<bool> choose_joints(const gltf_input::Model& model, const NodeForest
     }
     return is_joint;
   }
-  if (model.skins.empty()) fail(path, "no skin to read; name the node tree to read with --root NODE");
+  if (model.skins.empty()) fail(path, "no skin to read; name the node tree to read with " + option_ref("root") + " NODE");
   const auto& joints = model.skins.front().joints;
   for (std::size_t k = 0; k < joints.size(); ++k) {
     const int j = joints[k];

@@ -24,7 +24,7 @@ std::vector<bool> find_split_joints(const std::string& path, const JointSpace& j
       if (!allow_split) {
         throw InputError(in_file(path, "joint \"" + skeleton.joints[j].name + "\" is not translation·rotation·scale at " +
                                            where + " (columns off orthogonal by " + format_number(residual, 3) +
-                                           "); without --no-split posec writes it exactly over two nodes"));
+                                           "); without " + option_ref("no_split") + " posec writes it exactly over two nodes"));
       }
       split[j] = true;
     };
@@ -111,11 +111,11 @@ std::vector<double> bind_pose(const std::string& path, const Skeleton& skeleton,
   std::vector<double> bind_phi = skeleton.rest_pose();
   if (!options.bind_frame) return bind_phi;
   if (!clips.empty() && clips.front().clip == nullptr) {
-    throw InputError(in_file(path, "--bind-frame needs the whole clip; this one is streamed"));
+    throw InputError(in_file(path, option_ref("bind_frame") + " needs the whole clip; this one is streamed"));
   }
   if (clips.empty() || *options.bind_frame >= clips.front().clip->frame_count()) {
     const std::size_t frames = clips.empty() ? 0 : clips.front().clip->frame_count();
-    throw InputError(in_file(path, "--bind-frame " + std::to_string(*options.bind_frame) +
+    throw InputError(in_file(path, option_ref("bind_frame") + " " + std::to_string(*options.bind_frame) +
                                        " is past the first clip's last frame (it has " + std::to_string(frames) +
                                        " frame" + (frames == 1 ? "" : "s") + ", 0 to " +
                                        std::to_string(frames == 0 ? 0 : frames - 1) + ")"));

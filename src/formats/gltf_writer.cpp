@@ -26,7 +26,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
   const std::size_t n = skeleton.joints.size();
   if (n > 65535 && options.mesh != GltfMesh::None) {
     throw InputError(in_file(path, "a glTF skinned mesh addresses at most 65535 joints; this skeleton has " +
-                                       std::to_string(n) + " (use --mesh none)"));
+                                       std::to_string(n) + " (use " + option_ref("no_mesh") + ")"));
   }
   SceneTransform space;
   space.length = metres_per(skeleton.length_unit) * options.scale;
