@@ -399,7 +399,6 @@ class PoseCsvStream final : public PoseStream {
     return at_position(reader_.source(), reader_.parsed().row_lines.at(frame), 1, std::move(message));
   }
   [[nodiscard]] std::uint64_t bytes_read() const override { return reader_.bytes_read(); }
-  [[nodiscard]] const std::vector<std::size_t>& row_lines() const { return reader_.parsed().row_lines; }
 
  private:
   PoseCsvReader reader_;
@@ -421,9 +420,7 @@ std::unique_ptr<PoseStream> open_pose_csv_stream(InputStream& input, std::string
 Clip read_pose_csv(std::string_view text, const std::string& source, const Skeleton& skeleton,
                    const PoseReadOptions& options, const Warnings& warnings) {
   PoseCsvStream stream(TextWindow(text), source, skeleton, options, warnings);
-  Clip clip = read_all(stream, skeleton.dof_count());
-  clip.frame_lines = stream.row_lines();
-  return clip;
+  return read_all(stream, skeleton.dof_count());
 }
 
 namespace {

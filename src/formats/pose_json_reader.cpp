@@ -681,9 +681,7 @@ Clip read_pose_json(std::string_view text, const std::string& source, const Skel
                     const PoseReadOptions& options, const Warnings& warnings) {
   const bool last = frames_end_the_text(text.substr(text.size() - std::min<std::size_t>(text.size(), 256)));
   PoseJsonStream stream(TextWindow(text), source, &skeleton, options, warnings, last);
-  Clip clip = read_all(stream, skeleton.dof_count());
-  clip.json_frames = true;
-  return clip;
+  return read_all(stream, skeleton.dof_count());
 }
 
 void check_pose_json_structure(std::string_view text, const std::string& source) {

@@ -18,10 +18,7 @@ std::size_t ClipSource::next(std::vector<double>& values) {
   return count;
 }
 
-Diagnostic ClipSource::locate(std::size_t frame, std::string message) const {
-  if (frame < clip_.frame_lines.size()) {
-    if (clip_.json_frames) return at_pointer(clip_.name, "/frames/" + std::to_string(clip_.frame_lines[frame]), std::move(message));
-  }
+Diagnostic ClipSource::locate(std::size_t /*frame*/, std::string message) const {
   return in_options(std::move(message));
 }
 

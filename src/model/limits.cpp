@@ -69,11 +69,7 @@ void apply_limits(const Skeleton& skeleton, Clip& clip, LimitPolicy policy, cons
                   const Warnings& warnings) {
   LimitEnforcer enforcer(skeleton, policy, source, warnings);
   enforcer.apply(std::span<double>(clip.values.data(), clip.frames * clip.dof_count), 0,
-                 [&](std::size_t f, std::string message) {
-                   if (f < clip.frame_lines.size()) return at_position(source, clip.frame_lines[f], 1, std::move(message));
-                   if (clip.json_frames) return at_pointer(source, "/frames/" + std::to_string(f), std::move(message));
-                   return in_file(source, std::move(message));
-                 });
+                 [&](std::size_t, std::string message) { return in_file(source, std::move(message)); });
   enforcer.finish(clip.frames);
 }
 

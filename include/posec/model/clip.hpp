@@ -47,10 +47,6 @@ struct Clip {
   std::size_t dof_count = 0;
   std::size_t frames = 0;
   std::vector<double> values;  // frames × dof_count, in the skeleton's units
-  // Where each frame came from, for messages about it: its line in a text file, or, for pose JSON,
-  // its index under /frames. Empty when unknown.
-  std::vector<std::size_t> frame_lines;
-  bool json_frames = false;
 
   [[nodiscard]] std::size_t frame_count() const { return frames; }
   // Appends one frame and returns it.

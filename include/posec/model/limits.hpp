@@ -40,7 +40,9 @@ class LimitEnforcer {
   std::vector<std::size_t> outside_;     // per limited DoF, frames outside
 };
 
-// The same over a whole clip: apply, then finish.
+// The same over a whole clip: apply, then finish. An error names `source` and the frame (a clip
+// in memory keeps no lines: the pipeline applies limits as frames come from their reader, which
+// places them).
 void apply_limits(const Skeleton& skeleton, Clip& clip, LimitPolicy policy,
                   const std::string& source, const Warnings& warnings);
 
