@@ -1,10 +1,8 @@
 // libFuzzer target: posec::read_gltf on the bytes as a GLB ("fuzz.glb") and, when they start with
 // '{', as a .gltf ("fuzz.gltf").
 //
-// No file-system access. read_gltf never lets tinygltf touch the disk: it installs its own tinygltf
-// file-system callbacks, which serve only the buffers posec read before (and a dummy byte for each
-// image), and it reads external buffer files itself through one replaceable function
-// (src/formats/gltf_input.hpp). This target replaces that function with one that reads nothing and counts
+// No file-system access. read_gltf reads external buffer files through one replaceable function
+// (src/formats/gltf_input.hpp) and nothing else touches the disk (images are never read). This target replaces that function with one that reads nothing and counts
 // the lookups; LLVMFuzzerInitialize checks that a .gltf naming a real file beside it reaches the
 // replacement, and aborts if not, rather than fuzz a reader that can open files.
 #include <cstddef>
