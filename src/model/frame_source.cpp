@@ -28,6 +28,8 @@ HeldClip::HeldClip(Skeleton skeleton, Clip clip)
 Clip read_whole(FrameSource& source) {
   Clip clip;
   clip.dof_count = source.skeleton().dof_count();
+  // Sized once from the source's estimate, so that a long clip is not copied as its array grows.
+  clip.values.reserve(source.expected_frames() * clip.dof_count);
   std::vector<double> piece;
   while (const std::size_t count = source.next(piece)) {
     if (clip.dof_count == 0) {

@@ -159,11 +159,12 @@ void write_clips(OpenedClips& run, const WriteOptions& options, bool hold_all) {
     }
     clips.push_back(clip);
   }
-  // A reader parsing ahead on a thread of its own takes a core from the writer's own work.
+  // A reader parsing ahead on a thread of its own takes a core from a writer that says it should.
   const unsigned threads = resolve_threads(options.threads);
   const bool reading_ahead = std::any_of(run.inputs.begin(), run.inputs.end(),
                                          [](const OpenedInput& input) { return input.reads_ahead; });
-  writer->set_threads(reading_ahead && !held.front() ? std::max(2u, threads) - 1 : threads);
+  const bool yield = reading_ahead && !held.front() && writer->yields_a_core_to_a_reader();
+  writer->set_threads(yield ? std::max(2u, threads) - 1 : threads);
   writer->write(clips.front().frames->skeleton(), clips);
 }
 

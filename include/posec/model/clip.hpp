@@ -55,10 +55,11 @@ struct Clip {
     ++frames;
     return {values.data() + (frames - 1) * dof_count, dof_count};
   }
-  // Appends the first `count` frames of `piece`, taking its storage when the clip has none yet.
+  // Appends the first `count` frames of `piece`, taking its storage when the clip has none yet
+  // (nor room reserved for more).
   void append_piece(std::vector<double>& piece, std::size_t count) {
     const std::size_t size = count * dof_count;
-    if (values.empty()) {
+    if (values.empty() && values.capacity() < size) {
       piece.resize(size);
       values = std::move(piece);
       piece = {};
