@@ -5,10 +5,11 @@
 # usage: bash check.sh POSEC DATA_DIR MANIFEST --only samples|real
 #
 # Regenerates the manifest with POSEC (outputs.sh) into a temporary file and compares it with
-# MANIFEST: exit 0 when identical; 1 when not, after printing the case ids that differ and the
-# `diff -u`; 77 (skipped) when the manifest's `# simd:` header (the FK SIMD target, a proxy from
-# /proc/cpuinfo: see outputs.sh) is not this machine's, since the batched FK path may round
-# differently on another instruction set, or, for --only real, when the data folder is absent.
+# MANIFEST (all but its header): exit 0 when identical; 1 when not, after printing the case ids that
+# differ and the `diff -u`. The header `# simd: TARGET...` lists the FK SIMD targets (what
+# `posec --version` names) the bytes were seen on; on a target not listed, different bytes exit 77
+# (skipped), since the batched FK path may round differently on another instruction set. --only
+# real also skips when the data folder is absent.
 # DATA_DIR is the real BVH folder; $POSEC_TEST_DATA, when set, replaces it (as in the CLI tests).
 #
 # POSEC_BYTES_UPDATE=1 rewrites MANIFEST with POSEC's outputs instead (for an intended change of
@@ -33,16 +34,16 @@ if [ $only = real ] && [ ! -d "$data" ]; then
   exit 77
 fi
 
-# The skip is decided before anything runs.
+# The manifest's header names the SIMD targets its bytes were seen on. On another target the
+# outputs are still compared: identical bytes pass, different ones skip (not fail), since the
+# batched FK path may round differently there.
 have=$(bash "$here/outputs.sh" --print-simd "$posec")
+have=${have#\# simd: }
+known_target=1
 if [ "${POSEC_BYTES_UPDATE:-0}" != 1 ]; then
   [ -f "$manifest" ] || { echo "check.sh: no manifest $manifest (POSEC_BYTES_UPDATE=1 makes it)" >&2; exit 2; }
   want=$(head -1 "$manifest")
-  if [ "$want" != "$have" ]; then
-    echo "the manifest was made on another SIMD target (\"$want\", this machine: \"$have\");"
-    echo "the batched FK path may round differently there: bytes.$only skipped"
-    exit 77
-  fi
+  case " ${want#\# simd: } " in *" $have "*) ;; *) known_target=0 ;; esac
 fi
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/posec-bytes-check.XXXXXX")
@@ -55,9 +56,14 @@ if [ "${POSEC_BYTES_UPDATE:-0}" = 1 ]; then
   exit 0
 fi
 
-if cmp -s "$manifest" "$work/manifest"; then
-  echo "bytes.$only: $(grep -vc '^#' "$manifest") files as in $(basename "$manifest")"
+if cmp -s <(tail -n +2 "$manifest") <(tail -n +2 "$work/manifest"); then
+  echo "bytes.$only: $(grep -vc '^#' "$manifest") files as in $(basename "$manifest") (SIMD target $have)"
   exit 0
+fi
+if [ $known_target = 0 ]; then
+  echo "bytes.$only: outputs differ from $(basename "$manifest"), made on \"$(head -1 "$manifest")\";"
+  echo "this machine's FK target is $have, where the batched FK path may round differently: skipped"
+  exit 77
 fi
 # The case ids (a file's path without its last part) whose lines differ, were added or are gone.
 echo "bytes.$only: outputs differ from $(basename "$manifest") in these cases:"
