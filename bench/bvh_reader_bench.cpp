@@ -133,7 +133,7 @@ void evaluate_clip_benchmark(benchmark::State& state, const posec::BvhDocument& 
     }
   }
   std::size_t moving = 0;  // joints with at least one channel (End Sites and fixed joints have none)
-  for (const auto& joint : skeleton.joints) moving += joint.channel_count > 0 ? 1 : 0;
+  for (const auto& joint : skeleton.joints()) moving += joint.channel_count > 0 ? 1 : 0;
   state.counters["frames"] = static_cast<double>(frames);
   state.counters["joints"] = static_cast<double>(joints);
   state.counters["moving_joints"] = static_cast<double>(moving);

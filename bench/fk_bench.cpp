@@ -99,7 +99,7 @@ const Humanoid& humanoid() {
       const double t = static_cast<double>(f) / 30.0;
       for (std::size_t d = 0; d < frame.size(); ++d) {
         const double k = static_cast<double>(d);
-        frame[d] = (out.skeleton.dofs[d].kind == posec::DofKind::Length ? 0.5 : 1.2) *
+        frame[d] = (out.skeleton.dofs()[d].kind == posec::DofKind::Length ? 0.5 : 1.2) *
                    std::sin(t * (1.0 + 0.07 * k) + k);
       }
       out.clip.append_frame(frame);
@@ -113,7 +113,7 @@ const Humanoid& humanoid() {
 void add_shape_counters(benchmark::State& state, const posec::Skeleton& skeleton) {
   state.counters["joints"] = static_cast<double>(skeleton.joint_count());
   state.counters["dofs"] = static_cast<double>(skeleton.dof_count());
-  state.counters["channels"] = static_cast<double>(skeleton.channels.size());
+  state.counters["channels"] = static_cast<double>(skeleton.channels().size());
 }
 
 void BM_FkPose_Small(benchmark::State& state) {

@@ -768,7 +768,18 @@ BvhLayout build_document(const std::vector<RawJoint>& raw, const std::string& so
     specs.push_back(std::move(spec));
   }
 
-  const auto problems = build_skeleton(specs, AngleUnit::Degree, document.skeleton);
+  SkeletonDescription description;
+  description.length_unit = options.units;
+  description.angle_unit = AngleUnit::Degree;
+  description.joints = std::move(specs);
+  {
+    std::string name = source;
+    const auto slash = name.find_last_of('/');
+    if (slash != std::string::npos) name = name.substr(slash + 1);
+    const auto dot = name.find_last_of('.');
+    description.name = dot == std::string::npos ? name : name.substr(0, dot);
+  }
+  const auto problems = build_skeleton(std::move(description), document.skeleton);
   if (!problems.empty()) {
     // Names are the only thing a BVH file can get wrong here (e.g. a joint named like an end site).
     std::size_t raw_index = 0;
@@ -777,14 +788,6 @@ BvhLayout build_document(const std::vector<RawJoint>& raw, const std::string& so
     }
     throw InputError(at_position(source, raw[raw_index].line, raw[raw_index].column,
                                  problems.front().message));
-  }
-  document.skeleton.length_unit = options.units;
-  {
-    std::string name = source;
-    const auto slash = name.find_last_of('/');
-    if (slash != std::string::npos) name = name.substr(slash + 1);
-    const auto dot = name.find_last_of('.');
-    document.skeleton.name = dot == std::string::npos ? name : name.substr(0, dot);
   }
   int best_votes = 0;
   for (const auto& [order, votes] : order_votes) {

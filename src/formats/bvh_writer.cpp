@@ -38,7 +38,7 @@ struct JointPlan {
 bool can_translate(const Skeleton& skeleton, const Joint& joint) {
   bool frame_moved = false;
   for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
-    const Channel& ch = skeleton.channels[joint.first_channel + c];
+    const Channel& ch = skeleton.channels()[joint.first_channel + c];
     if (ch.op == ChannelOp::Translate && (ch.dof >= 0 || frame_moved)) return true;
     if (ch.op != ChannelOp::Translate) frame_moved = true;
   }
@@ -46,16 +46,16 @@ bool can_translate(const Skeleton& skeleton, const Joint& joint) {
 }
 
 bool is_end_site(const Skeleton& skeleton, std::size_t j, const std::vector<int>& child_count) {
-  const Joint& joint = skeleton.joints[j];
+  const Joint& joint = skeleton.joints()[j];
   if (joint.parent < 0 || joint.channel_count != 0 || child_count[j] != 0) return false;
-  const std::string prefix = skeleton.joints[static_cast<std::size_t>(joint.parent)].name + "_end";
+  const std::string prefix = skeleton.joints()[static_cast<std::size_t>(joint.parent)].name + "_end";
   return joint.name.starts_with(prefix);
 }
 
 JointPlan plan_joint(const std::string& output, const Skeleton& skeleton, std::size_t j,
                      const std::string& order, bool reexpress,
                      const std::vector<int>& child_count) {
-  const Joint& joint = skeleton.joints[j];
+  const Joint& joint = skeleton.joints()[j];
   JointPlan plan;
   plan.offset = joint.offset;
   plan.end_site = is_end_site(skeleton, j, child_count);
@@ -64,10 +64,10 @@ JointPlan plan_joint(const std::string& output, const Skeleton& skeleton, std::s
   std::uint8_t seen = 0;
   std::string rotation_letters;  // in multiplication order
   for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
-    const Channel& ch = skeleton.channels[joint.first_channel + c];
+    const Channel& ch = skeleton.channels()[joint.first_channel + c];
     if (ch.op == ChannelOp::Scale || ch.op == ChannelOp::Volume || ch.op == ChannelOp::Shear) {
       throw InputError(in_file(output, "joint \"" + joint.name + "\" (" +
-                                               std::string(to_string(joint.spec.type)) +
+                                               std::string(to_string(skeleton.spec(j).type)) +
                                                ") scales or shears, which BVH cannot represent"));
     }
     const bool axis_channel = (ch.op == ChannelOp::Translate || ch.op == ChannelOp::Rotate) &&
@@ -87,11 +87,11 @@ JointPlan plan_joint(const std::string& output, const Skeleton& skeleton, std::s
   if (direct) {
     plan.direct = true;
     // In the source file's order when it had one (rotations before positions), else the product's.
-    const std::vector<std::uint32_t>& columns = joint.spec.file_columns;
+    const std::vector<std::uint32_t>& columns = skeleton.spec(j).file_columns;
     const bool file_order = columns.size() == joint.channel_count;
     for (std::uint32_t k = 0; k < joint.channel_count; ++k) {
       const std::uint32_t c = file_order ? columns[k] : k;
-      const Channel& ch = skeleton.channels[joint.first_channel + c];
+      const Channel& ch = skeleton.channels()[joint.first_channel + c];
       const char axis = static_cast<char>('X' + ch.axis.index);
       const bool rotation = ch.op == ChannelOp::Rotate;
       plan.channel_names.push_back(std::string(1, axis) + (rotation ? "rotation" : "position"));
@@ -99,7 +99,7 @@ JointPlan plan_joint(const std::string& output, const Skeleton& skeleton, std::s
       plan.angle.push_back(rotation);
       plan.axes.push_back(ch.axis.index);
       // A BVH position channel replaces its OFFSET component; OFFSET shows the rest pose.
-      if (!rotation) plan.offset[ch.axis.index] += skeleton.dofs[static_cast<std::size_t>(ch.dof)].rest;
+      if (!rotation) plan.offset[ch.axis.index] += skeleton.dofs()[static_cast<std::size_t>(ch.dof)].rest;
     }
     return plan;
   }
@@ -128,13 +128,13 @@ void append_vec(std::string& out, const glm::dvec3& v, int precision) {
 void write_bvh(OutputFile& out, const Skeleton& skeleton, const Clip& clip,
                const BvhWriteOptions& options) {
   const std::string order = options.euler_order.empty() ? "zxy" : options.euler_order;
-  const std::size_t n = skeleton.joints.size();
+  const std::size_t n = skeleton.joints().size();
   std::vector<int> child_count(n, 0);
   std::vector<std::vector<std::size_t>> children(n);
   for (std::size_t j = 0; j < n; ++j) {
-    if (skeleton.joints[j].parent >= 0) {
-      ++child_count[static_cast<std::size_t>(skeleton.joints[j].parent)];
-      children[static_cast<std::size_t>(skeleton.joints[j].parent)].push_back(j);
+    if (skeleton.joints()[j].parent >= 0) {
+      ++child_count[static_cast<std::size_t>(skeleton.joints()[j].parent)];
+      children[static_cast<std::size_t>(skeleton.joints()[j].parent)].push_back(j);
     }
   }
   std::vector<JointPlan> plans;
@@ -145,7 +145,7 @@ void write_bvh(OutputFile& out, const Skeleton& skeleton, const Clip& clip,
     // marker posec writes under such joints (nothing of its own), so that one is written as the
     // JOINT it is, with the marker under it.
     if (plan.end_site && plan.offset == glm::dvec3(0.0)) {
-      const auto parent = static_cast<std::size_t>(skeleton.joints[j].parent);
+      const auto parent = static_cast<std::size_t>(skeleton.joints()[j].parent);
       if (plans[parent].channel_names.empty() && child_count[parent] == 1) plan.end_site = false;
     }
     plans.push_back(std::move(plan));
@@ -162,7 +162,7 @@ void write_bvh(OutputFile& out, const Skeleton& skeleton, const Clip& clip,
   std::vector<Frame> stack;
   const int p = options.precision;
   for (std::size_t root = 0; root < n; ++root) {
-    if (skeleton.joints[root].parent >= 0) continue;
+    if (skeleton.joints()[root].parent >= 0) continue;
     stack.push_back({root, 0});
     bool opened = false;
     while (!stack.empty()) {
@@ -176,7 +176,7 @@ void write_bvh(OutputFile& out, const Skeleton& skeleton, const Clip& clip,
         if (plan.end_site) {
           text += indent + "End Site\n";
         } else {
-          text += indent + (stack.size() == 1 ? "ROOT " : "JOINT ") + skeleton.joints[j].name + "\n";
+          text += indent + (stack.size() == 1 ? "ROOT " : "JOINT ") + skeleton.joints()[j].name + "\n";
         }
         text += indent + "{\n" + indent + "\tOFFSET";
         append_vec(text, plan.offset, p);
@@ -211,7 +211,7 @@ void write_bvh(OutputFile& out, const Skeleton& skeleton, const Clip& clip,
   out.write(text);
 
   // Direct channels copy the DoF's value, in degrees (exactly 1 for a skeleton in degrees).
-  const double to_degrees = angle_factor(skeleton.angle_unit, AngleUnit::Degree);
+  const double to_degrees = angle_factor(skeleton.angle_unit(), AngleUnit::Degree);
   // Decomposed joints keep their angles continuous from frame to frame.
   std::vector<std::array<double, 3>> previous(n, {0.0, 0.0, 0.0});
   for (std::size_t f = 0; f < frames; ++f) {
@@ -226,7 +226,7 @@ void write_bvh(OutputFile& out, const Skeleton& skeleton, const Clip& clip,
     for (std::size_t j : column_joints) {
       const JointPlan& plan = plans[j];
       if (plan.direct) {
-        const Joint& joint = skeleton.joints[j];
+        const Joint& joint = skeleton.joints()[j];
         for (std::size_t c = 0; c < plan.dofs.size(); ++c) {
           const double v = phi[plan.dofs[c]];
           put(plan.angle[c] ? v * to_degrees : joint.offset[plan.axes[c]] + v);
@@ -241,7 +241,7 @@ void write_bvh(OutputFile& out, const Skeleton& skeleton, const Clip& clip,
       }
       if (rotation_defect(local) > 1e-6) {
         throw InputError(in_file(out.path(),
-                                 "joint \"" + skeleton.joints[j].name + "\" is not a rotation at frame " +
+                                 "joint \"" + skeleton.joints()[j].name + "\" is not a rotation at frame " +
                                      std::to_string(f) + "; BVH cannot represent it"));
       }
       std::array<double, 3> angles = euler_from_matrix(local, plan.order);

@@ -92,7 +92,7 @@ void count_frames(FrameGrid& grid, const std::vector<DofSource>& sources, const 
 void normalize_quaternions(const Skeleton& skeleton, const std::vector<DofSource>& sources,
                            const std::vector<const Sampler*>& source_samplers, const std::string& path, Clip& clip) {
   const std::size_t frames = clip.frame_count();
-  for (std::uint32_t q : skeleton.quaternion_dofs) {
+  for (std::uint32_t q : skeleton.quaternion_dofs()) {
     for (std::size_t f = 0; f < frames; ++f) {
       double* v = clip.values.data() + f * clip.dof_count + q;
       const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);

@@ -71,11 +71,11 @@ struct JointSpace {
   // its decomposition: most of the cost of a long clip.
   std::vector<bool> direct;
 
-  JointSpace(const Skeleton& s, SceneTransform scene) : skeleton(s), space(scene), direct(s.joints.size()) {
-    for (std::size_t j = 0; j < direct.size(); ++j) direct[j] = trs_by_construction(skeleton, skeleton.joints[j]);
+  JointSpace(const Skeleton& s, SceneTransform scene) : skeleton(s), space(scene), direct(s.joints().size()) {
+    for (std::size_t j = 0; j < direct.size(); ++j) direct[j] = trs_by_construction(skeleton, skeleton.joints()[j]);
   }
 
-  [[nodiscard]] bool root(std::size_t j) const { return skeleton.joints[j].parent < 0; }
+  [[nodiscard]] bool root(std::size_t j) const { return skeleton.joints()[j].parent < 0; }
 
   [[nodiscard]] Affine local(std::size_t j, std::span<const double> phi) const {
     return space.apply(local_matrix(skeleton, j, phi), root(j));

@@ -36,14 +36,14 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   const AnimationChannels channels = read_channels(model, choose_animation(model, options.animation, path), path);
   const JointChains joints = build_joint_chains(model, forest, is_joint, channels, path);
 
-  const auto problems = build_skeleton(joints.specs, AngleUnit::Radian, document.skeleton);
+  // Degrees for files written from it: its joints have no angle DoFs, nor constant rotations other
+  // than quaternions.
+  const auto problems = build_skeleton(
+      {skeleton_name(path), LengthUnit::Metre, AngleUnit::Degree, joints.specs}, document.skeleton);
   if (!problems.empty()) {
     fail_at(path, item("nodes", joints.spec_node[problems.front().joint]),
             "joint \"" + joints.specs[problems.front().joint].name + "\": " + problems.front().message);
   }
-  document.skeleton.length_unit = LengthUnit::Metre;
-  document.skeleton.angle_unit = AngleUnit::Degree;  // for files written from it; no angle DoFs here
-  document.skeleton.name = skeleton_name(path);
 
   sample_clip(document.skeleton, joints.sources, channels, options, path, warnings, document.clip);
   return document;

@@ -13,7 +13,7 @@ namespace {
 std::vector<bool> find_split_joints(const std::string& path, const JointSpace& joints, std::span<const GltfClip> clips,
                                     std::span<const double> bind_phi, bool allow_split) {
   const Skeleton& skeleton = joints.skeleton;
-  const std::size_t n = skeleton.joints.size();
+  const std::size_t n = skeleton.joints().size();
   std::vector<bool> split(n, false);
   for (std::size_t j = 0; j < n; ++j) {
     if (joints.direct[j]) continue;
@@ -22,7 +22,7 @@ std::vector<bool> find_split_joints(const std::string& path, const JointSpace& j
       const double residual = trs_residual(m);
       if (residual <= 1e-9 && decompose_trs(m)) return;
       if (!allow_split) {
-        throw InputError(in_file(path, "joint \"" + skeleton.joints[j].name + "\" is not translation·rotation·scale at " +
+        throw InputError(in_file(path, "joint \"" + skeleton.joints()[j].name + "\" is not translation·rotation·scale at " +
                                            where + " (columns off orthogonal by " + format_number(residual, 3) +
                                            "); without " + option_ref("no_split") + " posec writes it exactly over two nodes"));
       }
@@ -31,7 +31,7 @@ std::vector<bool> find_split_joints(const std::string& path, const JointSpace& j
     check(bind_phi, "the bind pose");
     for (const GltfClip& c : clips) {
       if (c.clip == nullptr) {
-        throw InputError(in_file(path, "joint \"" + skeleton.joints[j].name +
+        throw InputError(in_file(path, "joint \"" + skeleton.joints()[j].name +
                                            "\" is not T·R·S by construction, so its clip cannot be streamed"));
       }
       for (std::size_t f = 0; f < c.clip->frame_count() && !split[j]; ++f) {
@@ -44,12 +44,12 @@ std::vector<bool> find_split_joints(const std::string& path, const JointSpace& j
 
 // Nodes: per joint, an optional `.split` helper and the joint's own node.
 void add_nodes(const Skeleton& skeleton, NodeTree& tree) {
-  const std::size_t n = skeleton.joints.size();
-  for (const Joint& joint : skeleton.joints) tree.taken.insert(joint.name);
+  const std::size_t n = skeleton.joints().size();
+  for (const Joint& joint : skeleton.joints()) tree.taken.insert(joint.name);
   tree.joint_node.resize(n);
   tree.outer_node.resize(n);
   std::size_t roots = 0;
-  for (std::size_t j = 0; j < n; ++j) roots += skeleton.joints[j].parent < 0 ? 1 : 0;
+  for (std::size_t j = 0; j < n; ++j) roots += skeleton.joints()[j].parent < 0 ? 1 : 0;
   if (roots > 1) {
     // glTF wants every joint of a skin under one common root.
     tree.common_root = 0;
@@ -57,19 +57,19 @@ void add_nodes(const Skeleton& skeleton, NodeTree& tree) {
     tree.parent.push_back(-1);
   }
   for (std::size_t j = 0; j < n; ++j) {
-    const auto parent = skeleton.joints[j].parent;
+    const auto parent = skeleton.joints()[j].parent;
     const int parent_node = parent < 0 ? tree.common_root : tree.joint_node[static_cast<std::size_t>(parent)];
     if (tree.split[j]) {
       tree.outer_node[j] = static_cast<int>(tree.names.size());
-      tree.names.push_back(unique_name(skeleton.joints[j].name + ".split", tree.taken));
+      tree.names.push_back(unique_name(skeleton.joints()[j].name + ".split", tree.taken));
       tree.taken.insert(tree.names.back());
       tree.parent.push_back(parent_node);
       tree.joint_node[j] = static_cast<int>(tree.names.size());
-      tree.names.push_back(skeleton.joints[j].name);
+      tree.names.push_back(skeleton.joints()[j].name);
       tree.parent.push_back(tree.outer_node[j]);
     } else {
       tree.outer_node[j] = tree.joint_node[j] = static_cast<int>(tree.names.size());
-      tree.names.push_back(skeleton.joints[j].name);
+      tree.names.push_back(skeleton.joints()[j].name);
       tree.parent.push_back(parent_node);
     }
   }
@@ -78,7 +78,7 @@ void add_nodes(const Skeleton& skeleton, NodeTree& tree) {
 // Rest TRS of every node, from the bind pose, and the bind pose's world matrices in glTF space,
 // from the same local matrices as the nodes.
 void set_bind_pose(const JointSpace& joints, std::span<const double> bind_phi, NodeTree& tree) {
-  const std::size_t n = joints.skeleton.joints.size();
+  const std::size_t n = joints.skeleton.joints().size();
   tree.rest.assign(tree.size(), Trs{});
   tree.rest_split.assign(n, Split{});
   for (std::size_t j = 0; j < n; ++j) {
@@ -93,7 +93,7 @@ void set_bind_pose(const JointSpace& joints, std::span<const double> bind_phi, N
   tree.bind_world.assign(n, Affine{});
   for (std::size_t j = 0; j < n; ++j) {
     const Affine l = joints.local(j, bind_phi);
-    const auto parent = joints.skeleton.joints[j].parent;
+    const auto parent = joints.skeleton.joints()[j].parent;
     tree.bind_world[j] = parent < 0 ? l : tree.bind_world[static_cast<std::size_t>(parent)] * l;
   }
 }

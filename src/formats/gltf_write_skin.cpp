@@ -38,9 +38,9 @@ Vec3 transform_point(const Affine& m, const Vec3& p) {
 
 // A thin double pyramid from each joint to each child, weighted to the parent.
 void bone_mesh(const Skeleton& skeleton, const std::vector<Affine>& world, MeshData& mesh) {
-  const std::size_t n = skeleton.joints.size();
+  const std::size_t n = skeleton.joints().size();
   for (std::size_t j = 0; j < n; ++j) {
-    const auto parent = skeleton.joints[j].parent;
+    const auto parent = skeleton.joints()[j].parent;
     if (parent < 0) continue;
     const Affine& pw = world[static_cast<std::size_t>(parent)];
     const Vec3 a = {pw(0, 3), pw(1, 3), pw(2, 3)};
@@ -79,8 +79,8 @@ void bone_mesh(const Skeleton& skeleton, const std::vector<Affine>& world, MeshD
 void box_mesh(const Skeleton& skeleton, const std::vector<Affine>& world, double length, MeshData& mesh) {
   static const std::uint32_t faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                                              {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
-    const auto& box = skeleton.joints[j].spec.box;
+  for (std::size_t j = 0; j < skeleton.joints().size(); ++j) {
+    const auto& box = skeleton.spec(j).box;
     if (!box) continue;
     const std::uint32_t base = mesh.count();
     for (int corner = 0; corner < 8; ++corner) {
@@ -96,13 +96,13 @@ void box_mesh(const Skeleton& skeleton, const std::vector<Affine>& world, double
 // Skin: inverse bind matrices, column-major.
 std::vector<float> inverse_bind_matrices(const std::string& path, const Skeleton& skeleton,
                                          const std::vector<Affine>& bind_world) {
-  const std::size_t n = skeleton.joints.size();
+  const std::size_t n = skeleton.joints().size();
   std::vector<float> ibm(n * 16);
   for (std::size_t j = 0; j < n; ++j) {
     bool ok = false;
     const Affine inv = inverse(bind_world[j], ok);
     if (!ok) {
-      throw InputError(in_file(path, "joint \"" + skeleton.joints[j].name +
+      throw InputError(in_file(path, "joint \"" + skeleton.joints()[j].name +
                                          "\" has a singular bind matrix (a zero scale at the bind pose)"));
     }
     for (int c = 0; c < 4; ++c) {
@@ -133,7 +133,7 @@ ordered_json mesh_json(const Skeleton& skeleton, const MeshData& mesh, BinaryDat
       data.add_accessor(mesh.weights.data(), mesh.weights.size() * 4, kArrayBuffer, kFloat, vertices, "VEC4");
   const int indices = data.add_accessor(mesh.indices.data(), mesh.indices.size() * 4, kElementArrayBuffer,
                                         kUnsignedInt, mesh.indices.size(), "SCALAR");
-  meshes.push_back({{"name", skeleton.joints.empty() ? "skeleton" : skeleton.name.empty() ? "skeleton" : skeleton.name},
+  meshes.push_back({{"name", skeleton.joints().empty() ? "skeleton" : skeleton.name().empty() ? "skeleton" : skeleton.name()},
                     {"primitives", ordered_json::array({{{"attributes", {{"POSITION", position}, {"JOINTS_0", joints}, {"WEIGHTS_0", weights}}},
                                                         {"indices", indices},
                                                         {"mode", 4}}})}});
@@ -146,7 +146,7 @@ void add_skin_and_mesh(const std::string& path, const Skeleton& skeleton, const 
                        double length, BinaryData& data, SkinAndMesh& out) {
   out.inverse_bind = inverse_bind_matrices(path, skeleton, tree.bind_world);
   out.inverse_bind_accessor = data.add_accessor(out.inverse_bind.data(), out.inverse_bind.size() * 4, 0, kFloat,
-                                                skeleton.joints.size(), "MAT4");
+                                                skeleton.joints().size(), "MAT4");
   if (kind == GltfMesh::Bones) bone_mesh(skeleton, tree.bind_world, out.mesh);
   if (kind == GltfMesh::Boxes) box_mesh(skeleton, tree.bind_world, length, out.mesh);
   out.meshes = mesh_json(skeleton, out.mesh, data);

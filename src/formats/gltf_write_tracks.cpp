@@ -88,7 +88,7 @@ class ClipSampler {
         dofs_(joints.skeleton.dof_count()),
         tracks_(tracks),
         previous_split_(tree.rest_split.begin(), tree.rest_split.end()),
-        previous_(joints.skeleton.joints.size()),
+        previous_(joints.skeleton.joints().size()),
         block_trs_(workers, std::vector<double>(kTrsComponents * kBlockFrames)) {
     for (std::size_t j = 0; j < previous_.size(); ++j) {
       previous_[j] = tree.rest[static_cast<std::size_t>(tree.joint_node[j])].rotation;
@@ -97,7 +97,7 @@ class ClipSampler {
 
   // Samples every frame; returns how many there were.
   std::size_t run(const std::function<void(std::size_t, std::size_t)>& progress) {
-    const std::size_t n = joints_.skeleton.joints.size();
+    const std::size_t n = joints_.skeleton.joints().size();
     run_blocks(
         workers_, [&] { return next_block(); },
         [&](unsigned w) {
@@ -248,11 +248,11 @@ class ClipSampler {
 }  // namespace
 
 UndrivenTracks undriven_tracks(const Skeleton& skeleton, bool keep_constant) {
-  const std::size_t n = skeleton.joints.size();
+  const std::size_t n = skeleton.joints().size();
   UndrivenTracks out{std::vector<bool>(n), std::vector<bool>(n), std::vector<bool>(n)};
   for (std::size_t j = 0; j < n; ++j) {
-    const Joint& joint = skeleton.joints[j];
-    const auto first = skeleton.channels.begin() + joint.first_channel;
+    const Joint& joint = skeleton.joints()[j];
+    const auto first = skeleton.channels().begin() + joint.first_channel;
     const auto last = first + joint.channel_count;
     const auto driven = [&](auto op_matches) {
       return std::any_of(first, last, [&](const Channel& ch) { return ch.dof >= 0 && op_matches(ch.op); });

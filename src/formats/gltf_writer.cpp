@@ -16,20 +16,20 @@
 namespace posec {
 
 bool gltf_streamable(const Skeleton& skeleton) {
-  return std::all_of(skeleton.joints.begin(), skeleton.joints.end(),
+  return std::all_of(skeleton.joints().begin(), skeleton.joints().end(),
                      [&](const Joint& joint) { return trs_by_construction(skeleton, joint); });
 }
 
 void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<const GltfClip> clips,
                 const GltfWriteOptions& options) {
   using namespace gltf_write;
-  const std::size_t n = skeleton.joints.size();
+  const std::size_t n = skeleton.joints().size();
   if (n > 65535 && options.mesh != GltfMesh::None) {
     throw InputError(in_file(path, "a glTF skinned mesh addresses at most 65535 joints; this skeleton has " +
                                        std::to_string(n) + " (use " + option_ref("no_mesh") + ")"));
   }
   SceneTransform space;
-  space.length = metres_per(skeleton.length_unit) * options.scale;
+  space.length = metres_per(skeleton.length_unit()) * options.scale;
   space.z_up = options.up == UpAxis::Z;
   const JointSpace joints(skeleton, space);
   const UndrivenTracks undriven = undriven_tracks(skeleton, options.keep_constant);

@@ -158,9 +158,9 @@ class PoseCsvReader {
     }
     std::vector<std::string> names;
     if (skeleton != nullptr) {
-      for (const Dof& dof : skeleton->dofs) names.push_back(dof.full_name);
+      for (const Dof& dof : skeleton->dofs()) names.push_back(dof.full_name);
     }
-    std::vector<bool> used(skeleton ? skeleton->dofs.size() : 0, false);
+    std::vector<bool> used(skeleton ? skeleton->dofs().size() : 0, false);
     for (std::size_t c = first_; c < header.size(); ++c) {
       const std::string name(header[c].value());
       if (name.empty()) {

@@ -57,7 +57,7 @@ const char* kind_name(Kind kind) {
 
 std::vector<std::string> all_dof_names(const Skeleton& skeleton) {
   std::vector<std::string> names;
-  for (const Dof& dof : skeleton.dofs) names.push_back(dof.full_name);
+  for (const Dof& dof : skeleton.dofs()) names.push_back(dof.full_name);
   return names;
 }
 
@@ -70,7 +70,7 @@ struct Header {
 Header read_header(Problems& p, const Json& document, const Skeleton* skeleton, const PoseReadOptions& options) {
   Header header;
   header.rate = FrameRate::per_second(options.default_fps);
-  if (skeleton != nullptr) header.angle_unit = skeleton->angle_unit;
+  if (skeleton != nullptr) header.angle_unit = skeleton->angle_unit();
   p.check_keys(document, "", {"format", "version", "fps", "frame_time", "units", "dofs", "frames"});
   p.check_header(document, "posec-pose", 1);
   const auto fps = p.number_at(document, "", "fps", false);
@@ -104,9 +104,9 @@ Header read_header(Problems& p, const Json& document, const Skeleton* skeleton, 
       const auto unit = parse_length_unit(*length);
       if (!unit) {
         p.add("/units/length", "unknown length unit \"" + *length + "\": expected m, cm, mm, in or ft");
-      } else if (skeleton != nullptr && *unit != skeleton->length_unit) {
+      } else if (skeleton != nullptr && *unit != skeleton->length_unit()) {
         p.add("/units/length", "the pose file's lengths are in " + *length + " but the skeleton's are in " +
-                                   std::string(to_string(skeleton->length_unit)));
+                                   std::string(to_string(skeleton->length_unit())));
       }
     }
   }
@@ -145,7 +145,7 @@ bool check_frames(Problems& p, const Json& document, FramesShape shape, bool den
     p.add("/dofs", "expected an array of DoF names, got " + json::type_name(*dofs));
     return false;
   }
-  std::vector<bool> used(skeleton ? skeleton->dofs.size() : 0, false);
+  std::vector<bool> used(skeleton ? skeleton->dofs().size() : 0, false);
   for (std::size_t i = 0; i < dofs->size(); ++i) {
     const Json& name = (*dofs)[i];
     const std::string at = child("/dofs", i);
@@ -332,7 +332,7 @@ class PoseJsonStream final : public PoseStream {
     frames_last_ = frames_last;
     if (skeleton_ != nullptr) {
       names_ = all_dof_names(*skeleton_);
-      for (const Dof& dof : skeleton_->dofs) needs_units_ |= dof.kind == DofKind::Angle;
+      for (const Dof& dof : skeleton_->dofs()) needs_units_ |= dof.kind == DofKind::Angle;
     }
   }
 
@@ -451,8 +451,8 @@ class PoseJsonStream final : public PoseStream {
     if (skeleton_ != nullptr) {
       rest_ = skeleton_->rest_pose();
       // The file's angles, when in another unit than the skeleton's, are converted as they are read.
-      if (const double factor = angle_factor(header.angle_unit, skeleton_->angle_unit); factor != 1.0) {
-        for (const Dof& dof : skeleton_->dofs) to_skeleton.push_back(dof.kind == DofKind::Angle ? factor : 1.0);
+      if (const double factor = angle_factor(header.angle_unit, skeleton_->angle_unit()); factor != 1.0) {
+        for (const Dof& dof : skeleton_->dofs()) to_skeleton.push_back(dof.kind == DofKind::Angle ? factor : 1.0);
       }
       // The warning waits for the end: a file with an error anywhere gives none.
       finisher_.emplace(*skeleton_, source_, Warnings{&hold_warning, this});

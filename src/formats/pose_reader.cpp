@@ -32,24 +32,24 @@ Clip read_pose(PoseFormat format, std::string_view text, const std::string& sour
 
 FrameFinisher::FrameFinisher(const Skeleton& skeleton, std::string source, Warnings warnings)
     : skeleton_(skeleton), source_(std::move(source)), warnings_(std::move(warnings)) {
-  for (std::size_t d = 0; d < skeleton.dofs.size(); ++d) {
-    const Dof& dof = skeleton.dofs[d];
-    if (dof.kind == DofKind::Scale && skeleton.joints[dof.joint].spec.type == JointType::Volume) {
+  for (std::size_t d = 0; d < skeleton.dofs().size(); ++d) {
+    const Dof& dof = skeleton.dofs()[d];
+    if (dof.kind == DofKind::Scale && skeleton.spec(dof.joint).type == JointType::Volume) {
       volumes_.push_back(static_cast<std::uint32_t>(d));
     }
   }
 }
 
 void FrameFinisher::finish(std::span<double> values, std::size_t first_frame, const FrameLocator& locate) {
-  const std::size_t n = skeleton_.dofs.size();
+  const std::size_t n = skeleton_.dofs().size();
   const std::size_t frames = n == 0 ? 0 : values.size() / n;
   for (std::size_t i = 0; i < frames; ++i) {
     const std::size_t f = first_frame + i;
     double* const row = values.data() + i * n;
-    for (std::uint32_t q : skeleton_.quaternion_dofs) {
+    for (std::uint32_t q : skeleton_.quaternion_dofs()) {
       double* v = row + q;
       const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
-      const std::string& name = skeleton_.dofs[q].full_name;
+      const std::string& name = skeleton_.dofs()[q].full_name;
       const std::string_view joint_name(name.data(), name.size() - 1);  // "<joint>.q" of ".qx"
       if (!(norm > 0.0) || !std::isfinite(norm)) {
         throw InputError(locate(f, "the quaternion " + std::string(joint_name) + "[xyzw] is zero in frame " +
@@ -65,7 +65,7 @@ void FrameFinisher::finish(std::span<double> values, std::size_t first_frame, co
     }
     for (std::uint32_t d : volumes_) {
       if (!(row[d] > 0.0)) {
-        throw InputError(locate(f, skeleton_.dofs[d].full_name + " = " + format_number(row[d]) + " in frame " +
+        throw InputError(locate(f, skeleton_.dofs()[d].full_name + " = " + format_number(row[d]) + " in frame " +
                                        std::to_string(f) + ": a volume joint's scale must be > 0"));
       }
     }

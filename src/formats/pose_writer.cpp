@@ -7,7 +7,7 @@ namespace posec {
 
 void write_pose_csv(OutputFile& out, const Skeleton& skeleton, const Clip& clip, int precision) {
   std::string text = "time";
-  for (const Dof& dof : skeleton.dofs) text += "," + quote_csv(dof.full_name);
+  for (const Dof& dof : skeleton.dofs()) text += "," + quote_csv(dof.full_name);
   text += '\n';
   for (std::size_t f = 0; f < clip.frame_count(); ++f) {
     append_number(text, clip.rate.time(f), precision);
@@ -27,11 +27,11 @@ void write_pose_json(OutputFile& out, const Skeleton& skeleton, const Clip& clip
   std::string text = "{\"format\": \"posec-pose\", \"version\": 1, ";
   text += clip.rate.given_per_second() ? "\"fps\": " : "\"frame_time\": ";
   append_number(text, clip.rate.given_per_second() ? clip.rate.fps() : clip.rate.seconds_per_frame(), 0);
-  text += ", \"units\": {\"angle\": \"" + std::string(to_string(skeleton.angle_unit)) + "\"},\n \"dofs\": [";
-  for (std::size_t d = 0; d < skeleton.dofs.size(); ++d) {
+  text += ", \"units\": {\"angle\": \"" + std::string(to_string(skeleton.angle_unit())) + "\"},\n \"dofs\": [";
+  for (std::size_t d = 0; d < skeleton.dofs().size(); ++d) {
     if (d > 0) text += ", ";
     text += '"';
-    for (char c : skeleton.dofs[d].full_name) {
+    for (char c : skeleton.dofs()[d].full_name) {
       if (c == '"' || c == '\\') text += '\\';
       if (static_cast<unsigned char>(c) < 0x20) {
         char buffer[8];

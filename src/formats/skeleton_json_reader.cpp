@@ -36,7 +36,7 @@ std::vector<std::string> type_keys(JointType type) {
   }
 }
 
-std::optional<Axis> read_axis(Problems& p, const Json& value, const std::string& pointer) {
+std::optional<AxisSpec> read_axis(Problems& p, const Json& value, const std::string& pointer) {
   if (value.is_string()) {
     const std::string text = value.get<std::string>();
     if (text == "x") return Axis::coordinate(0);
@@ -52,7 +52,7 @@ std::optional<Axis> read_axis(Problems& p, const Json& value, const std::string&
   }
   const auto v = p.numbers(value, pointer, 3);
   if (!v) return std::nullopt;
-  auto axis = Axis::from_vector({(*v)[0], (*v)[1], (*v)[2]});
+  auto axis = AxisSpec::from_vector({(*v)[0], (*v)[1], (*v)[2]});
   if (!axis) p.add(pointer, "the axis is a zero vector");
   return axis;
 }
@@ -323,15 +323,14 @@ Skeleton read_skeleton_json(std::string_view text, const std::string& source) {
   p.check_keys(document, "", kTopKeys);
   p.check_header(document, "posec-skeleton", 1);
 
-  Skeleton skeleton;
-  if (auto name = p.string_at(document, "", "name", false)) skeleton.name = *name;
-  AngleUnit angle_unit = AngleUnit::Degree;
+  SkeletonDescription description;
+  if (auto name = p.string_at(document, "", "name", false)) description.name = *name;
   if (const auto it = document.find("units"); it != document.end()) {
     if (p.expect_object(*it, "/units")) {
       p.check_keys(*it, "/units", {"length", "angle"});
       if (auto length = p.string_at(*it, "/units", "length", false)) {
         if (auto unit = parse_length_unit(*length)) {
-          skeleton.length_unit = *unit;
+          description.length_unit = *unit;
         } else {
           p.add("/units/length", "unknown length unit \"" + *length +
                                      "\": expected m, cm, mm, in or ft");
@@ -339,7 +338,7 @@ Skeleton read_skeleton_json(std::string_view text, const std::string& source) {
       }
       if (auto angle = p.string_at(*it, "/units", "angle", false)) {
         if (auto unit = parse_angle_unit(*angle)) {
-          angle_unit = *unit;
+          description.angle_unit = *unit;
         } else {
           p.add("/units/angle", "unknown angle unit \"" + *angle + "\": expected deg or rad");
         }
@@ -347,7 +346,7 @@ Skeleton read_skeleton_json(std::string_view text, const std::string& source) {
     }
   }
 
-  std::vector<JointSpec> specs;
+  std::vector<JointSpec>& specs = description.joints;
   std::vector<std::size_t> spec_index;  // position in the file of each spec read
   const auto joints = document.find("joints");
   if (joints == document.end()) {
@@ -365,8 +364,9 @@ Skeleton read_skeleton_json(std::string_view text, const std::string& source) {
     }
   }
   // Cross-joint checks only make sense once every joint could be read.
+  Skeleton skeleton;
   if (p.empty()) {
-    for (const SpecProblem& problem : build_skeleton(specs, angle_unit, skeleton)) {
+    for (const SpecProblem& problem : build_skeleton(std::move(description), skeleton)) {
       p.add(child("/joints", spec_index[problem.joint]) + problem.field, problem.message);
     }
   }

@@ -13,7 +13,7 @@ using nlohmann::ordered_json;
 
 ordered_json vec(const glm::dvec3& v) { return ordered_json::array({v.x, v.y, v.z}); }
 
-ordered_json axis_json(const Axis& axis) {
+ordered_json axis_json(const AxisSpec& axis) {
   if (axis.index >= 0) return std::string(1, static_cast<char>('x' + axis.index));
   return vec(axis.given);
 }
@@ -93,14 +93,15 @@ std::string write_skeleton_json(const Skeleton& skeleton) {
   ordered_json doc;
   doc["format"] = "posec-skeleton";
   doc["version"] = 1;
-  if (!skeleton.name.empty()) doc["name"] = skeleton.name;
-  doc["units"] = {{"length", to_string(skeleton.length_unit)}, {"angle", to_string(skeleton.angle_unit)}};
+  if (!skeleton.name().empty()) doc["name"] = skeleton.name();
+  doc["units"] = {{"length", to_string(skeleton.length_unit())}, {"angle", to_string(skeleton.angle_unit())}};
   ordered_json joints = ordered_json::array();
-  for (const Joint& joint : skeleton.joints) {
-    const JointSpec& spec = joint.spec;
+  for (std::size_t index = 0; index < skeleton.joint_count(); ++index) {
+    const Joint& joint = skeleton.joints()[index];
+    const JointSpec& spec = skeleton.spec(index);
     ordered_json j;
     j["name"] = joint.name;
-    if (joint.parent >= 0) j["parent"] = skeleton.joints[static_cast<std::size_t>(joint.parent)].name;
+    if (joint.parent >= 0) j["parent"] = skeleton.joints()[static_cast<std::size_t>(joint.parent)].name;
     j["type"] = to_string(spec.type);
     j["offset"] = vec(joint.offset);
     switch (spec.type) {
@@ -137,7 +138,7 @@ std::string write_skeleton_json(const Skeleton& skeleton) {
     ordered_json rest = ordered_json::object();
     ordered_json limits = ordered_json::object();
     for (std::uint32_t d = joint.first_dof; d < joint.first_dof + joint.dof_count; ++d) {
-      const Dof& dof = skeleton.dofs[d];
+      const Dof& dof = skeleton.dofs()[d];
       const bool unit_default = dof.kind == DofKind::Scale || (dof.kind == DofKind::QuaternionComponent && dof.name.back() == 'w');
       const double default_rest = unit_default ? 1.0 : 0.0;
       if (spec.rest.contains(dof.name) || dof.rest != default_rest) {

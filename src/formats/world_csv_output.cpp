@@ -32,7 +32,7 @@ class WorldCsvOutput final : public ClipWriter {
     const std::size_t expected = source.expected_frames();
     Clip block;
     block.dof_count = skeleton.dof_count();
-    const FkPlan plan(skeleton);  // built once for the clip, its scratch kept between blocks
+    const FkPlan& plan = skeleton.fk_plan();  // the skeleton's own; the scratch is kept between blocks
     FkWorkspace workspace;
     std::vector<Affine> world;
     std::size_t written = 0;

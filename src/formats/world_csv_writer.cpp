@@ -14,7 +14,7 @@ namespace posec {
 WorldCsvWriter::WorldCsvWriter(OutputFile& out, const Skeleton& skeleton, FrameRate rate,
                                WorldCsvOptions options)
     : out_(out), skeleton_(skeleton), rate_(rate), options_(options) {
-  for (const Joint& joint : skeleton.joints) quoted_names_.push_back(quote_csv(joint.name));
+  for (const Joint& joint : skeleton.joints()) quoted_names_.push_back(quote_csv(joint.name));
   out_.write(options_.layout == CsvLayout::Matrices
                  ? "frame,time,joint,m00,m01,m02,m03,m10,m11,m12,m13,m20,m21,m22,m23,m30,m31,m32,"
                    "m33\n"
@@ -25,7 +25,7 @@ void WorldCsvWriter::write_frames(std::size_t first_frame, std::size_t frame_cou
                                   std::span<const Affine> world) {
   // Number formatting is most of the cost of a CSV, so frames are formatted on several threads,
   // each into its own text, and written in order: the bytes do not depend on the thread count.
-  const std::size_t joints = skeleton_.joints.size();
+  const std::size_t joints = skeleton_.joints().size();
   const unsigned threads = resolve_threads(options_.threads);
   const std::size_t rows = frame_count * std::max<std::size_t>(joints, 1);
   const std::size_t workers = std::min<std::size_t>({threads, frame_count, std::max<std::size_t>(1, rows / 2048)});
@@ -47,7 +47,7 @@ void WorldCsvWriter::write_frames(std::size_t first_frame, std::size_t frame_cou
 
 void WorldCsvWriter::format_frames(std::size_t first_frame, std::size_t frame_count,
                                    std::span<const Affine> world, std::string& text) const {
-  const std::size_t joints = skeleton_.joints.size();
+  const std::size_t joints = skeleton_.joints().size();
   const int precision = options_.precision;
   const bool matrices = options_.layout == CsvLayout::Matrices;
   // Rows are written through a pointer into text, grown ahead of each row: appending number by

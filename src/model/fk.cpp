@@ -48,22 +48,22 @@ struct FramePhi {
 
 Affine local_matrix(const Skeleton& skeleton, std::size_t joint_index,
                     std::span<const double> phi) {
-  const Joint& joint = skeleton.joints[joint_index];
+  const Joint& joint = skeleton.joints()[joint_index];
   Affine m;
   m.m[3] = joint.offset.x;
   m.m[7] = joint.offset.y;
   m.m[11] = joint.offset.z;
-  const Channel* channels = skeleton.channels.data() + joint.first_channel;
+  const Channel* channels = skeleton.channels().data() + joint.first_channel;
   const FramePhi frame{phi};
   for (std::uint32_t i = 0; i < joint.channel_count; ++i) ops::apply_channel<Scalar>(m.m, channels[i], frame);
   return m;
 }
 
 void evaluate_pose(const Skeleton& skeleton, std::span<const double> phi, std::span<Affine> world) {
-  const std::size_t n = skeleton.joints.size();
+  const std::size_t n = skeleton.joints().size();
   for (std::size_t j = 0; j < n; ++j) {
     const Affine local = local_matrix(skeleton, j, phi);
-    const std::int32_t parent = skeleton.joints[j].parent;
+    const std::int32_t parent = skeleton.joints()[j].parent;
     world[j] = parent < 0 ? local : world[static_cast<std::size_t>(parent)] * local;
   }
 }
@@ -122,9 +122,9 @@ void evaluate_poses(const FkPlan& plan, std::span<const double> phis, std::span<
 }
 
 void evaluate_poses(const Skeleton& skeleton, std::span<const double> phis, std::span<Affine> world) {
-  if (skeleton.joints.empty()) return;
+  if (skeleton.joints().empty()) return;
   FkWorkspace workspace;
-  evaluate_poses(FkPlan(skeleton), phis, world, workspace);
+  evaluate_poses(skeleton.fk_plan(), phis, world, workspace);
 }
 
 const char* fk_simd_target() { return detail::batch_target_name(); }
@@ -168,9 +168,9 @@ void evaluate_clip(const FkPlan& plan, const Clip& clip, std::size_t first_frame
 
 void evaluate_clip(const Skeleton& skeleton, const Clip& clip, std::size_t first_frame,
                    std::size_t frame_count, std::span<Affine> world, unsigned threads) {
-  if (frame_count == 0 || skeleton.joints.empty()) return;
+  if (frame_count == 0 || skeleton.joints().empty()) return;
   FkWorkspace workspace;
-  evaluate_clip(FkPlan(skeleton), clip, first_frame, frame_count, world, workspace, threads);
+  evaluate_clip(skeleton.fk_plan(), clip, first_frame, frame_count, world, workspace, threads);
 }
 
 }  // namespace posec

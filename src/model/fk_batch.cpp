@@ -250,11 +250,11 @@ namespace detail {
 
 FkProgram make_fk_program(const Skeleton& skeleton) {
   FkProgram program;
-  program.joints.reserve(skeleton.joints.size());
-  program.ops.reserve(skeleton.channels.size());
-  program.channels = skeleton.channels;
-  program.dof_count = skeleton.dofs.size();
-  for (const Joint& joint : skeleton.joints) {
+  program.joints.reserve(skeleton.joints().size());
+  program.ops.reserve(skeleton.channels().size());
+  program.channels = skeleton.channels();
+  program.dof_count = skeleton.dofs().size();
+  for (const Joint& joint : skeleton.joints()) {
     FkJointPlan& j = program.joints.emplace_back();
     j.parent = joint.parent;
     j.first_op = static_cast<std::uint32_t>(program.ops.size());
@@ -265,7 +265,7 @@ FkProgram make_fk_program(const Skeleton& skeleton) {
     std::size_t rotations = 0;
     bool coordinate = true;
     for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
-      const Channel& ch = skeleton.channels[joint.first_channel + c];
+      const Channel& ch = skeleton.channels()[joint.first_channel + c];
       FkOp& op = program.ops.emplace_back();
       op.channel = joint.first_channel + c;
       op.dof = ch.dof;

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "posec/base/number_format.hpp"
+#include "posec/model/fk.hpp"
 #include "posec/model/skeleton.hpp"
 #include "base/suggest.hpp"
 
@@ -267,6 +268,13 @@ Expansion expand(const JointSpec& spec, AngleUnit angle_unit) {
   return e;
 }
 
+std::optional<std::uint32_t> find(const std::map<std::string, std::uint32_t, std::less<>>& index,
+                                  std::string_view name) {
+  const auto it = index.find(name);
+  if (it == index.end()) return std::nullopt;
+  return it->second;
+}
+
 std::string range_text(const Limits& limits) {
   return "[" + format_number(limits.min) + ", " + format_number(limits.max) + "]";
 }
@@ -279,16 +287,11 @@ std::vector<std::string> dof_names(const JointSpec& spec) {
   return names;
 }
 
-std::vector<SpecProblem> build_skeleton(const std::vector<JointSpec>& specs, AngleUnit angle_unit,
-                                        Skeleton& skeleton) {
+std::vector<SpecProblem> build_skeleton(SkeletonDescription description, Skeleton& skeleton) {
   std::vector<SpecProblem> problems;
-  skeleton.angle_unit = angle_unit;
-  skeleton.joints.clear();
-  skeleton.dofs.clear();
-  skeleton.channels.clear();
-  skeleton.quaternion_dofs.clear();
-  skeleton.joint_index.clear();
-  skeleton.dof_index.clear();
+  const std::vector<JointSpec>& specs = description.joints;
+  const AngleUnit angle_unit = description.angle_unit;
+  auto parts = std::make_shared<Skeleton::Parts>();
   if (specs.empty()) problems.push_back({0, "", "a skeleton needs at least one joint"});
   std::set<std::string, std::less<>> all_names;
   for (const JointSpec& spec : specs) all_names.insert(spec.name);
@@ -302,15 +305,14 @@ std::vector<SpecProblem> build_skeleton(const std::vector<JointSpec>& specs, Ang
     Joint joint;
     joint.name = spec.name;
     joint.offset = spec.offset;
-    joint.spec = spec;
     if (spec.name.empty()) problem("/name", "a joint name must not be empty");
     const bool duplicate_joint =
-        !skeleton.joint_index.emplace(spec.name, static_cast<std::uint32_t>(j)).second;
+        !parts->joint_index.emplace(spec.name, static_cast<std::uint32_t>(j)).second;
     if (duplicate_joint && !spec.name.empty()) {
       problem("/name", "duplicate joint name \"" + spec.name + "\"");
     }
     if (!spec.parent.empty()) {
-      if (auto parent = skeleton.find_joint(spec.parent); parent && *parent < j) {
+      if (auto parent = find(parts->joint_index, spec.parent); parent && *parent < j) {
         joint.parent = static_cast<std::int32_t>(*parent);
       } else if (parent) {
         problem("/parent", "parent \"" + spec.parent + "\" is this joint itself");
@@ -365,7 +367,7 @@ std::vector<SpecProblem> build_skeleton(const std::vector<JointSpec>& specs, Ang
       }
     }
 
-    joint.first_dof = static_cast<std::uint32_t>(skeleton.dofs.size());
+    joint.first_dof = static_cast<std::uint32_t>(parts->dofs.size());
     joint.dof_count = static_cast<std::uint32_t>(e.dofs.size());
     for (const LocalDof& local : e.dofs) {
       Dof dof;
@@ -396,27 +398,31 @@ std::vector<SpecProblem> build_skeleton(const std::vector<JointSpec>& specs, Ang
         problem("/rest/s", "a volume joint's scale must stay > 0; rest is " +
                                format_number(rest_file));
       }
-      if (!skeleton.dof_index.emplace(dof.full_name, static_cast<std::uint32_t>(skeleton.dofs.size()))
+      if (!parts->dof_index.emplace(dof.full_name, static_cast<std::uint32_t>(parts->dofs.size()))
                .second &&
           !duplicate_in_joint && !duplicate_joint) {
         problem("/name", "DoF name \"" + dof.full_name + "\" is already used by another joint");
       }
-      skeleton.dofs.push_back(std::move(dof));
+      parts->dofs.push_back(std::move(dof));
     }
 
-    joint.first_channel = static_cast<std::uint32_t>(skeleton.channels.size());
+    joint.first_channel = static_cast<std::uint32_t>(parts->channels.size());
     joint.channel_count = static_cast<std::uint32_t>(e.channels.size());
     for (Channel channel : e.channels) {
       if (channel.dof >= 0) {
         channel.dof += static_cast<std::int32_t>(joint.first_dof);
         if (channel.op == ChannelOp::Quaternion) {
-          skeleton.quaternion_dofs.push_back(static_cast<std::uint32_t>(channel.dof));
+          parts->quaternion_dofs.push_back(static_cast<std::uint32_t>(channel.dof));
         }
       }
-      skeleton.channels.push_back(channel);
+      parts->channels.push_back(channel);
     }
-    skeleton.joints.push_back(std::move(joint));
+    parts->joints.push_back(std::move(joint));
   }
+  parts->description = std::move(description);
+  skeleton.parts_ = parts;
+  // The plan reads the arrays just built; a skeleton with problems is never evaluated.
+  if (problems.empty()) parts->fk_plan = std::make_shared<const FkPlan>(skeleton);
   return problems;
 }
 

@@ -53,15 +53,17 @@ std::string shear_terms_text(const Channel& channel) {
 
 // A constant channel: only custom joints have them, so the spec's own channel gives its value as
 // written (a rotation's constant is stored in radians; the spec keeps the file's unit exactly).
-ChannelSpec constant_spec(const Skeleton& skeleton, const Joint& joint, std::uint32_t c) {
-  if (joint.spec.type == JointType::Custom && joint.spec.channels.size() == joint.channel_count) {
-    return joint.spec.channels[c];
+ChannelSpec constant_spec(const Skeleton& skeleton, std::size_t joint_index, std::uint32_t c) {
+  const Joint& joint = skeleton.joints()[joint_index];
+  const JointSpec& declared = skeleton.spec(joint_index);
+  if (declared.type == JointType::Custom && declared.channels.size() == joint.channel_count) {
+    return declared.channels[c];
   }
-  const Channel& ch = skeleton.channels[joint.first_channel + c];
+  const Channel& ch = skeleton.channels()[joint.first_channel + c];
   ChannelSpec spec;
   spec.op = ch.op;
   spec.axis = ch.axis;
-  spec.value = ch.op == ChannelOp::Rotate ? ch.constant / radians_per(skeleton.angle_unit) : ch.constant;
+  spec.value = ch.op == ChannelOp::Rotate ? ch.constant / radians_per(skeleton.angle_unit()) : ch.constant;
   spec.quat = ch.constant_quat;
   if (ch.op == ChannelOp::Shear) {
     spec.shear_row = ch.shear_terms[0] / 3;
@@ -88,10 +90,11 @@ double default_rest(const ChannelSpec& channel, std::size_t index) {
 }
 
 std::string as_custom_channels(const Skeleton& skeleton, std::size_t joint_index, CustomChannels& out) {
-  const Joint& joint = skeleton.joints[joint_index];
+  const Joint& joint = skeleton.joints()[joint_index];
+  const JointSpec& declared = skeleton.spec(joint_index);
   out = {};
-  if (joint.spec.type == JointType::Screw && joint.spec.pitch != 0.0) {
-    return "it is a screw joint of pitch " + format_number(joint.spec.pitch) +
+  if (declared.type == JointType::Screw && declared.pitch != 0.0) {
+    return "it is a screw joint of pitch " + format_number(declared.pitch) +
            ", whose one DoF drives both its turn and its advance along the axis, which custom "
            "channels cannot express";
   }
@@ -101,26 +104,26 @@ std::string as_custom_channels(const Skeleton& skeleton, std::size_t joint_index
     return ++readers[dof - joint.first_dof] == 1;
   };
   const auto twice = [&](std::uint32_t dof) {
-    return "its DoF \"" + skeleton.dofs[dof].name + "\" drives more than one channel";
+    return "its DoF \"" + skeleton.dofs()[dof].name + "\" drives more than one channel";
   };
   for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
-    const Channel& ch = skeleton.channels[joint.first_channel + c];
+    const Channel& ch = skeleton.channels()[joint.first_channel + c];
     if (ch.dof < 0) {
-      out.channels.push_back(constant_spec(skeleton, joint, c));
+      out.channels.push_back(constant_spec(skeleton, joint_index, c));
       continue;
     }
     const auto dof = static_cast<std::uint32_t>(ch.dof);
     // A translation read with factor 0 (a screw of pitch 0) adds nothing to any pose.
     if (ch.op == ChannelOp::Translate && ch.coefficient == 0.0) continue;
     if (ch.coefficient != skeleton.plain_coefficient(ch)) {
-      return "its DoF \"" + skeleton.dofs[dof].name + "\" drives a channel with a factor (" +
+      return "its DoF \"" + skeleton.dofs()[dof].name + "\" drives a channel with a factor (" +
              format_number(ch.coefficient) + ") that custom channels cannot express";
     }
     ChannelSpec spec;
     spec.op = ch.op;
     spec.axis = ch.axis;
     if (ch.op == ChannelOp::Quaternion) {
-      const std::string& first = skeleton.dofs[dof].name;
+      const std::string& first = skeleton.dofs()[dof].name;
       spec.name = first.substr(0, first.size() - 1);  // "qx" → "q", as its four DoFs were named
       for (std::uint32_t k = 0; k < 4; ++k) {
         if (!read(dof + k)) return twice(dof + k);
@@ -139,13 +142,13 @@ std::string as_custom_channels(const Skeleton& skeleton, std::size_t joint_index
         term.shear_row = ch.shear_terms[static_cast<std::size_t>(t)] / 3;
         term.shear_column = ch.shear_terms[static_cast<std::size_t>(t)] % 3;
         const auto term_dof = dof + static_cast<std::uint32_t>(t);
-        term.name = skeleton.dofs[term_dof].name;
+        term.name = skeleton.dofs()[term_dof].name;
         if (!read(term_dof)) return twice(term_dof);
         out.channels.push_back(term);
       }
       continue;
     }
-    spec.name = skeleton.dofs[dof].name;
+    spec.name = skeleton.dofs()[dof].name;
     if (!read(dof)) return twice(dof);
     out.channels.push_back(spec);
   }

@@ -15,7 +15,7 @@ struct CustomChannels {
   // Named as the joint's DoFs are (a quaternion by the prefix of its four DoFs).
   std::vector<ChannelSpec> channels;
   // For each DoF the channels declare, in the order a custom joint declares them: the index in
-  // skeleton.dofs of the DoF it stands for.
+  // skeleton.dofs() of the DoF it stands for.
   std::vector<std::uint32_t> dofs;
 };
 

@@ -32,8 +32,8 @@ std::string quoted(const std::string& name) { return "\"" + name + "\""; }
 // Step 1: the names without the prefix.
 std::vector<std::string> stripped_names(const Skeleton& skeleton, const std::string& prefix) {
   std::vector<std::string> names;
-  names.reserve(skeleton.joints.size());
-  for (const Joint& joint : skeleton.joints) {
+  names.reserve(skeleton.joints().size());
+  for (const Joint& joint : skeleton.joints()) {
     names.push_back(!prefix.empty() && joint.name.starts_with(prefix) ? joint.name.substr(prefix.size())
                                                                       : joint.name);
   }
@@ -41,7 +41,7 @@ std::vector<std::string> stripped_names(const Skeleton& skeleton, const std::str
   std::vector<Diagnostic> problems;
   std::map<std::string, std::size_t, std::less<>> owner;
   for (std::size_t j = 0; j < names.size(); ++j) {
-    const std::string& original = skeleton.joints[j].name;
+    const std::string& original = skeleton.joints()[j].name;
     if (names[j].empty()) {
       problems.push_back(in_options("stripping the prefix " + quoted(prefix) + " from joint " +
                                     quoted(original) + " leaves an empty name"));
@@ -50,7 +50,7 @@ std::vector<std::string> stripped_names(const Skeleton& skeleton, const std::str
     const auto [it, fresh] = owner.emplace(names[j], j);
     if (!fresh) {
       problems.push_back(in_options("stripping the prefix " + quoted(prefix) + " gives joints " +
-                                    quoted(skeleton.joints[it->second].name) + " and " +
+                                    quoted(skeleton.joints()[it->second].name) + " and " +
                                     quoted(original) + " the same name " + quoted(names[j])));
     }
   }
@@ -152,7 +152,7 @@ Selection select_joints(const Skeleton& skeleton, const JointEdits& edits,
       }
     }
   };
-  const std::size_t n = skeleton.joints.size();
+  const std::size_t n = skeleton.joints().size();
   std::vector<bool> kept(n, false);
   Selection selection{std::vector<bool>(n, false), std::vector<bool>(n, false)};
   mark(edits.keep, "keep", kept);
@@ -162,7 +162,7 @@ Selection select_joints(const Skeleton& skeleton, const JointEdits& edits,
   std::vector<bool> inside(n, edits.keep.empty());
   std::size_t remaining = 0;
   for (std::size_t j = 0; j < n; ++j) {
-    const std::int32_t parent = skeleton.joints[j].parent;
+    const std::int32_t parent = skeleton.joints()[j].parent;
     if (kept[j] || (parent >= 0 && inside[static_cast<std::size_t>(parent)])) inside[j] = true;
     selection.remains[j] = inside[j] && !selection.dropped[j];
     if (selection.remains[j]) ++remaining;
@@ -179,7 +179,7 @@ Selection select_joints(const Skeleton& skeleton, const JointEdits& edits,
 bool only_translates(const Skeleton& skeleton, const Joint& joint) {
   if (joint.dof_count != 0) return false;
   for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
-    if (skeleton.channels[joint.first_channel + c].op != ChannelOp::Translate) return false;
+    if (skeleton.channels()[joint.first_channel + c].op != ChannelOp::Translate) return false;
   }
   return true;
 }
@@ -187,7 +187,7 @@ bool only_translates(const Skeleton& skeleton, const Joint& joint) {
 glm::dvec3 translation_of(const Skeleton& skeleton, const Joint& joint) {
   glm::dvec3 t = joint.offset;
   for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
-    const Channel& ch = skeleton.channels[joint.first_channel + c];
+    const Channel& ch = skeleton.channels()[joint.first_channel + c];
     t += ch.axis.direction * ch.constant;
   }
   return t;
@@ -230,7 +230,7 @@ void append_channels(const Skeleton& skeleton, const CustomChannels& custom, con
     const std::vector<std::string> names = declared_dof_names(channel);
     for (std::size_t k = 0; k < names.size(); ++k) {
       const std::uint32_t source = custom.dofs[next_dof++];
-      const Dof& dof = skeleton.dofs[source];
+      const Dof& dof = skeleton.dofs()[source];
       fold.taken.insert(names[k]);
       fold.dof_source.push_back(source);
       if (dof.rest != default_rest(channel, k)) fold.spec.rest[names[k]] = dof.rest;
@@ -250,17 +250,17 @@ std::string removal_phrase(const std::string& name, bool dropped, const std::str
 Fold fold_joint(const Skeleton& skeleton, std::size_t j, const std::vector<std::uint32_t>& above,
                 const std::vector<std::string>& names, const Selection& selection,
                 std::vector<Diagnostic>& problems) {
-  const Joint& joint = skeleton.joints[j];
+  const Joint& joint = skeleton.joints()[j];
   Fold fold;
-  fold.spec = joint.spec;
+  fold.spec = skeleton.spec(j);
   fold.spec.name = names[j];
   fold.dof_source.resize(joint.dof_count);
   std::iota(fold.dof_source.begin(), fold.dof_source.end(), joint.first_dof);
   // Joints that only translate add to the offset, as long as nothing before them moves.
   glm::dvec3 offset{0.0};
   std::size_t first_moving = 0;
-  while (first_moving < above.size() && only_translates(skeleton, skeleton.joints[above[first_moving]])) {
-    offset += translation_of(skeleton, skeleton.joints[above[first_moving]]);
+  while (first_moving < above.size() && only_translates(skeleton, skeleton.joints()[above[first_moving]])) {
+    offset += translation_of(skeleton, skeleton.joints()[above[first_moving]]);
     ++first_moving;
   }
   if (first_moving == above.size()) {
@@ -278,12 +278,12 @@ Fold fold_joint(const Skeleton& skeleton, std::size_t j, const std::vector<std::
   fold.spec = JointSpec{};
   fold.spec.name = names[j];
   fold.spec.type = JointType::Custom;
-  fold.spec.box = joint.spec.box;
+  fold.spec.box = skeleton.spec(j).box;
   fold.dof_source.clear();
-  for (const std::uint32_t source : own.dofs) fold.taken.insert(skeleton.dofs[source].name);
+  for (const std::uint32_t source : own.dofs) fold.taken.insert(skeleton.dofs()[source].name);
   for (std::size_t k = first_moving; k < above.size(); ++k) {
     const std::uint32_t a = above[k];
-    const Joint& removed = skeleton.joints[a];
+    const Joint& removed = skeleton.joints()[a];
     CustomChannels channels;
     if (const std::string why = as_custom_channels(skeleton, a, channels); !why.empty()) {
       problems.push_back(in_options(removal_phrase(names[a], selection.dropped[a], names[j]) + ": " + why));
@@ -323,14 +323,14 @@ EditedSkeleton edit_joints(const Skeleton& skeleton, const JointEdits& edits) {
   std::vector<JointSpec> specs;
   std::vector<Diagnostic> problems;
   std::vector<std::uint32_t> above;
-  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+  for (std::size_t j = 0; j < skeleton.joints().size(); ++j) {
     if (!selection.remains[j]) continue;
     // The removed joints between this one and its nearest remaining ancestor, nearest first.
     above.clear();
-    std::int32_t parent = skeleton.joints[j].parent;
+    std::int32_t parent = skeleton.joints()[j].parent;
     while (parent >= 0 && !selection.remains[static_cast<std::size_t>(parent)]) {
       above.push_back(static_cast<std::uint32_t>(parent));
-      parent = skeleton.joints[static_cast<std::size_t>(parent)].parent;
+      parent = skeleton.joints()[static_cast<std::size_t>(parent)].parent;
     }
     std::reverse(above.begin(), above.end());
     Fold fold = fold_joint(skeleton, j, above, names, selection, problems);
@@ -340,7 +340,8 @@ EditedSkeleton edit_joints(const Skeleton& skeleton, const JointEdits& edits) {
   }
   if (!problems.empty()) fail(problems);
 
-  const std::vector<SpecProblem> built = build_skeleton(specs, skeleton.angle_unit, result.skeleton);
+  const std::vector<SpecProblem> built =
+      build_skeleton({skeleton.name(), skeleton.length_unit(), skeleton.angle_unit(), specs}, result.skeleton);
   if (!built.empty()) {
     for (const SpecProblem& problem : built) {
       problems.push_back(in_options("the edited joint " + quoted(specs[problem.joint].name) +
@@ -353,8 +354,6 @@ EditedSkeleton edit_joints(const Skeleton& skeleton, const JointEdits& edits) {
                            std::to_string(result.skeleton.dof_count()) + " DoFs, expected " +
                            std::to_string(result.dof_source.size()));
   }
-  result.skeleton.name = skeleton.name;
-  result.skeleton.length_unit = skeleton.length_unit;
   return result;
 }
 

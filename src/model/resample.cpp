@@ -30,13 +30,13 @@ struct Plan {
 Plan plan_rotations(const Skeleton& skeleton) {
   Plan plan;
   std::vector<bool> taken(skeleton.dof_count(), false);
-  for (const std::uint32_t q : skeleton.quaternion_dofs) {
+  for (const std::uint32_t q : skeleton.quaternion_dofs()) {
     plan.quaternions.push_back(q);
     for (std::uint32_t k = 0; k < 4; ++k) taken[q + k] = true;
   }
-  for (const Joint& joint : skeleton.joints) {
+  for (const Joint& joint : skeleton.joints()) {
     const auto is_axis_rotation = [&](std::uint32_t c) {
-      const Channel& ch = skeleton.channels[joint.first_channel + c];
+      const Channel& ch = skeleton.channels()[joint.first_channel + c];
       return ch.op == ChannelOp::Rotate && ch.axis.index >= 0 && ch.dof >= 0 && ch.coefficient != 0.0 &&
              !taken[static_cast<std::size_t>(ch.dof)];
     };
@@ -44,7 +44,7 @@ Plan plan_rotations(const Skeleton& skeleton) {
       if (!is_axis_rotation(c) || !is_axis_rotation(c + 1) || !is_axis_rotation(c + 2)) continue;
       EulerRotation euler;
       for (std::uint32_t k = 0; k < 3; ++k) {
-        const Channel& ch = skeleton.channels[joint.first_channel + c + k];
+        const Channel& ch = skeleton.channels()[joint.first_channel + c + k];
         euler.dofs[k] = static_cast<std::uint32_t>(ch.dof);
         euler.coefficients[k] = ch.coefficient;
         euler.order += static_cast<char>('x' + ch.axis.index);

@@ -45,7 +45,6 @@ Axis Axis::coordinate(int index) {
   axis.index = index;
   axis.direction = glm::dvec3(0.0);
   axis.direction[index] = 1.0;
-  axis.given = axis.direction;
   return axis;
 }
 
@@ -59,8 +58,15 @@ std::optional<Axis> Axis::from_vector(const glm::dvec3& v) {
   Axis axis;
   axis.index = -1;
   axis.direction = v / length;
-  axis.given = v;
   return axis;
+}
+
+std::optional<AxisSpec> AxisSpec::from_vector(const glm::dvec3& v) {
+  std::optional<Axis> axis = Axis::from_vector(v);
+  if (!axis) return std::nullopt;
+  AxisSpec spec(*axis);
+  spec.given = v;
+  return spec;
 }
 
 std::string Axis::label() const {
@@ -116,25 +122,31 @@ double angle_factor(AngleUnit from, AngleUnit to) {
   return from == AngleUnit::Degree ? std::numbers::pi / 180.0 : 180.0 / std::numbers::pi;
 }
 
+Skeleton::Skeleton() {
+  static const auto empty = std::make_shared<const Parts>();
+  parts_ = empty;
+}
+
 double Skeleton::plain_coefficient(const Channel& channel) const {
-  return channel.op == ChannelOp::Rotate ? radians_per(angle_unit) : 1.0;
+  return channel.op == ChannelOp::Rotate ? radians_per(angle_unit()) : 1.0;
 }
 
 std::optional<std::uint32_t> Skeleton::find_joint(std::string_view name) const {
-  auto it = joint_index.find(name);
-  if (it == joint_index.end()) return std::nullopt;
+  auto it = parts_->joint_index.find(name);
+  if (it == parts_->joint_index.end()) return std::nullopt;
   return it->second;
 }
 
 std::optional<std::uint32_t> Skeleton::find_dof(std::string_view full_name) const {
-  auto it = dof_index.find(full_name);
-  if (it == dof_index.end()) return std::nullopt;
+  auto it = parts_->dof_index.find(full_name);
+  if (it == parts_->dof_index.end()) return std::nullopt;
   return it->second;
 }
 
 std::vector<double> Skeleton::rest_pose() const {
-  std::vector<double> phi(dofs.size());
-  for (std::size_t i = 0; i < dofs.size(); ++i) phi[i] = dofs[i].rest;
+  const std::vector<Dof>& all = dofs();
+  std::vector<double> phi(all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) phi[i] = all[i].rest;
   return phi;
 }
 

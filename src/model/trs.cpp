@@ -273,7 +273,7 @@ Split split_matrix(const Affine& m, const Split* previous) {
 bool trs_by_construction(const Skeleton& skeleton, const Joint& joint) {
   int stage = 0;  // 0 translations, 1 rotations, 2 axis scales
   for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
-    const Channel& ch = skeleton.channels[joint.first_channel + c];
+    const Channel& ch = skeleton.channels()[joint.first_channel + c];
     int needed = 0;
     switch (ch.op) {
       case ChannelOp::Translate: needed = 0; break;
@@ -329,11 +329,11 @@ struct FramePhi {
 }  // namespace
 
 Trs local_trs(const Skeleton& skeleton, std::size_t joint_index, std::span<const double> phi) {
-  const Joint& joint = skeleton.joints[joint_index];
+  const Joint& joint = skeleton.joints()[joint_index];
   ops::TrsAccumulator<Scalar> acc(joint.offset);
   const FramePhi frame{phi};
   for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
-    ops::accumulate_trs<Scalar>(acc, skeleton.channels[joint.first_channel + c], frame);
+    ops::accumulate_trs<Scalar>(acc, skeleton.channels()[joint.first_channel + c], frame);
   }
   // Normalised by dividing each component (the batched path multiplies by one reciprocal).
   const double norm = std::sqrt(acc.q.x * acc.q.x + acc.q.y * acc.q.y + acc.q.z * acc.q.z + acc.q.w * acc.q.w);

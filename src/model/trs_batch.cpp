@@ -61,7 +61,7 @@ void LocalTrsBatched(const Skeleton* skeleton, std::size_t joint_index, const do
                      std::size_t count, double* out, std::size_t out_stride) {
   const D d;
   const std::size_t lanes = hn::Lanes(d);
-  const Joint& joint = skeleton->joints[joint_index];
+  const Joint& joint = skeleton->joints()[joint_index];
   const V one = hn::Set(d, 1.0);
   for (std::size_t first = 0; first < count; first += lanes) {
     const std::size_t valid = std::min(lanes, count - first);
@@ -70,7 +70,7 @@ void LocalTrsBatched(const Skeleton* skeleton, std::size_t joint_index, const do
     ops::TrsAccumulator<Lanes> acc(joint.offset);
     const GatheredPhi phi{rows, offsets};
     for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
-      ops::accumulate_trs<Lanes>(acc, skeleton->channels[joint.first_channel + c], phi);
+      ops::accumulate_trs<Lanes>(acc, skeleton->channels()[joint.first_channel + c], phi);
     }
     const ops::QuatOf<V>& q = acc.q;
     const V norm = hn::Sqrt(hn::Add(hn::Add(hn::Add(hn::Mul(q.x, q.x), hn::Mul(q.y, q.y)), hn::Mul(q.z, q.z)),

@@ -12,7 +12,7 @@ namespace posec {
 namespace {
 
 std::string dof_label(const Skeleton& skeleton, std::int32_t dof) {
-  return skeleton.dofs[static_cast<std::size_t>(dof)].name;
+  return skeleton.dofs()[static_cast<std::size_t>(dof)].name;
 }
 
 std::string axis_suffix(const Axis& axis) {
@@ -91,16 +91,16 @@ std::string vec_text(const glm::dvec3& v) {
 
 std::string dof_unit(const Skeleton& skeleton, const Dof& dof) {
   switch (dof.kind) {
-    case DofKind::Angle: return std::string(to_string(skeleton.angle_unit));
-    case DofKind::Length: return std::string(to_string(skeleton.length_unit));
+    case DofKind::Angle: return std::string(to_string(skeleton.angle_unit()));
+    case DofKind::Length: return std::string(to_string(skeleton.length_unit()));
     default: return "";
   }
 }
 
 std::vector<std::size_t> depths(const Skeleton& skeleton) {
-  std::vector<std::size_t> depth(skeleton.joints.size(), 0);
-  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
-    const auto parent = skeleton.joints[j].parent;
+  std::vector<std::size_t> depth(skeleton.joints().size(), 0);
+  for (std::size_t j = 0; j < skeleton.joints().size(); ++j) {
+    const auto parent = skeleton.joints()[j].parent;
     if (parent >= 0) depth[j] = depth[static_cast<std::size_t>(parent)] + 1;
   }
   return depth;
@@ -108,11 +108,11 @@ std::vector<std::size_t> depths(const Skeleton& skeleton) {
 
 // Children listed right after their parent, in declaration order, without recursion.
 std::vector<std::size_t> tree_order(const Skeleton& skeleton) {
-  const std::size_t n = skeleton.joints.size();
+  const std::size_t n = skeleton.joints().size();
   std::vector<std::vector<std::size_t>> children(n);
   std::vector<std::size_t> stack;
   for (std::size_t j = n; j-- > 0;) {
-    const auto parent = skeleton.joints[j].parent;
+    const auto parent = skeleton.joints()[j].parent;
     if (parent >= 0) {
       children[static_cast<std::size_t>(parent)].push_back(j);
     } else {
@@ -133,10 +133,10 @@ std::vector<std::size_t> tree_order(const Skeleton& skeleton) {
 }  // namespace
 
 std::string describe_local_product(const Skeleton& skeleton, std::size_t joint_index) {
-  const Joint& joint = skeleton.joints[joint_index];
+  const Joint& joint = skeleton.joints()[joint_index];
   std::string text = "L = T(offset)";
   for (std::uint32_t i = 0; i < joint.channel_count; ++i) {
-    text += "·" + channel_words(skeleton, skeleton.channels[joint.first_channel + i]);
+    text += "·" + channel_words(skeleton, skeleton.channels()[joint.first_channel + i]);
   }
   return text;
 }
@@ -198,23 +198,23 @@ void add_facts(nlohmann::ordered_json& doc, const InputFacts& facts) {
 
 std::string describe_skeleton_text(const Skeleton& skeleton, const std::string& source, const InputFacts& facts) {
   std::string out;
-  out += "skeleton " + (skeleton.name.empty() ? std::string("(unnamed)") : skeleton.name) + " (" +
-         source + "): " + std::to_string(skeleton.joints.size()) + " joints, " +
-         std::to_string(skeleton.dofs.size()) + " DoFs, lengths in " +
-         std::string(to_string(skeleton.length_unit)) + ", angles in " +
-         std::string(to_string(skeleton.angle_unit)) + "\n" + facts_text(facts) + "\njoints:\n";
+  out += "skeleton " + (skeleton.name().empty() ? std::string("(unnamed)") : skeleton.name()) + " (" +
+         source + "): " + std::to_string(skeleton.joints().size()) + " joints, " +
+         std::to_string(skeleton.dofs().size()) + " DoFs, lengths in " +
+         std::string(to_string(skeleton.length_unit())) + ", angles in " +
+         std::string(to_string(skeleton.angle_unit())) + "\n" + facts_text(facts) + "\njoints:\n";
   const auto depth = depths(skeleton);
   for (std::size_t j : tree_order(skeleton)) {
-    const Joint& joint = skeleton.joints[j];
+    const Joint& joint = skeleton.joints()[j];
     // Deeper than 32 levels the indentation stops growing and the depth is written instead.
     const std::size_t shown = std::min<std::size_t>(depth[j], 32);
     out += std::string(2 + 2 * shown, ' ') + (depth[j] > shown ? "(depth " + std::to_string(depth[j]) + ") " : "") +
-           joint.name + "  " + joint_type_words(joint.spec) +
+           joint.name + "  " + joint_type_words(skeleton.spec(j)) +
            "  offset " + vec_text(joint.offset) + "\n";
   }
   out += "\npose vector (Φ):\n  index  name  kind  rest  limits\n";
-  for (std::size_t d = 0; d < skeleton.dofs.size(); ++d) {
-    const Dof& dof = skeleton.dofs[d];
+  for (std::size_t d = 0; d < skeleton.dofs().size(); ++d) {
+    const Dof& dof = skeleton.dofs()[d];
     const std::string unit = dof_unit(skeleton, dof);
     out += "  " + std::to_string(d) + "  " + dof.full_name + "  " + std::string(to_string(dof.kind)) +
            "  " + format_number(dof.rest) + (unit.empty() ? "" : " " + unit) + "  ";
@@ -227,8 +227,8 @@ std::string describe_skeleton_text(const Skeleton& skeleton, const std::string& 
     out += "\n";
   }
   out += "\nlocal matrices:\n";
-  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
-    out += "  " + skeleton.joints[j].name + ": " + describe_local_product(skeleton, j) + "\n";
+  for (std::size_t j = 0; j < skeleton.joints().size(); ++j) {
+    out += "  " + skeleton.joints()[j].name + ": " + describe_local_product(skeleton, j) + "\n";
   }
   return out;
 }
@@ -237,23 +237,23 @@ std::string describe_skeleton_json(const Skeleton& skeleton, const std::string& 
   using nlohmann::ordered_json;
   ordered_json doc;
   doc["file"] = source;
-  doc["name"] = skeleton.name;
-  doc["units"] = {{"length", to_string(skeleton.length_unit)},
-                  {"angle", to_string(skeleton.angle_unit)}};
-  doc["joint_count"] = skeleton.joints.size();
-  doc["dof_count"] = skeleton.dofs.size();
+  doc["name"] = skeleton.name();
+  doc["units"] = {{"length", to_string(skeleton.length_unit())},
+                  {"angle", to_string(skeleton.angle_unit())}};
+  doc["joint_count"] = skeleton.joints().size();
+  doc["dof_count"] = skeleton.dofs().size();
   add_facts(doc, facts);
   ordered_json joints = ordered_json::array();
-  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
-    const Joint& joint = skeleton.joints[j];
+  for (std::size_t j = 0; j < skeleton.joints().size(); ++j) {
+    const Joint& joint = skeleton.joints()[j];
     ordered_json item;
     item["index"] = j;
     item["name"] = joint.name;
     item["parent"] = joint.parent < 0 ? ordered_json(nullptr)
-                                      : ordered_json(skeleton.joints[static_cast<std::size_t>(
+                                      : ordered_json(skeleton.joints()[static_cast<std::size_t>(
                                                                          joint.parent)].name);
-    item["type"] = to_string(joint.spec.type);
-    item["description"] = joint_type_words(joint.spec);
+    item["type"] = to_string(skeleton.spec(j).type);
+    item["description"] = joint_type_words(skeleton.spec(j));
     item["offset"] = {joint.offset.x, joint.offset.y, joint.offset.z};
     item["first_dof"] = joint.first_dof;
     item["dof_count"] = joint.dof_count;
@@ -262,8 +262,8 @@ std::string describe_skeleton_json(const Skeleton& skeleton, const std::string& 
   }
   doc["joints"] = std::move(joints);
   ordered_json dofs = ordered_json::array();
-  for (std::size_t d = 0; d < skeleton.dofs.size(); ++d) {
-    const Dof& dof = skeleton.dofs[d];
+  for (std::size_t d = 0; d < skeleton.dofs().size(); ++d) {
+    const Dof& dof = skeleton.dofs()[d];
     ordered_json item;
     item["index"] = d;
     item["name"] = dof.full_name;

@@ -60,8 +60,8 @@ Side read_side(const DiffInput& input) {
     side.skeleton = held->skeleton();
     side.clip = held->clip();
   }
-  if (input.unit && *input.unit != side.skeleton.length_unit && kind != FileKind::Bvh) {
-    throw InputError(in_file(side.name, "its lengths are in " + std::string(to_string(side.skeleton.length_unit)) +
+  if (input.unit && *input.unit != side.skeleton.length_unit() && kind != FileKind::Bvh) {
+    throw InputError(in_file(side.name, "its lengths are in " + std::string(to_string(side.skeleton.length_unit())) +
                                             ", as the file says; a unit given for it must agree"));
   }
   return side;
@@ -69,10 +69,10 @@ Side read_side(const DiffInput& input) {
 
 WorldSeries evaluate(const Skeleton& skeleton, const Clip& clip, std::vector<double> times) {
   WorldSeries series;
-  for (const Joint& joint : skeleton.joints) series.joints.push_back(joint.name);
+  for (const Joint& joint : skeleton.joints()) series.joints.push_back(joint.name);
   series.frames = clip.frame_count();
   series.times = std::move(times);
-  series.length_unit = skeleton.length_unit;
+  series.length_unit = skeleton.length_unit();
   series.world.resize(series.frames * series.joints.size());
   evaluate_clip(skeleton, clip, 0, series.frames, series.world);
   return series;

@@ -72,16 +72,16 @@ void expect_success_or_input_error(Read&& read) {
 inline void check_skeleton(const posec::Skeleton& skeleton) {
   POSEC_FUZZ_CHECK("skeleton-no-joints", skeleton.joint_count() > 0);
   std::size_t dofs = 0;
-  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
-    const posec::Joint& joint = skeleton.joints[j];
+  for (std::size_t j = 0; j < skeleton.joints().size(); ++j) {
+    const posec::Joint& joint = skeleton.joints()[j];
     POSEC_FUZZ_CHECK("skeleton-parent-order", joint.parent >= -1 && joint.parent < static_cast<std::int32_t>(j));
     POSEC_FUZZ_CHECK("skeleton-dof-layout", joint.first_dof == dofs);
     dofs += joint.dof_count;
     POSEC_FUZZ_CHECK("skeleton-channel-range", static_cast<std::size_t>(joint.first_channel) + joint.channel_count <=
-                     skeleton.channels.size());
+                     skeleton.channels().size());
   }
   POSEC_FUZZ_CHECK("skeleton-dof-count", dofs == skeleton.dof_count());
-  for (std::uint32_t q : skeleton.quaternion_dofs) {
+  for (std::uint32_t q : skeleton.quaternion_dofs()) {
     POSEC_FUZZ_CHECK("skeleton-quaternion-range", static_cast<std::size_t>(q) + 4 <= skeleton.dof_count());
   }
   const std::vector<double> rest = skeleton.rest_pose();

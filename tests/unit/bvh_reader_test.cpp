@@ -64,16 +64,16 @@ std::vector<Affine> world(const BvhDocument& doc, std::size_t frame) {
 TEST(BvhReader, ReadsJointsChannelsAndMotion) {
   const BvhDocument doc = read(kTwoJoints);
   ASSERT_EQ(doc.skeleton.joint_count(), 3u);
-  EXPECT_EQ(doc.skeleton.joints[2].name, "Spine_end");
-  EXPECT_EQ(doc.skeleton.joints[2].parent, 1);
+  EXPECT_EQ(doc.skeleton.joints()[2].name, "Spine_end");
+  EXPECT_EQ(doc.skeleton.joints()[2].parent, 1);
   EXPECT_EQ(doc.clip.frame_count(), 2u);
   EXPECT_DOUBLE_EQ(doc.clip.rate.fps(), 25.0);
   EXPECT_EQ(doc.euler_order, "zxy");
-  EXPECT_EQ(doc.skeleton.dofs[0].full_name, "Hips.tx");
-  EXPECT_EQ(doc.skeleton.dofs[3].full_name, "Hips.rz");
+  EXPECT_EQ(doc.skeleton.dofs()[0].full_name, "Hips.tx");
+  EXPECT_EQ(doc.skeleton.dofs()[3].full_name, "Hips.rz");
   EXPECT_DOUBLE_EQ(doc.clip.frame(0)[0], 10.0);           // positions stay lengths
   EXPECT_EQ(doc.clip.frame(0)[6], 90.0);   // rotations stay in the file's degrees
-  EXPECT_EQ(doc.skeleton.length_unit, LengthUnit::Centimetre);
+  EXPECT_EQ(doc.skeleton.length_unit(), LengthUnit::Centimetre);
 }
 
 // Motion numbers come out as the nearest double to the decimal written, whatever their shape:
@@ -100,7 +100,7 @@ TEST(BvhReader, MotionNumbersAreTheNearestDoubles) {
                      std::to_string(tokens.size() / 3) + "\nFrame Time: 0.04\n";
   for (std::size_t i = 0; i < tokens.size(); ++i) text += tokens[i] + (i % 3 == 2 ? (i % 2 ? "\r\n" : "\n") : (i % 5 ? " " : "\t "));
   const BvhDocument doc = read(text);
-  ASSERT_EQ(doc.skeleton.dofs[0].full_name, "Hips.tx");
+  ASSERT_EQ(doc.skeleton.dofs()[0].full_name, "Hips.tx");
   ASSERT_EQ(doc.clip.values.size(), tokens.size());
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const double expected = std::strtod(tokens[i].c_str(), nullptr);
@@ -211,15 +211,15 @@ TEST(BvhReader, OddButValidForms) {
       "0 0 0 0 0 0 0 0 0 9";
   const BvhDocument doc = read(text);
   ASSERT_EQ(doc.skeleton.joint_count(), 4u);
-  EXPECT_EQ(doc.skeleton.joints[0].name, "mixamorig:Hips");
-  EXPECT_EQ(doc.skeleton.joints[1].name, "Left Arm: ünïcødé");
-  EXPECT_EQ(doc.skeleton.joints[2].name, "Leg");
-  EXPECT_EQ(doc.skeleton.joints[3].name, "Prop");
-  EXPECT_EQ(doc.skeleton.joints[3].parent, -1);
+  EXPECT_EQ(doc.skeleton.joints()[0].name, "mixamorig:Hips");
+  EXPECT_EQ(doc.skeleton.joints()[1].name, "Left Arm: ünïcødé");
+  EXPECT_EQ(doc.skeleton.joints()[2].name, "Leg");
+  EXPECT_EQ(doc.skeleton.joints()[3].name, "Prop");
+  EXPECT_EQ(doc.skeleton.joints()[3].parent, -1);
   EXPECT_EQ(doc.clip.frame_count(), 3u);
   EXPECT_NEAR(doc.clip.rate.fps(), 1 / 0.0083333, 1e-9);
   // Position channels come first in Φ, whatever the file's order: Hips.tx, Hips.ry, Hips.rz.
-  EXPECT_EQ(doc.skeleton.dofs[0].full_name, "mixamorig:Hips.tx");
+  EXPECT_EQ(doc.skeleton.dofs()[0].full_name, "mixamorig:Hips.tx");
   EXPECT_DOUBLE_EQ(doc.clip.frame(0)[0], 2.0);
   EXPECT_EQ(doc.clip.frame(0)[1], 1.0);
   EXPECT_DOUBLE_EQ(doc.clip.frame(1)[1], -0.0);
@@ -236,9 +236,9 @@ TEST(BvhReader, EndSiteNamesAvoidTakenNames) {
       "MOTION\nFrames: 1\nFrame Time: 1\n\n";
   const BvhDocument doc = read(text);
   ASSERT_EQ(doc.skeleton.joint_count(), 4u);
-  EXPECT_EQ(doc.skeleton.joints[1].name, "A_end");
-  EXPECT_EQ(doc.skeleton.joints[2].name, "A_end_end");
-  EXPECT_EQ(doc.skeleton.joints[3].name, "A_end2");
+  EXPECT_EQ(doc.skeleton.joints()[1].name, "A_end");
+  EXPECT_EQ(doc.skeleton.joints()[2].name, "A_end_end");
+  EXPECT_EQ(doc.skeleton.joints()[3].name, "A_end2");
   BvhReadOptions drop;
   drop.end_sites = false;
   EXPECT_EQ(read(text, drop).skeleton.joint_count(), 2u);

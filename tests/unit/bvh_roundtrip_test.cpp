@@ -167,14 +167,14 @@ TEST(BvhRoundTrip, RealFilesWithAJointDroppedKeepTheirWorldMatrices) {
     std::vector<int> depth(s.joint_count(), 0);
     std::size_t deepest = 0;
     for (std::size_t j = 1; j < s.joint_count(); ++j) {
-      depth[j] = depth[static_cast<std::size_t>(s.joints[j].parent)] + 1;
+      depth[j] = depth[static_cast<std::size_t>(s.joints()[j].parent)] + 1;
       if (depth[j] > depth[deepest]) deepest = j;
     }
     if (depth[deepest] < 2) continue;
     std::size_t middle = deepest;
-    for (int up = depth[deepest] / 2; up > 0; --up) middle = static_cast<std::size_t>(s.joints[middle].parent);
+    for (int up = depth[deepest] / 2; up > 0; --up) middle = static_cast<std::size_t>(s.joints()[middle].parent);
     JointEdits edits;
-    edits.drop = {s.joints[middle].name};
+    edits.drop = {s.joints()[middle].name};
     const EditedSkeleton edited = edit_joints(s, edits);
     Clip clip = original.clip;
     clip.dof_count = edited.skeleton.dof_count();

@@ -51,7 +51,7 @@ const posec::Skeleton& showcase() {
 std::vector<int> depths(const posec::Skeleton& skeleton) {
   std::vector<int> depth(skeleton.joint_count(), 1);
   for (std::size_t j = 0; j < depth.size(); ++j) {
-    const auto parent = skeleton.joints[j].parent;
+    const auto parent = skeleton.joints()[j].parent;
     if (parent >= 0) depth[j] = depth[static_cast<std::size_t>(parent)] + 1;
   }
   return depth;
@@ -80,7 +80,7 @@ posec::Clip random_clip(const posec::Skeleton& skeleton, std::size_t frames, std
   for (std::size_t f = 0; f < frames; ++f) {
     auto row = clip.append_frame(rest);
     for (std::size_t d = 0; d < row.size(); ++d) {
-      switch (skeleton.dofs[d].kind) {
+      switch (skeleton.dofs()[d].kind) {
         case posec::DofKind::Angle: row[d] = random.next(-angle_range, angle_range); break;
         case posec::DofKind::Length: row[d] = random.next(-3.0, 3.0); break;
         case posec::DofKind::Scale: row[d] = random.next(0.1, 4.0); break;
@@ -122,7 +122,7 @@ Comparison compare_with_scalar(const posec::Skeleton& skeleton, const posec::Cli
         const bool ok = both_nan || got.m[i] == e.m[i] || diff <= tolerance;
         if (!ok && ++result.mismatches <= 10) {
           ADD_FAILURE() << std::setprecision(17) << "frame " << first + f << ", joint "
-                        << skeleton.joints[j].name << " (depth " << depth[j] << "), entry " << i
+                        << skeleton.joints()[j].name << " (depth " << depth[j] << "), entry " << i
                         << ": batched " << got.m[i] << ", scalar " << e.m[i] << ", difference "
                         << diff << " > " << tolerance;
         }
@@ -155,7 +155,7 @@ TEST(SimdTargets, AgreeWithHighwaysDetection) {
 
 TEST(FkBatch, ShowcaseHasEveryJointType) {
   std::vector<bool> seen(posec::joint_type_names().size(), false);
-  for (const auto& joint : showcase().joints) seen[static_cast<std::size_t>(joint.spec.type)] = true;
+  for (const auto& spec : showcase().description().joints) seen[static_cast<std::size_t>(spec.type)] = true;
   for (std::size_t t = 0; t < seen.size(); ++t) {
     EXPECT_TRUE(seen[t]) << "samples/showcase lacks a " << posec::joint_type_names()[t] << " joint";
   }
@@ -239,7 +239,7 @@ TEST(FkBatch, HugeAndTinyAnglesMatchScalar) {
   for (std::size_t f = 0; f < clip.frame_count(); ++f) {
     auto row = clip.frame(f);
     for (std::size_t d = 0; d < row.size(); ++d) {
-      if (skeleton.dofs[d].kind != posec::DofKind::Angle) continue;
+      if (skeleton.dofs()[d].kind != posec::DofKind::Angle) continue;
       // Most angles special, some ordinary, so batches mix both.
       if (random.next(0, 1) < 0.7) {
         row[d] = specials[static_cast<std::size_t>(random.next(0, static_cast<double>(specials.size())))];
@@ -277,7 +277,7 @@ TEST(FkBatch, NonFiniteAnglesStayInTheirFrame) {
   for (std::size_t f : {2U, 11U}) {
     auto row = clip.frame(f);
     for (std::size_t d = 0; d < row.size(); ++d) {
-      if (skeleton.dofs[d].kind == posec::DofKind::Angle) {
+      if (skeleton.dofs()[d].kind == posec::DofKind::Angle) {
         row[d] = f == 2 ? std::numeric_limits<double>::quiet_NaN() : std::numeric_limits<double>::infinity();
       }
     }
@@ -438,7 +438,7 @@ TEST(FkPlan, WorkspaceServesChunksAndOtherSkeletons) {
   auto check = [&](const posec::Skeleton& skeleton, const posec::FkPlan& plan, const posec::Clip& clip) {
     std::size_t first = 0;
     for (std::size_t count : {1U, 7U, 64U, 2500U, 3U}) {
-      SCOPED_TRACE(::testing::Message() << skeleton.name << ", frames [" << first << ", " << first + count << ")");
+      SCOPED_TRACE(::testing::Message() << skeleton.name() << ", frames [" << first << ", " << first + count << ")");
       std::vector<posec::Affine> expected(count * skeleton.joint_count());
       posec::evaluate_clip(skeleton, clip, first, count, expected, 1);
       std::vector<posec::Affine> world(expected.size());

@@ -326,7 +326,7 @@ posec::Clip random_clip(const posec::Skeleton& skeleton, std::size_t frames) {
   for (std::size_t f = 0; f < frames; ++f) {
     auto row = clip.append_frame(rest);
     for (std::size_t d = 0; d < row.size(); ++d) {
-      switch (skeleton.dofs[d].kind) {
+      switch (skeleton.dofs()[d].kind) {
         case posec::DofKind::Angle: row[d] = random.next(-2 * kPi, 2 * kPi); break;
         case posec::DofKind::Length: row[d] = random.next(-2.0, 2.0); break;
         case posec::DofKind::Scale: row[d] = random.next(0.2, 3.0); break;
@@ -349,7 +349,7 @@ void expect_clip_matches_poses(const posec::Skeleton& skeleton, const posec::Cli
   ASSERT_EQ(world.size(), frame_count * joints);
   std::vector<int> depth(joints, 1);
   for (std::size_t j = 0; j < joints; ++j) {
-    const auto parent = skeleton.joints[j].parent;
+    const auto parent = skeleton.joints()[j].parent;
     if (parent >= 0) depth[j] = depth[static_cast<std::size_t>(parent)] + 1;
   }
   std::size_t mismatches = 0;
@@ -365,7 +365,7 @@ void expect_clip_matches_poses(const posec::Skeleton& skeleton, const posec::Cli
         const bool same = std::fabs(got.m[i] - expected[j].m[i]) <= tolerance;
         if (!same && ++mismatches <= 10) {
           ADD_FAILURE() << std::setprecision(17) << "frame " << first_frame + f << ", joint "
-                        << skeleton.joints[j].name << ", entry " << i << ": evaluate_clip "
+                        << skeleton.joints()[j].name << ", entry " << i << ": evaluate_clip "
                         << got.m[i] << ", evaluate_pose " << expected[j].m[i];
         }
       }
@@ -480,14 +480,14 @@ TEST(FkRestPose, Defaults) {
   ASSERT_EQ(rest.size(), expected.size());
   ASSERT_EQ(skeleton.dof_count(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
-    EXPECT_EQ(skeleton.dofs[i].full_name, expected[i].first) << "DoF " << i;
+    EXPECT_EQ(skeleton.dofs()[i].full_name, expected[i].first) << "DoF " << i;
     EXPECT_EQ(rest[i], expected[i].second) << expected[i].first;
-    EXPECT_EQ(skeleton.dofs[i].rest, expected[i].second) << expected[i].first;
+    EXPECT_EQ(skeleton.dofs()[i].rest, expected[i].second) << expected[i].first;
   }
   // The rest pose of this skeleton is the identity everywhere.
   const auto world = world_of(skeleton, rest);
   for (std::size_t j = 0; j < world.size(); ++j) {
-    SCOPED_TRACE(skeleton.joints[j].name);
+    SCOPED_TRACE(skeleton.joints()[j].name);
     EXPECT_MAT(world[j], identity4());
   }
 }

@@ -126,8 +126,8 @@ TEST(GltfReader, ReadsBackWhatTheWriterWrote) {
     evaluate_pose(skeleton, clip.frame(f), a);
     evaluate_pose(doc.skeleton, doc.clip.frame(f), b);
     for (std::size_t j = 0; j < skeleton.joint_count(); ++j) {
-      EXPECT_EQ(doc.skeleton.joints[j].name, skeleton.joints[j].name);
-      for (int k = 0; k < 12; ++k) EXPECT_NEAR(a[j].m[k], b[j].m[k], 1e-5) << skeleton.joints[j].name << " frame " << f;
+      EXPECT_EQ(doc.skeleton.joints()[j].name, skeleton.joints()[j].name);
+      for (int k = 0; k < 12; ++k) EXPECT_NEAR(a[j].m[k], b[j].m[k], 1e-5) << skeleton.joints()[j].name << " frame " << f;
     }
   }
   fs::remove_all(dir);

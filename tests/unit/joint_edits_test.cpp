@@ -48,9 +48,9 @@ std::string edited_name(std::string name, const JointEdits& edits) {
 // A pose within limits; DoFs without limits in ranges where every channel stays well defined.
 std::vector<double> random_pose(const Skeleton& skeleton, std::mt19937_64& rng) {
   std::vector<double> phi(skeleton.dof_count());
-  const double turn = skeleton.angle_unit == AngleUnit::Degree ? 180.0 : std::numbers::pi;
+  const double turn = skeleton.angle_unit() == AngleUnit::Degree ? 180.0 : std::numbers::pi;
   for (std::size_t d = 0; d < phi.size(); ++d) {
-    const Dof& dof = skeleton.dofs[d];
+    const Dof& dof = skeleton.dofs()[d];
     double lo = -1.0;
     double hi = 1.0;
     if (dof.limits) {
@@ -83,7 +83,7 @@ void expect_same_world(const Skeleton& original, const JointEdits& edits, const 
                        const std::vector<double>& poses, std::size_t count) {
   std::map<std::string, std::size_t> original_of;
   for (std::size_t j = 0; j < original.joint_count(); ++j) {
-    original_of[edited_name(original.joints[j].name, edits)] = j;
+    original_of[edited_name(original.joints()[j].name, edits)] = j;
   }
   std::vector<double> edited_poses;
   edited_frames(edited, poses, count, edited_poses);
@@ -96,7 +96,7 @@ void expect_same_world(const Skeleton& original, const JointEdits& edits, const 
     evaluate_pose(original, std::span(poses).subspan(f * original.dof_count(), original.dof_count()), before);
     evaluate_pose(after, std::span(edited_poses).subspan(f * after.dof_count(), after.dof_count()), world);
     for (std::size_t j = 0; j < after.joint_count(); ++j) {
-      const std::string& name = after.joints[j].name;
+      const std::string& name = after.joints()[j].name;
       const auto it = original_of.find(name);
       ASSERT_NE(it, original_of.end()) << "edited joint " << name << " has no original";
       const Affine& expected = before[it->second];
@@ -115,8 +115,8 @@ void expect_carried_dofs(const Skeleton& original, const EditedSkeleton& edited)
   ASSERT_EQ(edited.dof_source.size(), edited.skeleton.dof_count());
   const std::vector<double> rest = edited.skeleton.rest_pose();
   for (std::size_t d = 0; d < rest.size(); ++d) {
-    const Dof& source = original.dofs[edited.dof_source[d]];
-    const Dof& dof = edited.skeleton.dofs[d];
+    const Dof& source = original.dofs()[edited.dof_source[d]];
+    const Dof& dof = edited.skeleton.dofs()[d];
     EXPECT_EQ(rest[d], source.rest) << dof.full_name;
     EXPECT_EQ(dof.kind, source.kind) << dof.full_name;
     ASSERT_EQ(dof.limits.has_value(), source.limits.has_value()) << dof.full_name;
@@ -174,7 +174,7 @@ TEST(JointEdits, DroppingAnyOneJointOfTheSamplesKeepsTheWorld) {
   for (const std::string& path : sample_paths()) {
     const Skeleton skeleton = sample(path);
     for (std::size_t j = 0; j < skeleton.joint_count(); ++j) {
-      const std::string& name = skeleton.joints[j].name;
+      const std::string& name = skeleton.joints()[j].name;
       SCOPED_TRACE(path + ": drop " + name);
       if (folds_into_drill(name, false)) {
         const std::string message = message_of(skeleton, drop({name}));
@@ -192,7 +192,7 @@ TEST(JointEdits, KeepingAnyOneSubtreeOfTheSamplesKeepsTheWorld) {
   for (const std::string& path : sample_paths()) {
     const Skeleton skeleton = sample(path);
     for (std::size_t j = 0; j < skeleton.joint_count(); ++j) {
-      const std::string& name = skeleton.joints[j].name;
+      const std::string& name = skeleton.joints()[j].name;
       SCOPED_TRACE(path + ": keep " + name);
       if (folds_into_drill(name, true)) {
         const std::string message = message_of(skeleton, keep({name}));
@@ -211,11 +211,11 @@ TEST(JointEdits, DroppingChainsFoldsSeveralJointsIntoOne) {
   // Every joint with a child except the root: each leaf takes in its whole limb.
   JointEdits inner;
   std::vector<int> children(humanoid.joint_count(), 0);
-  for (const Joint& joint : humanoid.joints) {
+  for (const Joint& joint : humanoid.joints()) {
     if (joint.parent >= 0) ++children[static_cast<std::size_t>(joint.parent)];
   }
   for (std::size_t j = 1; j < humanoid.joint_count(); ++j) {
-    if (children[j] > 0) inner.drop.push_back(humanoid.joints[j].name);
+    if (children[j] > 0) inner.drop.push_back(humanoid.joints()[j].name);
   }
   check_edit_on_random_poses(humanoid, inner, 2);
   // Keep and drop together: the left arm without its forearm, the chest above folded in.
@@ -238,13 +238,13 @@ TEST(JointEdits, FoldedDofsAreNamedAfterTheDroppedJoint) {
   const EditedSkeleton edited = edit_joints(humanoid, drop({"spine"}));
   const Skeleton& s = edited.skeleton;
   const std::uint32_t chest = s.find_joint("chest").value();
-  EXPECT_EQ(s.joints[chest].spec.type, JointType::Custom);
-  EXPECT_EQ(s.joints[static_cast<std::size_t>(s.joints[chest].parent)].name, "hips");
+  EXPECT_EQ(s.spec(chest).type, JointType::Custom);
+  EXPECT_EQ(s.joints()[static_cast<std::size_t>(s.joints()[chest].parent)].name, "hips");
   std::vector<std::string> names;
-  for (std::uint32_t d = 0; d < s.joints[chest].dof_count; ++d) {
-    const Dof& dof = s.dofs[s.joints[chest].first_dof + d];
+  for (std::uint32_t d = 0; d < s.joints()[chest].dof_count; ++d) {
+    const Dof& dof = s.dofs()[s.joints()[chest].first_dof + d];
     names.push_back(dof.full_name);
-    EXPECT_EQ(humanoid.dofs[edited.dof_source[s.joints[chest].first_dof + d]].name,
+    EXPECT_EQ(humanoid.dofs()[edited.dof_source[s.joints()[chest].first_dof + d]].name,
               dof.name.starts_with("spine_") ? dof.name.substr(6) : dof.name);
   }
   for (const char* name : {"chest.spine_rx", "chest.spine_ry", "chest.spine_rz", "chest.rx", "chest.ry", "chest.rz"}) {
@@ -270,10 +270,11 @@ TEST(JointEdits, DroppingAJointThatOnlyTranslatesKeepsTheChildsType) {
       {"name": "elbow", "parent": "spacer", "type": "hinge", "axis": "x", "offset": [0, 0, 0.5],
        "limits": {"angle": [0, 150]}, "rest": {"angle": 10}}]})", "mount.json");
   const EditedSkeleton edited = edit_joints(skeleton, drop({"mount", "spacer"}));
-  const Joint& elbow = edited.skeleton.joints[edited.skeleton.find_joint("elbow").value()];
-  EXPECT_EQ(elbow.spec.type, JointType::Hinge);
+  const std::uint32_t index = edited.skeleton.find_joint("elbow").value();
+  const Joint& elbow = edited.skeleton.joints()[index];
+  EXPECT_EQ(edited.skeleton.spec(index).type, JointType::Hinge);
   EXPECT_EQ(elbow.offset, glm::dvec3(0.5, 0.25, 0.625));
-  EXPECT_EQ(elbow.spec.parent, "root");
+  EXPECT_EQ(edited.skeleton.spec(index).parent, "root");
   check_edit_on_random_poses(skeleton, drop({"mount", "spacer"}), 8);
 }
 
@@ -288,10 +289,10 @@ TEST(JointEdits, BvhJointsUnderADroppedJointWithoutChannelsStayBvhJoints) {
   const JointEdits edits = drop({"Mount"});
   const EditedSkeleton edited = edit_joints(document.skeleton, edits);
   const Skeleton& s = edited.skeleton;
-  const Joint& head = s.joints[s.find_joint("Head").value()];
-  EXPECT_EQ(head.spec.channels.size(), 3u);
+  const Joint& head = s.joints()[s.find_joint("Head").value()];
+  EXPECT_EQ(s.spec(s.find_joint("Head").value()).channels.size(), 3u);
   EXPECT_EQ(head.offset, glm::dvec3(0, 15, 2));
-  EXPECT_EQ(s.dofs[head.first_dof].full_name, "Head.rz");
+  EXPECT_EQ(s.dofs()[head.first_dof].full_name, "Head.rz");
   expect_same_world(document.skeleton, edits, edited, document.clip.values, document.clip.frame_count());
 }
 
@@ -302,7 +303,7 @@ TEST(JointEdits, RenamesAndPrefixFollowIntoDofNames) {
   const EditedSkeleton edited = edit_joints(humanoid, edits);
   EXPECT_TRUE(edited.skeleton.find_dof("pelvis.tx").has_value());
   EXPECT_FALSE(edited.skeleton.find_joint("hips").has_value());
-  EXPECT_EQ(edited.skeleton.joints[1].name, "chest");  // the former spine, where it was
+  EXPECT_EQ(edited.skeleton.joints()[1].name, "chest");  // the former spine, where it was
   check_edit_on_random_poses(humanoid, edits, 9);
   // Renames name joints after the prefix is stripped; keep and drop name them after renames.
   JointEdits prefixed;
@@ -373,7 +374,7 @@ TEST(JointEdits, ErrorsSpeakOfJointsAndEdits) {
             "you mean \"arm_l\"?)");
   // Nothing left.
   std::vector<std::string> all;
-  for (const Joint& joint : humanoid.joints) all.push_back(joint.name);
+  for (const Joint& joint : humanoid.joints()) all.push_back(joint.name);
   EXPECT_EQ(message_of(humanoid, drop(all)), "dropping every joint leaves no skeleton");
   JointEdits nothing = keep({"toe_l", "toe_r"});
   nothing.drop = {"toe_l", "toe_r"};
@@ -437,7 +438,7 @@ TEST(JointEdits, EditedFramesIsAGatherBlockByBlock) {
   EXPECT_EQ(pieces, whole);
   // Each value is the source DoF's, by name.
   for (std::size_t d = 0; d < edited.skeleton.dof_count(); ++d) {
-    EXPECT_EQ(whole[d], clip[edited.dof_source[d]]) << edited.skeleton.dofs[d].full_name;
+    EXPECT_EQ(whole[d], clip[edited.dof_source[d]]) << edited.skeleton.dofs()[d].full_name;
   }
   expect_same_world(humanoid, edits, edited, clip, kFrames);
   std::vector<double> out;
@@ -482,7 +483,7 @@ Picks pick_joints(const Skeleton& s) {
   std::vector<int> children(n, 0);
   std::vector<int> depth(n, 0);
   for (std::size_t j = 0; j < n; ++j) {
-    const std::int32_t p = s.joints[j].parent;
+    const std::int32_t p = s.joints()[j].parent;
     if (p >= 0) {
       ++children[static_cast<std::size_t>(p)];
       depth[j] = depth[static_cast<std::size_t>(p)] + 1;
@@ -490,11 +491,11 @@ Picks pick_joints(const Skeleton& s) {
   }
   Picks picks;
   for (std::size_t j = 1; j < n && picks.first_child_of_root.empty(); ++j) {
-    if (s.joints[j].parent == 0) picks.first_child_of_root.push_back(s.joints[j].name);
+    if (s.joints()[j].parent == 0) picks.first_child_of_root.push_back(s.joints()[j].name);
   }
   for (std::size_t j = 1; j < n && picks.mid_spine.empty(); ++j) {
-    if (lower(s.joints[j].name).find("spine") != std::string::npos && children[j] > 0) {
-      picks.mid_spine.push_back(s.joints[j].name);
+    if (lower(s.joints()[j].name).find("spine") != std::string::npos && children[j] > 0) {
+      picks.mid_spine.push_back(s.joints()[j].name);
     }
   }
   std::size_t deepest = 0;
@@ -503,13 +504,13 @@ Picks pick_joints(const Skeleton& s) {
   }
   if (picks.mid_spine.empty() && depth[deepest] >= 2) {
     std::size_t j = deepest;
-    for (int up = depth[deepest] / 2; up > 0; --up) j = static_cast<std::size_t>(s.joints[j].parent);
-    picks.mid_spine.push_back(s.joints[j].name);
+    for (int up = depth[deepest] / 2; up > 0; --up) j = static_cast<std::size_t>(s.joints()[j].parent);
+    picks.mid_spine.push_back(s.joints()[j].name);
   }
   for (std::size_t j = 1; j < n && picks.limb.empty(); ++j) {
-    const std::string name = lower(s.joints[j].name);
+    const std::string name = lower(s.joints()[j].name);
     if ((name.find("arm") != std::string::npos || name.find("leg") != std::string::npos) && children[j] > 0) {
-      picks.limb.push_back(s.joints[j].name);
+      picks.limb.push_back(s.joints()[j].name);
     }
   }
   if (picks.limb.empty()) {
@@ -517,7 +518,7 @@ Picks pick_joints(const Skeleton& s) {
     for (std::size_t j = 0; j < n; ++j) {
       if (children[j] > 0 && depth[j] > depth[best]) best = j;
     }
-    picks.limb.push_back(s.joints[best].name);
+    picks.limb.push_back(s.joints()[best].name);
   }
   return picks;
 }
@@ -552,7 +553,7 @@ TEST(JointEdits, RealBvhFilesKeepTheirWorldUnderEveryEdit) {
     if (!picks.first_child_of_root.empty()) edits.push_back(drop(picks.first_child_of_root));
     if (!picks.mid_spine.empty()) edits.push_back(drop(picks.mid_spine));
     edits.push_back(keep(picks.limb));
-    if (s.joint_count() > 1) edits.push_back(drop({s.joints[0].name}));
+    if (s.joint_count() > 1) edits.push_back(drop({s.joints()[0].name}));
     if (!picks.mid_spine.empty()) {
       JointEdits both = keep(picks.limb);
       both.keep.push_back(picks.mid_spine[0]);
@@ -560,7 +561,7 @@ TEST(JointEdits, RealBvhFilesKeepTheirWorldUnderEveryEdit) {
       edits.push_back(both);
     }
     // A mixamo rig without its prefix, its spine gone.
-    if (s.joints[0].name.starts_with("mixamorig:")) {
+    if (s.joints()[0].name.starts_with("mixamorig:")) {
       JointEdits mixamo;
       mixamo.strip_prefix = "mixamorig:";
       mixamo.drop = {"Spine1"};

@@ -189,7 +189,7 @@ std::vector<double> pose(const posec::Skeleton& skeleton,
 
 std::vector<std::string> dof_names(const posec::Skeleton& skeleton) {
   std::vector<std::string> names;
-  for (const posec::Dof& dof : skeleton.dofs) names.push_back(dof.full_name);
+  for (const posec::Dof& dof : skeleton.dofs()) names.push_back(dof.full_name);
   return names;
 }
 
@@ -218,7 +218,7 @@ const Vec3 kOffset{0.25, -1.5, 0.75};
 TEST(JointTypesFixed, LocalMatrixIsTranslationByOffset) {
   const auto skeleton =
       make_skeleton(R"({"name": "j", "type": "fixed", "offset": [0.25, -1.5, 0.75]})");
-  EXPECT_TRUE(skeleton.dofs.empty());
+  EXPECT_TRUE(skeleton.dofs().empty());
   const auto phi = skeleton.rest_pose();
   EXPECT_MAT(posec::local_matrix(skeleton, 0, phi), (Expected{1, 0, 0, 0.25,
                                                               0, 1, 0, -1.5,

@@ -111,17 +111,17 @@ TEST(LimitsPolicy, Parse) {
 TEST(LimitsSkeleton, LimitsAreInTheFilesUnits) {
   const auto s = make_arm();
   const Indices ix = indices(s);
-  ASSERT_TRUE(s.dofs[ix.elbow].limits.has_value());
-  EXPECT_EQ(s.dofs[ix.elbow].limits->min, 0.0);
-  EXPECT_EQ(s.dofs[ix.elbow].limits->max, 150.0);
-  ASSERT_TRUE(s.dofs[ix.rz].limits.has_value());
-  EXPECT_EQ(s.dofs[ix.rz].limits->min, -45.0);
-  EXPECT_EQ(s.dofs[ix.rz].limits->max, 170.0);
-  ASSERT_TRUE(s.dofs[ix.slide].limits.has_value());
-  EXPECT_EQ(s.dofs[ix.slide].limits->min, -0.5);
-  EXPECT_EQ(s.dofs[ix.slide].limits->max, 0.25);
-  EXPECT_FALSE(s.dofs[ix.rx].limits.has_value());
-  EXPECT_FALSE(s.dofs[ix.wx].limits.has_value());
+  ASSERT_TRUE(s.dofs()[ix.elbow].limits.has_value());
+  EXPECT_EQ(s.dofs()[ix.elbow].limits->min, 0.0);
+  EXPECT_EQ(s.dofs()[ix.elbow].limits->max, 150.0);
+  ASSERT_TRUE(s.dofs()[ix.rz].limits.has_value());
+  EXPECT_EQ(s.dofs()[ix.rz].limits->min, -45.0);
+  EXPECT_EQ(s.dofs()[ix.rz].limits->max, 170.0);
+  ASSERT_TRUE(s.dofs()[ix.slide].limits.has_value());
+  EXPECT_EQ(s.dofs()[ix.slide].limits->min, -0.5);
+  EXPECT_EQ(s.dofs()[ix.slide].limits->max, 0.25);
+  EXPECT_FALSE(s.dofs()[ix.rx].limits.has_value());
+  EXPECT_FALSE(s.dofs()[ix.wx].limits.has_value());
 }
 
 TEST(LimitsClamp, ClampsValuesAndWarnsOncePerDofWithFrameCount) {
@@ -132,8 +132,8 @@ TEST(LimitsClamp, ClampsValuesAndWarnsOncePerDofWithFrameCount) {
   Captured captured;
   posec::apply_limits(s, clip, posec::LimitPolicy::Clamp, "walk.pose.json", captured.warnings());
 
-  const double elbow_max = s.dofs[ix.elbow].limits->max;
-  const double rz_min = s.dofs[ix.rz].limits->min;
+  const double elbow_max = s.dofs()[ix.elbow].limits->max;
+  const double rz_min = s.dofs()[ix.rz].limits->min;
   for (std::size_t f = 0; f < clip.frame_count(); ++f) {
     SCOPED_TRACE(::testing::Message() << "frame " << f);
     const auto row = clip.frame(f);
@@ -190,10 +190,10 @@ TEST(LimitsClamp, ValuesOnTheBoundsAreInside) {
   posec::Clip clip;
   clip.dof_count = s.dof_count();
   auto row0 = clip.append_frame(s.rest_pose());
-  row0[ix.elbow] = s.dofs[ix.elbow].limits->min;
-  row0[ix.rz] = s.dofs[ix.rz].limits->max;
+  row0[ix.elbow] = s.dofs()[ix.elbow].limits->min;
+  row0[ix.rz] = s.dofs()[ix.rz].limits->max;
   auto row1 = clip.append_frame(s.rest_pose());
-  row1[ix.elbow] = s.dofs[ix.elbow].limits->max;
+  row1[ix.elbow] = s.dofs()[ix.elbow].limits->max;
   row1[ix.slide] = -0.5;
   const auto before = clip.values;
   Captured captured;
@@ -219,7 +219,7 @@ TEST(LimitsClamp, NullSinkIsAllowed) {
   const Indices ix = indices(s);
   auto clip = make_clip(s);
   posec::apply_limits(s, clip, posec::LimitPolicy::Clamp, "p.json", posec::Warnings{});
-  EXPECT_EQ(clip.frame(9)[ix.elbow], s.dofs[ix.elbow].limits->max);
+  EXPECT_EQ(clip.frame(9)[ix.elbow], s.dofs()[ix.elbow].limits->max);
 }
 
 TEST(LimitsWarn, LeavesValuesAndWarnsOncePerDof) {

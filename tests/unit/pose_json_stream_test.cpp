@@ -54,7 +54,7 @@ std::string long_pose_json(const Skeleton& skeleton, std::size_t frames, bool de
                            const std::vector<std::string>& order, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::vector<std::string> names;
-  for (const Dof& dof : skeleton.dofs) names.push_back(dof.full_name);
+  for (const Dof& dof : skeleton.dofs()) names.push_back(dof.full_name);
   auto blank = [&]() -> std::string {
     switch (rng() % 5) {
       case 0: return "";
@@ -165,11 +165,11 @@ TEST_F(PoseJsonStreamTest, PiecesGiveTheWholeTextsBits) {
     for (std::size_t f = 0; f < whole.frame_count(); f += 7) {
       const nlohmann::json& row = document["frames"][f];
       for (std::size_t d = 0; d < skeleton_.dof_count(); ++d) {
-        const double to_degrees = skeleton_.dofs[d].kind == DofKind::Angle ? 180.0 / std::numbers::pi : 1.0;
+        const double to_degrees = skeleton_.dofs()[d].kind == DofKind::Angle ? 180.0 / std::numbers::pi : 1.0;
         double expected = rest[d];
         if (dense) {
           expected = row[d].get<double>() * to_degrees;
-        } else if (const auto it = row.find(skeleton_.dofs[d].full_name); it != row.end()) {
+        } else if (const auto it = row.find(skeleton_.dofs()[d].full_name); it != row.end()) {
           expected = it->get<double>() * to_degrees;
         }
         ASSERT_EQ(std::bit_cast<std::uint64_t>(whole.frame(f)[d]), std::bit_cast<std::uint64_t>(expected))

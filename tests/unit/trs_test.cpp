@@ -249,15 +249,15 @@ TEST(LocalTrs, MultipliesOutToTheLocalMatrix) {
     std::vector<double> phi = skeleton.rest_pose();
     for (std::size_t d = 0; d < phi.size(); ++d) {
       // Scales stay positive and away from 0, as a real pose's do.
-      phi[d] = skeleton.dofs[d].kind == DofKind::Scale ? 0.25 + std::abs(u(rng)) : u(rng);
+      phi[d] = skeleton.dofs()[d].kind == DofKind::Scale ? 0.25 + std::abs(u(rng)) : u(rng);
     }
-    for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
-      if (!trs_by_construction(skeleton, skeleton.joints[j])) continue;
+    for (std::size_t j = 0; j < skeleton.joints().size(); ++j) {
+      if (!trs_by_construction(skeleton, skeleton.joints()[j])) continue;
       const Affine expected = local_matrix(skeleton, j, phi);
       const Affine got = trs_matrix(local_trs(skeleton, j, phi));
       for (int i = 0; i < 12; ++i) {
         ASSERT_NEAR(got.m[i], expected.m[i], 1e-12 * (1.0 + std::abs(expected.m[i])))
-            << skeleton.joints[j].name << " entry " << i;
+            << skeleton.joints()[j].name << " entry " << i;
       }
       ++checked;
     }
@@ -276,15 +276,15 @@ void check_batched_trs() {
   for (std::size_t f = 0; f < frames; ++f) {
     for (std::size_t d = 0; d < dofs; ++d) {
       double x = u(rng);
-      if (skeleton.dofs[d].kind == DofKind::Scale) x = 0.25 + std::abs(x);
-      if (skeleton.dofs[d].kind == DofKind::Angle && f % 7 == 1) x = 0.0;
-      if (skeleton.dofs[d].kind == DofKind::Angle && f % 7 == 2) x = 1e5 * x;  // beyond 39000
+      if (skeleton.dofs()[d].kind == DofKind::Scale) x = 0.25 + std::abs(x);
+      if (skeleton.dofs()[d].kind == DofKind::Angle && f % 7 == 1) x = 0.0;
+      if (skeleton.dofs()[d].kind == DofKind::Angle && f % 7 == 2) x = 1e5 * x;  // beyond 39000
       values[f * dofs + d] = x;
     }
   }
   std::size_t checked = 0;
-  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
-    if (!trs_by_construction(skeleton, skeleton.joints[j])) continue;
+  for (std::size_t j = 0; j < skeleton.joints().size(); ++j) {
+    if (!trs_by_construction(skeleton, skeleton.joints()[j])) continue;
     for (std::size_t count = 1; count <= frames; count += 6) {
       const std::size_t stride = count + 3;  // room between the components, as a writer's block has
       std::vector<double> soa(kTrsComponents * stride);
@@ -298,7 +298,7 @@ void check_batched_trs() {
           ASSERT_NEAR(got[f].scale[i], expected.scale[i], 1e-14 * (1 + std::abs(expected.scale[i])));
         }
         for (int i = 0; i < 4; ++i) {
-          ASSERT_NEAR(got[f].rotation[i], expected.rotation[i], 1e-14) << skeleton.joints[j].name << " frame " << f;
+          ASSERT_NEAR(got[f].rotation[i], expected.rotation[i], 1e-14) << skeleton.joints()[j].name << " frame " << f;
         }
         ++checked;
       }

@@ -2,18 +2,18 @@
 // whole clips.
 //
 // Two ways to call the batched path. The plain one (evaluate_poses and evaluate_clip on a
-// Skeleton) prepares the skeleton and allocates scratch on every call. A caller that evaluates
-// chunk after chunk of one skeleton builds an FkPlan once and keeps an FkWorkspace, as with
-// Pinocchio's Model and Data or ozz's Skeleton and job context:
+// Skeleton) uses the skeleton's own plan, prepared when it was built, and allocates scratch on
+// every call. A caller that evaluates chunk after chunk keeps an FkWorkspace, as with Pinocchio's
+// Model and Data or ozz's Skeleton and job context:
 //
-//   const posec::FkPlan plan(skeleton);   // immutable; share it between threads
-//   posec::FkWorkspace workspace;         // the caller's scratch, reused chunk after chunk
+//   const posec::FkPlan& plan = skeleton.fk_plan();   // immutable; share it between threads
+//   posec::FkWorkspace workspace;                     // the caller's scratch, reused chunk after chunk
 //   for (std::size_t first = 0; first < frames; first += chunk) {
 //     const std::size_t count = std::min(chunk, frames - first);
 //     posec::evaluate_clip(plan, clip, first, count, world, workspace, threads);
 //   }
 //
-// Both give the same bits: the plain calls build a plan and a workspace and call the others.
+// Both give the same bits: the plain calls make a workspace and call the others.
 #pragma once
 
 #include <cstddef>

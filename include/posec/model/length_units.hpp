@@ -8,9 +8,10 @@
 
 namespace posec {
 
-// Scales every length (offsets, boxes, translation DoFs with their rest values and limits, constant
-// translations, screw pitches) by the ratio of the units; the skeleton then says `to`.
-void convert_lengths(Skeleton& skeleton, std::span<Clip> clips, LengthUnit to);
+// The skeleton in unit `to`: every length of its description (offsets, boxes, constant
+// translations, screw pitches, the rest values and limits of length DoFs) scaled by the ratio of
+// the units, and built again.
+[[nodiscard]] Skeleton with_length_unit(const Skeleton& skeleton, LengthUnit to);
 
 // The clip's part of that alone: its length DoFs (by the skeleton's DoF kinds) from `from` to `to`,
 // for clips that arrive a piece at a time.

@@ -10,10 +10,7 @@ class LengthConverted final : public FrameAdapter {
   LengthConverted(std::unique_ptr<FrameSource> inner, LengthUnit to) : FrameAdapter(std::move(inner)), to_(to) {}
 
   [[nodiscard]] const Skeleton& skeleton() override {
-    if (!converted_) {
-      converted_ = inner_->skeleton();
-      convert_lengths(*converted_, {}, to_);
-    }
+    if (!converted_) converted_ = with_length_unit(inner_->skeleton(), to_);
     return *converted_;
   }
 
@@ -22,7 +19,7 @@ class LengthConverted final : public FrameAdapter {
     piece_.dof_count = source.dof_count();
     piece_.values = std::move(values);
     piece_.frames = inner_->next(piece_.values);
-    convert_clip_lengths(source, piece_, source.length_unit, to_);
+    convert_clip_lengths(source, piece_, source.length_unit(), to_);
     values = std::move(piece_.values);
     return piece_.frames;
   }
@@ -35,7 +32,7 @@ class LengthConverted final : public FrameAdapter {
 }  // namespace
 
 std::unique_ptr<FrameSource> convert_lengths(std::unique_ptr<FrameSource> source, LengthUnit to) {
-  if (source->skeleton().length_unit == to) return source;
+  if (source->skeleton().length_unit() == to) return source;
   return std::make_unique<LengthConverted>(std::move(source), to);
 }
 

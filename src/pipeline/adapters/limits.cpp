@@ -35,7 +35,7 @@ class LimitedFrames final : public FrameAdapter {
 std::unique_ptr<FrameSource> enforce_limits(std::unique_ptr<FrameSource> source, LimitPolicy policy, std::string name,
                                             Warnings warnings) {
   if (policy == LimitPolicy::Ignore) return source;
-  const auto& dofs = source->skeleton().dofs;
+  const auto& dofs = source->skeleton().dofs();
   if (std::none_of(dofs.begin(), dofs.end(), [](const Dof& dof) { return dof.limits.has_value(); })) return source;
   return std::make_unique<LimitedFrames>(std::move(source), policy, std::move(name), std::move(warnings));
 }
