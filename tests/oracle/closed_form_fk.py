@@ -633,7 +633,7 @@ def finish_frames(skel, path, partial_frames):
         phi = skel.rest_frame()
         for k, x in given.items():
             phi[k] = x
-        for ji, j in enumerate(skel.joints()):
+        for ji, j in enumerate(skel.joints):
             for q in j.quats:
                 comps = [phi[skel.phi_index[j.name + "." + c]] for c in q]
                 n = math.sqrt(sum(c * c for c in comps))
@@ -645,11 +645,11 @@ def finish_frames(skel, path, partial_frames):
                     warned = True
         bad = []
         for k, (full, ji, d, kind) in enumerate(skel.phi):
-            j = skel.joints()[ji]
+            j = skel.joints[ji]
             if d in j.limits:
                 lo, hi = j.limits[d]
                 if not lo <= phi[k] <= hi:
-                    if kind == ANGLE and skel.angle_unit() == "deg":
+                    if kind == ANGLE and skel.angle_unit == "deg":
                         bad.append(f"{full}={math.degrees(phi[k]):.12g} not in "
                                    f"[{math.degrees(lo):.12g}, {math.degrees(hi):.12g}] (deg)")
                     else:
@@ -681,12 +681,12 @@ def read_pose_json(skel, path):
     units = doc.get("units", {})
     if set(units) - {"angle", "length"}:
         fail(f"{path}: /units: unknown key(s)")
-    angle_unit = units.get("angle", skel.angle_unit())
+    angle_unit = units.get("angle", skel.angle_unit)
     if angle_unit not in ("deg", "rad"):
         fail(f"{path}: /units/angle: {angle_unit!r}")
-    if "length" in units and units["length"] != skel.length_unit():
+    if "length" in units and units["length"] != skel.length_unit:
         fail(f"{path}: /units/length: {units['length']!r} does not match the skeleton's "
-             f"{skel.length_unit()!r}")
+             f"{skel.length_unit!r}")
     rows = doc.get("frames")
     if not isinstance(rows, list) or not rows:
         fail(f"{path}: /frames must be a non-empty array")
@@ -809,7 +809,7 @@ def write_world(skel, clip, positions, out):
                                                   for c in range(4)) + "\n")
     for fi, phi in enumerate(clip.frames):
         t = fmt(fi / clip.fps)
-        for j, w in zip(skel.joints(), skel.world(phi)):
+        for j, w in zip(skel.joints, skel.world(phi)):
             if positions:
                 nums = [w[0][3], w[1][3], w[2][3]]
             else:
