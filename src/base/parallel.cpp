@@ -19,11 +19,14 @@ void parallel_for(std::size_t count, unsigned threads, const std::function<void(
     for (std::size_t i = 0; i < count; ++i) task(i);
     return;
   }
-  std::atomic<std::size_t> next{0};
+  // Worker w starts with index w, then takes the next free one: a thread that starts late still
+  // has its own share waiting, rather than finding the calling thread has taken it meanwhile (with
+  // one index per worker, the split is the static one).
+  std::atomic<std::size_t> next{workers};
   std::mutex mutex;
   std::exception_ptr error;
-  auto work = [&] {
-    for (std::size_t i = next++; i < count; i = next++) {
+  auto work = [&](std::size_t first) {
+    for (std::size_t i = first; i < count; i = next++) {
       try {
         task(i);
       } catch (...) {
@@ -35,8 +38,8 @@ void parallel_for(std::size_t count, unsigned threads, const std::function<void(
   {
     std::vector<std::jthread> pool;
     pool.reserve(workers - 1);
-    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
-    work();
+    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, w);
+    work(0);
   }
   if (error) std::rethrow_exception(error);
 }
