@@ -28,6 +28,8 @@ find_package(FastFloat REQUIRED)
 find_package(Threads REQUIRED)
 # Highway (libhwy-dev, headers): SIMD kernels per instruction set, contrib/math's Sin and Cos.
 find_package(hwy REQUIRED)
+# Eigen (libeigen3-dev, headers): the linear algebra of Jacobians.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -44,6 +46,7 @@ add_library(posec
   src/model/skeleton.cpp
   src/model/joint_builder.cpp
   src/model/fk.cpp
+  src/model/jacobian.cpp
   src/model/fk_batch.cpp
   src/model/trs_batch.cpp
   src/model/simd_targets.cpp
@@ -133,6 +136,8 @@ target_link_libraries(posec
 # Highway's headers only: posec chooses the instruction set itself (src/model/simd_targets.hpp), so it
 # does not load libhwy.so, whose static initializer costs about 8 ms per process.
 target_include_directories(posec SYSTEM PRIVATE $<TARGET_PROPERTY:hwy::hwy,INTERFACE_INCLUDE_DIRECTORIES>)
+# Eigen is headers only, used in src/ alone: no link dependency for the installed package.
+target_include_directories(posec SYSTEM PRIVATE $<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>)
 set_target_properties(posec PROPERTIES EXPORT_NAME posec POSITION_INDEPENDENT_CODE ON)
 
 add_executable(posec_cli
