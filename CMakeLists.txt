@@ -67,6 +67,7 @@ add_library(posec
   src/base/number_format.cpp
   src/formats/output_file.cpp
   src/formats/world_csv_writer.cpp
+  src/formats/jacobian_csv_writer.cpp
   src/base/parallel.cpp
   src/model/frame_source.cpp
   src/model/skeleton_compare.cpp
@@ -88,6 +89,7 @@ add_library(posec
   src/pipeline/adapters/frame_range.cpp
   src/pipeline/adapters/joint_edits.cpp
   src/pipeline/compile.cpp
+  src/pipeline/jacobian.cpp
   src/model/euler.cpp
   src/model/trs.cpp
   src/formats/gltf_writer.cpp
@@ -142,6 +144,7 @@ set_target_properties(posec PROPERTIES EXPORT_NAME posec POSITION_INDEPENDENT_CO
 
 add_executable(posec_cli
   src/cli/main.cpp
+  src/cli/jacobian_command.cpp
   src/cli/common_options.cpp
   src/cli/option_checks.cpp
   src/cli/option_names.cpp

@@ -7,12 +7,12 @@ _posec() {
     cword=$COMP_CWORD
     words=("${COMP_WORDS[@]}")
   }
-  local commands="compile convert diff info validate formats"
+  local commands="compile convert diff info jacobian validate formats"
   local command=""
   local i
   for ((i = 1; i < cword; i++)); do
     case ${words[i]} in
-      compile|convert|diff|info|validate|formats) command=${words[i]}; break ;;
+      compile|convert|diff|info|jacobian|validate|formats) command=${words[i]}; break ;;
     esac
   done
   local input="--bvh-position --bvh-units --no-end-sites --trust-frame-data --root --animation"
@@ -26,6 +26,7 @@ _posec() {
     --limits) COMPREPLY=($(compgen -W "clamp warn error ignore" -- "$cur")); return ;;
     --mesh) COMPREPLY=($(compgen -W "bones boxes none" -- "$cur")); return ;;
     --buffers) COMPREPLY=($(compgen -W "external embed" -- "$cur")); return ;;
+    --quaternions) COMPREPLY=($(compgen -W "components increment" -- "$cur")); return ;;
     --up) COMPREPLY=($(compgen -W "y z" -- "$cur")); return ;;
     --bvh-position) COMPREPLY=($(compgen -W "replace add" -- "$cur")); return ;;
     --bvh-units|--length-unit|--units-a|--units-b) COMPREPLY=($(compgen -W "cm m mm in ft" -- "$cur")); return ;;
@@ -44,6 +45,7 @@ _posec() {
       diff) options="--pose-a --pose-b --pos-tol --rot-tol --scale-tol --time-tol --resample --units-a --units-b
         --max-report --json --help $input $edits" ;;
       info) options="--json --help $input $edits" ;;
+      jacobian) options="--joint --point --quaternions -o --output --precision --limits --help $input $edits" ;;
       formats) options="--names --help" ;;
       validate) options="--skeleton --help $input" ;;
     esac

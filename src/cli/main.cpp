@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   posec compile samples/arm/arm.skeleton.json samples/arm/wave.pose.csv -o arm.csv
   posec compile arm.skeleton.json wave.pose.json -o - --to csv --csv positions
   posec info samples/humanoid/humanoid.skeleton.json
+  posec jacobian samples/arm/arm.skeleton.json samples/arm/wave.pose.csv --joint hand -o J.csv
   posec validate samples/*/*.skeleton.json
 
 Exit status: 0 success, 2 error (bad input, bad options, failed write).
@@ -33,6 +34,7 @@ Run `posec COMMAND --help` for a command's options. File formats: docs/formats.m
   add_convert_command(app, global, run);
   add_diff_command(app, global, run);
   add_info_command(app, global, run);
+  add_jacobian_command(app, global, run);
   add_validate_command(app, global, run);
   add_formats_command(app, global, run);
 
@@ -57,7 +59,7 @@ Run `posec COMMAND --help` for a command's options. File formats: docs/formats.m
     // A first word that is no command: say so, rather than that a command is missing.
     const char* const* word = std::find_if(argv + 1, argv + argc, [](const char* arg) { return arg[0] != '-'; });
     if (app.get_subcommands().empty() && word != argv + argc) {
-      print_error(std::string("unknown command \"") + *word + "\"; the commands are compile, convert, diff, info, validate and formats");
+      print_error(std::string("unknown command \"") + *word + "\"; the commands are compile, convert, diff, info, jacobian, validate and formats");
       std::fputs("Run `posec --help` for usage.\n", stderr);
       return kExitError;
     }
