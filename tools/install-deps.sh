@@ -10,6 +10,8 @@ if [[ "${1:-}" == "--tests" ]]; then
   packages+=(libgtest-dev libbenchmark-dev clang libclang-rt-dev bsdutils universal-ctags)
   # The test oracles (ajv, three.js, glTF-Validator) run in Node; a Node from elsewhere will do.
   command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)
+  # The Python oracles (Pinocchio) run in a venv; a Python 3 from elsewhere will do.
+  command -v python3 >/dev/null && python3 -c 'import venv, ensurepip' 2>/dev/null || packages+=(python3 python3-venv)
 fi
 
 missing=()

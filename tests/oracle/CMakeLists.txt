@@ -19,3 +19,12 @@ set_tests_properties(oracle.three_bvh PROPERTIES SKIP_RETURN_CODE 77 LABELS orac
 add_test(NAME oracle.gltf
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/oracle/gltf_check.sh $<TARGET_FILE:posec_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(oracle.gltf PROPERTIES SKIP_RETURN_CODE 77 LABELS oracle TIMEOUT 900)
+
+# oracle.pinocchio: posec's Jacobians (`posec jacobian --quaternions increment`, at joint origins
+# and at points of their frames) against Pinocchio's computeJointJacobians / computeFrameJacobian
+# (LOCAL_WORLD_ALIGNED) on random chains of a free flyer, revolute and prismatic joints about any
+# axis and spherical ZYX joints, within 1e-9 (pinocchio_jacobian.py). Skipped (exit code 77) when
+# tests/oracle/.venv (tools/test.sh, from requirements.txt) or its pinocchio is missing.
+add_test(NAME oracle.pinocchio
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/oracle/pinocchio_check.sh $<TARGET_FILE:posec_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(oracle.pinocchio PROPERTIES SKIP_RETURN_CODE 77 LABELS oracle TIMEOUT 300)
