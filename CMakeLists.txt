@@ -47,6 +47,7 @@ add_library(posec
   src/model/joint_builder.cpp
   src/model/fk.cpp
   src/model/jacobian.cpp
+  src/model/kinematics.cpp
   src/model/fk_batch.cpp
   src/model/trs_batch.cpp
   src/model/simd_targets.cpp
@@ -68,6 +69,7 @@ add_library(posec
   src/formats/output_file.cpp
   src/formats/world_csv_writer.cpp
   src/formats/jacobian_csv_writer.cpp
+  src/formats/kinematics_csv_writer.cpp
   src/base/parallel.cpp
   src/model/frame_source.cpp
   src/model/skeleton_compare.cpp
@@ -150,6 +152,7 @@ add_executable(posec_cli
   src/cli/option_names.cpp
   src/cli/input_options.cpp
   src/cli/clip_options.cpp
+  src/cli/quantity_options.cpp
   src/cli/pipeline_options.cpp
   src/cli/progress.cpp
   src/cli/compile_command.cpp

@@ -22,6 +22,7 @@ add_executable(posec_unit_tests
   unit/rename_map_test.cpp
   unit/skeleton_description_test.cpp
   unit/jacobian_test.cpp
+  unit/kinematics_test.cpp
 )
 # hwy: fk_batch_test checks posec's choice of instruction set against libhwy's detection.
 target_link_libraries(posec_unit_tests PRIVATE posec nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main

@@ -7,7 +7,7 @@
 namespace posec::cli {
 
 std::string cli_option(std::string_view library_name) {
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 13> kNames = {{
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 14> kNames = {{
       {"trust_frame_data", "--trust-frame-data"},
       {"out_dir", "--out-dir DIR"},
       {"output_format", "--to"},
@@ -21,6 +21,7 @@ std::string cli_option(std::string_view library_name) {
       {"no_split", "--no-split"},
       {"no_mesh", "--mesh none"},
       {"joint", "--joint"},
+      {"smooth", "--smooth"},
   }};
   for (const auto& [library, cli] : kNames) {
     if (library == library_name) return std::string(cli);

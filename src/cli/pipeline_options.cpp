@@ -39,6 +39,9 @@ void warn_options_without_effect(const CLI::App& cmd, OutputFormat format, const
       {"--scale", gltf, "glTF"},         {"--up", gltf, "glTF"},
       {"--name", gltf, "glTF"},          {"--buffers", {OutputFormat::Gltf}, ".gltf"},
       {"--csv", {OutputFormat::WorldCsv}, "world CSV"},
+      {"--frame", {OutputFormat::WorldCsv}, "world CSV"},
+      {"--angle-unit", {OutputFormat::WorldCsv}, "world CSV"},
+      {"--smooth", {OutputFormat::WorldCsv}, "world CSV"},
       {"--euler-order", {OutputFormat::Bvh}, "BVH"},
       {"--precision", {OutputFormat::WorldCsv, OutputFormat::Bvh, OutputFormat::SkeletonJson}, "CSV, BVH and JSON"},
   };
@@ -133,9 +136,7 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
   cmd->add_option("--to", s.options.write.output_format,
                   "Output format when the file name does not say (needed with -o -)")
       ->check(CLI::IsMember(output_format_strings()));
-  cmd->add_option("--csv", s.layout, "CSV layout: world matrices, or world positions only")
-      ->check(CLI::IsMember({"matrices", "positions"}))
-      ->default_str("matrices");
+  add_quantity_options(cmd, s.quantities);
   cmd->add_option("--precision", s.options.write.csv.precision,
                   "Significant digits for numbers (default: shortest text that reads back exactly)")
       ->check(whole_number_in(1, 17));
@@ -197,7 +198,7 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
       s.input.apply(o.read);
       s.edits.apply(o.clip);
       o.write.bvh_units = o.read.bvh.units;
-      o.write.csv.layout = s.layout == "positions" ? CsvLayout::Positions : CsvLayout::Matrices;
+      s.quantities.apply(o.write.csv);
       o.write.bvh.precision = o.write.csv.precision;
       o.write.bvh.reexpress = cmd->count("--euler-order") > 0;
       o.write.gltf.mesh = s.mesh == "boxes" ? GltfMesh::Boxes : s.mesh == "none" ? GltfMesh::None : GltfMesh::Bones;

@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/clip_options.hpp"
 #include "cli/input_options.hpp"
+#include "cli/quantity_options.hpp"
 #include "posec/pipeline/compile.hpp"
 
 namespace posec::cli {
@@ -14,7 +15,7 @@ struct PipelineState {
   CompileOptions options;
   std::vector<std::string> inputs;
   std::string limits = "clamp";
-  std::string layout = "matrices";
+  QuantityOptions quantities;
   InputOptions input;
   ClipEditOptions edits;
   double fps = 0.0;       // 0: not given

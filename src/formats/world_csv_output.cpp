@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "posec/formats/format_table.hpp"
+#include "posec/formats/kinematics_csv.hpp"
 #include "posec/formats/output_file.hpp"
 #include "posec/formats/world_csv.hpp"
 #include "posec/model/fk.hpp"
@@ -24,6 +25,10 @@ class WorldCsvOutput final : public ClipWriter {
   void set_threads(unsigned threads) override { threads_ = threads; }
 
   void write(const Skeleton& skeleton, std::span<const WriterClip> clips) override {
+    if (!options_.csv.kinematics.quantities.empty()) {
+      write_kinematics(skeleton, *clips.front().frames);
+      return;
+    }
     FrameSource& source = *clips.front().frames;
     OutputFile out(options_.output_path);
     WorldCsvOptions csv = options_.csv;
@@ -52,6 +57,54 @@ class WorldCsvOutput final : public ClipWriter {
       writer.write_frames(written, count, world);
       written += count;
       if (options_.progress) options_.progress(written, std::max(written, expected));
+    }
+    out.commit();
+  }
+
+  // Quantities: frames through FK a block at a time, then through the kinematics stream, which holds
+  // the few neighbours its derivatives read.
+  void write_kinematics(const Skeleton& skeleton, FrameSource& source) {
+    OutputFile out(options_.output_path);
+    const KinematicsOptions& kinematics = options_.csv.kinematics;
+    std::vector<std::string> names;
+    std::vector<std::int32_t> parents;
+    for (const Joint& joint : skeleton.joints()) {
+      names.push_back(joint.name);
+      parents.push_back(joint.parent);
+    }
+    KinematicsStream stream(names, parents, kinematics);
+    KinematicsCsvWriter writer(out, skeleton, kinematics, options_.csv.precision);
+    const FrameRate rate = source.rate();
+    Clip block;
+    block.dof_count = skeleton.dof_count();
+    FkWorkspace workspace;
+    std::vector<Affine> world;
+    std::vector<JointKinematics> joints;
+    std::size_t frame = 0;
+    double time = 0.0;
+    const std::size_t n = skeleton.joint_count();
+    auto drain = [&] {
+      while (stream.pop(frame, time, joints)) writer.write_frame(frame, time, joints);
+    };
+    std::size_t pushed = 0;
+    try {
+      while (const std::size_t count = fill(source, block)) {
+        world.resize(count * n);
+        evaluate_clip(skeleton.fk_plan(), block, 0, count, world, workspace, threads_);
+        for (std::size_t f = 0; f < count; ++f, ++pushed) {
+          stream.push(rate.time(pushed), std::span<const Affine>(world).subspan(f * n, n));
+          drain();
+        }
+      }
+      stream.finish();
+    } catch (const KinematicsError& e) {
+      throw InputError(source.locate(e.frame, e.what()));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(in_options(e.what()));
+    }
+    drain();
+    if (stream.pushed() == 1 && needs_derivatives(kinematics)) {
+      options_.warnings("the clip has one frame: its velocities and accelerations are written as 0");
     }
     out.commit();
   }

@@ -101,7 +101,9 @@ TEST_F(OutputFileTest, CsvQuotesNamesAsRfc4180Says) {
   const std::string path = (dir_ / "q.csv").string();
   {
     OutputFile out(path);
-    WorldCsvWriter writer(out, skeleton, FrameRate::per_second(30.0), {CsvLayout::Positions, 0});
+    WorldCsvOptions positions;
+    positions.layout = CsvLayout::Positions;
+    WorldCsvWriter writer(out, skeleton, FrameRate::per_second(30.0), positions);
     Affine world[3];
     world[2].m[3] = 1;
     world[2].m[7] = 2;

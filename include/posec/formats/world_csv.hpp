@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "posec/model/fk.hpp"
+#include "posec/model/kinematics.hpp"
 #include "posec/formats/output_file.hpp"
 #include "posec/model/length_units.hpp"
 #include "posec/model/skeleton.hpp"
@@ -19,6 +20,8 @@ enum class CsvLayout { Matrices, Positions };
 
 struct WorldCsvOptions {
   CsvLayout layout = CsvLayout::Matrices;
+  // Kinematic quantities instead of the layout (formats/kinematics_csv.hpp), when any are listed.
+  KinematicsOptions kinematics;
   int precision = 0;  // significant digits; 0: shortest round-trip
   unsigned threads = 1;  // frames are turned into text on this many threads (0: one per core)
 };
