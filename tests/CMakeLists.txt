@@ -49,6 +49,7 @@ add_executable(posec_cli_tests
   cli/sniff_test.cpp
   cli/messages_test.cpp
   cli/jacobian_command_test.cpp
+  cli/quantities_test.cpp
 )
 target_link_libraries(posec_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_include_directories(posec_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
