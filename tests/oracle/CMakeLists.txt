@@ -24,7 +24,18 @@ set_tests_properties(oracle.gltf PROPERTIES SKIP_RETURN_CODE 77 LABELS oracle TI
 # and at points of their frames) against Pinocchio's computeJointJacobians / computeFrameJacobian
 # (LOCAL_WORLD_ALIGNED) on random chains of a free flyer, revolute and prismatic joints about any
 # axis and spherical ZYX joints, within 1e-9 (pinocchio_jacobian.py). Skipped (exit code 77) when
-# tests/oracle/.venv (tools/test.sh, from requirements.txt) or its pinocchio is missing.
+# tests/oracle/.venv (tools/test.sh, from requirements.txt) or its pinocchio is missing (venv_run.sh).
 add_test(NAME oracle.pinocchio
-  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/oracle/pinocchio_check.sh $<TARGET_FILE:posec_cli> ${PROJECT_SOURCE_DIR})
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/oracle/venv_run.sh ${PROJECT_SOURCE_DIR} pinocchio pinocchio_jacobian.py
+          $<TARGET_FILE:posec_cli>)
 set_tests_properties(oracle.pinocchio PROPERTIES SKIP_RETURN_CODE 77 LABELS oracle TIMEOUT 300)
+
+# oracle.kinematics: posec's velocities, accelerations and angular velocities and accelerations (world
+# and body axes) of every real BVH clip in ../shared/data/bvh (or $POSEC_TEST_DATA) against numpy
+# computing them from posec's world matrices with the README's formulas (kinematics_oracle.py),
+# within 1e-9 of each quantity's scale. Skipped (exit code 77) when the venv, numpy or the data
+# folder is missing.
+add_test(NAME oracle.kinematics
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/oracle/venv_run.sh ${PROJECT_SOURCE_DIR} numpy kinematics_oracle.py
+          $<TARGET_FILE:posec_cli> ${PROJECT_SOURCE_DIR}/../shared/data/bvh)
+set_tests_properties(oracle.kinematics PROPERTIES SKIP_RETURN_CODE 77 LABELS oracle TIMEOUT 900)
