@@ -48,6 +48,7 @@ add_library(posec
   src/model/fk.cpp
   src/model/jacobian.cpp
   src/model/kinematics.cpp
+  src/model/sin_cos_array.cpp
   src/model/fk_batch.cpp
   src/model/trs_batch.cpp
   src/model/simd_targets.cpp

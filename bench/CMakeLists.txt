@@ -16,6 +16,7 @@ set(POSEC_BENCH_SOURCES
   bvh_reader_bench.cpp
   fk_bench.cpp
   writer_bench.cpp
+  jacobian_bench.cpp
 )
 add_executable(posec_bench ${POSEC_BENCH_SOURCES})
 # fast_float (found by the top level) for the reader's baseline: number parsing alone.

@@ -8,6 +8,8 @@
 
 #include <Eigen/Dense>
 
+#include "model/sin_cos_array.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -184,53 +186,167 @@ JacobianColumns jacobian_columns(const Skeleton& skeleton, const JacobianOptions
 
 void JacobianWorkspace::compute(const Skeleton& skeleton, std::span<const double> phi,
                                 const JacobianOptions& options) {
-  skeleton_ = &skeleton;
-  const ColumnLayout layout = column_layout(skeleton, options);
-  const std::vector<std::int32_t>& column_of = layout.column;
-  first_column_ = layout.first_column;
+  if (!laid_out_ || &skeleton_.joints() != &skeleton.joints() || increments_ != options.quaternion_increments) {
+    ColumnLayout layout = column_layout(skeleton, options);
+    skeleton_ = skeleton;
+    column_of_ = std::move(layout.column);
+    first_column_ = std::move(layout.first_column);
+    increments_ = options.quaternion_increments;
+    angle_dof_.resize(skeleton.dof_count());
+    for (std::size_t d = 0; d < skeleton.dof_count(); ++d) angle_dof_[d] = skeleton.dofs()[d].kind == DofKind::Angle ? 1 : 0;
+    rotations_.clear();
+    for (std::size_t c = 0; c < skeleton.channels().size(); ++c) {
+      const Channel& ch = skeleton.channels()[c];
+      if (ch.op == ChannelOp::Rotate && ch.dof >= 0) rotations_.push_back(static_cast<std::uint32_t>(c));
+    }
+    laid_out_ = true;
+  }
+  const std::vector<std::int32_t>& column_of = column_of_;
   columns_.assign(first_column_.back(), Field{});
   world_.resize(skeleton.joint_count());
+  rigid_.resize(skeleton.joint_count());
   const FramePhi frame{phi};
   const double per_radian = 1.0 / radians_per(skeleton.angle_unit());
+  // Every DoF-driven rotation's sine and cosine in one SIMD pass: most of a pose's cost otherwise.
+  angles_.resize(rotations_.size());
+  sines_.resize(rotations_.size());
+  cosines_.resize(rotations_.size());
+  for (std::size_t k = 0; k < rotations_.size(); ++k) {
+    const Channel& ch = skeleton.channels()[rotations_[k]];
+    angles_[k] = ch.coefficient * phi[static_cast<std::size_t>(ch.dof)];
+  }
+  sin_cos_array(angles_.data(), angles_.size(), sines_.data(), cosines_.data());
+  std::size_t rotation = 0;
   for (std::size_t j = 0; j < skeleton.joint_count(); ++j) {
     const Joint& joint = skeleton.joints()[j];
     Affine f;
     f.m[3] = joint.offset.x;
     f.m[7] = joint.offset.y;
     f.m[11] = joint.offset.z;
-    if (joint.parent >= 0) f = world_[static_cast<std::size_t>(joint.parent)] * f;
+    // Whether f is a rotation and a translation: then F⁻¹ is its transpose, and a rotation's field
+    // is ω = F·u with its pivot at F's origin, with no inverse to take.
+    bool rigid = true;
+    if (joint.parent >= 0) {
+      // W_parent · T(offset): the parent's linear part, its origin moved by the offset.
+      const Affine& p = world_[static_cast<std::size_t>(joint.parent)];
+      f = p;
+      for (int r = 0; r < 3; ++r) {
+        f.m[r * 4 + 3] += p.m[r * 4] * joint.offset.x + p.m[r * 4 + 1] * joint.offset.y + p.m[r * 4 + 2] * joint.offset.z;
+      }
+      rigid = rigid_[static_cast<std::size_t>(joint.parent)] != 0;
+    }
     const Channel* channels = skeleton.channels().data() + joint.first_channel;
     for (std::uint32_t c = 0; c < joint.channel_count; ++c) {
       const Channel& ch = channels[c];
-      if (ch.dof >= 0) {
-        Eigen::Matrix3d f_lin;
-        f_lin << f.m[0], f.m[1], f.m[2], f.m[4], f.m[5], f.m[6], f.m[8], f.m[9], f.m[10];
-        const Eigen::Vector3d f_t(f.m[3], f.m[7], f.m[11]);
-        Eigen::Matrix3d f_inverse;
-        bool invertible = false;
-        f_lin.computeInverseWithCheck(f_inverse, invertible, 0.0);
-        if (!invertible) singular(skeleton, ch, "the frame it moves in is scaled to zero");
-        channel_velocities(skeleton, ch, frame, options, [&](int k, const LocalVelocity& local) {
-          // A DoF's own column, or for quaternion increments the k-th of the triple.
-          const bool increments = drives_quaternion_increments(ch, options);
-          const std::int32_t dof = ch.dof + (increments ? 0 : k);
-          const auto column = static_cast<std::size_t>(column_of[static_cast<std::size_t>(dof)] + (increments ? k : 0));
-          const double scale = !increments && skeleton.dofs()[static_cast<std::size_t>(dof)].kind == DofKind::Angle
-                                   ? per_radian
-                                   : 1.0;
-          const Eigen::Matrix3d a = f_lin * local.lin * f_inverse * scale;
-          const Eigen::Vector3d b = (f_lin * local.t) * scale - a * f_t;
-          Field& field = columns_[column];
-          for (int r = 0; r < 3; ++r) {
-            for (int s = 0; s < 3; ++s) field.a[r * 3 + s] += a(r, s);
-            field.b[r] += b(r);
-          }
-        });
+      if (ch.dof >= 0 && ch.op == ChannelOp::Rotate && rigid) {
+        // The common case, inline: A = [ω]×, b = −ω × o, with ω = F·u per radian and o = F's origin.
+        const auto d = static_cast<std::size_t>(ch.dof);
+        const double k = ch.coefficient * (angle_dof_[d] != 0 ? per_radian : 1.0);
+        const glm::dvec3& u = ch.axis.direction;
+        double w[3];
+        for (int r = 0; r < 3; ++r) w[r] = k * (f.m[r * 4] * u.x + f.m[r * 4 + 1] * u.y + f.m[r * 4 + 2] * u.z);
+        const double o[3] = {f.m[3], f.m[7], f.m[11]};
+        Field& field = columns_[static_cast<std::size_t>(column_of[d])];
+        field.a[1] -= w[2];
+        field.a[2] += w[1];
+        field.a[3] += w[2];
+        field.a[5] -= w[0];
+        field.a[6] -= w[1];
+        field.a[7] += w[0];
+        field.b[0] -= w[1] * o[2] - w[2] * o[1];
+        field.b[1] -= w[2] * o[0] - w[0] * o[2];
+        field.b[2] -= w[0] * o[1] - w[1] * o[0];
+      } else if (ch.dof >= 0) {
+        add_channel_fields(skeleton, ch, phi, options, f, rigid, per_radian, column_of);
       }
-      ops::apply_channel<Scalar>(f.m, ch, frame);
+      if (ch.op == ChannelOp::Rotate && ch.dof >= 0) {
+        const double sine = sines_[rotation];
+        const double cosine = cosines_[rotation++];
+        if (ch.axis.index >= 0) {
+          ops::rotate_coordinate<Scalar>(f.m, ch.axis.index, cosine, sine);
+        } else {
+          ops::rotate_axis<Scalar>(f.m, ch.axis.direction, cosine, sine);
+        }
+      } else {
+        ops::apply_channel<Scalar>(f.m, ch, frame);
+      }
+      rigid = rigid && (ch.op == ChannelOp::Translate || ch.op == ChannelOp::Rotate || ch.op == ChannelOp::Quaternion);
     }
     world_[j] = f;
+    rigid_[j] = rigid ? 1 : 0;
   }
+}
+
+void JacobianWorkspace::add_channel_fields(const Skeleton& skeleton, const Channel& ch, std::span<const double> phi,
+                                           const JacobianOptions& options, const Affine& f, bool rigid,
+                                           double per_radian, const std::vector<std::int32_t>& column_of) {
+  const FramePhi frame{phi};
+  const bool increments = drives_quaternion_increments(ch, options);
+  auto field_of = [&](int k, double& scale) -> Field& {
+    // A DoF's own column, or for quaternion increments the k-th of the triple.
+    const auto dof = static_cast<std::size_t>(ch.dof + (increments ? 0 : k));
+    const auto column = static_cast<std::size_t>(column_of[dof] + (increments ? k : 0));
+    scale = !increments && angle_dof_[dof] != 0 ? per_radian : 1.0;
+    return columns_[column];
+  };
+  const double f_lin[9] = {f.m[0], f.m[1], f.m[2], f.m[4], f.m[5], f.m[6], f.m[8], f.m[9], f.m[10]};
+  const double f_t[3] = {f.m[3], f.m[7], f.m[11]};
+  // A rotation in a rigid frame: A = [ω]×, b = −ω × o, with ω = F·u (scaled) and o = F's origin.
+  auto add_rotation = [&](Field& field, const double* u, double scale) {
+    double w[3];
+    for (int r = 0; r < 3; ++r) w[r] = scale * (f_lin[r * 3] * u[0] + f_lin[r * 3 + 1] * u[1] + f_lin[r * 3 + 2] * u[2]);
+    field.a[1] -= w[2];
+    field.a[2] += w[1];
+    field.a[3] += w[2];
+    field.a[5] -= w[0];
+    field.a[6] -= w[1];
+    field.a[7] += w[0];
+    field.b[0] -= w[1] * f_t[2] - w[2] * f_t[1];
+    field.b[1] -= w[2] * f_t[0] - w[0] * f_t[2];
+    field.b[2] -= w[0] * f_t[1] - w[1] * f_t[0];
+  };
+  if (ch.op == ChannelOp::Translate) {
+    // A = 0 whatever the frame: b = F·u.
+    double scale = 1.0;
+    Field& field = field_of(0, scale);
+    const glm::dvec3& u = ch.axis.direction;
+    for (int r = 0; r < 3; ++r) {
+      field.b[r] += scale * ch.coefficient * (f_lin[r * 3] * u.x + f_lin[r * 3 + 1] * u.y + f_lin[r * 3 + 2] * u.z);
+    }
+    return;
+  }
+  if (rigid && ch.op == ChannelOp::Rotate) {
+    double scale = 1.0;
+    Field& field = field_of(0, scale);
+    const double u[3] = {ch.axis.direction.x, ch.axis.direction.y, ch.axis.direction.z};
+    add_rotation(field, u, scale * ch.coefficient);
+    return;
+  }
+  Eigen::Matrix3d lin;
+  lin << f_lin[0], f_lin[1], f_lin[2], f_lin[3], f_lin[4], f_lin[5], f_lin[6], f_lin[7], f_lin[8];
+  const Eigen::Vector3d t(f_t[0], f_t[1], f_t[2]);
+  Eigen::Matrix3d inverse;
+  if (!rigid) {
+    bool invertible = false;
+    lin.computeInverseWithCheck(inverse, invertible, 0.0);
+    if (!invertible) singular(skeleton, ch, "the frame it moves in is scaled to zero");
+  }
+  channel_velocities(skeleton, ch, frame, options, [&](int k, const LocalVelocity& local) {
+    double scale = 1.0;
+    Field& field = field_of(k, scale);
+    if (rigid && ch.op == ChannelOp::Quaternion) {
+      // local.lin = [ω]×: a rotation.
+      const double u[3] = {local.lin(2, 1), local.lin(0, 2), local.lin(1, 0)};
+      add_rotation(field, u, scale);
+      return;
+    }
+    const Eigen::Matrix3d a = lin * local.lin * (rigid ? lin.transpose() : inverse) * scale;
+    const Eigen::Vector3d b = (lin * local.t) * scale - a * t;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) field.a[r * 3 + c] += a(r, c);
+      field.b[r] += b(r);
+    }
+  });
 }
 
 void JacobianWorkspace::joint_jacobian(std::size_t joint, const glm::dvec3& point, std::span<double> out) const {
@@ -240,7 +356,7 @@ void JacobianWorkspace::joint_jacobian(std::size_t joint, const glm::dvec3& poin
   const Affine& w = world_[joint];
   double x[3];
   for (int r = 0; r < 3; ++r) x[r] = w(r, 0) * point.x + w(r, 1) * point.y + w(r, 2) * point.z + w(r, 3);
-  for (std::int32_t j = static_cast<std::int32_t>(joint); j >= 0; j = skeleton_->joints()[static_cast<std::size_t>(j)].parent) {
+  for (std::int32_t j = static_cast<std::int32_t>(joint); j >= 0; j = skeleton_.joints()[static_cast<std::size_t>(j)].parent) {
     for (std::uint32_t c = first_column_[static_cast<std::size_t>(j)]; c < first_column_[static_cast<std::size_t>(j) + 1]; ++c) {
       const Field& field = columns_[c];
       for (int r = 0; r < 3; ++r) {

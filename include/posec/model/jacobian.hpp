@@ -62,10 +62,23 @@ class JacobianWorkspace {
     double a[9];  // row-major
     double b[3];
   };
-  const Skeleton* skeleton_ = nullptr;
-  std::vector<Affine> world_;
-  std::vector<Field> columns_;
+  // The skeleton last computed for (a copy shares its arrays, so that they outlive any caller's)
+  // and its column layout, made again only for another skeleton or other options.
+  Skeleton skeleton_;
+  bool laid_out_ = false;
+  bool increments_ = false;
+  std::vector<std::int32_t> column_of_;      // per DoF
+  std::vector<std::uint8_t> angle_dof_;      // per DoF: an angle, whose columns are per radian
+  std::vector<std::uint32_t> rotations_;     // the channels that rotate by a DoF, in order
+  std::vector<double> angles_, sines_, cosines_;
   std::vector<std::uint32_t> first_column_;  // per joint, and one past the last
+  // One channel's columns, added to those of the DoFs it reads.
+  void add_channel_fields(const Skeleton& skeleton, const Channel& ch, std::span<const double> phi,
+                          const JacobianOptions& options,
+                          const Affine& f, bool rigid, double per_radian, const std::vector<std::int32_t>& column_of);
+  std::vector<Affine> world_;
+  std::vector<std::uint8_t> rigid_;  // per joint: its world matrix is a rotation and a translation
+  std::vector<Field> columns_;
 };
 
 }  // namespace posec
