@@ -1,10 +1,12 @@
-// TRS decomposition, a Jacobi SVD for 3×3 matrices, the continuity rules that keep animated
+// TRS decomposition, the SVD of 3×3 matrices (Eigen's), the continuity rules that keep animated
 // decompositions smooth, and local_trs, the scalar TRS of a joint (channel_ops-inl.h's TRS ops on
 // plain doubles).
 #include "model/trs.hpp"
 
 #include "hwy/highway.h"
 #include "model/channel_ops-inl.h"
+
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
@@ -29,47 +31,6 @@ double det3(const double a[9]) {
          a[2] * (a[3] * a[7] - a[4] * a[6]);
 }
 
-// Symmetric eigen decomposition by cyclic Jacobi rotations: s = v · diag(e) · vᵀ.
-void jacobi_eigen(double s[9], double v[9], double e[3]) {
-  for (int i = 0; i < 9; ++i) v[i] = (i % 4 == 0) ? 1.0 : 0.0;
-  for (int sweep = 0; sweep < 64; ++sweep) {
-    const double off = s[1] * s[1] + s[2] * s[2] + s[5] * s[5];
-    const double diag = s[0] * s[0] + s[4] * s[4] + s[8] * s[8];
-    if (off <= 1e-40 * std::max(diag, 1e-300)) break;
-    for (int p = 0; p < 2; ++p) {
-      for (int q = p + 1; q < 3; ++q) {
-        const double apq = s[p * 3 + q];
-        if (apq == 0.0) continue;
-        const double app = s[p * 3 + p];
-        const double aqq = s[q * 3 + q];
-        const double theta = (aqq - app) / (2.0 * apq);
-        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
-        const double c = 1.0 / std::sqrt(t * t + 1.0);
-        const double sn = t * c;
-        for (int k = 0; k < 3; ++k) {  // s ← Jᵀ s J
-          const double skp = s[k * 3 + p];
-          const double skq = s[k * 3 + q];
-          s[k * 3 + p] = c * skp - sn * skq;
-          s[k * 3 + q] = sn * skp + c * skq;
-        }
-        for (int k = 0; k < 3; ++k) {
-          const double spk = s[p * 3 + k];
-          const double sqk = s[q * 3 + k];
-          s[p * 3 + k] = c * spk - sn * sqk;
-          s[q * 3 + k] = sn * spk + c * sqk;
-        }
-        for (int k = 0; k < 3; ++k) {
-          const double vkp = v[k * 3 + p];
-          const double vkq = v[k * 3 + q];
-          v[k * 3 + p] = c * vkp - sn * vkq;
-          v[k * 3 + q] = sn * vkp + c * vkq;
-        }
-      }
-    }
-  }
-  for (int i = 0; i < 3; ++i) e[i] = s[i * 4];
-}
-
 // Column k of a row-major 3×3.
 Vec3 column(const double a[9], int k) { return {a[k], a[3 + k], a[6 + k]}; }
 void set_column(double a[9], int k, const Vec3& c) {
@@ -78,18 +39,8 @@ void set_column(double a[9], int k, const Vec3& c) {
   a[6 + k] = c[2];
 }
 double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 Vec3 scaled(const Vec3& a, double k) { return {a[0] * k, a[1] * k, a[2] * k}; }
-
-// A unit vector orthogonal to a (unit).
-Vec3 orthogonal(const Vec3& a) {
-  const Vec3 axis = std::abs(a[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  const Vec3 c = cross(a, axis);
-  return scaled(c, 1.0 / norm(c));
-}
 
 void transpose(const double a[9], double out[9]) {
   for (int r = 0; r < 3; ++r) {
@@ -160,56 +111,39 @@ std::optional<Trs> decompose_trs(const Affine& m, double tolerance) {
   return trs;
 }
 
+// GCC 12 reports JacobiSVD's singular values as maybe uninitialised, which they are not (every one is
+// written before it is read).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 Svd3 svd3(const double a[9]) {
-  // aᵀa = v · diag(σ²) · vᵀ; then u = a · v · diag(1/σ), completed where σ is zero.
-  double ata[9];
+  // Eigen's two-sided Jacobi SVD: a = u · diag(σ) · vᵀ, σ descending and ≥ 0, u completed to an
+  // orthonormal basis where singular values vanish. Then both made rotations: a reflection in v
+  // goes into u's last column with it, one left in u into the sign of the last singular value.
+  Eigen::Matrix3d m;
+  m << a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8];
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d u = svd.matrixU();
+  Eigen::Matrix3d v = svd.matrixV();
+  Eigen::Vector3d sigma = svd.singularValues();
+  if (v.determinant() < 0.0) {
+    v.col(2) = -v.col(2);
+    u.col(2) = -u.col(2);
+  }
+  if (u.determinant() < 0.0) {
+    u.col(2) = -u.col(2);
+    sigma(2) = -sigma(2);
+  }
+  Svd3 out{};
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) {
-      ata[r * 3 + c] = a[r] * a[c] + a[3 + r] * a[3 + c] + a[6 + r] * a[6 + c];
+      out.u[r * 3 + c] = u(r, c);
+      out.v[r * 3 + c] = v(r, c);
     }
   }
-  double v[9];
-  double e[3];
-  jacobi_eigen(ata, v, e);
-  std::array<int, 3> order{0, 1, 2};
-  std::sort(order.begin(), order.end(), [&](int x, int y) { return e[x] > e[y]; });
-  Svd3 out{};
-  for (int k = 0; k < 3; ++k) set_column(out.v, k, column(v, order[k]));
-  if (det3(out.v) < 0.0) set_column(out.v, 2, scaled(column(out.v, 2), -1.0));
-  const double largest = std::sqrt(std::max(e[order[0]], 0.0));
-  int filled = 0;
-  for (int k = 0; k < 3; ++k) {
-    const Vec3 vk = column(out.v, k);
-    const Vec3 avk = {a[0] * vk[0] + a[1] * vk[1] + a[2] * vk[2], a[3] * vk[0] + a[4] * vk[1] + a[5] * vk[2],
-                      a[6] * vk[0] + a[7] * vk[1] + a[8] * vk[2]};
-    const double s = norm(avk);
-    out.sigma[k] = s;
-    if (s > 1e-14 * std::max(largest, 1e-300)) {
-      set_column(out.u, k, scaled(avk, 1.0 / s));
-      filled = k + 1;
-    }
-  }
-  // Complete u to an orthonormal basis where singular values vanish.
-  if (filled == 0) {
-    for (int i = 0; i < 9; ++i) out.u[i] = (i % 4 == 0) ? 1.0 : 0.0;
-    out.sigma = {0, 0, 0};
-  } else if (filled == 1) {
-    const Vec3 u0 = column(out.u, 0);
-    const Vec3 u1 = orthogonal(u0);
-    set_column(out.u, 1, u1);
-    set_column(out.u, 2, cross(u0, u1));
-    out.sigma[1] = out.sigma[2] = 0.0;
-  } else if (filled == 2) {
-    set_column(out.u, 2, cross(column(out.u, 0), column(out.u, 1)));
-    out.sigma[2] = 0.0;
-  }
-  // u must be a rotation too: a reflection moves into the sign of the last singular value.
-  if (det3(out.u) < 0.0) {
-    set_column(out.u, 2, scaled(column(out.u, 2), -1.0));
-    out.sigma[2] = -out.sigma[2];
-  }
+  out.sigma = {sigma(0), sigma(1), sigma(2)};
   return out;
 }
+#pragma GCC diagnostic pop
 
 Split split_matrix(const Affine& m, const Split* previous) {
   double a[9];
