@@ -159,6 +159,24 @@ void channel_velocities(const Skeleton& skeleton, const Channel& ch, const Frame
   }
 }
 
+// A rotation about u in the rigid frame f, k per unit: A = [ω]×, b = −ω × o, with ω = k·F·u and o
+// F's origin.
+template <class Field>
+void add_rotation_field(Field& field, const Affine& f, const double u[3], double k) {
+  double w[3];
+  for (int r = 0; r < 3; ++r) w[r] = k * (f.m[r * 4] * u[0] + f.m[r * 4 + 1] * u[1] + f.m[r * 4 + 2] * u[2]);
+  const double o[3] = {f.m[3], f.m[7], f.m[11]};
+  field.a[1] -= w[2];
+  field.a[2] += w[1];
+  field.a[3] += w[2];
+  field.a[5] -= w[0];
+  field.a[6] -= w[1];
+  field.a[7] += w[0];
+  field.b[0] -= w[1] * o[2] - w[2] * o[1];
+  field.b[1] -= w[2] * o[0] - w[0] * o[2];
+  field.b[2] -= w[0] * o[1] - w[1] * o[0];
+}
+
 }  // namespace
 
 JacobianColumns jacobian_columns(const Skeleton& skeleton, const JacobianOptions& options) {
@@ -241,21 +259,9 @@ void JacobianWorkspace::compute(const Skeleton& skeleton, std::span<const double
       if (ch.dof >= 0 && ch.op == ChannelOp::Rotate && rigid) {
         // The common case, inline: A = [ω]×, b = −ω × o, with ω = F·u per radian and o = F's origin.
         const auto d = static_cast<std::size_t>(ch.dof);
-        const double k = ch.coefficient * (angle_dof_[d] != 0 ? per_radian : 1.0);
-        const glm::dvec3& u = ch.axis.direction;
-        double w[3];
-        for (int r = 0; r < 3; ++r) w[r] = k * (f.m[r * 4] * u.x + f.m[r * 4 + 1] * u.y + f.m[r * 4 + 2] * u.z);
-        const double o[3] = {f.m[3], f.m[7], f.m[11]};
-        Field& field = columns_[static_cast<std::size_t>(column_of[d])];
-        field.a[1] -= w[2];
-        field.a[2] += w[1];
-        field.a[3] += w[2];
-        field.a[5] -= w[0];
-        field.a[6] -= w[1];
-        field.a[7] += w[0];
-        field.b[0] -= w[1] * o[2] - w[2] * o[1];
-        field.b[1] -= w[2] * o[0] - w[0] * o[2];
-        field.b[2] -= w[0] * o[1] - w[1] * o[0];
+        const double u[3] = {ch.axis.direction.x, ch.axis.direction.y, ch.axis.direction.z};
+        add_rotation_field(columns_[static_cast<std::size_t>(column_of[d])], f, u,
+                           ch.coefficient * (angle_dof_[d] != 0 ? per_radian : 1.0));
       } else if (ch.dof >= 0) {
         add_channel_fields(skeleton, ch, phi, options, f, rigid, per_radian, column_of);
       }
@@ -291,20 +297,6 @@ void JacobianWorkspace::add_channel_fields(const Skeleton& skeleton, const Chann
   };
   const double f_lin[9] = {f.m[0], f.m[1], f.m[2], f.m[4], f.m[5], f.m[6], f.m[8], f.m[9], f.m[10]};
   const double f_t[3] = {f.m[3], f.m[7], f.m[11]};
-  // A rotation in a rigid frame: A = [ω]×, b = −ω × o, with ω = F·u (scaled) and o = F's origin.
-  auto add_rotation = [&](Field& field, const double* u, double scale) {
-    double w[3];
-    for (int r = 0; r < 3; ++r) w[r] = scale * (f_lin[r * 3] * u[0] + f_lin[r * 3 + 1] * u[1] + f_lin[r * 3 + 2] * u[2]);
-    field.a[1] -= w[2];
-    field.a[2] += w[1];
-    field.a[3] += w[2];
-    field.a[5] -= w[0];
-    field.a[6] -= w[1];
-    field.a[7] += w[0];
-    field.b[0] -= w[1] * f_t[2] - w[2] * f_t[1];
-    field.b[1] -= w[2] * f_t[0] - w[0] * f_t[2];
-    field.b[2] -= w[0] * f_t[1] - w[1] * f_t[0];
-  };
   if (ch.op == ChannelOp::Translate) {
     // A = 0 whatever the frame: b = F·u.
     double scale = 1.0;
@@ -313,13 +305,6 @@ void JacobianWorkspace::add_channel_fields(const Skeleton& skeleton, const Chann
     for (int r = 0; r < 3; ++r) {
       field.b[r] += scale * ch.coefficient * (f_lin[r * 3] * u.x + f_lin[r * 3 + 1] * u.y + f_lin[r * 3 + 2] * u.z);
     }
-    return;
-  }
-  if (rigid && ch.op == ChannelOp::Rotate) {
-    double scale = 1.0;
-    Field& field = field_of(0, scale);
-    const double u[3] = {ch.axis.direction.x, ch.axis.direction.y, ch.axis.direction.z};
-    add_rotation(field, u, scale * ch.coefficient);
     return;
   }
   Eigen::Matrix3d lin;
@@ -337,7 +322,7 @@ void JacobianWorkspace::add_channel_fields(const Skeleton& skeleton, const Chann
     if (rigid && ch.op == ChannelOp::Quaternion) {
       // local.lin = [ω]×: a rotation.
       const double u[3] = {local.lin(2, 1), local.lin(0, 2), local.lin(1, 0)};
-      add_rotation(field, u, scale);
+      add_rotation_field(field, f, u, scale);
       return;
     }
     const Eigen::Matrix3d a = lin * local.lin * (rigid ? lin.transpose() : inverse) * scale;

@@ -68,6 +68,19 @@ void inverse3(const double* m, double* out) {
   out[8] = (m[0] * m[4] - m[1] * m[3]) / det;
 }
 
+// The angular rows from a change of a 3×3 matrix: the axial vector of the skew part of dM·M⁻¹.
+std::array<double, 3> angular_rows(const double dm[9], const double m[9]) {
+  double inverse[9];
+  inverse3(m, inverse);
+  double g[9] = {};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      for (int k = 0; k < 3; ++k) g[r * 3 + c] += dm[r * 3 + k] * inverse[k * 3 + c];
+    }
+  }
+  return {0.5 * (g[7] - g[5]), 0.5 * (g[2] - g[6]), 0.5 * (g[3] - g[1])};
+}
+
 // One column by central differences: `perturb(phi, h)` moves Φ by h along the column.
 template <class Perturb>
 std::array<double, 6> difference_column(const Skeleton& skeleton, std::vector<double> phi, std::size_t joint,
@@ -83,44 +96,9 @@ std::array<double, 6> difference_column(const Skeleton& skeleton, std::vector<do
   for (int r = 0; r < 3; ++r) column[static_cast<std::size_t>(r)] = (p.x[r] - m.x[r]) / (2 * h);
   double dm[9];
   for (int i = 0; i < 9; ++i) dm[i] = (p.m[i] - m.m[i]) / (2 * h);
-  double inverse[9];
-  inverse3(at.m, inverse);
-  double g[9] = {};
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
-      for (int k = 0; k < 3; ++k) g[r * 3 + c] += dm[r * 3 + k] * inverse[k * 3 + c];
-    }
-  }
-  column[3] = 0.5 * (g[7] - g[5]);
-  column[4] = 0.5 * (g[2] - g[6]);
-  column[5] = 0.5 * (g[3] - g[1]);
+  const std::array<double, 3> angular = angular_rows(dm, at.m);
+  std::copy(angular.begin(), angular.end(), column.begin() + 3);
   return column;
-}
-
-// A pose within limits; quaternions of random direction and length; scales away from 0.
-std::vector<double> random_pose(const Skeleton& skeleton, std::mt19937_64& rng) {
-  std::vector<double> phi(skeleton.dof_count());
-  const double turn = skeleton.angle_unit() == AngleUnit::Degree ? 180.0 : std::numbers::pi;
-  for (std::size_t d = 0; d < phi.size(); ++d) {
-    const Dof& dof = skeleton.dofs()[d];
-    double lo = -1.0;
-    double hi = 1.0;
-    if (dof.limits) {
-      lo = dof.limits->min;
-      hi = dof.limits->max;
-    } else if (dof.kind == DofKind::Angle) {
-      lo = -turn;
-      hi = turn;
-    } else if (dof.kind == DofKind::Scale) {
-      lo = 0.5;
-      hi = 2.0;
-    } else if (dof.kind == DofKind::Shear) {
-      lo = -0.5;
-      hi = 0.5;
-    }
-    phi[d] = std::uniform_real_distribution<double>(lo, hi)(rng);
-  }
-  return phi;
 }
 
 // The world position of `point` and the 3×3 matrix of every joint.
@@ -163,17 +141,8 @@ void expect_matches_differences(const Skeleton& skeleton, const std::vector<doub
       for (int r = 0; r < 3; ++r) fd[static_cast<std::size_t>(r)] = (p[joint].x[r] - m[joint].x[r]) / (2 * h) * per;
       double dm[9];
       for (int i = 0; i < 9; ++i) dm[i] = (p[joint].m[i] - m[joint].m[i]) / (2 * h) * per;
-      double inverse[9];
-      inverse3(at[joint].m, inverse);
-      double g[9] = {};
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) {
-          for (int k = 0; k < 3; ++k) g[r * 3 + c] += dm[r * 3 + k] * inverse[k * 3 + c];
-        }
-      }
-      fd[3] = 0.5 * (g[7] - g[5]);
-      fd[4] = 0.5 * (g[2] - g[6]);
-      fd[5] = 0.5 * (g[3] - g[1]);
+      const std::array<double, 3> angular = angular_rows(dm, at[joint].m);
+      std::copy(angular.begin(), angular.end(), fd.begin() + 3);
       double scale = 1.0;
       for (const double v : fd) scale = std::max(scale, std::abs(v));
       for (std::size_t r = 0; r < 6; ++r) {
@@ -228,7 +197,7 @@ TEST(Jacobian, EveryJointTypeMatchesFiniteDifferences) {
   const Skeleton skeleton = showcase();
   std::mt19937_64 rng(17);
   for (int trial = 0; trial < 5; ++trial) {
-    const std::vector<double> phi = random_pose(skeleton, rng);
+    const std::vector<double> phi = test::random_pose(skeleton, rng);
     expect_matches_differences(skeleton, phi, {0.05, -0.1, 0.2}, "showcase pose " + std::to_string(trial));
   }
 }

@@ -45,32 +45,6 @@ std::string edited_name(std::string name, const JointEdits& edits) {
   return name;
 }
 
-// A pose within limits; DoFs without limits in ranges where every channel stays well defined.
-std::vector<double> random_pose(const Skeleton& skeleton, std::mt19937_64& rng) {
-  std::vector<double> phi(skeleton.dof_count());
-  const double turn = skeleton.angle_unit() == AngleUnit::Degree ? 180.0 : std::numbers::pi;
-  for (std::size_t d = 0; d < phi.size(); ++d) {
-    const Dof& dof = skeleton.dofs()[d];
-    double lo = -1.0;
-    double hi = 1.0;
-    if (dof.limits) {
-      lo = dof.limits->min;
-      hi = dof.limits->max;
-    } else if (dof.kind == DofKind::Angle) {
-      lo = -turn;
-      hi = turn;
-    } else if (dof.kind == DofKind::Scale) {
-      lo = 0.5;
-      hi = 2.0;
-    } else if (dof.kind == DofKind::Shear) {
-      lo = -0.5;
-      hi = 0.5;
-    }
-    phi[d] = std::uniform_real_distribution<double>(lo, hi)(rng);
-  }
-  return phi;
-}
-
 double matrix_scale(const Affine& m) {
   double scale = 1.0;
   for (const double v : m.m) scale = std::max(scale, std::abs(v));
@@ -134,7 +108,7 @@ void check_edit_on_random_poses(const Skeleton& skeleton, const JointEdits& edit
   constexpr std::size_t kPoses = 16;
   std::vector<double> poses = skeleton.rest_pose();
   for (std::size_t p = 1; p < kPoses; ++p) {
-    const std::vector<double> pose = random_pose(skeleton, rng);
+    const std::vector<double> pose = test::random_pose(skeleton, rng);
     poses.insert(poses.end(), pose.begin(), pose.end());
   }
   expect_same_world(skeleton, edits, edited, poses, kPoses);
@@ -421,7 +395,7 @@ TEST(JointEdits, EditedFramesIsAGatherBlockByBlock) {
   constexpr std::size_t kFrames = 23;
   std::vector<double> clip;
   for (std::size_t f = 0; f < kFrames; ++f) {
-    const std::vector<double> pose = random_pose(humanoid, rng);
+    const std::vector<double> pose = test::random_pose(humanoid, rng);
     clip.insert(clip.end(), pose.begin(), pose.end());
   }
   std::vector<double> whole;
@@ -456,7 +430,7 @@ TEST(JointEdits, EditedSkeletonsRoundTripThroughPosecJson) {
   std::mt19937_64 rng(18);
   std::vector<double> poses;
   for (int p = 0; p < 8; ++p) {
-    const std::vector<double> pose = random_pose(showcase, rng);
+    const std::vector<double> pose = test::random_pose(showcase, rng);
     poses.insert(poses.end(), pose.begin(), pose.end());
   }
   expect_same_world(showcase, edits, reread, poses, 8);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -57,5 +58,31 @@ std::vector<std::filesystem::path> bvh_data_files() {
   std::sort(files.begin(), files.end());
   return files;
 }
+
+std::vector<double> random_pose(const posec::Skeleton& skeleton, std::mt19937_64& rng) {
+  std::vector<double> phi(skeleton.dof_count());
+  const double turn = skeleton.angle_unit() == posec::AngleUnit::Degree ? 180.0 : std::numbers::pi;
+  for (std::size_t d = 0; d < phi.size(); ++d) {
+    const posec::Dof& dof = skeleton.dofs()[d];
+    double lo = -1.0;
+    double hi = 1.0;
+    if (dof.limits) {
+      lo = dof.limits->min;
+      hi = dof.limits->max;
+    } else if (dof.kind == posec::DofKind::Angle) {
+      lo = -turn;
+      hi = turn;
+    } else if (dof.kind == posec::DofKind::Scale) {
+      lo = 0.5;
+      hi = 2.0;
+    } else if (dof.kind == posec::DofKind::Shear) {
+      lo = -0.5;
+      hi = 0.5;
+    }
+    phi[d] = std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
+  return phi;
+}
+
 
 }  // namespace posec::test

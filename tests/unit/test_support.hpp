@@ -2,12 +2,19 @@
 #pragma once
 
 #include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
+
+#include "posec/model/skeleton.hpp"
 
 namespace posec::test {
 
 [[nodiscard]] std::filesystem::path source_dir();
+
+// A pose within limits; DoFs without limits in ranges where every channel stays well defined
+// (angles within a half turn either way, scales 0.5 to 2, shears ±0.5, the rest ±1).
+[[nodiscard]] std::vector<double> random_pose(const posec::Skeleton& skeleton, std::mt19937_64& rng);
 [[nodiscard]] std::string read_text(const std::filesystem::path& path);
 // The real mocap folder: $POSEC_TEST_DATA, else ../shared/data/bvh beside the source tree. Empty
 // when it is absent (tests then skip, never pass).
