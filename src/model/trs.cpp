@@ -113,8 +113,10 @@ std::optional<Trs> decompose_trs(const Affine& m, double tolerance) {
 
 // GCC 12 reports JacobiSVD's singular values as maybe uninitialised, which they are not (every one is
 // written before it is read).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 Svd3 svd3(const double a[9]) {
   // Eigen's two-sided Jacobi SVD: a = u · diag(σ) · vᵀ, σ descending and ≥ 0, u completed to an
   // orthonormal basis where singular values vanish. Then both made rotations: a reflection in v
@@ -143,7 +145,9 @@ Svd3 svd3(const double a[9]) {
   out.sigma = {sigma(0), sigma(1), sigma(2)};
   return out;
 }
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 Split split_matrix(const Affine& m, const Split* previous) {
   double a[9];
