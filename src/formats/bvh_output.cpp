@@ -13,6 +13,7 @@ class BvhOutput final : public ClipWriter {
   explicit BvhOutput(const WriteOptions& options) : options_(options) {}
 
   [[nodiscard]] bool needs_whole_clips(const Skeleton&) const override { return true; }
+  [[nodiscard]] bool always_needs_whole_clips() const override { return true; }
   [[nodiscard]] std::optional<LengthUnit> default_length_unit() const override { return options_.bvh_units; }
   void set_threads(unsigned) override {}
 

@@ -15,6 +15,7 @@ class SkeletonJsonOutput final : public ClipWriter {
   explicit SkeletonJsonOutput(const WriteOptions& options) : options_(options) {}
 
   [[nodiscard]] bool needs_whole_clips(const Skeleton&) const override { return true; }
+  [[nodiscard]] bool always_needs_whole_clips() const override { return true; }
   [[nodiscard]] bool reads_frames() const override { return !options_.poses_path.empty(); }
   void set_threads(unsigned) override {}
 

@@ -207,6 +207,9 @@ void compile(const CompileOptions& options) {
   const std::unique_ptr<ClipWriter> probe = make_writer(options.write);
   CompileOptions run_options = options;
   run_options.read.threads = resolve_threads(options.write.threads);
+  // A writer that holds every clip whole leaves a reader nothing to overlap with: measured 6–8 %
+  // slower on a 10 MiB BVH → BVH at -j 2 when it read ahead anyway.
+  if (probe->always_needs_whole_clips()) run_options.read.read_ahead_from_bytes = UINT64_MAX;
   const std::optional<LengthUnit> unit = options.write.length_unit ? options.write.length_unit : probe->default_length_unit();
   OpenedClips run = open_clips(run_options, unit);
   WriteOptions write = options.write;

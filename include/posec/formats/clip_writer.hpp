@@ -50,6 +50,9 @@ class ClipWriter {
   virtual ~ClipWriter() = default;
   // Whether the writer needs every clip whole before it writes (random access, a count first).
   [[nodiscard]] virtual bool needs_whole_clips(const Skeleton& skeleton) const = 0;
+  // Whether it needs whole clips whatever the skeleton: then a reader gains nothing by parsing
+  // ahead on a thread of its own, except to keep a very long text from being held too.
+  [[nodiscard]] virtual bool always_needs_whole_clips() const { return false; }
   // Whether it must know a clip's rate before its first frame (it writes times as it goes).
   [[nodiscard]] virtual bool needs_rate_first() const { return false; }
   // How many clips one output holds.
