@@ -1,31 +1,16 @@
-// Jacobian CSV out. Names with a comma or a quote are quoted as CSV quotes them.
+// Jacobian CSV out. Names with a comma or a quote are quoted as CSV quotes them (quote_csv).
 #include "posec/formats/jacobian_csv.hpp"
 
 #include "posec/base/number_format.hpp"
+#include "formats/csv_text.hpp"
 
 namespace posec {
-
-namespace {
-void append_field(std::string& text, const std::string& field) {
-  if (field.find_first_of(",\"\r\n") == std::string::npos) {
-    text += field;
-    return;
-  }
-  text += '"';
-  for (const char c : field) {
-    if (c == '"') text += '"';
-    text += c;
-  }
-  text += '"';
-}
-}  // namespace
 
 JacobianCsvWriter::JacobianCsvWriter(OutputFile& out, const std::vector<std::string>& columns, int precision)
     : out_(out), columns_(columns.size()), precision_(precision) {
   text_ = "frame,time,row";
   for (const std::string& name : columns) {
-    text_ += ',';
-    append_field(text_, name);
+    text_ += ',' + quote_csv(name);
   }
   text_ += '\n';
   out_.write(text_);

@@ -6,44 +6,17 @@
 #include <numbers>
 
 #include "posec/base/number_format.hpp"
+#include "formats/csv_text.hpp"
 #include "model/euler.hpp"
+#include "model/trs.hpp"
 
 namespace posec {
-
-namespace {
-
-std::string quoted(const std::string& name) {
-  if (name.find_first_of(",\"\r\n") == std::string::npos) return name;
-  std::string out = "\"";
-  for (const char c : name) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
-Affine rotation_matrix(const std::array<double, 4>& q) {
-  const double x = q[0], y = q[1], z = q[2], w = q[3];
-  Affine m;
-  m(0, 0) = 1 - 2 * (y * y + z * z);
-  m(0, 1) = 2 * (x * y - w * z);
-  m(0, 2) = 2 * (x * z + w * y);
-  m(1, 0) = 2 * (x * y + w * z);
-  m(1, 1) = 1 - 2 * (x * x + z * z);
-  m(1, 2) = 2 * (y * z - w * x);
-  m(2, 0) = 2 * (x * z - w * y);
-  m(2, 1) = 2 * (y * z + w * x);
-  m(2, 2) = 1 - 2 * (x * x + y * y);
-  return m;
-}
-
-}  // namespace
 
 KinematicsCsvWriter::KinematicsCsvWriter(OutputFile& out, const Skeleton& skeleton, const KinematicsOptions& options,
                                          int precision)
     : out_(out), options_(options), precision_(precision),
       rate_factor_(options.rate_unit == AngleUnit::Degree ? 180.0 / std::numbers::pi : 1.0) {
-  for (const Joint& joint : skeleton.joints()) names_.push_back(quoted(joint.name));
+  for (const Joint& joint : skeleton.joints()) names_.push_back(quote_csv(joint.name));
   std::size_t euler = 0;
   for (const QuantitySpec& q : options_.quantities) euler += q.kind == Quantity::Euler ? 1 : 0;
   previous_euler_.assign(euler * names_.size(), {0, 0, 0});
@@ -90,7 +63,7 @@ void KinematicsCsvWriter::write_frame(std::size_t frame, double time, std::span<
           break;
         case Quantity::Euler: {
           std::array<double, 3>& previous = previous_euler_[euler++ * joints.size() + j];
-          std::array<double, 3> angles = euler_from_matrix(rotation_matrix(k.quaternion), q.euler_order);
+          std::array<double, 3> angles = euler_from_matrix(trs_matrix({{0, 0, 0}, k.quaternion, {1, 1, 1}}), q.euler_order);
           for (std::size_t a = 0; a < 3; ++a) {
             angles[a] = first_frame_ ? angles[a] : nearest_turn(angles[a], previous[a]);
             previous[a] = angles[a];

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "base/suggest.hpp"
+#include "model/trs.hpp"
 #include "posec/base/error.hpp"
 #include "posec/base/number_format.hpp"
 
@@ -15,8 +16,6 @@ namespace posec {
 
 namespace {
 
-using Vec3 = std::array<double, 3>;
-using Quat = std::array<double, 4>;  // x, y, z, w
 
 constexpr std::string_view kNames[] = {"matrices", "positions", "quaternions", "euler:ORDER", "velocity",
                                        "acceleration", "angular-velocity", "angular-acceleration", "speed"};
@@ -64,10 +63,6 @@ std::vector<double> difference_weights(std::span<const double> x, double x0, int
   return w;
 }
 
-Quat multiply(const Quat& a, const Quat& b) {
-  return {a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1], a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
-          a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3], a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2]};
-}
 Quat conjugate(const Quat& q) { return {-q[0], -q[1], -q[2], q[3]}; }
 
 // The rotation vector (axis · angle, |angle| ≤ π) of a unit quaternion.
@@ -82,17 +77,12 @@ Vec3 log_map(Quat q) {
 // The rotation of a matrix's linear part (its columns normalised first, so that axis scales do not
 // count), as a unit quaternion.
 Quat quaternion_of(const Affine& m) {
-  Eigen::Matrix3d r;
-  for (int row = 0; row < 3; ++row) {
-    for (int col = 0; col < 3; ++col) r(row, col) = m(row, col);
-  }
+  double r[9];
   for (int col = 0; col < 3; ++col) {
-    const double n = r.col(col).norm();
-    if (n > 0) r.col(col) /= n;
+    const double n = std::sqrt(m(0, col) * m(0, col) + m(1, col) * m(1, col) + m(2, col) * m(2, col));
+    for (int row = 0; row < 3; ++row) r[row * 3 + col] = n > 0 ? m(row, col) / n : m(row, col);
   }
-  Eigen::Quaterniond q(r);
-  q.normalize();
-  return {q.x(), q.y(), q.z(), q.w()};
+  return quaternion_from_rotation(r);
 }
 
 Affine relative_to(const Affine& parent, const Affine& child) {
@@ -250,13 +240,8 @@ void KinematicsStream::push(double time, std::span<const Affine> world) {
                          : world[j];
     sample.matrix[j] = m;
     sample.p[j] = {m(0, 3), m(1, 3), m(2, 3)};
-    Quat q = quaternion_of(m);
     // The sign follows the previous frame; the first frame has w ≥ 0.
-    const double dot = previous == nullptr ? q[3]
-                                           : q[0] * previous->q[j][0] + q[1] * previous->q[j][1] +
-                                                 q[2] * previous->q[j][2] + q[3] * previous->q[j][3];
-    if (dot < 0) q = {-q[0], -q[1], -q[2], -q[3]};
-    sample.q[j] = q;
+    sample.q[j] = continuous(quaternion_of(m), previous == nullptr ? Quat{0, 0, 0, 1} : previous->q[j]);
   }
   samples_.push_back(std::move(sample));
   ++pushed_;
@@ -295,11 +280,9 @@ KinematicsStream::Sample& KinematicsStream::smoothed(std::size_t frame) {
     const Sample& other = at(start + k);
     for (std::size_t j = 0; j < names_.size(); ++j) {
       // Quaternions in the hemisphere of this frame's, so that the fit does not average q and −q.
-      const Quat& q = other.q[j];
-      const Quat& here = sample.q[j];
-      const double sign = q[0] * here[0] + q[1] * here[1] + q[2] * here[2] + q[3] * here[3] < 0 ? -1.0 : 1.0;
+      const Quat q = continuous(other.q[j], sample.q[j]);
       for (int c = 0; c < 3; ++c) sample.sp[j][static_cast<std::size_t>(c)] += w[k] * other.p[j][static_cast<std::size_t>(c)];
-      for (int c = 0; c < 4; ++c) sample.sq[j][static_cast<std::size_t>(c)] += w[k] * sign * q[static_cast<std::size_t>(c)];
+      for (int c = 0; c < 4; ++c) sample.sq[j][static_cast<std::size_t>(c)] += w[k] * q[static_cast<std::size_t>(c)];
     }
   }
   for (Quat& q : sample.sq) {
@@ -404,11 +387,12 @@ bool KinematicsStream::pop(std::size_t& frame, double& time, std::vector<JointKi
     if (local) {
       // Linear quantities in the joint's own axes: Rᵀ·v with R the frame's rotation.
       for (std::size_t j = 0; j < names_.size(); ++j) {
-        const Quat& q = sample.sq[j];
-        const Eigen::Matrix3d r = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).toRotationMatrix();
+        const Affine r = trs_matrix({{0, 0, 0}, sample.sq[j], {1, 1, 1}});
         for (Vec3* v : {&joints[j].velocity, &joints[j].acceleration}) {
-          const Eigen::Vector3d local_v = r.transpose() * Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
-          *v = {local_v.x(), local_v.y(), local_v.z()};
+          const Vec3 world_v = *v;
+          for (int c = 0; c < 3; ++c) {
+            (*v)[static_cast<std::size_t>(c)] = r(0, c) * world_v[0] + r(1, c) * world_v[1] + r(2, c) * world_v[2];
+          }
         }
       }
     }
