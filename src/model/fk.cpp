@@ -8,6 +8,7 @@
 
 #include "hwy/highway.h"
 #include "model/channel_ops-inl.h"
+#include "model/frame_phi.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -36,15 +37,6 @@ Affine operator*(const Affine& a, const Affine& b) {
   return r;
 }
 
-namespace {
-
-// Φ of one frame, as the channel ops read it.
-struct FramePhi {
-  std::span<const double> phi;
-  [[nodiscard]] double dof(std::int32_t k) const { return phi[static_cast<std::size_t>(k)]; }
-};
-
-}  // namespace
 
 Affine local_matrix(const Skeleton& skeleton, std::size_t joint_index,
                     std::span<const double> phi) {

@@ -5,6 +5,7 @@
 
 #include "hwy/highway.h"
 #include "model/channel_ops-inl.h"
+#include "model/frame_phi.hpp"
 
 #include <Eigen/Dense>
 
@@ -20,11 +21,6 @@ namespace ops = HWY_NAMESPACE::channel_ops;
 using Scalar = ops::ScalarNumber;
 
 namespace {
-
-struct FramePhi {
-  std::span<const double> phi;
-  [[nodiscard]] double dof(std::int32_t k) const { return phi[static_cast<std::size_t>(k)]; }
-};
 
 // A velocity in a channel's frame: dx = lin·x + t for a point x after the channel.
 struct LocalVelocity {

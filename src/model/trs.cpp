@@ -5,6 +5,7 @@
 
 #include "hwy/highway.h"
 #include "model/channel_ops-inl.h"
+#include "model/frame_phi.hpp"
 
 #include <Eigen/Dense>
 
@@ -255,16 +256,6 @@ Quat slerp(const Quat& a, const Quat& b, double s) {
   }
   return out;
 }
-
-namespace {
-
-// Φ of one frame, as the channel ops read it.
-struct FramePhi {
-  std::span<const double> phi;
-  [[nodiscard]] double dof(std::int32_t k) const { return phi[static_cast<std::size_t>(k)]; }
-};
-
-}  // namespace
 
 Trs local_trs(const Skeleton& skeleton, std::size_t joint_index, std::span<const double> phi) {
   const Joint& joint = skeleton.joints()[joint_index];
