@@ -138,19 +138,23 @@ OpenedClips open_clips(InputStream& first_input, std::string head, const Compile
 }
 
 void write_clips(OpenedClips& run, const WriteOptions& options, bool hold_all) {
-  std::unique_ptr<ClipWriter> writer = make_writer(options);
-  if (run.clips.size() > writer->max_clips()) {
+  const std::unique_ptr<ClipWriter> writer = make_writer(options);
+  write_clips(run, *writer, options, hold_all);
+}
+
+void write_clips(OpenedClips& run, ClipWriter& writer, const WriteOptions& options, bool hold_all) {
+  if (run.clips.size() > writer.max_clips()) {
     throw InputError(in_file(options.output_path, "this output format holds one clip; got " +
                                                       std::to_string(run.clips.size()) +
                                                       " clips (write them one at a time)"));
   }
   const Skeleton& skeleton = run.skeleton();
-  const bool whole = hold_all || writer->needs_whole_clips(skeleton);
+  const bool whole = hold_all || writer.needs_whole_clips(skeleton);
   std::vector<std::unique_ptr<HeldClip>> held(run.clips.size());
   std::vector<WriterClip> clips;
   for (std::size_t c = 0; c < run.clips.size(); ++c) {
     WriterClip clip{run.names[c], run.clips[c].get(), nullptr};
-    if (writer->reads_frames() && (whole || (writer->needs_rate_first() && !run.clips[c]->rate_final()))) {
+    if (writer.reads_frames() && (whole || (writer.needs_rate_first() && !run.clips[c]->rate_final()))) {
       held[c] = hold_whole(std::move(run.clips[c]));
       clip.frames = held[c].get();
       clip.whole = &held[c]->clip();
@@ -163,9 +167,9 @@ void write_clips(OpenedClips& run, const WriteOptions& options, bool hold_all) {
   const unsigned threads = resolve_threads(options.threads);
   const bool reading_ahead = std::any_of(run.inputs.begin(), run.inputs.end(),
                                          [](const OpenedInput& input) { return input.reads_ahead; });
-  const bool yield = reading_ahead && !held.front() && writer->yields_a_core_to_a_reader();
-  writer->set_threads(yield ? std::max(2u, threads) - 1 : threads);
-  writer->write(clips.front().frames->skeleton(), clips);
+  const bool yield = reading_ahead && !held.front() && writer.yields_a_core_to_a_reader();
+  writer.set_threads(yield ? std::max(2u, threads) - 1 : threads);
+  writer.write(clips.front().frames->skeleton(), clips);
 }
 
 namespace {

@@ -68,6 +68,10 @@ struct OpenedClips {
 
 // Writes the clips with the output's writer, holding a clip whole only when the writer needs it.
 void write_clips(OpenedClips& clips, const WriteOptions& options, bool hold_whole = false);
+// The same with a writer of the caller's, one the format table does not make (`posec jacobian`'s):
+// held, threaded and refused for too many clips by the same rules. options gives the output's name
+// and the threads.
+void write_clips(OpenedClips& clips, ClipWriter& writer, const WriteOptions& options, bool hold_whole = false);
 
 // open_clips then write_clips, after refusing any output that is also an input; then the depfile.
 void compile(const CompileOptions& options);
