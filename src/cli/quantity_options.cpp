@@ -51,13 +51,10 @@ void QuantityOptions::apply(WorldCsvOptions& csv_options) const {
   k.rate_unit = angle_unit == "deg" ? AngleUnit::Degree : AngleUnit::Radian;
   if (!smooth.empty()) {
     k.smooth = parse_smooth(smooth);
-    if (k.smooth->window < 3 || k.smooth->window % 2 == 0) {
-      throw InputError(in_options("--smooth: the window is an odd number of frames, at least 3; got " +
-                                  std::to_string(k.smooth->window)));
-    }
-    if (k.smooth->order >= k.smooth->window) {
-      throw InputError(in_options("--smooth: the order must be less than the window (" +
-                                  std::to_string(k.smooth->window) + "); got " + std::to_string(k.smooth->order)));
+    try {
+      check_savitzky_golay(*k.smooth);  // refused before any input is read
+    } catch (const std::invalid_argument& e) {
+      throw InputError(in_options(e.what()));
     }
   }
 }

@@ -186,6 +186,17 @@ std::vector<std::string> quantity_columns(const QuantitySpec& quantity) {
   return {};
 }
 
+void check_savitzky_golay(const SavitzkyGolay& sg) {
+  if (sg.window < 3 || sg.window % 2 == 0) {
+    throw std::invalid_argument(option_ref("smooth") + ": the window is an odd number of frames, at least 3; got " +
+                                std::to_string(sg.window));
+  }
+  if (sg.order >= sg.window) {
+    throw std::invalid_argument(option_ref("smooth") + ": the order must be less than the window (" +
+                                std::to_string(sg.window) + "); got " + std::to_string(sg.order));
+  }
+}
+
 bool needs_derivatives(const KinematicsOptions& options) {
   return std::any_of(options.quantities.begin(), options.quantities.end(), [](const QuantitySpec& q) {
     return q.kind == Quantity::Velocity || q.kind == Quantity::Acceleration || q.kind == Quantity::AngularVelocity ||
@@ -198,16 +209,8 @@ KinematicsStream::KinematicsStream(std::vector<std::string> joint_names, std::ve
     : names_(std::move(joint_names)), parents_(std::move(parents)), options_(std::move(options)) {
   derivatives_ = needs_derivatives(options_);
   if (options_.smooth) {
-    const SavitzkyGolay& sg = *options_.smooth;
-    if (sg.window < 3 || sg.window % 2 == 0) {
-      throw std::invalid_argument("a Savitzky-Golay window is an odd number of frames, at least 3; got " +
-                                  std::to_string(sg.window));
-    }
-    if (sg.order >= sg.window) {
-      throw std::invalid_argument("a Savitzky-Golay order is less than its window (" + std::to_string(sg.window) +
-                                  "); got " + std::to_string(sg.order));
-    }
-    savgol_ = savgol_weights(sg);
+    check_savitzky_golay(*options_.smooth);
+    savgol_ = savgol_weights(*options_.smooth);
   }
   // Acceleration at an end reads four frames, angular acceleration ω of the neighbours (each read
   // over its own three): three frames each side at most, and a smoothing window more.
@@ -261,13 +264,8 @@ KinematicsStream::Sample& KinematicsStream::at(std::size_t frame) { return sampl
 
 KinematicsStream::Sample& KinematicsStream::smoothed(std::size_t frame) {
   Sample& sample = at(frame);
-  if (sample.smoothed) return sample;
+  if (sample.smoothed || !options_.smooth || !derivatives_) return sample;
   sample.smoothed = true;
-  if (!options_.smooth || !derivatives_) {
-    sample.sp = sample.p;
-    sample.sq = sample.q;
-    return sample;
-  }
   // The window centred on the frame, or the first or last window of the clip near its ends.
   const std::size_t window = options_.smooth->window;
   const std::size_t half = window / 2;
@@ -322,8 +320,9 @@ KinematicsStream::Sample& KinematicsStream::with_omega(std::size_t frame) {
     if (s[i] == frame) continue;  // its rotation vector relative to itself is 0
     const Sample& other = smoothed(s[i]);
     for (std::size_t j = 0; j < names_.size(); ++j) {
-      const Quat& here = sample.sq[j];
-      const Quat relative = body ? multiply(conjugate(here), other.sq[j]) : multiply(other.sq[j], conjugate(here));
+      const Quat& here = sample.fitted_q()[j];
+      const Quat& there = other.fitted_q()[j];
+      const Quat relative = body ? multiply(conjugate(here), there) : multiply(there, conjugate(here));
       const Vec3 r = log_map(relative);
       for (std::size_t c = 0; c < 3; ++c) sample.omega[j][c] += w[i] * r[c];
     }
@@ -379,7 +378,7 @@ bool KinematicsStream::pop(std::size_t& frame, double& time, std::vector<JointKi
         const Sample& other = smoothed(s[k]);
         for (std::size_t j = 0; j < names_.size(); ++j) {
           Vec3& target = order == 1 ? joints[j].velocity : joints[j].acceleration;
-          for (std::size_t c = 0; c < 3; ++c) target[c] += w[k] * (other.sp[j][c] - sample.sp[j][c]);
+          for (std::size_t c = 0; c < 3; ++c) target[c] += w[k] * (other.fitted_p()[j][c] - sample.fitted_p()[j][c]);
         }
       }
     }
@@ -387,7 +386,7 @@ bool KinematicsStream::pop(std::size_t& frame, double& time, std::vector<JointKi
     if (local) {
       // Linear quantities in the joint's own axes: Rᵀ·v with R the frame's rotation.
       for (std::size_t j = 0; j < names_.size(); ++j) {
-        const Affine r = trs_matrix({{0, 0, 0}, sample.sq[j], {1, 1, 1}});
+        const Affine r = trs_matrix({{0, 0, 0}, sample.fitted_q()[j], {1, 1, 1}});
         for (Vec3* v : {&joints[j].velocity, &joints[j].acceleration}) {
           const Vec3 world_v = *v;
           for (int c = 0; c < 3; ++c) {

@@ -52,6 +52,9 @@ struct SavitzkyGolay {
   std::size_t order = 0;   // < window
 };
 
+// Throws std::invalid_argument unless the window is odd and at least 3 and the order below it.
+void check_savitzky_golay(const SavitzkyGolay& sg);
+
 struct KinematicsOptions {
   std::vector<QuantitySpec> quantities;
   ReferenceFrame frame = ReferenceFrame::World;
@@ -103,8 +106,11 @@ class KinematicsStream {
     std::vector<std::array<double, 3>> p;  // as pushed
     std::vector<std::array<double, 4>> q;  // continuous with the previous frame
     bool smoothed = false;
-    std::vector<std::array<double, 3>> sp;  // smoothed (or p)
+    std::vector<std::array<double, 3>> sp;  // smoothed, when smoothing is asked for
     std::vector<std::array<double, 4>> sq;
+    // What derivatives read: the smoothed samples when smoothing, else those pushed.
+    [[nodiscard]] const std::vector<std::array<double, 3>>& fitted_p() const { return smoothed ? sp : p; }
+    [[nodiscard]] const std::vector<std::array<double, 4>>& fitted_q() const { return smoothed ? sq : q; }
     bool has_omega = false;
     std::vector<std::array<double, 3>> omega;
   };
