@@ -291,23 +291,13 @@ void JacobianWorkspace::add_channel_fields(const Skeleton& skeleton, const Chann
     scale = !increments && angle_dof_[dof] != 0 ? per_radian : 1.0;
     return columns_[column];
   };
-  const double f_lin[9] = {f.m[0], f.m[1], f.m[2], f.m[4], f.m[5], f.m[6], f.m[8], f.m[9], f.m[10]};
-  const double f_t[3] = {f.m[3], f.m[7], f.m[11]};
-  if (ch.op == ChannelOp::Translate) {
-    // A = 0 whatever the frame: b = F·u.
-    double scale = 1.0;
-    Field& field = field_of(0, scale);
-    const glm::dvec3& u = ch.axis.direction;
-    for (int r = 0; r < 3; ++r) {
-      field.b[r] += scale * ch.coefficient * (f_lin[r * 3] * u.x + f_lin[r * 3 + 1] * u.y + f_lin[r * 3 + 2] * u.z);
-    }
-    return;
-  }
   Eigen::Matrix3d lin;
-  lin << f_lin[0], f_lin[1], f_lin[2], f_lin[3], f_lin[4], f_lin[5], f_lin[6], f_lin[7], f_lin[8];
-  const Eigen::Vector3d t(f_t[0], f_t[1], f_t[2]);
-  Eigen::Matrix3d inverse;
-  if (!rigid) {
+  lin << f.m[0], f.m[1], f.m[2], f.m[4], f.m[5], f.m[6], f.m[8], f.m[9], f.m[10];
+  const Eigen::Vector3d t(f.m[3], f.m[7], f.m[11]);
+  // F⁻¹: a rigid frame's is its transpose. A translation's velocity has no linear part, so it needs
+  // none (nor an invertible frame): any matrix serves there.
+  Eigen::Matrix3d inverse = rigid ? Eigen::Matrix3d(lin.transpose()) : Eigen::Matrix3d::Identity();
+  if (!rigid && ch.op != ChannelOp::Translate) {
     bool invertible = false;
     lin.computeInverseWithCheck(inverse, invertible, 0.0);
     if (!invertible) singular(skeleton, ch, "the frame it moves in is scaled to zero");
@@ -321,7 +311,7 @@ void JacobianWorkspace::add_channel_fields(const Skeleton& skeleton, const Chann
       add_rotation_field(field, f, u, scale);
       return;
     }
-    const Eigen::Matrix3d a = lin * local.lin * (rigid ? lin.transpose() : inverse) * scale;
+    const Eigen::Matrix3d a = lin * local.lin * inverse * scale;
     const Eigen::Vector3d b = (lin * local.t) * scale - a * t;
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) field.a[r * 3 + c] += a(r, c);
