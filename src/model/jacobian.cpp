@@ -158,7 +158,7 @@ void channel_velocities(const Skeleton& skeleton, const Channel& ch, const Frame
 // A rotation about u in the rigid frame f, k per unit: A = [ω]×, b = −ω × o, with ω = k·F·u and o
 // F's origin.
 template <class Field>
-void add_rotation_field(Field& field, const Affine& f, const double u[3], double k) {
+[[gnu::always_inline]] inline void add_rotation_field(Field& field, const Affine& f, const double u[3], double k) {
   double w[3];
   for (int r = 0; r < 3; ++r) w[r] = k * (f.m[r * 4] * u[0] + f.m[r * 4 + 1] * u[1] + f.m[r * 4 + 2] * u[2]);
   const double o[3] = {f.m[3], f.m[7], f.m[11]};
