@@ -47,6 +47,8 @@ add_library(posec
   src/model/joint_builder.cpp
   src/model/fk.cpp
   src/model/jacobian.cpp
+  src/model/ik.cpp
+  src/model/two_bone_ik.cpp
   src/model/kinematics.cpp
   src/model/sin_cos_array.cpp
   src/model/fk_batch.cpp
@@ -70,6 +72,8 @@ add_library(posec
   src/formats/output_file.cpp
   src/formats/world_csv_writer.cpp
   src/formats/jacobian_csv_writer.cpp
+  src/formats/ik_targets_csv_reader.cpp
+  src/formats/ik_targets_json_reader.cpp
   src/formats/kinematics_csv_writer.cpp
   src/base/parallel.cpp
   src/model/frame_source.cpp
@@ -93,6 +97,9 @@ add_library(posec
   src/pipeline/adapters/joint_edits.cpp
   src/pipeline/compile.cpp
   src/pipeline/jacobian.cpp
+  src/pipeline/ik.cpp
+  src/pipeline/ik_problem.cpp
+  src/pipeline/ik_source.cpp
   src/model/euler.cpp
   src/model/trs.cpp
   src/formats/gltf_writer.cpp
@@ -148,6 +155,7 @@ set_target_properties(posec PROPERTIES EXPORT_NAME posec POSITION_INDEPENDENT_CO
 add_executable(posec_cli
   src/cli/main.cpp
   src/cli/jacobian_command.cpp
+  src/cli/ik_command.cpp
   src/cli/common_options.cpp
   src/cli/option_checks.cpp
   src/cli/option_names.cpp
@@ -155,6 +163,7 @@ add_executable(posec_cli
   src/cli/clip_options.cpp
   src/cli/quantity_options.cpp
   src/cli/pipeline_options.cpp
+  src/cli/output_options.cpp
   src/cli/progress.cpp
   src/cli/compile_command.cpp
   src/cli/info_command.cpp

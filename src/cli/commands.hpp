@@ -34,6 +34,7 @@ void add_diff_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 [[nodiscard]] std::string cli_option(std::string_view library_name);
 
 void add_jacobian_command(CLI::App& app, const GlobalOptions& global, Runner& run);
+void add_ik_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_info_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_formats_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_validate_command(CLI::App& app, const GlobalOptions& global, Runner& run);

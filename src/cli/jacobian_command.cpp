@@ -3,33 +3,12 @@
 #include <cstdlib>
 
 #include "cli/clip_options.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/commands.hpp"
 #include "cli/input_options.hpp"
 #include "posec/pipeline/jacobian.hpp"
 
 namespace posec::cli {
-
-namespace {
-
-// "x,y,z": three finite numbers.
-glm::dvec3 parse_point(const std::string& text) {
-  glm::dvec3 point{0.0};
-  std::size_t start = 0;
-  for (int i = 0; i < 3; ++i) {
-    const std::size_t comma = text.find(',', start);
-    if ((comma == std::string::npos) != (i == 2)) break;
-    const std::string field = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    char* end = nullptr;
-    const double value = std::strtod(field.c_str(), &end);
-    if (field.empty() || end != field.c_str() + field.size() || !std::isfinite(value)) break;
-    point[i] = value;
-    if (i == 2) return point;
-    start = comma + 1;
-  }
-  throw InputError(in_options("--point \"" + text + "\": expected three numbers x,y,z"));
-}
-
-}  // namespace
 
 void add_jacobian_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
   CLI::App* cmd = app.add_subcommand("jacobian", "One joint's Jacobian with respect to every DoF of Φ, frame by frame (CSV)");
@@ -90,7 +69,7 @@ Exit status: 0 success, 2 error.)");
       s.edits.apply(options.input.clip);
       options.input.clip.limits = *parse_limit_policy(s.limits);
       options.joint = s.joint;
-      if (!s.point.empty()) options.point = parse_point(s.point);
+      if (!s.point.empty()) options.point = parse_point(s.point, "--point");
       options.jacobian.quaternion_increments = s.quaternions == "increment";
       options.output_path = s.output;
       options.precision = s.precision;

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "posec/base/error.hpp"
 #include "posec/base/number_format.hpp"
 
 namespace posec::cli {
@@ -56,6 +57,23 @@ CLI::Validator whole_number_in(long long min, long long max) {
             return error;
           },
           "INTEGER in " + range};
+}
+
+glm::dvec3 parse_point(const std::string& text, const std::string& option) {
+  glm::dvec3 point{0.0};
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t comma = text.find(',', start);
+    if ((comma == std::string::npos) != (i == 2)) break;
+    const std::string field = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    char* end = nullptr;
+    const double value = std::strtod(field.c_str(), &end);
+    if (field.empty() || end != field.c_str() + field.size() || !std::isfinite(value)) break;
+    point[i] = value;
+    if (i == 2) return point;
+    start = comma + 1;
+  }
+  throw InputError(in_options(option + " \"" + text + "\": expected three numbers x,y,z"));
 }
 
 }  // namespace posec::cli

@@ -3,7 +3,10 @@
 // person would write it.
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
+#include <glm/vec3.hpp>
 
 namespace posec::cli {
 
@@ -13,5 +16,8 @@ namespace posec::cli {
 [[nodiscard]] CLI::Validator non_negative_number();
 // A whole number in [min, max].
 [[nodiscard]] CLI::Validator whole_number_in(long long min, long long max);
+
+// "x,y,z": three finite numbers; throws InputError naming `option` otherwise.
+[[nodiscard]] glm::dvec3 parse_point(const std::string& text, const std::string& option);
 
 }  // namespace posec::cli

@@ -7,7 +7,7 @@
 namespace posec::cli {
 
 std::string cli_option(std::string_view library_name) {
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 14> kNames = {{
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 18> kNames = {{
       {"trust_frame_data", "--trust-frame-data"},
       {"out_dir", "--out-dir DIR"},
       {"output_format", "--to"},
@@ -22,6 +22,10 @@ std::string cli_option(std::string_view library_name) {
       {"no_mesh", "--mesh none"},
       {"joint", "--joint"},
       {"smooth", "--smooth"},
+      {"effectors", "--effectors"},
+      {"free", "--free"},
+      {"lock", "--lock"},
+      {"two_bone", "--two-bone"},
   }};
   for (const auto& [library, cli] : kNames) {
     if (library == library_name) return std::string(cli);

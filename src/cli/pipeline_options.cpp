@@ -17,42 +17,6 @@ namespace posec::cli {
 
 namespace {
 
-std::vector<std::string> output_format_strings() {
-  std::vector<std::string> names;
-  for (const std::string_view name : output_format_names()) names.emplace_back(name);
-  return names;
-}
-
-// Output options that one format takes, and that have no effect on the others.
-struct OutputOption {
-  const char* name;
-  std::vector<OutputFormat> formats;
-  const char* takes;  // the formats, in words
-};
-
-// Warns of each output option given that the chosen output does not take.
-void warn_options_without_effect(const CLI::App& cmd, OutputFormat format, const Warnings& warnings) {
-  const std::vector<OutputFormat> gltf = {OutputFormat::Glb, OutputFormat::Gltf};
-  const OutputOption options[] = {
-      {"--mesh", gltf, "glTF"},          {"--bind-frame", gltf, "glTF"},
-      {"--keep-constant", gltf, "glTF"}, {"--no-split", gltf, "glTF"},
-      {"--scale", gltf, "glTF"},         {"--up", gltf, "glTF"},
-      {"--name", gltf, "glTF"},          {"--buffers", {OutputFormat::Gltf}, ".gltf"},
-      {"--csv", {OutputFormat::WorldCsv}, "world CSV"},
-      {"--frame", {OutputFormat::WorldCsv}, "world CSV"},
-      {"--angle-unit", {OutputFormat::WorldCsv}, "world CSV"},
-      {"--smooth", {OutputFormat::WorldCsv}, "world CSV"},
-      {"--euler-order", {OutputFormat::Bvh}, "BVH"},
-      {"--precision", {OutputFormat::WorldCsv, OutputFormat::Bvh, OutputFormat::SkeletonJson}, "CSV, BVH and JSON"},
-  };
-  for (const OutputOption& option : options) {
-    if (cmd.count(option.name) == 0) continue;
-    if (std::find(option.formats.begin(), option.formats.end(), format) != option.formats.end()) continue;
-    warnings(std::string(option.name) + " applies to " + option.takes + " output only; it has no effect on " +
-             std::string(format_name(format)) + " output");
-  }
-}
-
 // Whether a file is a pose file, as its first bytes tell (standard input, which can be read once,
 // is taken for one).
 bool is_pose_file(const std::string& path) {
@@ -123,8 +87,7 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
                   "SKELETON (posec JSON, BVH, glTF/GLB), then zero or more POSE files (JSON or CSV); `-` "
                   "reads standard input")
       ->required();
-  cmd->add_option("-o,--output", s.options.write.output_path,
-                  "Output file (.csv world matrices, .glb, .gltf, .bvh, .json skeleton); `-` for standard output");
+  s.output.add(cmd, s.options.write);
   cmd->add_option("--out-dir", s.out_dir,
                   shared_skeleton ? "Batch: one output per pose file in DIR (name kept, extension from --to, default csv)"
                                   : "Batch: one output per input in DIR (name kept, extension from --to)");
@@ -133,42 +96,6 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
                   "Write a Make/Ninja depfile of every file read (default FILE: OUTPUT.d; in a batch, each OUTPUT.d)")
       ->expected(0, 1)
       ->default_str("-");
-  cmd->add_option("--to", s.options.write.output_format,
-                  "Output format when the file name does not say (needed with -o -)")
-      ->check(CLI::IsMember(output_format_strings()));
-  add_quantity_options(cmd, s.quantities);
-  cmd->add_option("--precision", s.options.write.csv.precision,
-                  "Significant digits for numbers (default: shortest text that reads back exactly)")
-      ->check(whole_number_in(1, 17));
-  cmd->add_option("--poses", s.options.write.poses_path,
-                  "With a skeleton JSON output: also write the clip as a pose file (.csv or .json)");
-  cmd->add_option("--euler-order", s.options.write.bvh.euler_order,
-                  "BVH output: every joint's rotation channels in this CHANNELS order, re-expressed through "
-                  "the rotation matrix where they are in another (default: BVH channels as they are, other "
-                  "joints in the source's most common order, else zxy)")
-      ->check(CLI::IsMember({"xyz", "xzy", "yxz", "yzx", "zxy", "zyx"}));
-  cmd->add_option("--length-unit", s.length_unit,
-                  "Convert lengths to this unit before writing (CSV and JSON keep the source's otherwise, BVH is "
-                  "written in --bvh-units, glTF is always metres)")
-      ->check(CLI::IsMember({"m", "cm", "mm", "in", "ft"}));
-  cmd->add_option("--mesh", s.mesh, "glTF: a mesh that shows the skeleton: bones, the joints' boxes, or none")
-      ->check(CLI::IsMember({"bones", "boxes", "none"}))
-      ->default_str("bones");
-  cmd->add_option("--buffers", s.buffers, "glTF (.gltf): binary data in a .bin beside it, or embedded")
-      ->check(CLI::IsMember({"external", "embed"}))
-      ->default_str("external");
-  cmd->add_option("--bind-frame", s.bind_frame, "glTF: the frame (of the first clip) used as bind pose; default the rest pose")
-      ->check(whole_number_in(0, 1LL << 53));
-  cmd->add_flag("--keep-constant", s.options.write.gltf.keep_constant,
-                "glTF: keep channels that stay at their rest value (left out by default)");
-  cmd->add_flag("--no-split", s.no_split,
-                "glTF: a joint that is not translation·rotation·scale is an error (default: written over two nodes)");
-  cmd->add_option("--scale", s.options.write.gltf.scale, "glTF: multiply lengths by this, on top of the conversion to metres")
-      ->check(number_in(1e-6, 1e6));
-  cmd->add_option("--up", s.up, "glTF: the source's up axis; z turns a Z-up source into glTF's Y-up")
-      ->check(CLI::IsMember({"y", "z"}))
-      ->default_str("y");
-  cmd->add_option("--name", s.options.write.clip_name, "glTF: the animation's name (one clip); default the file's name");
   cmd->add_option("--limits", s.limits, "What to do with values outside a DoF's limits")
       ->check(CLI::IsMember({"clamp", "warn", "error", "ignore"}))
       ->default_str("clamp");
@@ -197,16 +124,7 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
       o.clip.limits = *parse_limit_policy(s.limits);
       s.input.apply(o.read);
       s.edits.apply(o.clip);
-      o.write.bvh_units = o.read.bvh.units;
-      s.quantities.apply(o.write.csv);
-      o.write.bvh.precision = o.write.csv.precision;
-      o.write.bvh.reexpress = cmd->count("--euler-order") > 0;
-      o.write.gltf.mesh = s.mesh == "boxes" ? GltfMesh::Boxes : s.mesh == "none" ? GltfMesh::None : GltfMesh::Bones;
-      o.write.gltf.buffers = s.buffers == "embed" ? GltfBuffers::Embed : GltfBuffers::External;
-      o.write.gltf.up = s.up == "z" ? UpAxis::Z : UpAxis::Y;
-      o.write.gltf.split = !s.no_split;
-      if (!s.length_unit.empty()) o.write.length_unit = parse_length_unit(s.length_unit);
-      if (s.bind_frame >= 0) o.write.gltf.bind_frame = static_cast<std::size_t>(s.bind_frame);
+      s.output.apply(*cmd, o.write, o.read);
       if (s.fps > 0.0) o.clip.fps = s.fps;
       if (s.resample > 0.0) o.clip.resample_fps = s.resample;
       o.read.warnings = stderr_warnings(global);
@@ -221,11 +139,7 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
                                                           "give --out-dir DIR (one output each), or convert them "
                                                           "one at a time"));
       }
-      // Binary on a terminal is noise that can upset it, as other binary tools say.
-      if (o.write.output_path == "-" && format == OutputFormat::Glb && ::isatty(STDOUT_FILENO) != 0) {
-        throw InputError(in_options("a GLB is binary and standard output is a terminal: redirect it (-o - > out.glb, "
-                                    "or a pipe), give -o FILE, or write --to gltf --buffers embed"));
-      }
+      refuse_binary_on_terminal(o.write.output_path, format);
       if (o.depfile == "-") o.depfile = o.write.output_path + ".d";
       ProgressBar progress(global.quiet);
       if (progress.enabled()) {

@@ -6,7 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/clip_options.hpp"
 #include "cli/input_options.hpp"
-#include "cli/quantity_options.hpp"
+#include "cli/output_options.hpp"
 #include "posec/pipeline/compile.hpp"
 
 namespace posec::cli {
@@ -15,18 +15,12 @@ struct PipelineState {
   CompileOptions options;
   std::vector<std::string> inputs;
   std::string limits = "clamp";
-  QuantityOptions quantities;
+  OutputOptions output;
   InputOptions input;
   ClipEditOptions edits;
   double fps = 0.0;       // 0: not given
   double resample = 0.0;  // 0: not given
-  std::string mesh = "bones";
-  std::string buffers = "external";
-  std::string up = "y";
-  bool no_split = false;
-  long long bind_frame = -1;
   std::string out_dir;
-  std::string length_unit;
   bool fail_fast = false;
 };
 

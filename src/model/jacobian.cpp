@@ -180,6 +180,8 @@ JacobianColumns jacobian_columns(const Skeleton& skeleton, const JacobianOptions
   JacobianColumns columns;
   columns.names.resize(layout.first_column.back());
   columns.joint.resize(layout.first_column.back());
+  columns.dof.resize(layout.first_column.back());
+  columns.increment_axis.assign(layout.first_column.back(), -1);
   for (std::size_t d = 0; d < skeleton.dof_count(); ++d) {
     if (layout.column[d] < 0) continue;
     const Dof& dof = skeleton.dofs()[d];
@@ -189,10 +191,13 @@ JacobianColumns jacobian_columns(const Skeleton& skeleton, const JacobianOptions
       for (std::size_t i = 0; i < 3; ++i) {
         columns.names[c + i] = prefix + ".r" + static_cast<char>('x' + i);
         columns.joint[c + i] = dof.joint;
+        columns.dof[c + i] = static_cast<std::uint32_t>(d);
+        columns.increment_axis[c + i] = static_cast<std::int8_t>(i);
       }
     } else {
       columns.names[c] = dof.full_name;
       columns.joint[c] = dof.joint;
+      columns.dof[c] = static_cast<std::uint32_t>(d);
     }
   }
   return columns;

@@ -180,6 +180,7 @@ void refuse_overwrite(const std::vector<std::string>& inputs, const std::string&
     }
   }
 }
+}  // namespace
 
 // Refused before anything is read, so that an input is never replaced by its own output.
 void check_outputs(const CompileOptions& options) {
@@ -204,7 +205,6 @@ void check_outputs(const CompileOptions& options) {
     throw InputError(in_file(options.depfile, "a depfile names its output; -o - has none"));
   }
 }
-}  // namespace
 
 void compile(const CompileOptions& options) {
   check_outputs(options);

@@ -34,10 +34,14 @@ struct JacobianOptions {
 };
 
 // The columns for a skeleton: names (`<joint>.<dof>` as in Φ; a quaternion increment's three as
-// `<joint>.<prefix>.rx`, `.ry`, `.rz`) and, for each, the joint whose DoF it is.
+// `<joint>.<prefix>.rx`, `.ry`, `.rz`) and, for each, the joint whose DoF it is, the DoF (a
+// quaternion increment's: the quaternion's first component) and the increment's axis (0, 1, 2; -1
+// for a DoF's own column).
 struct JacobianColumns {
   std::vector<std::string> names;
   std::vector<std::uint32_t> joint;
+  std::vector<std::uint32_t> dof;
+  std::vector<std::int8_t> increment_axis;
 };
 [[nodiscard]] JacobianColumns jacobian_columns(const Skeleton& skeleton, const JacobianOptions& options = {});
 

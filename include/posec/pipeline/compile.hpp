@@ -73,6 +73,10 @@ void write_clips(OpenedClips& clips, const WriteOptions& options, bool hold_whol
 // and the threads.
 void write_clips(OpenedClips& clips, ClipWriter& writer, const WriteOptions& options, bool hold_whole = false);
 
+// Refuses, before anything is read, an output that would replace an input, and option pairs that
+// cannot go together (poses_path without a skeleton JSON output, a depfile for standard output).
+void check_outputs(const CompileOptions& options);
+
 // open_clips then write_clips, after refusing any output that is also an input; then the depfile.
 void compile(const CompileOptions& options);
 

@@ -1,0 +1,114 @@
+// Output options shared by the commands that write clips.
+#include "cli/output_options.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+
+#include "cli/option_checks.hpp"
+
+namespace posec::cli {
+
+namespace {
+
+std::vector<std::string> output_format_strings() {
+  std::vector<std::string> names;
+  for (const std::string_view name : output_format_names()) names.emplace_back(name);
+  return names;
+}
+
+// Output options that one format takes, and that have no effect on the others.
+struct OutputOption {
+  const char* name;
+  std::vector<OutputFormat> formats;
+  const char* takes;  // the formats, in words
+};
+
+// Warns of each output option given that the chosen output does not take.
+}  // namespace
+
+void warn_options_without_effect(const CLI::App& cmd, OutputFormat format, const Warnings& warnings) {
+  const std::vector<OutputFormat> gltf = {OutputFormat::Glb, OutputFormat::Gltf};
+  const OutputOption options[] = {
+      {"--mesh", gltf, "glTF"},          {"--bind-frame", gltf, "glTF"},
+      {"--keep-constant", gltf, "glTF"}, {"--no-split", gltf, "glTF"},
+      {"--scale", gltf, "glTF"},         {"--up", gltf, "glTF"},
+      {"--name", gltf, "glTF"},          {"--buffers", {OutputFormat::Gltf}, ".gltf"},
+      {"--csv", {OutputFormat::WorldCsv}, "world CSV"},
+      {"--frame", {OutputFormat::WorldCsv}, "world CSV"},
+      {"--angle-unit", {OutputFormat::WorldCsv}, "world CSV"},
+      {"--smooth", {OutputFormat::WorldCsv}, "world CSV"},
+      {"--euler-order", {OutputFormat::Bvh}, "BVH"},
+      {"--precision", {OutputFormat::WorldCsv, OutputFormat::Bvh, OutputFormat::SkeletonJson}, "CSV, BVH and JSON"},
+  };
+  for (const OutputOption& option : options) {
+    if (cmd.count(option.name) == 0) continue;
+    if (std::find(option.formats.begin(), option.formats.end(), format) != option.formats.end()) continue;
+    warnings(std::string(option.name) + " applies to " + option.takes + " output only; it has no effect on " +
+             std::string(format_name(format)) + " output");
+  }
+}
+
+void refuse_binary_on_terminal(const std::string& output_path, OutputFormat format) {
+  // Binary on a terminal is noise that can upset it, as other binary tools say.
+  if (output_path == "-" && format == OutputFormat::Glb && ::isatty(STDOUT_FILENO) != 0) {
+    throw InputError(in_options("a GLB is binary and standard output is a terminal: redirect it (-o - > out.glb, "
+                                "or a pipe), give -o FILE, or write --to gltf --buffers embed"));
+  }
+}
+
+void OutputOptions::add(CLI::App* cmd, WriteOptions& write) {
+  cmd->add_option("-o,--output", write.output_path,
+                  "Output file (.csv world matrices, .glb, .gltf, .bvh, .json skeleton); `-` for standard output");
+  cmd->add_option("--to", write.output_format,
+                  "Output format when the file name does not say (needed with -o -)")
+      ->check(CLI::IsMember(output_format_strings()));
+  add_quantity_options(cmd, quantities);
+  cmd->add_option("--precision", write.csv.precision,
+                  "Significant digits for numbers (default: shortest text that reads back exactly)")
+      ->check(whole_number_in(1, 17));
+  cmd->add_option("--poses", write.poses_path,
+                  "With a skeleton JSON output: also write the clip as a pose file (.csv or .json)");
+  cmd->add_option("--euler-order", write.bvh.euler_order,
+                  "BVH output: every joint's rotation channels in this CHANNELS order, re-expressed through "
+                  "the rotation matrix where they are in another (default: BVH channels as they are, other "
+                  "joints in the source's most common order, else zxy)")
+      ->check(CLI::IsMember({"xyz", "xzy", "yxz", "yzx", "zxy", "zyx"}));
+  cmd->add_option("--length-unit", length_unit,
+                  "Convert lengths to this unit before writing (CSV and JSON keep the source's otherwise, BVH is "
+                  "written in --bvh-units, glTF is always metres)")
+      ->check(CLI::IsMember({"m", "cm", "mm", "in", "ft"}));
+  cmd->add_option("--mesh", mesh, "glTF: a mesh that shows the skeleton: bones, the joints' boxes, or none")
+      ->check(CLI::IsMember({"bones", "boxes", "none"}))
+      ->default_str("bones");
+  cmd->add_option("--buffers", buffers, "glTF (.gltf): binary data in a .bin beside it, or embedded")
+      ->check(CLI::IsMember({"external", "embed"}))
+      ->default_str("external");
+  cmd->add_option("--bind-frame", bind_frame, "glTF: the frame (of the first clip) used as bind pose; default the rest pose")
+      ->check(whole_number_in(0, 1LL << 53));
+  cmd->add_flag("--keep-constant", write.gltf.keep_constant,
+                "glTF: keep channels that stay at their rest value (left out by default)");
+  cmd->add_flag("--no-split", no_split,
+                "glTF: a joint that is not translation·rotation·scale is an error (default: written over two nodes)");
+  cmd->add_option("--scale", write.gltf.scale, "glTF: multiply lengths by this, on top of the conversion to metres")
+      ->check(number_in(1e-6, 1e6));
+  cmd->add_option("--up", up, "glTF: the source's up axis; z turns a Z-up source into glTF's Y-up")
+      ->check(CLI::IsMember({"y", "z"}))
+      ->default_str("y");
+  cmd->add_option("--name", write.clip_name, "glTF: the animation's name (one clip); default the file's name");
+}
+
+void OutputOptions::apply(const CLI::App& cmd, WriteOptions& write, const ReadOptions& read) const {
+  write.bvh_units = read.bvh.units;
+  quantities.apply(write.csv);
+  write.bvh.precision = write.csv.precision;
+  write.bvh.reexpress = cmd.count("--euler-order") > 0;
+  write.gltf.mesh = mesh == "boxes" ? GltfMesh::Boxes : mesh == "none" ? GltfMesh::None : GltfMesh::Bones;
+  write.gltf.buffers = buffers == "embed" ? GltfBuffers::Embed : GltfBuffers::External;
+  write.gltf.up = up == "z" ? UpAxis::Z : UpAxis::Y;
+  write.gltf.split = !no_split;
+  if (!length_unit.empty()) write.length_unit = parse_length_unit(length_unit);
+  if (bind_frame >= 0) write.gltf.bind_frame = static_cast<std::size_t>(bind_frame);
+}
+
+}  // namespace posec::cli

@@ -1,0 +1,524 @@
+// Damped least squares with Levenberg–Marquardt damping and an active set for limits (ik.hpp).
+#include "posec/model/ik.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <array>
+#include <stdexcept>
+#include <string_view>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include "model/euler.hpp"
+#include "posec/model/fk.hpp"
+
+namespace posec {
+
+namespace {
+
+// μ (see solve) within these: above the largest no step lowers the error, and the pose is a
+// local minimum.
+constexpr double kMaxDamping = 1e12;
+constexpr double kMinScale = 1e-6;
+// A limit counts as reached within this fraction of its DoF's unit (rounding of Φ's text).
+constexpr double kAtLimit = 1e-12;
+
+glm::dvec3 transform_point(const Affine& w, const glm::dvec3& p) {
+  return {w.m[0] * p.x + w.m[1] * p.y + w.m[2] * p.z + w.m[3],
+          w.m[4] * p.x + w.m[5] * p.y + w.m[6] * p.z + w.m[7],
+          w.m[8] * p.x + w.m[9] * p.y + w.m[10] * p.z + w.m[11]};
+}
+
+// The rotation of a frame: its linear part, or for a frame that scales or shears the nearest
+// rotation (the polar factor).
+glm::dquat frame_rotation(const Affine& w) {
+  glm::dmat3 r;
+  for (int row = 0; row < 3; ++row) {
+    for (int column = 0; column < 3; ++column) r[column][row] = w(row, column);
+  }
+  if (rotation_defect(w) > 1e-9) {
+    Eigen::Matrix3d m;
+    for (int row = 0; row < 3; ++row) {
+      for (int column = 0; column < 3; ++column) m(row, column) = w(row, column);
+    }
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d u = svd.matrixU();
+    if ((u * svd.matrixV().transpose()).determinant() < 0.0) u.col(2) = -u.col(2);
+    const Eigen::Matrix3d polar = u * svd.matrixV().transpose();
+    for (int row = 0; row < 3; ++row) {
+      for (int column = 0; column < 3; ++column) r[column][row] = polar(row, column);
+    }
+  }
+  return glm::quat_cast(r);
+}
+
+// The world-frame rotation vector taking `from` to `to`: log(to · from⁻¹), the shorter way round.
+glm::dvec3 rotation_error(const glm::dquat& to, const glm::dquat& from) {
+  glm::dquat q = to * glm::conjugate(from);
+  if (q.w < 0.0) q = -q;
+  const glm::dvec3 v(q.x, q.y, q.z);
+  const double s = glm::length(v);
+  if (s == 0.0) return glm::dvec3(0.0);
+  return v * (2.0 * std::atan2(s, q.w) / s);
+}
+
+}  // namespace
+
+double characteristic_length(const Skeleton& skeleton) {
+  if (skeleton.joint_count() == 0) return 1.0;
+  std::vector<Affine> world(skeleton.joint_count());
+  evaluate_pose(skeleton, skeleton.rest_pose(), world);
+  glm::dvec3 low(world[0].m[3], world[0].m[7], world[0].m[11]);
+  glm::dvec3 high = low;
+  for (const Affine& w : world) {
+    const glm::dvec3 p(w.m[3], w.m[7], w.m[11]);
+    low = glm::min(low, p);
+    high = glm::max(high, p);
+  }
+  const double extent = std::max({high.x - low.x, high.y - low.y, high.z - low.z});
+  return extent > 0.0 && std::isfinite(extent) ? extent : 1.0;
+}
+
+IkSolver::IkSolver(const Skeleton& skeleton, std::vector<IkEffector> effectors, IkSettings settings)
+    : skeleton_(skeleton), effectors_(std::move(effectors)), settings_(std::move(settings)) {
+  length_ = settings_.characteristic_length > 0.0 ? settings_.characteristic_length : posec::characteristic_length(skeleton);
+  jacobian_options_.quaternion_increments = true;
+  const JacobianColumns columns = jacobian_columns(skeleton, jacobian_options_);
+  const std::size_t column_count = columns.names.size();
+  column_dof_.resize(column_count);
+  column_axis_.assign(column_count, -1);
+  column_scale_.assign(column_count, 1.0);
+  column_unit_.assign(column_count, 1.0);
+  column_movable_.assign(column_count, 1);
+  const double per_radian = 1.0 / radians_per(skeleton.angle_unit());
+  for (std::size_t c = 0; c < column_count; ++c) {
+    const std::uint32_t dof = columns.dof[c];
+    column_dof_[c] = dof;
+    column_axis_[c] = columns.increment_axis[c];
+    switch (skeleton.dofs()[dof].kind) {
+      case DofKind::Angle: column_unit_[c] = per_radian; break;
+      case DofKind::Length:
+        column_scale_[c] = length_;
+        column_unit_[c] = length_;
+        break;
+      default: column_unit_[c] = 1.0; break;
+    }
+    if (!settings_.movable.empty()) {
+      // A quaternion moves as a whole: its increment columns when its first component may.
+      column_movable_[c] = settings_.movable[dof];
+    }
+  }
+  if (settings_.euler_increments) find_euler_joints(columns);
+  // An effector's columns: its joint's and its ancestors', walked up the parent indices.
+  std::vector<std::uint8_t> on_path(skeleton.joint_count());
+  effector_columns_.resize(effectors_.size());
+  for (std::size_t e = 0; e < effectors_.size(); ++e) {
+    if (effectors_[e].joint >= skeleton.joint_count()) throw std::invalid_argument("IK effector joint out of range");
+    std::fill(on_path.begin(), on_path.end(), 0);
+    for (std::int32_t j = static_cast<std::int32_t>(effectors_[e].joint); j >= 0; j = skeleton.joints()[static_cast<std::size_t>(j)].parent) {
+      on_path[static_cast<std::size_t>(j)] = 1;
+    }
+    for (std::size_t c = 0; c < column_count; ++c) {
+      if (column_movable_[c] != 0 && on_path[columns.joint[c]] != 0) effector_columns_[e].push_back(static_cast<std::uint32_t>(c));
+    }
+  }
+  jacobian_.resize(6 * column_count);
+  hessian_.resize(column_count * column_count);
+  gradient_.resize(column_count);
+  step_.resize(column_count);
+  held_.resize(column_count);
+}
+
+// Joints whose rotation is three Euler angles (consecutive rotations about distinct coordinate
+// axes, the joint's last channels), free to move and without limits, in a skeleton that neither
+// scales nor shears: they step by a rotation increment in the joint's frame instead, so that the
+// solve has no gimbal lock (near it, Euler-angle columns lose a rank, and the solver crawls).
+void IkSolver::find_euler_joints(const JacobianColumns& columns) {
+  for (const Channel& ch : skeleton_.channels()) {
+    if (ch.op == ChannelOp::Scale || ch.op == ChannelOp::Volume || ch.op == ChannelOp::Shear) return;
+  }
+  std::vector<std::int32_t> column_of(skeleton_.dof_count(), -1);
+  for (std::size_t c = 0; c < columns.dof.size(); ++c) {
+    if (columns.increment_axis[c] < 0) column_of[columns.dof[c]] = static_cast<std::int32_t>(c);
+  }
+  column_euler_.assign(column_dof_.size(), -1);
+  for (std::uint32_t j = 0; j < skeleton_.joint_count(); ++j) {
+    const Joint& joint = skeleton_.joints()[j];
+    if (joint.channel_count < 3) continue;
+    EulerJoint euler;
+    euler.joint = j;
+    bool usable = true;
+    int axes_seen = 0;
+    for (int k = 0; k < 3 && usable; ++k) {
+      const Channel& ch = skeleton_.channels()[joint.first_channel + joint.channel_count - 3 + static_cast<std::uint32_t>(k)];
+      usable = ch.op == ChannelOp::Rotate && ch.dof >= 0 && ch.axis.index >= 0 && (axes_seen & (1 << ch.axis.index)) == 0 &&
+               ch.coefficient != 0.0;
+      if (!usable) break;
+      axes_seen |= 1 << ch.axis.index;
+      const auto dof = static_cast<std::uint32_t>(ch.dof);
+      const std::int32_t column = column_of[dof];
+      usable = column >= 0 && column_movable_[static_cast<std::size_t>(column)] != 0 &&
+               !(settings_.respect_limits && skeleton_.dofs()[dof].limits);
+      euler.order[k] = static_cast<char>('x' + ch.axis.index);
+      euler.dof[static_cast<std::size_t>(k)] = dof;
+      euler.column[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(column);
+      euler.coefficient[static_cast<std::size_t>(k)] = ch.coefficient;
+    }
+    // The rest of the joint's channels must come before, and not read these DoFs.
+    for (std::uint32_t c = joint.first_channel; usable && c < joint.first_channel + joint.channel_count - 3; ++c) {
+      const Channel& ch = skeleton_.channels()[c];
+      for (const std::uint32_t dof : euler.dof) usable = usable && ch.dof != static_cast<std::int32_t>(dof);
+      usable = usable && (ch.op == ChannelOp::Translate || ch.op == ChannelOp::Rotate);
+    }
+    if (!usable) continue;
+    for (std::size_t k = 0; k < 3; ++k) {
+      column_euler_[euler.column[k]] = static_cast<std::int32_t>(euler_joints_.size());
+      column_axis_[euler.column[k]] = static_cast<std::int8_t>(k);
+      column_unit_[euler.column[k]] = 1.0;
+    }
+    euler_joints_.push_back(euler);
+  }
+}
+
+double position_tolerance(const IkEffector& effector, const IkSettings& settings, double length) {
+  return effector.position_tolerance.value_or(settings.position_tolerance.value_or(1e-7 * length));
+}
+
+double orientation_tolerance(const IkEffector& effector, const IkSettings& settings) {
+  return effector.orientation_tolerance.value_or(settings.orientation_tolerance);
+}
+
+double IkSolver::position_tolerance(std::size_t effector) const {
+  return posec::position_tolerance(effectors_[effector], settings_, length_);
+}
+
+double IkSolver::orientation_tolerance(std::size_t effector) const {
+  return posec::orientation_tolerance(effectors_[effector], settings_);
+}
+
+double IkSolver::evaluate(std::span<const IkGoal> goals, IkResult* result) {
+  const std::span<const Affine> world = workspace_.world();
+  error_.clear();
+  row_weight_.clear();
+  if (result != nullptr) {
+    result->effectors.assign(effectors_.size(), IkEffectorResult{});
+    result->converged = true;
+  }
+  for (std::size_t e = 0; e < effectors_.size(); ++e) {
+    const IkEffector& effector = effectors_[e];
+    const IkGoal& goal = goals[e];
+    IkEffectorResult measured;
+    measured.reached = true;
+    if (goal.active) {
+      const Affine& w = world[effector.joint];
+      if (effector.position) {
+        const glm::dvec3 d = goal.position - transform_point(w, effector.point);
+        const double k = std::sqrt(effector.position_weight) / length_;
+        for (int i = 0; i < 3; ++i) {
+          error_.push_back(k * d[i]);
+          row_weight_.push_back(k);
+        }
+        measured.position_error = glm::length(d);
+        measured.reached = measured.position_error <= position_tolerance(e);
+      }
+      if (effector.orientation) {
+        const glm::dvec3 d = rotation_error(goal.orientation, frame_rotation(w));
+        const double k = std::sqrt(effector.orientation_weight);
+        for (int i = 0; i < 3; ++i) {
+          error_.push_back(k * d[i]);
+          row_weight_.push_back(k);
+        }
+        measured.orientation_error = glm::length(d);
+        measured.reached = measured.reached && measured.orientation_error <= orientation_tolerance(e);
+      }
+      // NaN residuals (a pose FK cannot evaluate) are never reached.
+      if (!std::isfinite(measured.position_error) || !std::isfinite(measured.orientation_error)) measured.reached = false;
+    }
+    if (result != nullptr) {
+      result->effectors[e] = measured;
+      result->converged = result->converged && measured.reached;
+    }
+  }
+  double energy = 0.0;
+  for (const double r : error_) energy += r * r;
+  return 0.5 * energy;
+}
+
+// JᵀWJ (its lower triangle) and JᵀWe over the movable columns, effector by effector: each touches
+// only its path's columns, so many effectors cost the sum of their paths', not rows × columns².
+void IkSolver::assemble(std::span<const IkGoal> goals) {
+  const std::size_t n = column_dof_.size();
+  std::fill(hessian_.begin(), hessian_.end(), 0.0);
+  std::fill(gradient_.begin(), gradient_.end(), 0.0);
+  std::size_t row = 0;
+  for (std::size_t e = 0; e < effectors_.size(); ++e) {
+    const IkEffector& effector = effectors_[e];
+    if (!goals[e].active) continue;
+    workspace_.joint_jacobian(effector.joint, effector.point, jacobian_);
+    const std::vector<std::uint32_t>& path = effector_columns_[e];
+    const std::size_t k = path.size();
+    // The effector's rows of the scaled Jacobian, on its path's columns only.
+    path_rows_.resize(6 * k);
+    std::size_t used = 0;
+    for (int part = 0; part < 2; ++part) {
+      if (!(part == 0 ? effector.position : effector.orientation)) continue;
+      for (std::size_t r = 0; r < 3; ++r, ++used) {
+        const double w = row_weight_[row + used];
+        const double* source = jacobian_.data() + (static_cast<std::size_t>(part) * 3 + r) * n;
+        double* target = path_rows_.data() + used * k;
+        for (std::size_t i = 0; i < k; ++i) target[i] = w * column_scale_[path[i]] * source[path[i]];
+        if (!euler_joints_.empty()) euler_rows(effector, part != 0, r, w, path, target);
+      }
+    }
+    for (std::size_t r = 0; r < used; ++r) {
+      const double* jr = path_rows_.data() + r * k;
+      const double er = error_[row + r];
+      for (std::size_t a = 0; a < k; ++a) {
+        gradient_[path[a]] += jr[a] * er;
+        double* h = hessian_.data() + static_cast<std::size_t>(path[a]) * n;
+        const double ja = jr[a];
+        for (std::size_t b = 0; b <= a; ++b) h[path[b]] += ja * jr[b];
+      }
+    }
+    row += used;
+  }
+}
+
+// An Euler joint's increment columns of one row: a turn about axis k of the joint's world frame,
+// ω = W·e_k through its origin o, moves the effector's point x at ω × (x − o) and turns it at ω.
+void IkSolver::euler_rows(const IkEffector& effector, bool angular, std::size_t r, double weight,
+                          const std::vector<std::uint32_t>& path, double* target) const {
+  const std::span<const Affine> world = workspace_.world();
+  const glm::dvec3 x = transform_point(world[effector.joint], effector.point);
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const std::int32_t e = column_euler_[path[i]];
+    if (e < 0) continue;
+    const Affine& w = world[euler_joints_[static_cast<std::size_t>(e)].joint];
+    const auto k = static_cast<int>(column_axis_[path[i]]);
+    const glm::dvec3 omega(w.m[k], w.m[4 + k], w.m[8 + k]);
+    const glm::dvec3 v = angular ? omega : glm::cross(omega, x - glm::dvec3(w.m[3], w.m[7], w.m[11]));
+    target[i] = weight * v[static_cast<int>(r)];
+  }
+}
+
+// A column's DoF value after a scaled step s, in the DoF's own unit.
+double IkSolver::moved(std::span<const double> phi, std::size_t column, double s) const {
+  return phi[column_dof_[column]] + column_unit_[column] * s;
+}
+
+// Solves (H + λI)·s = g over the free columns, the held ones' steps fixed; a free column whose
+// step crosses its limit is stopped there and held, and the rest solved again. Returns false when
+// the system cannot be factored (λ too small for rounding).
+bool IkSolver::solve_step(std::span<const double> phi, double lambda) {
+  const std::size_t n = column_dof_.size();
+  const std::vector<Dof>& dofs = skeleton_.dofs();
+  // Held at the start: immovable columns, and limited ones at a limit the gradient pushes past.
+  for (std::size_t c = 0; c < n; ++c) {
+    step_[c] = 0.0;
+    held_[c] = column_movable_[c] == 0 ? 1 : 0;
+    if (held_[c] != 0 || column_axis_[c] >= 0 || !settings_.respect_limits) continue;
+    const std::optional<Limits>& limits = dofs[column_dof_[c]].limits;
+    if (!limits) continue;
+    const double value = phi[column_dof_[c]];
+    const double slack = kAtLimit * std::max(1.0, std::abs(value));
+    if ((value <= limits->min + slack && gradient_[c] < 0.0) || (value >= limits->max - slack && gradient_[c] > 0.0)) held_[c] = 1;
+  }
+  for (std::size_t round = 0; round <= n; ++round) {
+    free_.clear();
+    for (std::size_t c = 0; c < n; ++c) {
+      if (held_[c] == 0) free_.push_back(static_cast<std::uint32_t>(c));
+    }
+    const std::size_t f = free_.size();
+    if (f == 0) return true;
+    system_.resize(f * f);
+    rhs_.resize(f);
+    Eigen::Map<Eigen::MatrixXd> a(system_.data(), static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(f));
+    Eigen::Map<Eigen::VectorXd> b(rhs_.data(), static_cast<Eigen::Index>(f));
+    for (std::size_t i = 0; i < f; ++i) {
+      const std::size_t ci = free_[i];
+      double r = gradient_[ci];
+      // Minus the held columns' share of the error they already take away.
+      for (std::size_t c = 0; c < n; ++c) {
+        if (held_[c] != 0 && step_[c] != 0.0) r -= hessian(ci, c) * step_[c];
+      }
+      b(static_cast<Eigen::Index>(i)) = r;
+      for (std::size_t j = 0; j <= i; ++j) a(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = hessian(ci, free_[j]);
+      a(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)) += lambda;
+    }
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(a);
+    if (llt.info() != Eigen::Success) return false;
+    llt.solveInPlace(b);
+    bool crossed = false;
+    for (std::size_t i = 0; i < f; ++i) {
+      const std::size_t c = free_[i];
+      step_[c] = b(static_cast<Eigen::Index>(i));
+      if (column_axis_[c] >= 0 || !settings_.respect_limits) continue;
+      const std::optional<Limits>& limits = dofs[column_dof_[c]].limits;
+      if (!limits) continue;
+      const double value = moved(phi, c, step_[c]);
+      if (value < limits->min || value > limits->max) {
+        const double bound = value < limits->min ? limits->min : limits->max;
+        step_[c] = (bound - phi[column_dof_[c]]) / column_unit_[c];
+        held_[c] = 1;
+        crossed = true;
+      }
+    }
+    if (!crossed) return true;
+  }
+  return true;
+}
+
+// H's entry for two columns, from the lower triangle assemble filled.
+double IkSolver::hessian(std::size_t a, std::size_t b) const {
+  const std::size_t n = column_dof_.size();
+  return a >= b ? hessian_[a * n + b] : hessian_[b * n + a];
+}
+
+// Φ after the step: each column's DoF moved (kept within its limits against rounding), each
+// quaternion turned by its increment, R ← exp([δθ]×)·R, and renormalised.
+void IkSolver::apply_step(std::span<const double> from, std::span<double> to) const {
+  std::copy(from.begin(), from.end(), to.begin());
+  const std::vector<Dof>& dofs = skeleton_.dofs();
+  for (std::size_t c = 0; c < column_dof_.size(); ++c) {
+    const std::uint32_t d = column_dof_[c];
+    if (column_axis_[c] < 0) {
+      if (step_[c] == 0.0) continue;
+      double value = moved(from, c, step_[c]);
+      if (settings_.respect_limits && dofs[d].limits) value = std::clamp(value, dofs[d].limits->min, dofs[d].limits->max);
+      to[d] = value;
+      continue;
+    }
+    if (column_axis_[c] != 0) continue;
+    if (!column_euler_.empty() && column_euler_[c] >= 0) {
+      turn_euler(euler_joints_[static_cast<std::size_t>(column_euler_[c])], from, to);
+      continue;
+    }
+    const glm::dvec3 turn(step_[c], step_[c + 1], step_[c + 2]);
+    glm::dquat q(from[d + 3], from[d], from[d + 1], from[d + 2]);
+    const double norm = glm::length(q);
+    if (norm > 0.0) q /= norm;
+    const double angle = glm::length(turn);
+    if (angle > 0.0) q = glm::angleAxis(angle, turn / angle) * q;
+    q = glm::normalize(q);
+    to[d] = q.x;
+    to[d + 1] = q.y;
+    to[d + 2] = q.z;
+    to[d + 3] = q.w;
+  }
+}
+
+// R ← R·exp([δθ]×), as Euler angles again: of the two sets that give R, the one nearest the
+// angles before (each angle within a turn of its old value), so that curves do not jump.
+void IkSolver::turn_euler(const EulerJoint& euler, std::span<const double> from, std::span<double> to) const {
+  glm::dvec3 old;
+  glm::dmat3 r(1.0);
+  for (int k = 0; k < 3; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    old[k] = euler.coefficient[kk] * from[euler.dof[kk]];
+    glm::dvec3 axis(0.0);
+    axis[euler.order[k] - 'x'] = 1.0;
+    r = r * glm::mat3_cast(glm::angleAxis(old[k], axis));
+  }
+  const glm::dvec3 turn(step_[euler.column[0]], step_[euler.column[1]], step_[euler.column[2]]);
+  const double angle = glm::length(turn);
+  if (angle == 0.0) return;
+  r = r * glm::mat3_cast(glm::angleAxis(angle, turn / angle));
+  Affine m;
+  for (int row = 0; row < 3; ++row) {
+    for (int column = 0; column < 3; ++column) m(row, column) = r[column][row];
+  }
+  const std::array<double, 3> a = euler_from_matrix(m, std::string_view(euler.order, 3));
+  const double pi = 3.14159265358979323846;
+  const glm::dvec3 branches[2] = {{a[0], a[1], a[2]}, {a[0] + pi, pi - a[1], a[2] + pi}};
+  glm::dvec3 best(0.0);
+  double best_distance = INFINITY;
+  for (const glm::dvec3& branch : branches) {
+    glm::dvec3 near;
+    double distance = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      near[k] = nearest_turn(branch[k], old[k]);
+      distance += std::abs(near[k] - old[k]);
+    }
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = near;
+    }
+  }
+  for (std::size_t k = 0; k < 3; ++k) to[euler.dof[k]] = best[static_cast<int>(k)] / euler.coefficient[k];
+}
+
+IkResult IkSolver::measure(std::span<const IkGoal> goals, std::span<const double> phi) {
+  IkResult result;
+  workspace_.compute(skeleton_, phi, jacobian_options_);
+  evaluate(goals, &result);
+  return result;
+}
+
+// The decrease of E the linear model predicts for the step: sᵀg − ½·sᵀHs.
+double IkSolver::predicted_decrease() const {
+  const std::size_t n = column_dof_.size();
+  double linear = 0.0;
+  double quadratic = 0.0;
+  for (std::size_t a = 0; a < n; ++a) {
+    if (step_[a] == 0.0) continue;
+    linear += step_[a] * gradient_[a];
+    const double* h = hessian_.data() + a * n;
+    double row = 0.5 * h[a] * step_[a];
+    for (std::size_t b = 0; b < a; ++b) row += h[b] * step_[b];
+    quadratic += step_[a] * row;
+  }
+  return linear - quadratic;
+}
+
+IkResult IkSolver::solve(std::span<const IkGoal> goals, std::span<double> phi) {
+  if (goals.size() != effectors_.size()) throw std::invalid_argument("IK: one goal per effector");
+  IkResult result;
+  workspace_.compute(skeleton_, phi, jacobian_options_);
+  double energy = evaluate(goals, &result);
+  trial_.resize(phi.size());
+  // λ = μ·(E + λ̄): Sugihara's damping at μ = 1, μ then adapted by how well the linear model
+  // predicted each step (Nielsen's rule), so that a long way to go (a root that jumps) is not
+  // walked in small steps, nor a curved valley (an Euler joint near gimbal lock) in failed ones.
+  double scale = 1.0;
+  double raise = 2.0;
+  IkResult tried;
+  while (!result.converged && result.iterations < settings_.max_iterations) {
+    ++result.iterations;
+    assemble(goals);
+    bool accepted = false;
+    while (scale < kMaxDamping) {
+      if (solve_step(phi, scale * (energy + settings_.base_damping))) {
+        apply_step(phi, trial_);
+        workspace_.compute(skeleton_, trial_, jacobian_options_);
+        const double trial_energy = evaluate(goals, &tried);
+        if (trial_energy < energy) {
+          const double predicted = predicted_decrease();
+          const double gain = predicted > 0.0 ? (energy - trial_energy) / predicted : 1.0;
+          std::copy(trial_.begin(), trial_.end(), phi.begin());
+          energy = trial_energy;
+          tried.iterations = result.iterations;
+          std::swap(result, tried);
+          const double cube = (2.0 * gain - 1.0) * (2.0 * gain - 1.0) * (2.0 * gain - 1.0);
+          scale = std::max(kMinScale, scale * std::max(1.0 / 3.0, 1.0 - cube));
+          raise = 2.0;
+          accepted = true;
+          break;
+        }
+      }
+      scale *= raise;
+      raise *= 2.0;
+    }
+    if (!accepted) {
+      // No step lowers the error: the closest pose this start leads to.
+      workspace_.compute(skeleton_, phi, jacobian_options_);
+      evaluate(goals, &result);
+      break;
+    }
+  }
+  return result;
+}
+
+}  // namespace posec

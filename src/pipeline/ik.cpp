@@ -1,0 +1,210 @@
+// `posec ik`: targets read, names resolved, the solved clip written by the output's writer, the
+// report and the summary kept as frames are solved.
+#include "posec/pipeline/ik.hpp"
+
+#include <cmath>
+
+#include "pipeline/ik_problem.hpp"
+#include "pipeline/ik_source.hpp"
+#include "posec/base/number_format.hpp"
+#include "posec/base/parallel.hpp"
+#include "posec/formats/input.hpp"
+#include "posec/formats/output_file.hpp"
+
+namespace posec {
+
+namespace {
+
+bool ends_with(const std::string& text, std::string_view suffix) {
+  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// The summary, and the report when one is asked for, streamed frame by frame: CSV, or JSON for a
+// .json path.
+class IkOutcomes final : public IkOutcomeSink {
+ public:
+  IkOutcomes(const IkProblem& problem, const std::string& report_path) : problem_(problem) {
+    summary_.characteristic_length = problem.settings.characteristic_length;
+    if (report_path.empty()) return;
+    report_ = std::make_unique<OutputFile>(report_path);
+    json_ = ends_with(report_path, ".json");
+    report_->write(json_ ? "{\"format\":\"posec-ik-report\",\"version\":1,\"frames\":[" :
+                           "frame,joint,position_error,orientation_error,iterations,reached\n");
+  }
+
+  void frame(std::size_t frame, const IkFrameOutcome& outcome) override {
+    ++summary_.frames;
+    if (!outcome.targets) ++summary_.frames_without_targets;
+    bool missed = false;
+    for (std::size_t e = 0; e < outcome.effectors.size(); ++e) {
+      const IkEffectorResult& r = outcome.effectors[e];
+      if (r.reached) continue;
+      missed = true;
+      ++summary_.missed;
+      // The worst: by the residual relative to its tolerance, position and orientation alike.
+      const double position = std::isfinite(r.position_error) ? r.position_error : INFINITY;
+      const double orientation = std::isfinite(r.orientation_error) ? r.orientation_error : INFINITY;
+      const double badness = std::max(position / std::max(tolerance(e, false), 1e-300), orientation / std::max(tolerance(e, true), 1e-300));
+      if (badness > worst_) {
+        worst_ = badness;
+        summary_.worst_position = position;
+        summary_.worst_orientation = orientation;
+        summary_.worst_frame = frame;
+        summary_.worst_joint = problem_.names[e];
+      }
+    }
+    if (missed) ++summary_.frames_missed;
+    if (report_) write_report(frame, outcome);
+  }
+
+  IkSummary finish() {
+    if (report_) {
+      if (json_) report_->write("]}\n");
+      report_->commit();
+    }
+    return summary_;
+  }
+
+ private:
+  [[nodiscard]] double tolerance(std::size_t e, bool orientation) const {
+    const IkEffector& effector = problem_.effectors[e];
+    if (orientation) return orientation_tolerance(effector, problem_.settings);
+    return position_tolerance(effector, problem_.settings, problem_.settings.characteristic_length);
+  }
+
+  void write_report(std::size_t frame, const IkFrameOutcome& outcome) {
+    text_.clear();
+    if (json_) {
+      text_ += frame == 0 ? "\n" : ",\n";
+      text_ += "{\"frame\":" + std::to_string(frame) + ",\"iterations\":" + std::to_string(outcome.iterations) + ",\"effectors\":[";
+    }
+    for (std::size_t e = 0; e < outcome.effectors.size(); ++e) {
+      const IkEffectorResult& r = outcome.effectors[e];
+      const IkGoal& goal = problem_.goal(frame, e);
+      if (!goal.active) continue;
+      const IkEffector& effector = problem_.effectors[e];
+      if (json_) {
+        if (text_.back() != '[') text_ += ',';
+        text_ += "{\"joint\":" + nlohmann_quote(problem_.names[e]);
+        if (effector.position) text_ += ",\"position_error\":" + format_number(r.position_error);
+        if (effector.orientation) text_ += ",\"orientation_error\":" + format_number(r.orientation_error);
+        text_ += std::string(",\"reached\":") + (r.reached ? "true" : "false") + "}";
+      } else {
+        text_ += std::to_string(frame) + "," + csv_quote(problem_.names[e]) + "," +
+                 (effector.position ? format_number(r.position_error) : "") + "," +
+                 (effector.orientation ? format_number(r.orientation_error) : "") + "," + std::to_string(outcome.iterations) + "," +
+                 (r.reached ? "1" : "0") + "\n";
+      }
+    }
+    if (json_) text_ += "]}";
+    report_->write(text_);
+  }
+
+  static std::string csv_quote(const std::string& name) {
+    if (name.find_first_of(",\"\n") == std::string::npos) return name;
+    std::string out = "\"";
+    for (const char c : name) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
+  }
+  static std::string nlohmann_quote(const std::string& name) {
+    std::string out = "\"";
+    for (const char c : name) {
+      if (c == '"' || c == '\\') out += '\\';
+      if (static_cast<unsigned char>(c) < 0x20) {
+        char escape[8];
+        std::snprintf(escape, sizeof escape, "\\u%04x", c);
+        out += escape;
+        continue;
+      }
+      out += c;
+    }
+    return out + "\"";
+  }
+
+  const IkProblem& problem_;
+  IkSummary summary_;
+  double worst_ = 0.0;
+  std::unique_ptr<OutputFile> report_;
+  bool json_ = false;
+  std::string text_;
+};
+
+// The rate of the solved clip: the targets', which a start clip's must agree with.
+FrameRate solved_rate(const IkTargets& targets, FrameSource* start) {
+  if (start == nullptr) return targets.rate.value_or(FrameRate::per_second(30.0));
+  const FrameRate rate = start->rate();
+  if (targets.rate && std::abs(targets.rate->fps() - rate.fps()) > 1e-6 * rate.fps()) {
+    throw InputError(targets.locate(1, "the targets are at " + format_number(targets.rate->fps()) + " fps and the start clip at " +
+                                           format_number(rate.fps()) + " fps: give targets at the clip's rate (or resample the clip)"));
+  }
+  return targets.rate.value_or(rate);
+}
+
+}  // namespace
+
+IkSummary solve_ik(const IkRunOptions& options) {
+  CompileOptions checked = options.input;
+  checked.more_inputs.push_back(options.targets_path);
+  check_outputs(checked);
+  if (!options.report_path.empty() && same_file(options.report_path, options.input.write.output_path)) {
+    throw InputError(in_file(options.report_path, "the report and the output would be one file"));
+  }
+  if (options.input.pose_paths.size() > 1) {
+    throw InputError(in_options("IK starts from one clip; " + std::to_string(options.input.pose_paths.size()) + " pose files were given"));
+  }
+  const TextInput text = read_input(options.targets_path);
+  IkTargets targets = read_ik_targets(text.text, text.display_name);
+  OpenedClips run = open_clips(options.input, std::nullopt);
+  const Skeleton skeleton = run.skeleton();
+  IkRunOptions resolved = options;
+  if (resolved.settings.characteristic_length <= 0.0) resolved.settings.characteristic_length = characteristic_length(skeleton);
+  auto problem = std::make_shared<IkProblem>(resolve_ik_problem(skeleton, std::move(targets), resolved));
+
+  // Where frames start: the rest pose then each previous solution, or the start clip, whole so
+  // that its count is known: one frame starts the first frame, as many as the targets each one.
+  IkStarts starts;
+  std::unique_ptr<FrameSource> start = std::move(run.clips.front());
+  if (options.start == IkStart::Source) {
+    auto held = hold_whole(std::move(start));
+    problem->rate = solved_rate(problem->targets, held.get());
+    const std::size_t frames = held->clip().frame_count();
+    if (frames == problem->targets.frames && frames > 1) {
+      starts.per_frame = true;
+    } else if (frames == 1 || (frames == problem->targets.frames)) {
+      const auto first = held->clip().frame(0);
+      starts.first.assign(first.begin(), first.end());
+    } else {
+      throw InputError(in_file(run.names.front(), "the start clip has " + std::to_string(frames) + " frames and the targets " +
+                                                      std::to_string(problem->targets.frames) +
+                                                      ": start from one frame, or from one per target frame"));
+    }
+    start = std::move(held);
+  } else {
+    problem->rate = solved_rate(problem->targets, nullptr);
+    starts.first = skeleton.rest_pose();
+  }
+  if (problem->targets.frames_without_targets > 0 && options.input.read.warnings.sink != nullptr) {
+    options.input.read.warnings(problem->targets.source + ": " + std::to_string(problem->targets.frames_without_targets) +
+                                " frame(s) have no targets; each keeps the pose of the frame before");
+  }
+  IkOutcomes outcomes(*problem, options.report_path);
+  std::unique_ptr<FrameSource> solved =
+      std::make_unique<IkSource>(std::move(start), problem, std::move(starts), resolve_threads(options.input.write.threads), outcomes);
+  const std::unique_ptr<ClipWriter> writer = make_writer(options.input.write);
+  const std::optional<LengthUnit> unit =
+      options.input.write.length_unit ? options.input.write.length_unit : writer->default_length_unit();
+  if (unit) solved = convert_lengths(std::move(solved), *unit);
+  run.clips.front() = std::move(solved);
+  write_clips(run, *writer, options.input.write);
+  IkSummary summary = outcomes.finish();
+  if (!options.input.depfile.empty()) {
+    std::vector<std::string> read = run.files_read;
+    read.push_back(options.targets_path);
+    OutputFile depfile(options.input.depfile);
+    depfile.write(depfile_text(output_files(options.input.write), read));
+    depfile.commit();
+  }
+  return summary;
+}
+
+}  // namespace posec
