@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string_view>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -112,6 +111,19 @@ IkSolver::IkSolver(const Skeleton& skeleton, std::vector<IkEffector> effectors, 
     }
   }
   if (settings_.euler_increments) find_euler_joints(columns);
+  // The column tree: a column's parent is the column before it in its joint, else the last column
+  // of the nearest ancestor joint that has any.
+  column_parent_.assign(column_count, -1);
+  std::vector<std::int32_t> last_column(skeleton.joint_count(), -1);
+  for (std::size_t c = 0; c < column_count; ++c) {
+    const std::uint32_t joint = columns.joint[c];
+    std::int32_t p = last_column[joint];
+    for (std::int32_t j = skeleton.joints()[joint].parent; p < 0 && j >= 0; j = skeleton.joints()[static_cast<std::size_t>(j)].parent) {
+      p = last_column[static_cast<std::size_t>(j)];
+    }
+    column_parent_[c] = p;
+    last_column[joint] = static_cast<std::int32_t>(c);
+  }
   // An effector's columns: its joint's and its ancestors', walked up the parent indices.
   std::vector<std::uint8_t> on_path(skeleton.joint_count());
   effector_columns_.resize(effectors_.size());
@@ -127,6 +139,9 @@ IkSolver::IkSolver(const Skeleton& skeleton, std::vector<IkEffector> effectors, 
   }
   jacobian_.resize(6 * column_count);
   hessian_.resize(column_count * column_count);
+  chain_start_.resize(column_count);
+  chain_depth_.resize(column_count);
+  diagonal_.resize(column_count);
   gradient_.resize(column_count);
   step_.resize(column_count);
   held_.resize(column_count);
@@ -247,12 +262,39 @@ double IkSolver::evaluate(std::span<const IkGoal> goals, IkResult* result) {
   return 0.5 * energy;
 }
 
+namespace {
+
+// H's lower triangle over one effector's path, from its scaled Jacobian stored column by column
+// (`Rows` values each: 3 or 6): every entry a dot product of two columns, so that the scattered
+// stores into H are one per pair of columns, not one per row.
+template <std::size_t Rows>
+void add_path_block(const double* columns, const std::vector<std::uint32_t>& path, const double* error,
+                    std::size_t n, double* hessian, double* gradient) {
+  const std::size_t k = path.size();
+  for (std::size_t a = 0; a < k; ++a) {
+    const double* ca = columns + a * Rows;
+    double g = 0.0;
+    for (std::size_t r = 0; r < Rows; ++r) g += ca[r] * error[r];
+    gradient[path[a]] += g;
+    double* h = hessian + static_cast<std::size_t>(path[a]) * n;
+    for (std::size_t b = 0; b <= a; ++b) {
+      const double* cb = columns + b * Rows;
+      double dot = 0.0;
+      for (std::size_t r = 0; r < Rows; ++r) dot += ca[r] * cb[r];
+      h[path[b]] += dot;
+    }
+  }
+}
+
+}  // namespace
+
 // JᵀWJ (its lower triangle) and JᵀWe over the movable columns, effector by effector: each touches
 // only its path's columns, so many effectors cost the sum of their paths', not rows × columns².
 void IkSolver::assemble(std::span<const IkGoal> goals) {
   const std::size_t n = column_dof_.size();
   std::fill(hessian_.begin(), hessian_.end(), 0.0);
   std::fill(gradient_.begin(), gradient_.end(), 0.0);
+  const std::span<const Affine> world = workspace_.world();
   std::size_t row = 0;
   for (std::size_t e = 0; e < effectors_.size(); ++e) {
     const IkEffector& effector = effectors_[e];
@@ -260,53 +302,135 @@ void IkSolver::assemble(std::span<const IkGoal> goals) {
     workspace_.joint_jacobian(effector.joint, effector.point, jacobian_);
     const std::vector<std::uint32_t>& path = effector_columns_[e];
     const std::size_t k = path.size();
-    // The effector's rows of the scaled Jacobian, on its path's columns only.
-    path_rows_.resize(6 * k);
-    std::size_t used = 0;
-    for (int part = 0; part < 2; ++part) {
-      if (!(part == 0 ? effector.position : effector.orientation)) continue;
-      for (std::size_t r = 0; r < 3; ++r, ++used) {
-        const double w = row_weight_[row + used];
-        const double* source = jacobian_.data() + (static_cast<std::size_t>(part) * 3 + r) * n;
-        double* target = path_rows_.data() + used * k;
-        for (std::size_t i = 0; i < k; ++i) target[i] = w * column_scale_[path[i]] * source[path[i]];
-        if (!euler_joints_.empty()) euler_rows(effector, part != 0, r, w, path, target);
+    const std::size_t rows = (effector.position ? 3 : 0) + (effector.orientation ? 3 : 0);
+    const double* weight = row_weight_.data() + row;
+    const glm::dvec3 x = transform_point(world[effector.joint], effector.point);
+    path_rows_.resize(rows * k);
+    for (std::size_t i = 0; i < k; ++i) {
+      const std::uint32_t c = path[i];
+      double* column = path_rows_.data() + i * rows;
+      glm::dvec3 linear;
+      glm::dvec3 angular;
+      if (!column_euler_.empty() && column_euler_[c] >= 0) {
+        // An Euler joint's increment about axis k of its world frame, ω = W·e_k through its
+        // origin o: the point moves at ω × (x − o) and turns at ω.
+        const Affine& w = world[euler_joints_[static_cast<std::size_t>(column_euler_[c])].joint];
+        const auto axis = static_cast<int>(column_axis_[c]);
+        angular = {w.m[axis], w.m[4 + axis], w.m[8 + axis]};
+        linear = glm::cross(angular, x - glm::dvec3(w.m[3], w.m[7], w.m[11]));
+      } else {
+        for (int r = 0; r < 3; ++r) {
+          linear[r] = column_scale_[c] * jacobian_[static_cast<std::size_t>(r) * n + c];
+          angular[r] = jacobian_[static_cast<std::size_t>(3 + r) * n + c];
+        }
       }
+      std::size_t u = 0;
+      for (int r = 0; r < 3 && effector.position; ++r, ++u) column[u] = weight[u] * linear[r];
+      for (int r = 0; r < 3 && effector.orientation; ++r, ++u) column[u] = weight[u] * angular[r];
     }
-    for (std::size_t r = 0; r < used; ++r) {
-      const double* jr = path_rows_.data() + r * k;
-      const double er = error_[row + r];
-      for (std::size_t a = 0; a < k; ++a) {
-        gradient_[path[a]] += jr[a] * er;
-        double* h = hessian_.data() + static_cast<std::size_t>(path[a]) * n;
-        const double ja = jr[a];
-        for (std::size_t b = 0; b <= a; ++b) h[path[b]] += ja * jr[b];
-      }
+    const double* error = error_.data() + row;
+    if (rows == 6) {
+      add_path_block<6>(path_rows_.data(), path, error, n, hessian_.data(), gradient_.data());
+    } else {
+      add_path_block<3>(path_rows_.data(), path, error, n, hessian_.data(), gradient_.data());
     }
-    row += used;
-  }
-}
-
-// An Euler joint's increment columns of one row: a turn about axis k of the joint's world frame,
-// ω = W·e_k through its origin o, moves the effector's point x at ω × (x − o) and turns it at ω.
-void IkSolver::euler_rows(const IkEffector& effector, bool angular, std::size_t r, double weight,
-                          const std::vector<std::uint32_t>& path, double* target) const {
-  const std::span<const Affine> world = workspace_.world();
-  const glm::dvec3 x = transform_point(world[effector.joint], effector.point);
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const std::int32_t e = column_euler_[path[i]];
-    if (e < 0) continue;
-    const Affine& w = world[euler_joints_[static_cast<std::size_t>(e)].joint];
-    const auto k = static_cast<int>(column_axis_[path[i]]);
-    const glm::dvec3 omega(w.m[k], w.m[4 + k], w.m[8 + k]);
-    const glm::dvec3 v = angular ? omega : glm::cross(omega, x - glm::dvec3(w.m[3], w.m[7], w.m[11]));
-    target[i] = weight * v[static_cast<int>(r)];
+    row += rows;
   }
 }
 
 // A column's DoF value after a scaled step s, in the DoF's own unit.
 double IkSolver::moved(std::span<const double> phi, std::size_t column, double s) const {
   return phi[column_dof_[column]] + column_unit_[column] * s;
+}
+
+// (H + λI)·s = g − H·s_held over the free columns, into step_. H of a tree has the sparsity of its
+// column tree (H_ab ≠ 0 only when a is an ancestor of b or b of a: an effector moves with both),
+// so it factors as LᵀL with no fill-in, leaves first (Featherstone's LTL factorisation of the
+// joint-space inertia, RBDA §6.5): Σ depth² operations rather than n³/3. Each column's row of L is
+// packed along its chain of ancestors, nearest first, so that an ancestor's row is a tail of its
+// descendant's and every update is a contiguous loop. Returns false when the system is not
+// positive definite to rounding.
+bool IkSolver::factor_and_solve(double lambda) {
+  const std::size_t n = column_dof_.size();
+  free_.clear();
+  moved_.clear();
+  for (std::size_t c = 0; c < n; ++c) {
+    if (held_[c] == 0) {
+      free_.push_back(static_cast<std::uint32_t>(c));
+    } else if (step_[c] != 0.0) {
+      moved_.push_back(static_cast<std::uint32_t>(c));  // stopped at a limit: its share goes first
+    }
+  }
+  if (held_ != chains_held_) lay_out_chains();
+  for (const std::uint32_t c : free_) {
+    const double* h = hessian_.data() + static_cast<std::size_t>(c) * n;
+    const std::uint32_t* chain = chains_.data() + chain_start_[c];
+    double* row = rows_.data() + chain_start_[c];
+    for (std::uint32_t t = 0; t < chain_depth_[c]; ++t) row[t] = h[chain[t]];
+    diagonal_[c] = h[c] + lambda;
+    double r = gradient_[c];
+    for (const std::uint32_t m : moved_) r -= hessian(c, m) * step_[m];
+    step_[c] = r;
+  }
+  for (auto it = free_.rbegin(); it != free_.rend(); ++it) {
+    const std::uint32_t k = *it;
+    const double d = diagonal_[k];
+    if (!(d > 0.0) || !std::isfinite(d)) return false;
+    const double root = std::sqrt(d);
+    diagonal_[k] = root;
+    const std::uint32_t depth = chain_depth_[k];
+    double* row = rows_.data() + chain_start_[k];
+    const std::uint32_t* chain = chains_.data() + chain_start_[k];
+    for (std::uint32_t t = 0; t < depth; ++t) row[t] /= root;
+    for (std::uint32_t m = 0; m < depth; ++m) {
+      const std::uint32_t i = chain[m];
+      const double ki = row[m];
+      diagonal_[i] -= ki * ki;
+      double* ancestor = rows_.data() + chain_start_[i];
+      const double* tail = row + m + 1;
+      for (std::uint32_t t = 0; t + m + 1 < depth; ++t) ancestor[t] -= ki * tail[t];
+    }
+  }
+  // Lᵀy = b from the leaves up, then L·s = y from the root down.
+  for (auto it = free_.rbegin(); it != free_.rend(); ++it) {
+    const std::uint32_t k = *it;
+    const double y = step_[k] / diagonal_[k];
+    step_[k] = y;
+    const double* row = rows_.data() + chain_start_[k];
+    const std::uint32_t* chain = chains_.data() + chain_start_[k];
+    for (std::uint32_t t = 0; t < chain_depth_[k]; ++t) step_[chain[t]] -= row[t] * y;
+  }
+  for (const std::uint32_t k : free_) {
+    const double* row = rows_.data() + chain_start_[k];
+    const std::uint32_t* chain = chains_.data() + chain_start_[k];
+    double v = step_[k];
+    for (std::uint32_t t = 0; t < chain_depth_[k]; ++t) v -= row[t] * step_[chain[t]];
+    step_[k] = v / diagonal_[k];
+  }
+  return true;
+}
+
+// Each free column's chain of free ancestor columns, nearest first, packed one after another;
+// made again only when another set of columns is held.
+void IkSolver::lay_out_chains() {
+  chains_held_ = held_;
+  chains_.clear();
+  for (const std::uint32_t c : free_) {
+    std::int32_t p = column_parent_[c];
+    while (p >= 0 && held_[static_cast<std::size_t>(p)] != 0) p = column_parent_[static_cast<std::size_t>(p)];
+    chain_start_[c] = static_cast<std::uint32_t>(chains_.size());
+    if (p < 0) {
+      chain_depth_[c] = 0;
+      continue;
+    }
+    const auto parent = static_cast<std::uint32_t>(p);
+    chains_.push_back(parent);
+    // The parent's chain follows: it was laid out before (parents come first).
+    const std::uint32_t start = chain_start_[parent];
+    for (std::uint32_t t = 0; t < chain_depth_[parent]; ++t) chains_.push_back(chains_[start + t]);
+    chain_depth_[c] = chain_depth_[parent] + 1;
+  }
+  rows_.resize(chains_.size());
 }
 
 // Solves (H + λI)·s = g over the free columns, the held ones' steps fixed; a free column whose
@@ -327,34 +451,9 @@ bool IkSolver::solve_step(std::span<const double> phi, double lambda) {
     if ((value <= limits->min + slack && gradient_[c] < 0.0) || (value >= limits->max - slack && gradient_[c] > 0.0)) held_[c] = 1;
   }
   for (std::size_t round = 0; round <= n; ++round) {
-    free_.clear();
-    for (std::size_t c = 0; c < n; ++c) {
-      if (held_[c] == 0) free_.push_back(static_cast<std::uint32_t>(c));
-    }
-    const std::size_t f = free_.size();
-    if (f == 0) return true;
-    system_.resize(f * f);
-    rhs_.resize(f);
-    Eigen::Map<Eigen::MatrixXd> a(system_.data(), static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(f));
-    Eigen::Map<Eigen::VectorXd> b(rhs_.data(), static_cast<Eigen::Index>(f));
-    for (std::size_t i = 0; i < f; ++i) {
-      const std::size_t ci = free_[i];
-      double r = gradient_[ci];
-      // Minus the held columns' share of the error they already take away.
-      for (std::size_t c = 0; c < n; ++c) {
-        if (held_[c] != 0 && step_[c] != 0.0) r -= hessian(ci, c) * step_[c];
-      }
-      b(static_cast<Eigen::Index>(i)) = r;
-      for (std::size_t j = 0; j <= i; ++j) a(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = hessian(ci, free_[j]);
-      a(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)) += lambda;
-    }
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(a);
-    if (llt.info() != Eigen::Success) return false;
-    llt.solveInPlace(b);
+    if (!factor_and_solve(lambda)) return false;
     bool crossed = false;
-    for (std::size_t i = 0; i < f; ++i) {
-      const std::size_t c = free_[i];
-      step_[c] = b(static_cast<Eigen::Index>(i));
+    for (const std::uint32_t c : free_) {
       if (column_axis_[c] >= 0 || !settings_.respect_limits) continue;
       const std::optional<Limits>& limits = dofs[column_dof_[c]].limits;
       if (!limits) continue;

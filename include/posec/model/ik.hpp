@@ -116,6 +116,8 @@ class IkSolver {
   [[nodiscard]] double moved(std::span<const double> phi, std::size_t column, double s) const;
   [[nodiscard]] double hessian(std::size_t a, std::size_t b) const;
   [[nodiscard]] double predicted_decrease() const;
+  bool factor_and_solve(double lambda);
+  void lay_out_chains();
   struct EulerJoint {
     std::uint32_t joint = 0;
     std::array<std::uint32_t, 3> column{};
@@ -124,8 +126,6 @@ class IkSolver {
     char order[3] = {'x', 'y', 'z'};  // the axes in channel (multiplication) order
   };
   void find_euler_joints(const JacobianColumns& columns);
-  void euler_rows(const IkEffector& effector, bool angular, std::size_t r, double weight,
-                  const std::vector<std::uint32_t>& path, double* target) const;
   void turn_euler(const EulerJoint& euler, std::span<const double> from, std::span<double> to) const;
 
   Skeleton skeleton_;
@@ -149,13 +149,19 @@ class IkSolver {
   std::vector<double> error_;            // rows: 3 per position, 3 per orientation, scaled and weighted
   std::vector<double> row_weight_;       // √weight / scale per row
   std::vector<double> jacobian_;         // 6 × columns scratch
-  std::vector<double> path_rows_;        // one effector's rows of the scaled Jacobian, its path's columns
+  std::vector<double> path_rows_;        // one effector's scaled Jacobian on its path, column by column
   std::vector<double> hessian_;          // columns²: JᵀWJ
   std::vector<double> gradient_;         // columns: JᵀWe
   std::vector<double> step_;             // columns: the scaled step
   std::vector<std::uint8_t> held_;       // per column: held at a limit this step
   std::vector<std::uint32_t> free_;      // the columns not held
-  std::vector<double> system_, rhs_;     // the free columns' system, factored in place
+  std::vector<std::uint32_t> moved_;     // the held columns stopped at a limit, with a step
+  std::vector<std::int32_t> column_parent_;  // per column: its parent in the column tree, or -1
+  // Per free column: where its chain of free ancestors (and its row of L, packed alike) starts,
+  // and how long it is; the held columns they were laid out for.
+  std::vector<std::uint32_t> chain_start_, chain_depth_, chains_;
+  std::vector<std::uint8_t> chains_held_;
+  std::vector<double> rows_, diagonal_;      // L: off the diagonal along each chain, and on it
   std::vector<double> trial_;            // Φ tried
 };
 
