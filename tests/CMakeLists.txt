@@ -88,3 +88,9 @@ find_program(POSEC_CTAGS ctags)
 if(POSEC_CTAGS)
   add_test(NAME function_lengths COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_function_lengths.sh ${PROJECT_SOURCE_DIR} 150)
 endif()
+
+# ik.fit_real: every real BVH clip fitted back from its joint positions by `posec ik`: positions
+# within 1e-6 × height on every frame, no joint turning more than in the source (a flip).
+# Skipped (77) without ../shared/data/bvh (or $POSEC_TEST_DATA).
+add_test(NAME ik.fit_real COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/ik_fit_real.sh $<TARGET_FILE:posec_cli>)
+set_tests_properties(ik.fit_real PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -111,6 +111,14 @@ IkSolver::IkSolver(const Skeleton& skeleton, std::vector<IkEffector> effectors, 
     }
   }
   if (settings_.euler_increments) find_euler_joints(columns);
+  column_root_translation_.assign(column_count, 0);
+  for (std::size_t c = 0; c < column_count; ++c) {
+    const bool root = skeleton.joints()[columns.joint[c]].parent < 0;
+    if (root && column_movable_[c] != 0 && skeleton.dofs()[column_dof_[c]].kind == DofKind::Length) {
+      column_root_translation_[c] = 1;
+      has_root_translation_ = true;
+    }
+  }
   // The column tree: a column's parent is the column before it in its joint, else the last column
   // of the nearest ancestor joint that has any.
   column_parent_.assign(column_count, -1);
@@ -442,7 +450,7 @@ bool IkSolver::solve_step(std::span<const double> phi, double lambda) {
   // Held at the start: immovable columns, and limited ones at a limit the gradient pushes past.
   for (std::size_t c = 0; c < n; ++c) {
     step_[c] = 0.0;
-    held_[c] = column_movable_[c] == 0 ? 1 : 0;
+    held_[c] = column_movable_[c] == 0 || (translation_only_ && column_root_translation_[c] == 0) ? 1 : 0;
     if (held_[c] != 0 || column_axis_[c] >= 0 || !settings_.respect_limits) continue;
     const std::optional<Limits>& limits = dofs[column_dof_[c]].limits;
     if (!limits) continue;
@@ -530,23 +538,46 @@ void IkSolver::turn_euler(const EulerJoint& euler, std::span<const double> from,
     for (int column = 0; column < 3; ++column) m(row, column) = r[column][row];
   }
   const std::array<double, 3> a = euler_from_matrix(m, std::string_view(euler.order, 3));
+  const glm::dvec3 best = nearest_euler({a[0], a[1], a[2]}, old);
+  for (std::size_t k = 0; k < 3; ++k) to[euler.dof[k]] = best[static_cast<int>(k)] / euler.coefficient[k];
+}
+
+// Of the Euler angles equal to `angles` as a rotation (the two sets, each angle give or take
+// turns), those nearest `reference`.
+glm::dvec3 IkSolver::nearest_euler(const glm::dvec3& angles, const glm::dvec3& reference) {
   const double pi = 3.14159265358979323846;
-  const glm::dvec3 branches[2] = {{a[0], a[1], a[2]}, {a[0] + pi, pi - a[1], a[2] + pi}};
+  const glm::dvec3 branches[2] = {angles, {angles[0] + pi, pi - angles[1], angles[2] + pi}};
   glm::dvec3 best(0.0);
   double best_distance = INFINITY;
   for (const glm::dvec3& branch : branches) {
     glm::dvec3 near;
     double distance = 0.0;
     for (int k = 0; k < 3; ++k) {
-      near[k] = nearest_turn(branch[k], old[k]);
-      distance += std::abs(near[k] - old[k]);
+      near[k] = nearest_turn(branch[k], reference[k]);
+      distance += std::abs(near[k] - reference[k]);
     }
     if (distance < best_distance) {
       best_distance = distance;
       best = near;
     }
   }
-  for (std::size_t k = 0; k < 3; ++k) to[euler.dof[k]] = best[static_cast<int>(k)] / euler.coefficient[k];
+  return best;
+}
+
+// Each Euler joint's angles as the set nearest those it started from: the iterations may wander
+// (a root that jumps far turns on the way) and come back by the other set, which would be a flip
+// from the frame before.
+void IkSolver::keep_euler_branches(std::span<const double> start, std::span<double> phi) const {
+  for (const EulerJoint& euler : euler_joints_) {
+    glm::dvec3 angles, reference;
+    for (int k = 0; k < 3; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      angles[k] = euler.coefficient[kk] * phi[euler.dof[kk]];
+      reference[k] = euler.coefficient[kk] * start[euler.dof[kk]];
+    }
+    const glm::dvec3 best = nearest_euler(angles, reference);
+    for (std::size_t k = 0; k < 3; ++k) phi[euler.dof[k]] = best[static_cast<int>(k)] / euler.coefficient[k];
+  }
 }
 
 IkResult IkSolver::measure(std::span<const IkGoal> goals, std::span<const double> phi) {
@@ -554,6 +585,29 @@ IkResult IkSolver::measure(std::span<const IkGoal> goals, std::span<const double
   workspace_.compute(skeleton_, phi, jacobian_options_);
   evaluate(goals, &result);
   return result;
+}
+
+// A step of the roots' translations alone, the rest held: the error is linear in them, so one
+// step takes a root that jumps (a cut, a teleport) to where the targets went, before any joint
+// turns to make up for it; and it spares most frames of a walk an iteration.
+double IkSolver::move_root_first(std::span<const IkGoal> goals, std::span<double> phi, double energy, IkResult& result) {
+  assemble(goals);
+  translation_only_ = true;
+  const bool solved = solve_step(phi, 1e-12 * (energy + settings_.base_damping));
+  translation_only_ = false;
+  if (!solved) return energy;
+  apply_step(phi, trial_);
+  workspace_.compute(skeleton_, trial_, jacobian_options_);
+  IkResult tried;
+  const double trial_energy = evaluate(goals, &tried);
+  if (trial_energy < energy) {
+    std::copy(trial_.begin(), trial_.end(), phi.begin());
+    tried.iterations = result.iterations;
+    result = std::move(tried);
+    return trial_energy;
+  }
+  workspace_.compute(skeleton_, phi, jacobian_options_);
+  return energy;
 }
 
 // The decrease of E the linear model predicts for the step: sᵀg − ½·sᵀHs.
@@ -578,12 +632,14 @@ IkResult IkSolver::solve(std::span<const IkGoal> goals, std::span<double> phi) {
   workspace_.compute(skeleton_, phi, jacobian_options_);
   double energy = evaluate(goals, &result);
   trial_.resize(phi.size());
+  start_.assign(phi.begin(), phi.end());
   // λ = μ·(E + λ̄): Sugihara's damping at μ = 1, μ then adapted by how well the linear model
   // predicted each step (Nielsen's rule), so that a long way to go (a root that jumps) is not
   // walked in small steps, nor a curved valley (an Euler joint near gimbal lock) in failed ones.
   double scale = 1.0;
   double raise = 2.0;
   IkResult tried;
+  if (!result.converged && has_root_translation_) energy = move_root_first(goals, phi, energy, result);
   while (!result.converged && result.iterations < settings_.max_iterations) {
     ++result.iterations;
     assemble(goals);
@@ -617,6 +673,7 @@ IkResult IkSolver::solve(std::span<const IkGoal> goals, std::span<double> phi) {
       break;
     }
   }
+  if (result.iterations > 0) keep_euler_branches(start_, phi);
   return result;
 }
 

@@ -117,6 +117,7 @@ class IkSolver {
   [[nodiscard]] double hessian(std::size_t a, std::size_t b) const;
   [[nodiscard]] double predicted_decrease() const;
   bool factor_and_solve(double lambda);
+  double move_root_first(std::span<const IkGoal> goals, std::span<double> phi, double energy, IkResult& result);
   void lay_out_chains();
   struct EulerJoint {
     std::uint32_t joint = 0;
@@ -127,6 +128,8 @@ class IkSolver {
   };
   void find_euler_joints(const JacobianColumns& columns);
   void turn_euler(const EulerJoint& euler, std::span<const double> from, std::span<double> to) const;
+  [[nodiscard]] static glm::dvec3 nearest_euler(const glm::dvec3& angles, const glm::dvec3& reference);
+  void keep_euler_branches(std::span<const double> start, std::span<double> phi) const;
 
   Skeleton skeleton_;
   std::vector<IkEffector> effectors_;
@@ -143,6 +146,9 @@ class IkSolver {
   std::vector<double> column_unit_;
   std::vector<std::uint8_t> column_movable_;
   std::vector<EulerJoint> euler_joints_;
+  std::vector<std::uint8_t> column_root_translation_;  // per column: a root's length DoF, movable
+  bool has_root_translation_ = false;
+  bool translation_only_ = false;  // solve_step holds every other column
   std::vector<std::int32_t> column_euler_;  // per column: its Euler joint, or -1 (empty: none)
   // Per effector: the movable columns that move it (its joint's and its ancestors').
   std::vector<std::vector<std::uint32_t>> effector_columns_;
@@ -163,6 +169,7 @@ class IkSolver {
   std::vector<std::uint8_t> chains_held_;
   std::vector<double> rows_, diagonal_;      // L: off the diagonal along each chain, and on it
   std::vector<double> trial_;            // Φ tried
+  std::vector<double> start_;            // Φ the solve started from
 };
 
 }  // namespace posec
