@@ -33,3 +33,8 @@ if(POSEC_BUILD_TESTS)
     ENVIRONMENT "POSEC_BENCH_BVH="
     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 endif()
+
+# IK against ikpy and Pinocchio (bench/ik_vs_peers.sh): a plain executable, its timings per solve
+# and per clip pass, not Google Benchmark's loops; the peers read the files it writes.
+add_executable(posec_ik_bench ik_random_targets.cpp)
+target_link_libraries(posec_ik_bench PRIVATE posec::posec)

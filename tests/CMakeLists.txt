@@ -23,6 +23,7 @@ add_executable(posec_unit_tests
   unit/skeleton_description_test.cpp
   unit/jacobian_test.cpp
   unit/kinematics_test.cpp
+  unit/ik_test.cpp
 )
 # hwy: fk_batch_test checks posec's choice of instruction set against libhwy's detection.
 target_link_libraries(posec_unit_tests PRIVATE posec nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main
@@ -50,6 +51,7 @@ add_executable(posec_cli_tests
   cli/messages_test.cpp
   cli/jacobian_command_test.cpp
   cli/quantities_test.cpp
+  cli/ik_command_test.cpp
 )
 target_link_libraries(posec_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_include_directories(posec_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

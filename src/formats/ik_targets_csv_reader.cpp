@@ -218,9 +218,18 @@ class CsvTargetReader {
       }
       if (fits) return rate;
     }
+    // Not one rate: the first row off the spacing its first two frames give.
+    const Row* second = nullptr;
     for (const Row& row : rows) {
-      const double expected = t0 + spacing * static_cast<double>(row.frame - first);
-      if (std::abs(row.time - expected) > 1e-6 * spacing) {
+      if (row.frame != first) {
+        second = &row;
+        break;
+      }
+    }
+    const double step = (second->time - t0) / static_cast<double>(second->frame - first);
+    for (const Row& row : rows) {
+      const double expected = t0 + step * static_cast<double>(row.frame - first);
+      if (std::abs(row.time - expected) > 1e-6 * std::abs(step)) {
         throw InputError(at_position(source_, row.line, 1,
                                      "time " + format_number(row.time) + " of frame " + std::to_string(row.frame) + " is not " +
                                          format_number(expected) + ": a target file's times must be of one frame rate"));
