@@ -104,7 +104,8 @@ TwoBoneSolver::TwoBoneSolver(const Skeleton& skeleton, TwoBoneJoints joints, dou
       tolerance_(tolerance),
       respect_limits_(respect_limits),
       root_turn_(joint_turner(skeleton, joints.root, respect_limits)),
-      mid_turn_(joint_turner(skeleton, joints.mid, respect_limits)) {
+      mid_turn_(joint_turner(skeleton, joints.mid, respect_limits)),
+      tip_turn_(joint_turner(skeleton, joints.tip, respect_limits)) {
   if (!is_parent(skeleton, joints.root, joints.mid) || !is_parent(skeleton, joints.mid, joints.tip)) {
     throw std::invalid_argument("a two-bone chain is a joint, its child and its grandchild");
   }
@@ -207,9 +208,16 @@ void TwoBoneSolver::aim(const glm::dvec3& target, const glm::dvec3& pole, std::s
   (void)root_turn_.solve(std::span<const IkGoal>(&goal, 1), phi);
 }
 
-TwoBoneResult TwoBoneSolver::solve(const glm::dvec3& target, const glm::dvec3& pole, std::span<double> phi) {
+TwoBoneResult TwoBoneSolver::solve(const glm::dvec3& target, const glm::dvec3& pole, std::span<double> phi,
+                                   const glm::dquat* tip_orientation) {
   bend(target, pole, phi);
   aim(target, pole, phi);
+  if (tip_orientation != nullptr) {
+    // The tip turns about its own origin: its position stays where the chain put it.
+    IkGoal goal;
+    goal.orientation = *tip_orientation;
+    (void)tip_turn_.solve(std::span<const IkGoal>(&goal, 1), phi);
+  }
   evaluate_pose(skeleton_, phi, world_);
   TwoBoneResult result;
   result.distance = glm::length(apply(world_[joints_.tip], joints_.tip_point) - target);

@@ -113,7 +113,8 @@ void IkSource::solve_frame(Solvers& solvers, std::size_t frame, std::span<double
   }
   for (std::size_t c = 0; c < problem.chains.size(); ++c) {
     const IkGoal& goal = solvers.all_goals[problem.chains[c].effector];
-    if (goal.active) (void)solvers.chains[c].solve(goal.position, problem.chains[c].pole, phi);
+    const bool turn_tip = problem.effectors[problem.chains[c].effector].orientation;
+    if (goal.active) (void)solvers.chains[c].solve(goal.position, problem.chains[c].pole, phi, turn_tip ? &goal.orientation : nullptr);
   }
   outcome.effectors = solvers.measure.measure(solvers.all_goals, phi).effectors;
 }

@@ -3,7 +3,8 @@
 //
 // usage: node validate_schemas.mjs REPO_ROOT
 //
-//   samples/**/*.skeleton.json, samples/**/*.pose.json   must be accepted (at least one of each)
+//   samples/**/*.skeleton.json, samples/**/*.pose.json,
+//   samples/**/*.ik.json                                 must be accepted (at least one of each)
 //   docs/formats.md, ```json blocks with a posec format   must be accepted
 //   tests/fixtures/{skeleton,pose}/valid/                  must be accepted
 //   tests/fixtures/pose/skeleton.json                      must be accepted (skeleton schema)
@@ -214,7 +215,7 @@ function readJson(path) {
 
 const ajv = new Ajv2020({ strict: true, allErrors: true });
 const validators = {};
-for (const kind of ["skeleton", "pose"]) {
+for (const kind of ["skeleton", "pose", "ik-targets"]) {
   const path = join(root, "schemas", `${kind}.schema.json`);
   const what = rel(path);
   try {
@@ -253,7 +254,7 @@ function listFiles(dir, accept) {
 // ---- samples ---------------------------------------------------------------------------------
 
 const samples = join(root, "samples");
-for (const [kind, suffix] of [["skeleton", ".skeleton.json"], ["pose", ".pose.json"]]) {
+for (const [kind, suffix] of [["skeleton", ".skeleton.json"], ["pose", ".pose.json"], ["ik-targets", ".ik.json"]]) {
   const files = listFiles(samples, (name) => name.endsWith(suffix));
   if (files.length === 0) fail(`samples/**/*${suffix}`, "no sample found");
   for (const path of files) mustAccept(kind, path);
@@ -274,7 +275,7 @@ for (const [kind, suffix] of [["skeleton", ".skeleton.json"], ["pose", ".pose.js
       const what = `${rel(path)}:${line}`;
       let doc;
       try { doc = JSON.parse(m[1]); } catch (e) { fail(what, `example is not valid JSON: ${e.message}`); continue; }
-      const kind = { "posec-skeleton": "skeleton", "posec-pose": "pose" }[doc?.format];
+      const kind = { "posec-skeleton": "skeleton", "posec-pose": "pose", "posec-ik-targets": "ik-targets" }[doc?.format];
       if (!kind) { ok(what, "not a posec file (no check)"); continue; }
       const validate = validators[kind];
       if (!validate) fail(what, `the ${kind} schema did not compile`);

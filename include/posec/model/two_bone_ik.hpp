@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
 #include "posec/model/fk.hpp"
@@ -35,8 +36,10 @@ class TwoBoneSolver {
   // cannot rotate as the chain needs (the mid joint: a hinge or a ball; the root: a ball).
   TwoBoneSolver(const Skeleton& skeleton, TwoBoneJoints joints, double tolerance, bool respect_limits);
 
-  // Sets the root's and middle joint's DoFs of phi; the rest of phi stays as it is.
-  TwoBoneResult solve(const glm::dvec3& target, const glm::dvec3& pole, std::span<double> phi);
+  // Sets the root's and middle joint's DoFs of phi and, given an orientation for the tip, the tip
+  // joint's own rotation DoFs to turn it so; the rest of phi stays as it is.
+  TwoBoneResult solve(const glm::dvec3& target, const glm::dvec3& pole, std::span<double> phi,
+                      const glm::dquat* tip_orientation = nullptr);
 
  private:
   void bend(const glm::dvec3& target, const glm::dvec3& pole, std::span<double> phi);
@@ -51,6 +54,7 @@ class TwoBoneSolver {
   glm::dvec3 mid_hinge_axis_{1.0, 0.0, 0.0};  // in the middle joint's frame
   IkSolver root_turn_;
   IkSolver mid_turn_;
+  IkSolver tip_turn_;
   std::vector<Affine> world_;
 };
 
