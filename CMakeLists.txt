@@ -74,6 +74,7 @@ add_library(posec
   src/formats/jacobian_csv_writer.cpp
   src/formats/ik_targets_csv_reader.cpp
   src/formats/ik_targets_json_reader.cpp
+  src/formats/ik_report_writer.cpp
   src/formats/kinematics_csv_writer.cpp
   src/base/parallel.cpp
   src/model/frame_source.cpp

@@ -5,7 +5,6 @@
 #include <map>
 
 #include <glm/gtc/quaternion.hpp>
-#include <glm/mat3x3.hpp>
 
 #include "posec/base/number_format.hpp"
 #include "posec/formats/ik_targets.hpp"
@@ -48,6 +47,11 @@ bool split(std::string_view line, std::vector<Field>& fields) {
     }
   }
   return !quoted;
+}
+
+double determinant(const Affine& m) {
+  return m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
+         m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
 }
 
 // One row, as read.
@@ -143,17 +147,13 @@ class CsvTargetReader {
     double m[16];
     for (int i = 0; i < 16; ++i) m[i] = number(fields_[3 + static_cast<std::size_t>(i)], "matrix entry");
     row.goal.position = {m[3], m[7], m[11]};
-    glm::dmat3 r;
-    for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) r[b][a] = m[a * 4 + b];
+    Affine world;
+    for (int i = 0; i < 12; ++i) world.m[i] = m[i];
+    if (!(std::abs(determinant(world)) > 0.0)) {
+      throw InputError(at_position(source_, line_, fields_[3].column, "the matrix is singular: no orientation to reach"));
     }
-    // The rotation of the frame: its columns made orthonormal (a frame that scales keeps its axes).
-    for (int c = 0; c < 3; ++c) {
-      const double length = glm::length(r[c]);
-      if (!(length > 0.0)) throw InputError(at_position(source_, line_, fields_[3].column, "the matrix has a zero column: no orientation to reach"));
-      r[c] /= length;
-    }
-    row.goal.orientation = glm::normalize(glm::quat_cast(r));
+    // As the solver sees the joint's frame: a frame that scales or shears by its nearest rotation.
+    row.goal.orientation = glm::normalize(frame_rotation(world));
     return row;
   }
 

@@ -1,5 +1,6 @@
 // Pose files out: Φ per frame in the skeleton's units.
 #include "formats/csv_text.hpp"
+#include "formats/json_text.hpp"
 #include "posec/base/number_format.hpp"
 #include "posec/formats/pose_reader.hpp"
 
@@ -30,18 +31,7 @@ void write_pose_json(OutputFile& out, const Skeleton& skeleton, const Clip& clip
   text += ", \"units\": {\"angle\": \"" + std::string(to_string(skeleton.angle_unit())) + "\"},\n \"dofs\": [";
   for (std::size_t d = 0; d < skeleton.dofs().size(); ++d) {
     if (d > 0) text += ", ";
-    text += '"';
-    for (char c : skeleton.dofs()[d].full_name) {
-      if (c == '"' || c == '\\') text += '\\';
-      if (static_cast<unsigned char>(c) < 0x20) {
-        char buffer[8];
-        std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-        text += buffer;
-        continue;
-      }
-      text += c;
-    }
-    text += '"';
+    text += quote_json(skeleton.dofs()[d].full_name);
   }
   text += "],\n \"frames\": [\n";
   for (std::size_t f = 0; f < clip.frame_count(); ++f) {

@@ -31,8 +31,8 @@ glm::dvec3 transform_point(const Affine& w, const glm::dvec3& p) {
           w.m[8] * p.x + w.m[9] * p.y + w.m[10] * p.z + w.m[11]};
 }
 
-// The rotation of a frame: its linear part, or for a frame that scales or shears the nearest
-// rotation (the polar factor).
+}  // namespace
+
 glm::dquat frame_rotation(const Affine& w) {
   glm::dmat3 r;
   for (int row = 0; row < 3; ++row) {
@@ -53,6 +53,8 @@ glm::dquat frame_rotation(const Affine& w) {
   }
   return glm::quat_cast(r);
 }
+
+namespace {
 
 // The world-frame rotation vector taking `from` to `to`: log(to · from⁻¹), the shorter way round.
 glm::dvec3 rotation_error(const glm::dquat& to, const glm::dquat& from) {

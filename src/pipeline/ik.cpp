@@ -9,6 +9,7 @@
 #include "posec/base/number_format.hpp"
 #include "posec/base/parallel.hpp"
 #include "posec/formats/input.hpp"
+#include "posec/formats/ik_report.hpp"
 #include "posec/formats/output_file.hpp"
 
 namespace posec {
@@ -26,10 +27,9 @@ class IkOutcomes final : public IkOutcomeSink {
   IkOutcomes(const IkProblem& problem, const std::string& report_path) : problem_(problem) {
     summary_.characteristic_length = problem.settings.characteristic_length;
     if (report_path.empty()) return;
-    report_ = std::make_unique<OutputFile>(report_path);
-    json_ = ends_with(report_path, ".json");
-    report_->write(json_ ? "{\"format\":\"posec-ik-report\",\"version\":1,\"frames\":[" :
-                           "frame,joint,position_error,orientation_error,iterations,reached\n");
+    report_file_ = std::make_unique<OutputFile>(report_path);
+    report_ = std::make_unique<IkReportWriter>(
+        *report_file_, ends_with(report_path, ".json") ? IkReportWriter::Form::Json : IkReportWriter::Form::Csv);
   }
 
   void frame(std::size_t frame, const IkFrameOutcome& outcome) override {
@@ -59,8 +59,8 @@ class IkOutcomes final : public IkOutcomeSink {
 
   IkSummary finish() {
     if (report_) {
-      if (json_) report_->write("]}\n");
-      report_->commit();
+      report_->finish();
+      report_file_->commit();
     }
     return summary_;
   }
@@ -73,60 +73,21 @@ class IkOutcomes final : public IkOutcomeSink {
   }
 
   void write_report(std::size_t frame, const IkFrameOutcome& outcome) {
-    text_.clear();
-    if (json_) {
-      text_ += frame == 0 ? "\n" : ",\n";
-      text_ += "{\"frame\":" + std::to_string(frame) + ",\"iterations\":" + std::to_string(outcome.iterations) + ",\"effectors\":[";
-    }
+    entries_.clear();
     for (std::size_t e = 0; e < outcome.effectors.size(); ++e) {
-      const IkEffectorResult& r = outcome.effectors[e];
-      const IkGoal& goal = problem_.goal(frame, e);
-      if (!goal.active) continue;
+      if (!problem_.goal(frame, e).active) continue;
       const IkEffector& effector = problem_.effectors[e];
-      if (json_) {
-        if (text_.back() != '[') text_ += ',';
-        text_ += "{\"joint\":" + nlohmann_quote(problem_.names[e]);
-        if (effector.position) text_ += ",\"position_error\":" + format_number(r.position_error);
-        if (effector.orientation) text_ += ",\"orientation_error\":" + format_number(r.orientation_error);
-        text_ += std::string(",\"reached\":") + (r.reached ? "true" : "false") + "}";
-      } else {
-        text_ += std::to_string(frame) + "," + csv_quote(problem_.names[e]) + "," +
-                 (effector.position ? format_number(r.position_error) : "") + "," +
-                 (effector.orientation ? format_number(r.orientation_error) : "") + "," + std::to_string(outcome.iterations) + "," +
-                 (r.reached ? "1" : "0") + "\n";
-      }
+      entries_.push_back({&problem_.names[e], effector.position, effector.orientation, outcome.effectors[e]});
     }
-    if (json_) text_ += "]}";
-    report_->write(text_);
-  }
-
-  static std::string csv_quote(const std::string& name) {
-    if (name.find_first_of(",\"\n") == std::string::npos) return name;
-    std::string out = "\"";
-    for (const char c : name) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return out + "\"";
-  }
-  static std::string nlohmann_quote(const std::string& name) {
-    std::string out = "\"";
-    for (const char c : name) {
-      if (c == '"' || c == '\\') out += '\\';
-      if (static_cast<unsigned char>(c) < 0x20) {
-        char escape[8];
-        std::snprintf(escape, sizeof escape, "\\u%04x", c);
-        out += escape;
-        continue;
-      }
-      out += c;
-    }
-    return out + "\"";
+    report_->write_frame(frame, outcome.iterations, entries_);
   }
 
   const IkProblem& problem_;
   IkSummary summary_;
   double worst_ = 0.0;
-  std::unique_ptr<OutputFile> report_;
-  bool json_ = false;
-  std::string text_;
+  std::unique_ptr<OutputFile> report_file_;
+  std::unique_ptr<IkReportWriter> report_;
+  std::vector<IkReportEntry> entries_;
 };
 
 // The rate of the solved clip: the targets', which a start clip's must agree with.

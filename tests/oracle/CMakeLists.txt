@@ -39,3 +39,17 @@ add_test(NAME oracle.kinematics
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/oracle/venv_run.sh ${PROJECT_SOURCE_DIR} numpy kinematics_oracle.py
           $<TARGET_FILE:posec_cli> ${PROJECT_SOURCE_DIR}/../shared/data/bvh)
 set_tests_properties(oracle.kinematics PROPERTIES SKIP_RETURN_CODE 77 LABELS oracle TIMEOUT 900)
+
+# oracle.ik_closed_form: `posec ik`'s "reached" as an independent FK sees it. Targets made by
+# `posec compile` (positions of every joint; matrices of a few effectors) from the arm and humanoid
+# clips, the showcase's sweep (every joint type, frames put between its keyframes) and a random walk
+# of arm7 must be solved (exit 0) to poses that closed_form_fk.py (not posec's FK) puts within
+# 1e-6 x the targets' largest extent along an axis and 1e-6 rad (polar factor below scales and
+# shears), every DoF within its limits, no NaN, posec's --report giving the same residuals; on the
+# sweep's keyframes and independent arm7 poses (where a local minimum is allowed) only what the
+# report calls reached is held to that; an unreachable target on a two-link planar arm must give
+# exit 1 and the analytic closest pose (elbow at its limit) within 1e-5° (ik_closed_form_check.sh,
+# ik_residuals.py). Skipped (exit code 77) when python3 is missing.
+add_test(NAME oracle.ik_closed_form
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/oracle/ik_closed_form_check.sh $<TARGET_FILE:posec_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(oracle.ik_closed_form PROPERTIES SKIP_RETURN_CODE 77 LABELS oracle TIMEOUT 120)

@@ -69,6 +69,10 @@ struct IkSettings {
   double base_damping = 1e-9;  // λ̄, in the scaled units
 };
 
+// The rotation of a frame: its 3×3 part when that is a rotation, else the nearest rotation (the
+// polar factor), what an orientation target of a frame that scales or shears is compared with.
+[[nodiscard]] glm::dquat frame_rotation(const Affine& world);
+
 // The skeleton's height: the largest extent of its rest pose's joint origins along one world axis
 // (the length unit); 1 when the rest pose is a point.
 [[nodiscard]] double characteristic_length(const Skeleton& skeleton);
