@@ -1,12 +1,15 @@
-// IK targets from a world CSV (positions or matrices) as posec writes it.
+// IK targets from a world CSV (positions or matrices) as posec writes it, parsed as they are
+// pulled: a clip's targets are never all in memory.
 #include <fast_float/fast_float.h>
 
 #include <cmath>
+#include <deque>
 #include <map>
 
 #include <glm/gtc/quaternion.hpp>
 
 #include "posec/base/number_format.hpp"
+#include "formats/text_window.hpp"
 #include "posec/formats/ik_targets.hpp"
 
 namespace posec {
@@ -63,13 +66,13 @@ struct Row {
   IkGoal goal;
 };
 
-class CsvTargetReader {
- public:
-  CsvTargetReader(std::string_view text, const std::string& source) : text_(text), source_(source) {}
+// Frames that have no row in a stretch longer than this are taken for a numbering error, not a
+// clip with a gap (which would otherwise produce that many empty frames).
+constexpr std::size_t kLongestGap = 100000;
 
-  IkTargets read() {
-    IkTargets targets;
-    targets.source = source_;
+class CsvTargetStream final : public IkTargetSource {
+ public:
+  CsvTargetStream(TextWindow window, std::string source) : window_(std::move(window)), source_(std::move(source)) {
     std::string_view line;
     if (!next_line(line)) throw InputError(in_file(source_, "empty target file: expected a header " + std::string(kPositionHeader)));
     if (line == kMatrixHeader) {
@@ -79,26 +82,104 @@ class CsvTargetReader {
                                    "not a world CSV header: expected " + std::string(kPositionHeader) + " or the matrices form " +
                                        std::string(kMatrixHeader) + ", as `posec compile --csv` writes"));
     }
-    std::vector<Row> rows;
-    std::map<std::string, std::size_t, std::less<>> index;
-    while (next_line(line)) {
-      if (line.find_first_not_of(" \t") == std::string_view::npos) continue;
-      rows.push_back(read_row(line, index, targets));
+    // The first frame's rows name the effectors; the next frame's first row gives the rate.
+    Row row;
+    if (!read_row(row, true)) throw InputError(in_file(source_, "no targets: the file has a header and no rows"));
+    first_frame_ = row.frame;
+    t0_ = row.time;
+    queue_.push_back(row);
+    while (read_row(row, true)) {
+      queue_.push_back(row);
+      if (row.frame != first_frame_) break;
     }
-    if (rows.empty()) throw InputError(in_file(source_, "no targets: the file has a header and no rows"));
-    assemble(rows, targets);
-    return targets;
+    if (queue_.back().frame != first_frame_) {
+      const Row& second = queue_.back();
+      const double spacing = (second.time - t0_) / static_cast<double>(second.frame - first_frame_);
+      if (!(spacing > 0.0)) {
+        throw InputError(at_position(source_, second.line, 1, "time " + format_number(second.time) + " of frame " +
+                                                                  std::to_string(second.frame) + " does not come after the first frame's"));
+      }
+      // A whole fps as a writer's frame / fps, else the period as its frame · period.
+      const double fps = 1.0 / spacing;
+      rate_ = std::abs(fps - std::round(fps)) <= 1e-9 * fps ? FrameRate::per_second(std::round(fps)) : FrameRate::period(spacing);
+      rate_line_ = second.line;
+    }
+    for (const Row& queued : queue_) check_time(queued);
+  }
+
+  [[nodiscard]] const std::string& source() const override { return source_; }
+  [[nodiscard]] const std::vector<IkTargetEffector>& effectors() const override { return effectors_; }
+  [[nodiscard]] std::optional<FrameRate> rate() const override { return rate_; }
+  [[nodiscard]] std::size_t rate_line() const override { return rate_line_; }
+  [[nodiscard]] std::optional<std::size_t> frame_count() const override { return std::nullopt; }
+
+  std::size_t next(std::size_t max, std::vector<IkGoal>& goals, std::vector<std::size_t>& lines) override {
+    const std::size_t n = effectors_.size();
+    IkGoal inactive;
+    inactive.active = false;
+    goals.assign(max * n, inactive);
+    lines.assign(max, 0);
+    std::size_t count = 0;
+    Row row;
+    while (count < max && peek(row)) {
+      const std::size_t frame = first_frame_ + produced_;
+      if (row.frame > frame + kLongestGap) {
+        throw InputError(at_position(source_, row.line, 1, "frame " + std::to_string(row.frame) + " after frame " + std::to_string(frame - 1) +
+                                                               " leaves more than " + std::to_string(kLongestGap) +
+                                                               " frames without targets: frames must be numbered consecutively"));
+      }
+      // A frame without rows keeps its goals inactive.
+      while (row.frame == frame) {
+        IkGoal& goal = goals[count * n + row.effector];
+        if (goal.active) {
+          throw InputError(at_position(source_, row.line, 1, "joint \"" + effectors_[row.effector].joint +
+                                                                 "\" has a second target in frame " + std::to_string(row.frame)));
+        }
+        goal = row.goal;
+        if (lines[count] == 0) lines[count] = row.line;
+        pop();
+        if (!peek(row)) break;
+      }
+      ++count;
+      ++produced_;
+    }
+    goals.resize(count * n);
+    lines.resize(count);
+    return count;
   }
 
  private:
-  bool next_line(std::string_view& line) {
-    if (position_ >= text_.size()) return false;
-    const std::size_t end = text_.find('\n', position_);
-    line = text_.substr(position_, end == std::string_view::npos ? std::string_view::npos : end - position_);
-    position_ = end == std::string_view::npos ? text_.size() : end + 1;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    ++line_;
+  // The next row without taking it; false at the end.
+  bool peek(Row& row) {
+    if (queue_.empty()) {
+      Row next;
+      if (!read_row(next, false)) return false;
+      check_time(next);
+      queue_.push_back(next);
+    }
+    row = queue_.front();
     return true;
+  }
+  void pop() { queue_.pop_front(); }
+
+  // Lines from the window, consumed a batch at a time (a consume per line would copy the rest).
+  bool next_line(std::string_view& line) {
+    while (true) {
+      const std::string_view view = window_.view();
+      const std::size_t end = view.find('\n', cursor_);
+      if (end != std::string_view::npos || (window_.complete() && cursor_ < view.size())) {
+        const std::size_t stop = end == std::string_view::npos ? view.size() : end;
+        line = view.substr(cursor_, stop - cursor_);
+        cursor_ = end == std::string_view::npos ? view.size() : end + 1;
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        ++line_;
+        return true;
+      }
+      if (window_.complete()) return false;
+      window_.consume(cursor_);
+      cursor_ = 0;
+      window_.read_more();
+    }
   }
 
   double number(const Field& field, const char* what) const {
@@ -115,34 +196,56 @@ class CsvTargetReader {
     return value;
   }
 
-  Row read_row(std::string_view line, std::map<std::string, std::size_t, std::less<>>& index, IkTargets& targets) {
+  // The next row (blank lines skipped); false at the end. In the first frame a new joint is a new
+  // effector; later it is an error, since the effectors were fixed by then.
+  bool read_row(Row& row, bool first_frame) {
+    std::string_view line;
+    do {
+      if (!next_line(line)) return false;
+    } while (line.find_first_not_of(" \t") == std::string_view::npos);
     const std::size_t expected = matrices_ ? 19 : 6;
     if (!split(line, fields_)) throw InputError(at_position(source_, line_, line.size(), "unterminated quoted field"));
     if (fields_.size() != expected) {
       throw InputError(at_position(source_, line_, 1, std::to_string(fields_.size()) + " fields where the header has " + std::to_string(expected)));
     }
-    Row row;
     row.line = line_;
     const double frame = number(fields_[0], "frame");
     if (frame < 0.0 || frame != std::floor(frame) || frame > 1e12) {
       throw InputError(at_position(source_, line_, 1, "frame " + fields_[0].text + " is not a whole number ≥ 0"));
     }
     row.frame = static_cast<std::size_t>(frame);
-    row.time = number(fields_[1], "time");
-    const std::string& joint = fields_[2].text;
-    auto [it, added] = index.try_emplace(joint, targets.effectors.size());
-    if (added) {
-      IkTargetEffector effector;
-      effector.joint = joint;
-      effector.settings.position = true;
-      effector.settings.orientation = matrices_;
-      effector.where = source_ + ":" + std::to_string(line_);
-      targets.effectors.push_back(std::move(effector));
+    if (row.frame < last_frame_) {
+      throw InputError(at_position(source_, line_, 1, "frame " + std::to_string(row.frame) + " after frame " +
+                                                          std::to_string(last_frame_) + ": rows must be in frame order"));
     }
-    row.effector = it->second;
+    last_frame_ = row.frame;
+    row.time = number(fields_[1], "time");
+    row.effector = effector_of(fields_[2].text, first_frame && (queue_.empty() || row.frame == queue_.front().frame));
+    read_goal(row);
+    return true;
+  }
+
+  std::size_t effector_of(const std::string& joint, bool may_add) {
+    if (const auto it = index_.find(joint); it != index_.end()) return it->second;
+    if (!may_add) {
+      throw InputError(at_position(source_, line_, fields_[2].column, "joint \"" + joint + "\" has no target in the first frame (" +
+                                                                          std::to_string(first_frame_) +
+                                                                          "): every effector must have a row there"));
+    }
+    index_.emplace(joint, effectors_.size());
+    IkTargetEffector effector;
+    effector.joint = joint;
+    effector.settings.position = true;
+    effector.settings.orientation = matrices_;
+    effector.where = source_ + ":" + std::to_string(line_);
+    effectors_.push_back(std::move(effector));
+    return effectors_.size() - 1;
+  }
+
+  void read_goal(Row& row) const {
     if (!matrices_) {
       for (int i = 0; i < 3; ++i) row.goal.position[i] = number(fields_[3 + static_cast<std::size_t>(i)], "coordinate");
-      return row;
+      return;
     }
     double m[16];
     for (int i = 0; i < 16; ++i) m[i] = number(fields_[3 + static_cast<std::size_t>(i)], "matrix entry");
@@ -154,114 +257,101 @@ class CsvTargetReader {
     }
     // As the solver sees the joint's frame: a frame that scales or shears by its nearest rotation.
     row.goal.orientation = glm::normalize(frame_rotation(world));
-    return row;
   }
 
-  // Rows into frames: a frame's rows together and frames in order, counted from the first; the
-  // rate from the times, which must all be of one.
-  void assemble(const std::vector<Row>& rows, IkTargets& targets) const {
-    const std::size_t first = rows.front().frame;
-    const std::size_t effectors = targets.effectors.size();
-    for (std::size_t i = 1; i < rows.size(); ++i) {
-      if (rows[i].frame < rows[i - 1].frame) {
-        throw InputError(at_position(source_, rows[i].line, 1, "frame " + std::to_string(rows[i].frame) + " after frame " +
-                                                                   std::to_string(rows[i - 1].frame) + ": rows must be in frame order"));
-      }
+  // Every row's time must be its frame's on the rate of the first two frames.
+  void check_time(const Row& row) const {
+    const double expected = rate_ ? t0_ + rate_->time(row.frame - first_frame_) : t0_;
+    const double slack = rate_ ? 1e-6 * rate_->seconds_per_frame() : 1e-9 * std::max(1.0, std::abs(t0_));
+    if (std::abs(row.time - expected) > slack) {
+      throw InputError(at_position(source_, row.line, 1,
+                                   "time " + format_number(row.time) + " of frame " + std::to_string(row.frame) + " is not " +
+                                       format_number(expected) + ": a target file's times must be of one frame rate"));
     }
-    targets.frames = rows.back().frame - first + 1;
-    if (targets.frames > rows.size() * 1000 + 1000) {
-      throw InputError(at_position(source_, rows.back().line, 1, "frame " + std::to_string(rows.back().frame) +
-                                                                     " leaves most frames without targets: frames must be numbered consecutively"));
-    }
-    IkGoal inactive;
-    inactive.active = false;
-    targets.goals.assign(targets.frames * effectors, inactive);
-    targets.lines.assign(targets.frames, 0);
-    for (const Row& row : rows) {
-      const std::size_t f = row.frame - first;
-      IkGoal& goal = targets.goals[f * effectors + row.effector];
-      if (goal.active) {
-        throw InputError(at_position(source_, row.line, 1, "joint \"" + targets.effectors[row.effector].joint +
-                                                               "\" has a second target in frame " + std::to_string(row.frame)));
-      }
-      goal = row.goal;
-      if (targets.lines[f] == 0) targets.lines[f] = row.line;
-    }
-    for (std::size_t f = 0; f < targets.frames; ++f) targets.frames_without_targets += targets.lines[f] == 0 ? 1 : 0;
-    targets.rate = rate_of(rows, first);
   }
 
-  // The rate the times are of: a writer's frame / fps or frame · period exactly, else the spacing
-  // when every time is within 1e-6 of a frame of it. One frame tells none.
-  std::optional<FrameRate> rate_of(const std::vector<Row>& rows, std::size_t first) const {
-    const Row* far = &rows.front();
-    for (const Row& row : rows) {
-      if (row.frame != first) far = &row;
-    }
-    if (far->frame == first) return std::nullopt;
-    const double t0 = rows.front().time;
-    const double spacing = (far->time - t0) / static_cast<double>(far->frame - first);
-    if (!(spacing > 0.0)) {
-      throw InputError(at_position(source_, far->line, 1, "time " + format_number(far->time) + " of frame " +
-                                                                                 std::to_string(far->frame) + " does not come after the first frame's"));
-    }
-    const double whole = std::max(1.0, std::round(1.0 / spacing));
-    const FrameRate candidates[] = {FrameRate::per_second(whole), FrameRate::period(spacing), FrameRate::per_second(1.0 / spacing)};
-    for (const FrameRate& rate : candidates) {
-      bool fits = true;
-      for (const Row& row : rows) {
-        const double expected = t0 + rate.time(row.frame - first);
-        if (std::abs(row.time - expected) > 1e-6 * rate.seconds_per_frame()) {
-          fits = false;
-          break;
-        }
-      }
-      if (fits) return rate;
-    }
-    // Not one rate: the first row off the spacing its first two frames give.
-    const Row* second = nullptr;
-    for (const Row& row : rows) {
-      if (row.frame != first) {
-        second = &row;
-        break;
-      }
-    }
-    const double step = (second->time - t0) / static_cast<double>(second->frame - first);
-    for (const Row& row : rows) {
-      const double expected = t0 + step * static_cast<double>(row.frame - first);
-      if (std::abs(row.time - expected) > 1e-6 * std::abs(step)) {
-        throw InputError(at_position(source_, row.line, 1,
-                                     "time " + format_number(row.time) + " of frame " + std::to_string(row.frame) + " is not " +
-                                         format_number(expected) + ": a target file's times must be of one frame rate"));
-      }
-    }
-    return FrameRate::period(spacing);
-  }
-
-
-  std::string_view text_;
-  const std::string& source_;
-  std::size_t position_ = 0;
+  TextWindow window_;
+  std::string source_;
+  std::size_t cursor_ = 0;
   std::size_t line_ = 0;
   bool matrices_ = false;
   std::vector<Field> fields_;
+  std::vector<IkTargetEffector> effectors_;
+  std::map<std::string, std::size_t, std::less<>> index_;
+  std::deque<Row> queue_;        // rows read and not yet placed in a frame
+  std::size_t first_frame_ = 0;
+  std::size_t last_frame_ = 0;
+  std::size_t produced_ = 0;     // frames given so far
+  double t0_ = 0.0;
+  std::optional<FrameRate> rate_;
+  std::size_t rate_line_ = 0;
 };
+
+// JSON targets, read whole, given a block at a time.
+class WholeTargets final : public IkTargetSource {
+ public:
+  explicit WholeTargets(IkTargets targets) : targets_(std::move(targets)) {}
+  [[nodiscard]] const std::string& source() const override { return targets_.source; }
+  [[nodiscard]] const std::vector<IkTargetEffector>& effectors() const override { return targets_.effectors; }
+  [[nodiscard]] std::optional<FrameRate> rate() const override { return targets_.rate; }
+  [[nodiscard]] std::optional<std::size_t> frame_count() const override { return targets_.frames; }
+  std::size_t next(std::size_t max, std::vector<IkGoal>& goals, std::vector<std::size_t>& lines) override {
+    const std::size_t n = targets_.effectors.size();
+    const std::size_t count = std::min(max, targets_.frames - next_);
+    goals.assign(targets_.goals.begin() + static_cast<std::ptrdiff_t>(next_ * n),
+                 targets_.goals.begin() + static_cast<std::ptrdiff_t>((next_ + count) * n));
+    lines.assign(targets_.lines.begin() + static_cast<std::ptrdiff_t>(next_), targets_.lines.begin() + static_cast<std::ptrdiff_t>(next_ + count));
+    next_ += count;
+    return count;
+  }
+
+ private:
+  IkTargets targets_;
+  std::size_t next_ = 0;
+};
+
+bool is_json(std::string_view text) {
+  const std::size_t start = text.find_first_not_of(" \t\r\n");
+  return start != std::string_view::npos && text[start] == '{';
+}
 
 }  // namespace
 
-IkTargets read_ik_targets_csv(std::string_view text, const std::string& source) {
-  return CsvTargetReader(text, source).read();
+Diagnostic IkTargetSource::at_line(std::size_t line, std::string message) const {
+  return line != 0 ? at_position(source(), line, 1, std::move(message)) : in_file(source(), std::move(message));
 }
 
-Diagnostic IkTargets::locate(std::size_t frame, std::string message) const {
-  if (frame < lines.size() && lines[frame] != 0) return at_position(source, lines[frame], 1, std::move(message));
-  return in_file(source, std::move(message));
+std::unique_ptr<IkTargetSource> open_ik_targets(InputStream& input) {
+  std::string head;
+  (void)input.read_more(head, kSniffBytes);
+  if (is_json(head)) {
+    input.read_rest(head);
+    return std::make_unique<WholeTargets>(read_ik_targets_json(head, input.display_name()));
+  }
+  return std::make_unique<CsvTargetStream>(TextWindow(input, std::move(head)), input.display_name());
+}
+
+std::unique_ptr<IkTargetSource> open_ik_targets(std::string_view text, const std::string& source) {
+  if (is_json(text)) return std::make_unique<WholeTargets>(read_ik_targets_json(text, source));
+  return std::make_unique<CsvTargetStream>(TextWindow(text), source);
 }
 
 IkTargets read_ik_targets(std::string_view text, const std::string& source) {
-  const std::size_t start = text.find_first_not_of(" \t\r\n");
-  if (start != std::string_view::npos && text[start] == '{') return read_ik_targets_json(text, source);
-  return read_ik_targets_csv(text, source);
+  if (is_json(text)) return read_ik_targets_json(text, source);
+  CsvTargetStream stream(TextWindow(text), source);
+  IkTargets targets;
+  targets.source = source;
+  targets.effectors = stream.effectors();
+  targets.rate = stream.rate();
+  std::vector<IkGoal> goals;
+  std::vector<std::size_t> lines;
+  while (const std::size_t count = stream.next(4096, goals, lines)) {
+    targets.goals.insert(targets.goals.end(), goals.begin(), goals.end());
+    targets.lines.insert(targets.lines.end(), lines.begin(), lines.end());
+    for (std::size_t f = 0; f < count; ++f) targets.frames_without_targets += lines[f] == 0 ? 1 : 0;
+    targets.frames += count;
+  }
+  return targets;
 }
 
 }  // namespace posec

@@ -75,7 +75,7 @@ class IkOutcomes final : public IkOutcomeSink {
   void write_report(std::size_t frame, const IkFrameOutcome& outcome) {
     entries_.clear();
     for (std::size_t e = 0; e < outcome.effectors.size(); ++e) {
-      if (!problem_.goal(frame, e).active) continue;
+      if (outcome.has_target[e] == 0) continue;
       const IkEffector& effector = problem_.effectors[e];
       entries_.push_back({&problem_.names[e], effector.position, effector.orientation, outcome.effectors[e]});
     }
@@ -91,14 +91,15 @@ class IkOutcomes final : public IkOutcomeSink {
 };
 
 // The rate of the solved clip: the targets', which a start clip's must agree with.
-FrameRate solved_rate(const IkTargets& targets, FrameSource* start) {
-  if (start == nullptr) return targets.rate.value_or(FrameRate::per_second(30.0));
+FrameRate solved_rate(const IkTargetSource& targets, FrameSource* start) {
+  const std::optional<FrameRate> given = targets.rate();
+  if (start == nullptr) return given.value_or(FrameRate::per_second(30.0));
   const FrameRate rate = start->rate();
-  if (targets.rate && std::abs(targets.rate->fps() - rate.fps()) > 1e-6 * rate.fps()) {
-    throw InputError(targets.locate(1, "the targets are at " + format_number(targets.rate->fps()) + " fps and the start clip at " +
-                                           format_number(rate.fps()) + " fps: give targets at the clip's rate (or resample the clip)"));
+  if (given && std::abs(given->fps() - rate.fps()) > 1e-6 * rate.fps()) {
+    throw InputError(targets.at_line(targets.rate_line(), "the targets are at " + format_number(given->fps()) + " fps and the start clip at " +
+                                            format_number(rate.fps()) + " fps: give targets at the clip's rate (or resample the clip)"));
   }
-  return targets.rate.value_or(rate);
+  return given.value_or(rate);
 }
 
 }  // namespace
@@ -113,51 +114,56 @@ IkSummary solve_ik(const IkRunOptions& options) {
   if (options.input.pose_paths.size() > 1) {
     throw InputError(in_options("IK starts from one clip; " + std::to_string(options.input.pose_paths.size()) + " pose files were given"));
   }
-  const TextInput text = read_input(options.targets_path);
-  IkTargets targets = read_ik_targets(text.text, text.display_name);
+  InputStream targets_input(options.targets_path);
+  std::unique_ptr<IkTargetSource> targets = open_ik_targets(targets_input);
   OpenedClips run = open_clips(options.input, std::nullopt);
   const Skeleton skeleton = run.skeleton();
   IkRunOptions resolved = options;
   if (resolved.settings.characteristic_length <= 0.0) resolved.settings.characteristic_length = characteristic_length(skeleton);
-  auto problem = std::make_shared<IkProblem>(resolve_ik_problem(skeleton, std::move(targets), resolved));
+  auto problem = std::make_shared<IkProblem>(resolve_ik_problem(skeleton, *targets, resolved));
 
   // Where frames start: the rest pose then each previous solution, or the start clip, whole so
-  // that its count is known: one frame starts the first frame, as many as the targets each one.
+  // that its count is known: one frame starts the first frame, more start one frame each (as many
+  // as the targets have).
   IkStarts starts;
   std::unique_ptr<FrameSource> start = std::move(run.clips.front());
+  FrameRate rate = FrameRate::per_second(30.0);
   if (options.start == IkStart::Source) {
     auto held = hold_whole(std::move(start));
-    problem->rate = solved_rate(problem->targets, held.get());
+    rate = solved_rate(*targets, held.get());
     const std::size_t frames = held->clip().frame_count();
-    if (frames == problem->targets.frames && frames > 1) {
-      starts.per_frame = true;
-    } else if (frames == 1 || (frames == problem->targets.frames)) {
+    const std::optional<std::size_t> wanted = targets->frame_count();
+    if (frames == 1 && wanted.value_or(2) != 1) {
       const auto first = held->clip().frame(0);
       starts.first.assign(first.begin(), first.end());
-    } else {
+    } else if (wanted && frames != *wanted) {
       throw InputError(in_file(run.names.front(), "the start clip has " + std::to_string(frames) + " frames and the targets " +
-                                                      std::to_string(problem->targets.frames) +
-                                                      ": start from one frame, or from one per target frame"));
+                                                      std::to_string(*wanted) + ": start from one frame, or from one per target frame"));
+    } else {
+      starts.per_frame = true;
     }
     start = std::move(held);
   } else {
-    problem->rate = solved_rate(problem->targets, nullptr);
+    rate = solved_rate(*targets, nullptr);
     starts.first = skeleton.rest_pose();
   }
-  if (problem->targets.frames_without_targets > 0 && options.input.read.warnings.sink != nullptr) {
-    options.input.read.warnings(problem->targets.source + ": " + std::to_string(problem->targets.frames_without_targets) +
-                                " frame(s) have no targets; each keeps the pose of the frame before");
-  }
   IkOutcomes outcomes(*problem, options.report_path);
-  std::unique_ptr<FrameSource> solved =
-      std::make_unique<IkSource>(std::move(start), problem, std::move(starts), resolve_threads(options.input.write.threads), outcomes);
+  std::unique_ptr<FrameSource> solved = std::make_unique<IkSource>(std::move(start), std::move(targets), problem, std::move(starts),
+                                                                   rate, resolve_threads(options.input.write.threads), outcomes);
   const std::unique_ptr<ClipWriter> writer = make_writer(options.input.write);
   const std::optional<LengthUnit> unit =
       options.input.write.length_unit ? options.input.write.length_unit : writer->default_length_unit();
   if (unit) solved = convert_lengths(std::move(solved), *unit);
   run.clips.front() = std::move(solved);
-  write_clips(run, *writer, options.input.write);
+  WriteOptions write = options.input.write;
+  // A BVH written from a BVH keeps its rotation order.
+  if (write.bvh.euler_order.empty()) write.bvh.euler_order = run.inputs.front().euler_order;
+  write_clips(run, *writer, write);
   IkSummary summary = outcomes.finish();
+  if (summary.frames_without_targets > 0) {
+    options.input.read.warnings(problem->source + ": " + std::to_string(summary.frames_without_targets) +
+                                " frame(s) have no targets; each keeps the pose of the frame before");
+  }
   if (!options.input.depfile.empty()) {
     std::vector<std::string> read = run.files_read;
     read.push_back(options.targets_path);

@@ -38,21 +38,24 @@ std::vector<std::uint8_t> movable_dofs(const Skeleton& skeleton, const IkRunOpti
 
 }  // namespace
 
-IkProblem resolve_ik_problem(const Skeleton& skeleton, IkTargets targets, const IkRunOptions& options) {
+IkProblem resolve_ik_problem(const Skeleton& skeleton, const IkTargetSource& source, const IkRunOptions& options) {
   IkProblem problem;
   problem.skeleton = skeleton;
+  problem.source = source.source();
+  const std::vector<IkTargetEffector>& effectors = source.effectors();
+  problem.target_effectors = effectors.size();
   problem.settings = options.settings;
   problem.settings.movable = movable_dofs(skeleton, options);
   std::vector<std::string> target_joints;
-  for (const IkTargetEffector& effector : targets.effectors) target_joints.push_back(effector.joint);
+  for (const IkTargetEffector& effector : effectors) target_joints.push_back(effector.joint);
   for (const std::string& name : options.effectors) {
     if (std::find(target_joints.begin(), target_joints.end(), name) == target_joints.end()) {
-      throw InputError(in_options(option_ref("effectors") + " \"" + name + "\": " + targets.source + " has no targets for it" +
+      throw InputError(in_options(option_ref("effectors") + " \"" + name + "\": " + problem.source + " has no targets for it" +
                                   suggestion_suffix(name, target_joints)));
     }
   }
-  for (std::size_t t = 0; t < targets.effectors.size(); ++t) {
-    const IkTargetEffector& effector = targets.effectors[t];
+  for (std::size_t t = 0; t < effectors.size(); ++t) {
+    const IkTargetEffector& effector = effectors[t];
     if (!options.effectors.empty() &&
         std::find(options.effectors.begin(), options.effectors.end(), effector.joint) == options.effectors.end()) {
       continue;
@@ -62,7 +65,7 @@ IkProblem resolve_ik_problem(const Skeleton& skeleton, IkTargets targets, const 
       const std::string message = "joint \"" + effector.joint + "\": no such joint in the skeleton" +
                                   suggestion_suffix(effector.joint, joint_names(skeleton));
       // A CSV effector's place is "FILE:LINE"; a JSON one's a pointer.
-      throw InputError(effector.where.starts_with("/") ? at_pointer(targets.source, effector.where + "/joint", message)
+      throw InputError(effector.where.starts_with("/") ? at_pointer(problem.source, effector.where + "/joint", message)
                                                        : in_file(effector.where, message));
     }
     IkEffector settings = effector.settings;
@@ -74,7 +77,7 @@ IkProblem resolve_ik_problem(const Skeleton& skeleton, IkTargets targets, const 
   // Two-bone chains: from the JSON targets, and from the options (their tip must be an effector).
   std::vector<TwoBoneRequest> requests = options.two_bone;
   for (std::size_t e = 0; e < problem.used.size(); ++e) {
-    const IkTargetEffector& effector = targets.effectors[problem.used[e]];
+    const IkTargetEffector& effector = effectors[problem.used[e]];
     if (effector.two_bone) requests.push_back({effector.two_bone->root, effector.two_bone->mid, effector.joint, effector.two_bone->pole});
   }
   std::vector<std::uint8_t> is_tip(problem.effectors.size(), 0);
@@ -105,7 +108,6 @@ IkProblem resolve_ik_problem(const Skeleton& skeleton, IkTargets targets, const 
   for (std::size_t e = 0; e < problem.effectors.size(); ++e) {
     if (is_tip[e] == 0) problem.numeric.push_back(e);
   }
-  problem.targets = std::move(targets);
   return problem;
 }
 

@@ -22,8 +22,9 @@ struct IkChain {
 
 struct IkProblem {
   Skeleton skeleton;
-  IkTargets targets;
-  // The targets' effectors used (their indices into targets.effectors) and, for each, its solver
+  std::string source;                // the target file's name
+  std::size_t target_effectors = 0;  // how many effectors the file has
+  // The targets' effectors used (their indices among the file's) and, for each, its solver
   // settings with the joint found.
   std::vector<std::size_t> used;
   std::vector<IkEffector> effectors;
@@ -33,16 +34,10 @@ struct IkProblem {
   std::vector<std::size_t> numeric;
   std::vector<IkChain> chains;
   IkSettings settings;
-  FrameRate rate = FrameRate::per_second(30.0);
-
-  // Frame f's goal for used effector e.
-  [[nodiscard]] const IkGoal& goal(std::size_t frame, std::size_t e) const {
-    return targets.goals[frame * targets.effectors.size() + used[e]];
-  }
 };
 
 // Finds every name in the skeleton (unknown ones are an error with a suggestion) and checks what
 // the options ask for against the targets.
-[[nodiscard]] IkProblem resolve_ik_problem(const Skeleton& skeleton, IkTargets targets, const IkRunOptions& options);
+[[nodiscard]] IkProblem resolve_ik_problem(const Skeleton& skeleton, const IkTargetSource& targets, const IkRunOptions& options);
 
 }  // namespace posec

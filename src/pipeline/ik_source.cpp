@@ -48,10 +48,13 @@ struct IkSource::Solvers {
   }
 };
 
-IkSource::IkSource(std::unique_ptr<FrameSource> start, std::shared_ptr<const IkProblem> problem, IkStarts starts,
-                   unsigned threads, IkOutcomeSink& sink)
+IkSource::IkSource(std::unique_ptr<FrameSource> start, std::unique_ptr<IkTargetSource> targets,
+                   std::shared_ptr<const IkProblem> problem, IkStarts starts, FrameRate rate, unsigned threads,
+                   IkOutcomeSink& sink)
     : start_(std::move(start)),
+      targets_(std::move(targets)),
       problem_(std::move(problem)),
+      rate_(rate),
       per_frame_start_(starts.per_frame),
       threads_(per_frame_start_ ? std::max(1u, threads) : 1u),
       sink_(sink),
@@ -70,9 +73,9 @@ void IkSource::take_starts(std::size_t count, std::vector<double>& values) {
       pending_count_ = start_->next(pending_);
       pending_first_ = 0;
       if (pending_count_ == 0) {
-        throw InputError(problem_->targets.locate(next_frame_ + taken, "the start clip ended at frame " + std::to_string(next_frame_ + taken) +
-                                                                            " where the targets go on to frame " +
-                                                                            std::to_string(problem_->targets.frames - 1)));
+        throw InputError(locate(next_frame_ + taken, "the start clip has " + std::to_string(next_frame_ + taken) +
+                                                         " frames and the targets more: start from one frame, or from one per "
+                                                         "target frame"));
       }
     }
     const std::size_t n = std::min(count - taken, pending_count_ - pending_first_);
@@ -83,7 +86,25 @@ void IkSource::take_starts(std::size_t count, std::vector<double>& values) {
   }
 }
 
-void IkSource::solve_frame(Solvers& solvers, std::size_t frame, std::span<double> phi, IkFrameOutcome& outcome) const {
+// The targets ended: so must the start clip, when each frame starts from its own.
+void IkSource::check_start_ended() {
+  if (!per_frame_start_) return;
+  const bool more = pending_first_ < pending_count_ || (pending_count_ = start_->next(pending_), pending_first_ = 0, pending_count_ > 0);
+  if (more) {
+    throw InputError(targets_->at_line(0, "the targets end after " + std::to_string(next_frame_) +
+                                               " frames and the start clip goes on: start from one frame, or from one per "
+                                               "target frame"));
+  }
+}
+
+Diagnostic IkSource::locate(std::size_t frame, std::string message) const {
+  // The block being solved starts at next_frame_ (advanced once it is done).
+  const std::size_t first = next_frame_;
+  if (frame >= first && frame - first < block_lines_.size()) return targets_->at_line(block_lines_[frame - first], std::move(message));
+  return targets_->at_line(0, std::move(message));
+}
+
+void IkSource::solve_frame(Solvers& solvers, std::span<const IkGoal> goals, std::span<double> phi, IkFrameOutcome& outcome) const {
   const IkProblem& problem = *problem_;
   if (problem.settings.respect_limits) {
     // A start outside the limits is brought inside first: the solver only moves within them.
@@ -92,9 +113,11 @@ void IkSource::solve_frame(Solvers& solvers, std::size_t frame, std::span<double
     }
   }
   solvers.all_goals.clear();
+  outcome.has_target.clear();
   bool any = false;
   for (std::size_t e = 0; e < problem.effectors.size(); ++e) {
-    solvers.all_goals.push_back(problem.goal(frame, e));
+    solvers.all_goals.push_back(goals[problem.used[e]]);
+    outcome.has_target.push_back(solvers.all_goals.back().active ? 1 : 0);
     any = any || solvers.all_goals.back().active;
   }
   outcome.targets = any;
@@ -121,18 +144,22 @@ void IkSource::solve_frame(Solvers& solvers, std::size_t frame, std::span<double
 
 std::size_t IkSource::next(std::vector<double>& values) {
   const IkProblem& problem = *problem_;
-  const std::size_t frames = problem.targets.frames;
-  if (next_frame_ >= frames) return 0;
-  const std::size_t count = std::min(kBlockFrames, frames - next_frame_);
+  const std::size_t count = targets_->next(kBlockFrames, block_goals_, block_lines_);
+  if (count == 0) {
+    check_start_ended();
+    return 0;
+  }
   const std::size_t dofs = problem.skeleton.dof_count();
+  const std::size_t n = problem.target_effectors;
   values.resize(count * dofs);
   outcomes_.resize(count);
+  auto goals_of = [&](std::size_t i) { return std::span<const IkGoal>(block_goals_.data() + i * n, n); };
   if (per_frame_start_) {
     take_starts(count, values);
     const std::size_t per_thread = (count + threads_ - 1) / threads_;
     parallel_for(threads_, threads_, [&](std::size_t t) {
       for (std::size_t i = t * per_thread; i < std::min(count, (t + 1) * per_thread); ++i) {
-        solve_frame(*solvers_[t], next_frame_ + i, std::span<double>(values.data() + i * dofs, dofs), outcomes_[i]);
+        solve_frame(*solvers_[t], goals_of(i), std::span<double>(values.data() + i * dofs, dofs), outcomes_[i]);
       }
     });
   } else {
@@ -140,7 +167,7 @@ std::size_t IkSource::next(std::vector<double>& values) {
     for (std::size_t i = 0; i < count; ++i) {
       const std::span<double> phi(values.data() + i * dofs, dofs);
       std::copy(previous_.begin(), previous_.end(), phi.begin());
-      solve_frame(*solvers_.front(), next_frame_ + i, phi, outcomes_[i]);
+      solve_frame(*solvers_.front(), goals_of(i), phi, outcomes_[i]);
       std::copy(phi.begin(), phi.end(), previous_.begin());
     }
   }

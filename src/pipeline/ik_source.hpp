@@ -15,7 +15,8 @@ namespace posec {
 struct IkFrameOutcome {
   int iterations = 0;
   std::vector<IkEffectorResult> effectors;
-  bool targets = true;  // the frame had any
+  std::vector<std::uint8_t> has_target;  // per effector: it had a target in this frame
+  bool targets = true;                   // the frame had any
 };
 
 // Receives every frame's outcome, in frame order.
@@ -34,28 +35,31 @@ struct IkStarts {
 
 class IkSource final : public FrameSource {
  public:
-  // `start`: the clip to start from (read only for per-frame starts), its skeleton the one solved
-  // for. threads: for frames solved in parallel, which only per-frame starts allow.
-  IkSource(std::unique_ptr<FrameSource> start, std::shared_ptr<const IkProblem> problem, IkStarts starts,
-           unsigned threads, IkOutcomeSink& sink);
+  // `start`: the clip to start from (read only for per-frame starts; then it must have as many
+  // frames as the targets), its skeleton the one solved for. threads: for frames solved in
+  // parallel, which only per-frame starts allow.
+  IkSource(std::unique_ptr<FrameSource> start, std::unique_ptr<IkTargetSource> targets, std::shared_ptr<const IkProblem> problem,
+           IkStarts starts, FrameRate rate, unsigned threads, IkOutcomeSink& sink);
   ~IkSource() override;
 
   [[nodiscard]] const Skeleton& skeleton() override { return start_->skeleton(); }
-  [[nodiscard]] FrameRate rate() override { return problem_->rate; }
-  [[nodiscard]] std::size_t expected_frames() override { return problem_->targets.frames; }
-  [[nodiscard]] bool count_known() const override { return true; }
+  [[nodiscard]] FrameRate rate() override { return rate_; }
+  [[nodiscard]] std::size_t expected_frames() override { return targets_->frame_count().value_or(0); }
+  [[nodiscard]] bool count_known() const override { return targets_->frame_count().has_value(); }
   std::size_t next(std::vector<double>& values) override;
-  [[nodiscard]] Diagnostic locate(std::size_t frame, std::string message) const override {
-    return problem_->targets.locate(frame, std::move(message));
-  }
+  // Where a frame's targets are, while its block is the one being solved.
+  [[nodiscard]] Diagnostic locate(std::size_t frame, std::string message) const override;
 
  private:
   struct Solvers;
   void take_starts(std::size_t count, std::vector<double>& values);
-  void solve_frame(Solvers& solvers, std::size_t frame, std::span<double> phi, IkFrameOutcome& outcome) const;
+  void check_start_ended();
+  void solve_frame(Solvers& solvers, std::span<const IkGoal> goals, std::span<double> phi, IkFrameOutcome& outcome) const;
 
   std::unique_ptr<FrameSource> start_;
+  std::unique_ptr<IkTargetSource> targets_;
   std::shared_ptr<const IkProblem> problem_;
+  FrameRate rate_;
   bool per_frame_start_;
   unsigned threads_;  // declared after per_frame_start_, which it depends on
   IkOutcomeSink& sink_;
@@ -66,6 +70,8 @@ class IkSource final : public FrameSource {
   std::size_t pending_count_ = 0;
   std::size_t next_frame_ = 0;
   std::vector<IkFrameOutcome> outcomes_;
+  std::vector<IkGoal> block_goals_;       // the block's frames × the file's effectors
+  std::vector<std::size_t> block_lines_;  // the block's frames' lines
 };
 
 }  // namespace posec
