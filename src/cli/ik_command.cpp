@@ -119,7 +119,8 @@ void add_ik_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
   cmd->footer(R"(TARGETS is a world CSV as `posec compile --csv positions` (position targets) or the matrices
 form (position and orientation targets) writes it, one row per frame and joint, or posec JSON
 ("format": "posec-ik-targets", see docs/formats.md): per effector a joint, a point in its frame,
-positions and/or orientations per frame, weights, tolerances and a two-bone chain.
+positions and/or orientations per frame, weights, tolerances and a two-bone chain. A pose file
+comes out as -o OUT.skeleton.json --poses OUT.pose.csv (or .json).
 
 The solver is damped least squares with Levenberg–Marquardt damping on the analytic Jacobian;
 limits are kept by an active set. Position rows are divided by the skeleton's height, so that a
@@ -127,8 +128,8 @@ position error of one height weighs as an orientation error of one radian.
 
 Examples:
   posec compile take.bvh --csv positions -o P.csv && posec ik take.bvh P.csv -o fit.bvh
-  posec ik samples/humanoid/humanoid.skeleton.json reach.ik.json -o reach.pose.csv --report r.csv
-  posec ik arm.skeleton.json hand.csv -o arm.glb --free shoulder,elbow,wrist
+  posec ik samples/humanoid/humanoid.skeleton.json samples/humanoid/reach.ik.json -o reach.glb --report r.csv
+  posec ik arm.skeleton.json hand.csv -o arm.skeleton.json --poses arm.pose.csv --free shoulder,elbow,wrist
   posec ik humanoid.skeleton.json feet.csv -o walk.bvh --two-bone upperleg_l,lowerleg_l,foot_l --pole 0.1,0.5,1
   posec ik take.bvh P.csv -o fit.csv --init source -j 4 --csv positions
 

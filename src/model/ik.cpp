@@ -2,8 +2,8 @@
 #include "posec/model/ik.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string_view>
 
@@ -85,6 +85,9 @@ double characteristic_length(const Skeleton& skeleton) {
 
 IkSolver::IkSolver(const Skeleton& skeleton, std::vector<IkEffector> effectors, IkSettings settings)
     : skeleton_(skeleton), effectors_(std::move(effectors)), settings_(std::move(settings)) {
+  if (!settings_.movable.empty() && settings_.movable.size() != skeleton.dof_count()) {
+    throw std::invalid_argument("IkSettings::movable: one entry per DoF, or none");
+  }
   length_ = settings_.characteristic_length > 0.0 ? settings_.characteristic_length : posec::characteristic_length(skeleton);
   jacobian_options_.quaternion_increments = true;
   const JacobianColumns columns = jacobian_columns(skeleton, jacobian_options_);
