@@ -2,6 +2,7 @@
 #include "pipeline/ik_source.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 #include "posec/base/parallel.hpp"
 
@@ -156,9 +157,11 @@ std::size_t IkSource::next(std::vector<double>& values) {
   auto goals_of = [&](std::size_t i) { return std::span<const IkGoal>(block_goals_.data() + i * n, n); };
   if (per_frame_start_) {
     take_starts(count, values);
-    const std::size_t per_thread = (count + threads_ - 1) / threads_;
+    // Each thread takes the next frame as it finishes one (frames differ in iterations); a frame's
+    // result does not depend on which thread's solvers take it.
+    std::atomic<std::size_t> next{0};
     parallel_for(threads_, threads_, [&](std::size_t t) {
-      for (std::size_t i = t * per_thread; i < std::min(count, (t + 1) * per_thread); ++i) {
+      for (std::size_t i = next++; i < count; i = next++) {
         solve_frame(*solvers_[t], goals_of(i), std::span<double>(values.data() + i * dofs, dofs), outcomes_[i]);
       }
     });
