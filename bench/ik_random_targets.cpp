@@ -132,10 +132,11 @@ ArmTargets read_arm_targets(const std::string& path, std::size_t dofs) {
 }
 
 int solve_arm(const posec::Skeleton& skeleton, std::uint32_t effector, const std::string& targets_path,
-              const std::string& out_path, const std::string& tolerance) {
+              const std::string& out_path, const std::string& tolerance, int restarts) {
   const ArmTargets targets = read_arm_targets(targets_path, skeleton.dof_count());
   posec::IkSettings settings;
   if (tolerance != "default") settings.position_tolerance = std::stod(tolerance);
+  settings.restarts = restarts;
   posec::IkEffector tool;
   tool.joint = effector;
   posec::IkSolver solver(skeleton, {tool}, settings);
@@ -158,7 +159,7 @@ int solve_arm(const posec::Skeleton& skeleton, std::uint32_t effector, const std
     goals[0].position = targets.positions[i];
     std::copy(targets.rest.begin(), targets.rest.end(), phi.begin());
     const Clock::time_point t0 = Clock::now();
-    const posec::IkResult result = solver.solve(goals, phi);
+    const posec::IkResult result = solver.solve(goals, phi, i);
     const Clock::time_point t1 = Clock::now();
     // The error from FK, not the solver's own residual: the check must not trust what it checks.
     const double error = glm::length(world_position(skeleton, phi, effector, world) - targets.positions[i]);
@@ -241,7 +242,7 @@ int solve_clip(const posec::Skeleton& skeleton, const std::string& targets_path,
 int usage() {
   std::fprintf(stderr,
                "usage: posec_ik_bench targets SKELETON EFFECTOR COUNT SEED OUT.csv\n"
-               "       posec_ik_bench arm SKELETON EFFECTOR TARGETS.csv OUT.csv [TOLERANCE|default]\n"
+               "       posec_ik_bench arm SKELETON EFFECTOR TARGETS.csv OUT.csv [TOLERANCE|default [RESTARTS]]\n"
                "       posec_ik_bench clip SKELETON TARGETS [JOINT,JOINT,...] [REPEATS]\n");
   return 2;
 }
@@ -256,8 +257,9 @@ int main(int argc, char** argv) {
     if (args[0] == "targets" && args.size() == 6) {
       return make_targets(skeleton, joint_of(skeleton, args[2]), std::stoul(args[3]), std::stoull(args[4]), args[5]);
     }
-    if (args[0] == "arm" && (args.size() == 5 || args.size() == 6)) {
-      return solve_arm(skeleton, joint_of(skeleton, args[2]), args[3], args[4], args.size() == 6 ? args[5] : "1e-6");
+    if (args[0] == "arm" && args.size() >= 5 && args.size() <= 7) {
+      return solve_arm(skeleton, joint_of(skeleton, args[2]), args[3], args[4], args.size() >= 6 ? args[5] : "1e-6",
+                       args.size() == 7 ? std::stoi(args[6]) : 0);
     }
     if (args[0] == "clip" && args.size() >= 3 && args.size() <= 5) {
       return solve_clip(skeleton, args[2], args.size() >= 4 ? args[3] : "", args.size() == 5 ? std::stoi(args[4]) : 5);

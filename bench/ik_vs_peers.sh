@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ik_vs_peers.sh: posec's IK solver beside ikpy and Pinocchio on the same problems, in the same
-# run, and the rates the IK issue sets as goals.
+# run, and the rates posec sets itself as goals for IK.
 #
 #   bash bench/ik_vs_peers.sh [BUILD_DIR]      (default build/release; built if needed)
 #
@@ -62,12 +62,14 @@ note "arm7: posec …"
 "$ikb" arm "$arm/arm7.skeleton.json" tool "$work/arm_targets.csv" "$work/arm_posec.csv" 1e-6 >"$work/posec_run.txt"
 "$ikb" arm "$arm/arm7.skeleton.json" tool "$work/arm_targets.csv" "$work/arm_posec_default.csv" default \
   >"$work/posec_default_run.txt"
+"$ikb" arm "$arm/arm7.skeleton.json" tool "$work/arm_targets.csv" "$work/arm_posec_restarts.csv" 1e-6 8 \
+  >"$work/posec_restarts_run.txt"
 note "arm7: Pinocchio CLIK …"
 pinpy solve "$arm/arm7.urdf" "$work/arm_targets.csv" "$work/arm_pinocchio.csv" "${IK_BENCH_PIN_DT:-auto}" \
   >"$work/pinocchio_run.txt"
 note "arm7: ikpy (minutes) …"
 "$python" "$here/peers/ikpy_arm.py" "$arm/arm7.urdf" "$work/arm_targets.csv" "$work/arm_ikpy.csv" >"$work/ikpy_run.txt"
-for tool in posec posec_default pinocchio ikpy; do
+for tool in posec posec_default posec_restarts pinocchio ikpy; do
   pinpy score "$arm/arm7.urdf" "$work/arm_targets.csv" "$work/arm_$tool.csv" >"$work/${tool}_score.txt"
 done
 
@@ -137,7 +139,7 @@ def kv(name):
     return dict(line.rstrip("\n").split(" ", 1) for line in open(path) if " " in line)
 
 fk, pin_run, ikpy_run = kv("fk_check"), kv("pinocchio_run"), kv("ikpy_run")
-score = {t: kv(t + "_score") for t in ("posec", "posec_default", "pinocchio", "ikpy")}
+score = {t: kv(t + "_score") for t in ("posec", "posec_default", "posec_restarts", "pinocchio", "ikpy")}
 failed = {t: set() if s["failed"] == "-" else set(map(int, s["failed"].split())) for t, s in score.items()}
 own = sum(1 for line in open(os.path.join(work, "arm_posec.csv")).readlines()[1:] if float(line.split(",")[4]) <= 1e-6)
 print(f"arm7: Pinocchio's FK of arm7.urdf against posec's FK of arm7.skeleton.json on {fk['fk_poses']} poses: "
@@ -161,9 +163,10 @@ def add(figure, value, goal="", met=None):
 
 add("arm7 FK agreement, Pinocchio vs posec (m)", fk["fk_max_difference_m"], "<= 1e-12",
     float(fk["fk_max_difference_m"]) <= 1e-12)
-names = {"posec": "posec, tol 1e-6", "posec_default": "posec, default tol", "pinocchio": f"Pinocchio CLIK, DT {pin_run['dt']}",
+names = {"posec": "posec, tol 1e-6", "posec_default": "posec, default tol",
+         "posec_restarts": "posec, tol 1e-6, 8 restarts", "pinocchio": f"Pinocchio CLIK, DT {pin_run['dt']}",
          "ikpy": "ikpy"}
-for t in ("posec", "posec_default", "pinocchio", "ikpy"):
+for t in ("posec", "posec_default", "posec_restarts", "pinocchio", "ikpy"):
     s = score[t]
     rate = int(s["solved"]) / int(s["solves"])
     add(f"arm7 {names[t]}: solved of {s['solves']}", f"{100 * rate:.2f} %", ">= 99 %" if t.startswith("posec") else "",

@@ -64,6 +64,7 @@ void add_ik_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
     std::string limits = "clamp";
     double tolerance = 0.0, angle_tolerance = 0.0, length = 0.0;
     int max_iterations = 100;
+    int restarts = 0;
     std::string report;
     IkRunOptions options;
     OutputOptions output;
@@ -101,6 +102,9 @@ void add_ik_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
       ->check(number_in(1e-300, 10.0));
   cmd->add_option("--max-iterations", s.max_iterations, "Solver iterations per frame at most (default 100)")
       ->check(whole_number_in(1, 100000));
+  cmd->add_option("--restarts", s.restarts, "When a frame's targets are not reached, try again from up to N pseudo-random "
+                                            "starts within the limits and keep the best (default 0; the same for any -j)")
+      ->check(whole_number_in(0, 10000));
   cmd->add_option("--length-scale", s.length, "The characteristic length that weighs a position error against an "
                                               "orientation error of 1 rad (default: the skeleton's height)")
       ->check(number_in(1e-300, 1e300));
@@ -165,6 +169,7 @@ poses are still written, and a warning says how many and the worst); 2 error (no
       options.two_bone = two_bone_requests(s.two_bone, s.poles);
       options.settings.respect_limits = input.clip.limits != LimitPolicy::Ignore;
       options.settings.max_iterations = s.max_iterations;
+      options.settings.restarts = s.restarts;
       if (s.tolerance > 0.0) options.settings.position_tolerance = s.tolerance;
       if (s.angle_tolerance > 0.0) options.settings.orientation_tolerance = s.angle_tolerance;
       options.settings.characteristic_length = s.length;

@@ -631,8 +631,70 @@ double IkSolver::predicted_decrease() const {
   return linear - quadratic;
 }
 
-IkResult IkSolver::solve(std::span<const IkGoal> goals, std::span<double> phi) {
+IkResult IkSolver::solve(std::span<const IkGoal> goals, std::span<double> phi, std::uint64_t seed) {
   if (goals.size() != effectors_.size()) throw std::invalid_argument("IK: one goal per effector");
+  double energy = 0.0;
+  if (settings_.restarts > 0) original_.assign(phi.begin(), phi.end());
+  IkResult result = solve_from(goals, phi, &energy);
+  for (int r = 0; r < settings_.restarts && !result.converged; ++r) {
+    restart_.assign(original_.begin(), original_.end());
+    random_start(seed * 1000003u + static_cast<std::uint64_t>(r), restart_);
+    double restart_energy = 0.0;
+    IkResult again = solve_from(goals, restart_, &restart_energy);
+    again.iterations += result.iterations;
+    if (again.converged || restart_energy < energy) {
+      // Euler angles as near the frame's own start as the rotation allows.
+      keep_euler_branches(original_, restart_);
+      std::copy(restart_.begin(), restart_.end(), phi.begin());
+      energy = restart_energy;
+      result = std::move(again);
+    } else {
+      result.iterations = again.iterations;
+    }
+  }
+  return result;
+}
+
+// A start within the limits: every movable DoF with limits uniform between them, an unlimited
+// angle uniform over a turn, a quaternion uniform over rotations; the rest as they are. From a
+// 64-bit mix of the seed (SplitMix64), not a standard library distribution, so that every platform
+// gives the same starts.
+void IkSolver::random_start(std::uint64_t seed, std::span<double> phi) const {
+  std::uint64_t state = seed;
+  auto uniform = [&state]() {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15u);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1.0p-53;
+  };
+  const double turn = 2.0 * 3.14159265358979323846 / radians_per(skeleton_.angle_unit());
+  for (std::size_t c = 0; c < column_dof_.size(); ++c) {
+    if (column_movable_[c] == 0) continue;
+    const std::uint32_t d = column_dof_[c];
+    const Dof& dof = skeleton_.dofs()[d];
+    if (column_axis_[c] > 0) continue;
+    if (column_axis_[c] == 0 && dof.kind == DofKind::QuaternionComponent) {
+      // A unit quaternion from four normals' directions, by three uniforms (Shoemake).
+      const double u1 = uniform(), u2 = uniform(), u3 = uniform();
+      const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+      const double pi2 = 2.0 * 3.14159265358979323846;
+      phi[d] = a * std::sin(pi2 * u2);
+      phi[d + 1] = a * std::cos(pi2 * u2);
+      phi[d + 2] = b * std::sin(pi2 * u3);
+      phi[d + 3] = b * std::cos(pi2 * u3);
+      continue;
+    }
+    if (dof.limits && settings_.respect_limits) {
+      phi[d] = dof.limits->min + uniform() * (dof.limits->max - dof.limits->min);
+    } else if (dof.kind == DofKind::Angle) {
+      phi[d] = (uniform() - 0.5) * turn;
+    }
+  }
+}
+
+// One solve from phi as it is.
+IkResult IkSolver::solve_from(std::span<const IkGoal> goals, std::span<double> phi, double* energy_out) {
   IkResult result;
   workspace_.compute(skeleton_, phi, jacobian_options_);
   double energy = evaluate(goals, &result);
@@ -679,6 +741,7 @@ IkResult IkSolver::solve(std::span<const IkGoal> goals, std::span<double> phi) {
     }
   }
   if (result.iterations > 0) keep_euler_branches(start_, phi);
+  *energy_out = energy;
   return result;
 }
 

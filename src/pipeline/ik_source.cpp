@@ -105,7 +105,8 @@ Diagnostic IkSource::locate(std::size_t frame, std::string message) const {
   return targets_->at_line(0, std::move(message));
 }
 
-void IkSource::solve_frame(Solvers& solvers, std::span<const IkGoal> goals, std::span<double> phi, IkFrameOutcome& outcome) const {
+void IkSource::solve_frame(Solvers& solvers, std::size_t frame, std::span<const IkGoal> goals, std::span<double> phi,
+                           IkFrameOutcome& outcome) const {
   const IkProblem& problem = *problem_;
   if (problem.settings.respect_limits) {
     // A start outside the limits is brought inside first: the solver only moves within them.
@@ -129,7 +130,7 @@ void IkSource::solve_frame(Solvers& solvers, std::span<const IkGoal> goals, std:
   }
   solvers.numeric_goals.clear();
   for (const std::size_t e : problem.numeric) solvers.numeric_goals.push_back(solvers.all_goals[e]);
-  const IkResult numeric = solvers.numeric.solve(solvers.numeric_goals, phi);
+  const IkResult numeric = solvers.numeric.solve(solvers.numeric_goals, phi, frame);
   outcome.iterations = numeric.iterations;
   if (problem.chains.empty()) {
     outcome.effectors = numeric.effectors;
@@ -162,7 +163,7 @@ std::size_t IkSource::next(std::vector<double>& values) {
     std::atomic<std::size_t> next{0};
     parallel_for(threads_, threads_, [&](std::size_t t) {
       for (std::size_t i = next++; i < count; i = next++) {
-        solve_frame(*solvers_[t], goals_of(i), std::span<double>(values.data() + i * dofs, dofs), outcomes_[i]);
+        solve_frame(*solvers_[t], next_frame_ + i, goals_of(i), std::span<double>(values.data() + i * dofs, dofs), outcomes_[i]);
       }
     });
   } else {
@@ -170,7 +171,7 @@ std::size_t IkSource::next(std::vector<double>& values) {
     for (std::size_t i = 0; i < count; ++i) {
       const std::span<double> phi(values.data() + i * dofs, dofs);
       std::copy(previous_.begin(), previous_.end(), phi.begin());
-      solve_frame(*solvers_.front(), goals_of(i), phi, outcomes_[i]);
+      solve_frame(*solvers_.front(), next_frame_ + i, goals_of(i), phi, outcomes_[i]);
       std::copy(phi.begin(), phi.end(), previous_.begin());
     }
   }

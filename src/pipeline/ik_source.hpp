@@ -54,7 +54,8 @@ class IkSource final : public FrameSource {
   struct Solvers;
   void take_starts(std::size_t count, std::vector<double>& values);
   void check_start_ended();
-  void solve_frame(Solvers& solvers, std::span<const IkGoal> goals, std::span<double> phi, IkFrameOutcome& outcome) const;
+  void solve_frame(Solvers& solvers, std::size_t frame, std::span<const IkGoal> goals, std::span<double> phi,
+                   IkFrameOutcome& outcome) const;
 
   std::unique_ptr<FrameSource> start_;
   std::unique_ptr<IkTargetSource> targets_;

@@ -1,5 +1,5 @@
 // `posec ik`: exit statuses, its outputs in several formats, the report, the same bytes for any
-// -j, the two-bone option, and every bad input the issue names: each a clear message with where
+// -j, the two-bone option, and every kind of bad target input: each a clear message with where
 // and nothing written.
 #include <cmath>
 

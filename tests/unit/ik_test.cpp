@@ -89,6 +89,33 @@ TEST(Ik, Arm7RandomReachableTargetsAreReachedWithinLimits) {
   EXPECT_GE(solved, trials * 97 / 100);
 }
 
+TEST(Ik, RestartsLeaveALocalMinimum) {
+  // From rest, this target leads into a constrained local minimum (three DoFs on their limits);
+  // a restart from elsewhere within the limits reaches it, the same for the same seed.
+  const Skeleton arm = sample("arm7/arm7.skeleton.json");
+  IkEffector tool;
+  tool.joint = joint(arm, "tool");
+  IkGoal goal;
+  goal.position = {-0.1246490555792156, 0.21149277602957484, -0.016794149262124997};
+  IkSettings settings;
+  settings.position_tolerance = 1e-9;
+  std::vector<double> phi = arm.rest_pose();
+  IkSolver plain(arm, {tool}, settings);
+  EXPECT_FALSE(plain.solve(std::span<const IkGoal>(&goal, 1), phi).converged);
+  settings.restarts = 8;
+  IkSolver restarting(arm, {tool}, settings);
+  std::vector<double> first = arm.rest_pose();
+  std::vector<double> second = arm.rest_pose();
+  EXPECT_TRUE(restarting.solve(std::span<const IkGoal>(&goal, 1), first, 42).converged);
+  EXPECT_LT(glm::length(arm7_tool(first) - goal.position), 1e-9);
+  (void)restarting.solve(std::span<const IkGoal>(&goal, 1), second, 42);
+  EXPECT_EQ(first, second);
+  for (std::size_t d = 0; d < 7; ++d) {
+    EXPECT_GE(first[d], arm.dofs()[d].limits->min);
+    EXPECT_LE(first[d], arm.dofs()[d].limits->max);
+  }
+}
+
 Skeleton two_link(const std::string& elbow_limits) {
   return from_json(R"({"format": "posec-skeleton", "version": 1, "units": {"length": "m", "angle": "deg"},
     "joints": [

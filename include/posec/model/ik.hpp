@@ -55,6 +55,10 @@ struct IkGoal {
 
 struct IkSettings {
   int max_iterations = 100;
+  // When a solve ends without reaching every target, up to this many more from pseudo-random
+  // starts within the limits (TRAC-IK's way out of a local minimum), the best kept; each start
+  // depends only on the solve's seed, so results do not depend on threads.
+  int restarts = 0;
   // ℓ: see above. 0: characteristic_length(skeleton).
   double characteristic_length = 0.0;
   // Defaults for effectors that give none: 1e-7 × ℓ and 1e-7 rad.
@@ -100,8 +104,9 @@ class IkSolver {
   IkSolver(const Skeleton& skeleton, std::vector<IkEffector> effectors, IkSettings settings = {});
 
   // Moves phi (all of Φ, in the skeleton's units; its start) towards the goals, one per effector.
-  // phi must be within the limits where they are respected (clamp it first); it stays so.
-  IkResult solve(std::span<const IkGoal> goals, std::span<double> phi);
+  // phi must be within the limits where they are respected (clamp it first); it stays so. `seed`
+  // picks the restarts' starts (a clip passes its frame number).
+  IkResult solve(std::span<const IkGoal> goals, std::span<double> phi, std::uint64_t seed = 0);
 
   // The residuals of phi, without solving.
   IkResult measure(std::span<const IkGoal> goals, std::span<const double> phi);
@@ -114,6 +119,8 @@ class IkSolver {
  private:
   // The weighted, scaled error of the pose last computed, into error_; returns E and fills result.
   double evaluate(std::span<const IkGoal> goals, IkResult* result);
+  IkResult solve_from(std::span<const IkGoal> goals, std::span<double> phi, double* energy);
+  void random_start(std::uint64_t seed, std::span<double> phi) const;
   void assemble(std::span<const IkGoal> goals);
   bool solve_step(std::span<const double> phi, double lambda);
   void apply_step(std::span<const double> from, std::span<double> to) const;
@@ -174,6 +181,8 @@ class IkSolver {
   std::vector<double> rows_, diagonal_;      // L: off the diagonal along each chain, and on it
   std::vector<double> trial_;            // Φ tried
   std::vector<double> start_;            // Φ the solve started from
+  std::vector<double> restart_;          // Φ of a restart
+  std::vector<double> original_;         // Φ the first of the restarts started from
 };
 
 }  // namespace posec
