@@ -48,6 +48,8 @@ add_library(posec
   src/model/fk.cpp
   src/model/jacobian.cpp
   src/model/ik.cpp
+  src/model/ik_step.cpp
+  src/model/ik_euler.cpp
   src/model/two_bone_ik.cpp
   src/model/kinematics.cpp
   src/model/sin_cos_array.cpp

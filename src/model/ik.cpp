@@ -1,11 +1,11 @@
-// Damped least squares with Levenberg–Marquardt damping and an active set for limits (ik.hpp).
+// Damped least squares with Levenberg–Marquardt damping (ik.hpp): the solver set up for a skeleton,
+// the error and its Jacobian, the iterations and restarts. A step is in ik_step.cpp, the Euler
+// joints in ik_euler.cpp.
 #include "posec/model/ik.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <stdexcept>
-#include <string_view>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -22,8 +22,6 @@ namespace {
 // local minimum.
 constexpr double kMaxDamping = 1e12;
 constexpr double kMinScale = 1e-6;
-// A limit counts as reached within this fraction of its DoF's unit (rounding of Φ's text).
-constexpr double kAtLimit = 1e-12;
 
 glm::dvec3 transform_point(const Affine& w, const glm::dvec3& p) {
   return {w.m[0] * p.x + w.m[1] * p.y + w.m[2] * p.z + w.m[3],
@@ -158,57 +156,6 @@ IkSolver::IkSolver(const Skeleton& skeleton, std::vector<IkEffector> effectors, 
   gradient_.resize(column_count);
   step_.resize(column_count);
   held_.resize(column_count);
-}
-
-// Joints whose rotation is three Euler angles (consecutive rotations about distinct coordinate
-// axes, the joint's last channels), free to move and without limits, in a skeleton that neither
-// scales nor shears: they step by a rotation increment in the joint's frame instead, so that the
-// solve has no gimbal lock (near it, Euler-angle columns lose a rank, and the solver crawls).
-void IkSolver::find_euler_joints(const JacobianColumns& columns) {
-  for (const Channel& ch : skeleton_.channels()) {
-    if (ch.op == ChannelOp::Scale || ch.op == ChannelOp::Volume || ch.op == ChannelOp::Shear) return;
-  }
-  std::vector<std::int32_t> column_of(skeleton_.dof_count(), -1);
-  for (std::size_t c = 0; c < columns.dof.size(); ++c) {
-    if (columns.increment_axis[c] < 0) column_of[columns.dof[c]] = static_cast<std::int32_t>(c);
-  }
-  column_euler_.assign(column_dof_.size(), -1);
-  for (std::uint32_t j = 0; j < skeleton_.joint_count(); ++j) {
-    const Joint& joint = skeleton_.joints()[j];
-    if (joint.channel_count < 3) continue;
-    EulerJoint euler;
-    euler.joint = j;
-    bool usable = true;
-    int axes_seen = 0;
-    for (int k = 0; k < 3 && usable; ++k) {
-      const Channel& ch = skeleton_.channels()[joint.first_channel + joint.channel_count - 3 + static_cast<std::uint32_t>(k)];
-      usable = ch.op == ChannelOp::Rotate && ch.dof >= 0 && ch.axis.index >= 0 && (axes_seen & (1 << ch.axis.index)) == 0 &&
-               ch.coefficient != 0.0;
-      if (!usable) break;
-      axes_seen |= 1 << ch.axis.index;
-      const auto dof = static_cast<std::uint32_t>(ch.dof);
-      const std::int32_t column = column_of[dof];
-      usable = column >= 0 && column_movable_[static_cast<std::size_t>(column)] != 0 &&
-               !(settings_.respect_limits && skeleton_.dofs()[dof].limits);
-      euler.order[k] = static_cast<char>('x' + ch.axis.index);
-      euler.dof[static_cast<std::size_t>(k)] = dof;
-      euler.column[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(column);
-      euler.coefficient[static_cast<std::size_t>(k)] = ch.coefficient;
-    }
-    // The rest of the joint's channels must come before, and not read these DoFs.
-    for (std::uint32_t c = joint.first_channel; usable && c < joint.first_channel + joint.channel_count - 3; ++c) {
-      const Channel& ch = skeleton_.channels()[c];
-      for (const std::uint32_t dof : euler.dof) usable = usable && ch.dof != static_cast<std::int32_t>(dof);
-      usable = usable && (ch.op == ChannelOp::Translate || ch.op == ChannelOp::Rotate);
-    }
-    if (!usable) continue;
-    for (std::size_t k = 0; k < 3; ++k) {
-      column_euler_[euler.column[k]] = static_cast<std::int32_t>(euler_joints_.size());
-      column_axis_[euler.column[k]] = static_cast<std::int8_t>(k);
-      column_unit_[euler.column[k]] = 1.0;
-    }
-    euler_joints_.push_back(euler);
-  }
 }
 
 double position_tolerance(const IkEffector& effector, const IkSettings& settings, double length) {
@@ -351,240 +298,6 @@ void IkSolver::assemble(std::span<const IkGoal> goals) {
   }
 }
 
-// A column's DoF value after a scaled step s, in the DoF's own unit.
-double IkSolver::moved(std::span<const double> phi, std::size_t column, double s) const {
-  return phi[column_dof_[column]] + column_unit_[column] * s;
-}
-
-// (H + λI)·s = g − H·s_held over the free columns, into step_. H of a tree has the sparsity of its
-// column tree (H_ab ≠ 0 only when a is an ancestor of b or b of a: an effector moves with both),
-// so it factors as LᵀL with no fill-in, leaves first (Featherstone's LTL factorisation of the
-// joint-space inertia, RBDA §6.5): Σ depth² operations rather than n³/3. Each column's row of L is
-// packed along its chain of ancestors, nearest first, so that an ancestor's row is a tail of its
-// descendant's and every update is a contiguous loop. Returns false when the system is not
-// positive definite to rounding.
-bool IkSolver::factor_and_solve(double lambda) {
-  const std::size_t n = column_dof_.size();
-  free_.clear();
-  moved_.clear();
-  for (std::size_t c = 0; c < n; ++c) {
-    if (held_[c] == 0) {
-      free_.push_back(static_cast<std::uint32_t>(c));
-    } else if (step_[c] != 0.0) {
-      moved_.push_back(static_cast<std::uint32_t>(c));  // stopped at a limit: its share goes first
-    }
-  }
-  if (held_ != chains_held_) lay_out_chains();
-  for (const std::uint32_t c : free_) {
-    const double* h = hessian_.data() + static_cast<std::size_t>(c) * n;
-    const std::uint32_t* chain = chains_.data() + chain_start_[c];
-    double* row = rows_.data() + chain_start_[c];
-    for (std::uint32_t t = 0; t < chain_depth_[c]; ++t) row[t] = h[chain[t]];
-    diagonal_[c] = h[c] + lambda;
-    double r = gradient_[c];
-    for (const std::uint32_t m : moved_) r -= hessian(c, m) * step_[m];
-    step_[c] = r;
-  }
-  for (auto it = free_.rbegin(); it != free_.rend(); ++it) {
-    const std::uint32_t k = *it;
-    const double d = diagonal_[k];
-    if (!(d > 0.0) || !std::isfinite(d)) return false;
-    const double root = std::sqrt(d);
-    diagonal_[k] = root;
-    const std::uint32_t depth = chain_depth_[k];
-    double* row = rows_.data() + chain_start_[k];
-    const std::uint32_t* chain = chains_.data() + chain_start_[k];
-    for (std::uint32_t t = 0; t < depth; ++t) row[t] /= root;
-    for (std::uint32_t m = 0; m < depth; ++m) {
-      const std::uint32_t i = chain[m];
-      const double ki = row[m];
-      diagonal_[i] -= ki * ki;
-      double* ancestor = rows_.data() + chain_start_[i];
-      const double* tail = row + m + 1;
-      for (std::uint32_t t = 0; t + m + 1 < depth; ++t) ancestor[t] -= ki * tail[t];
-    }
-  }
-  // Lᵀy = b from the leaves up, then L·s = y from the root down.
-  for (auto it = free_.rbegin(); it != free_.rend(); ++it) {
-    const std::uint32_t k = *it;
-    const double y = step_[k] / diagonal_[k];
-    step_[k] = y;
-    const double* row = rows_.data() + chain_start_[k];
-    const std::uint32_t* chain = chains_.data() + chain_start_[k];
-    for (std::uint32_t t = 0; t < chain_depth_[k]; ++t) step_[chain[t]] -= row[t] * y;
-  }
-  for (const std::uint32_t k : free_) {
-    const double* row = rows_.data() + chain_start_[k];
-    const std::uint32_t* chain = chains_.data() + chain_start_[k];
-    double v = step_[k];
-    for (std::uint32_t t = 0; t < chain_depth_[k]; ++t) v -= row[t] * step_[chain[t]];
-    step_[k] = v / diagonal_[k];
-  }
-  return true;
-}
-
-// Each free column's chain of free ancestor columns, nearest first, packed one after another;
-// made again only when another set of columns is held.
-void IkSolver::lay_out_chains() {
-  chains_held_ = held_;
-  chains_.clear();
-  for (const std::uint32_t c : free_) {
-    std::int32_t p = column_parent_[c];
-    while (p >= 0 && held_[static_cast<std::size_t>(p)] != 0) p = column_parent_[static_cast<std::size_t>(p)];
-    chain_start_[c] = static_cast<std::uint32_t>(chains_.size());
-    if (p < 0) {
-      chain_depth_[c] = 0;
-      continue;
-    }
-    const auto parent = static_cast<std::uint32_t>(p);
-    chains_.push_back(parent);
-    // The parent's chain follows: it was laid out before (parents come first).
-    const std::uint32_t start = chain_start_[parent];
-    for (std::uint32_t t = 0; t < chain_depth_[parent]; ++t) chains_.push_back(chains_[start + t]);
-    chain_depth_[c] = chain_depth_[parent] + 1;
-  }
-  rows_.resize(chains_.size());
-}
-
-// Solves (H + λI)·s = g over the free columns, the held ones' steps fixed; a free column whose
-// step crosses its limit is stopped there and held, and the rest solved again. Returns false when
-// the system cannot be factored (λ too small for rounding).
-bool IkSolver::solve_step(std::span<const double> phi, double lambda) {
-  const std::size_t n = column_dof_.size();
-  const std::vector<Dof>& dofs = skeleton_.dofs();
-  // Held at the start: immovable columns, and limited ones at a limit the gradient pushes past.
-  for (std::size_t c = 0; c < n; ++c) {
-    step_[c] = 0.0;
-    held_[c] = column_movable_[c] == 0 || (translation_only_ && column_root_translation_[c] == 0) ? 1 : 0;
-    if (held_[c] != 0 || column_axis_[c] >= 0 || !settings_.respect_limits) continue;
-    const std::optional<Limits>& limits = dofs[column_dof_[c]].limits;
-    if (!limits) continue;
-    const double value = phi[column_dof_[c]];
-    const double slack = kAtLimit * std::max(1.0, std::abs(value));
-    if ((value <= limits->min + slack && gradient_[c] < 0.0) || (value >= limits->max - slack && gradient_[c] > 0.0)) held_[c] = 1;
-  }
-  for (std::size_t round = 0; round <= n; ++round) {
-    if (!factor_and_solve(lambda)) return false;
-    bool crossed = false;
-    for (const std::uint32_t c : free_) {
-      if (column_axis_[c] >= 0 || !settings_.respect_limits) continue;
-      const std::optional<Limits>& limits = dofs[column_dof_[c]].limits;
-      if (!limits) continue;
-      const double value = moved(phi, c, step_[c]);
-      if (value < limits->min || value > limits->max) {
-        const double bound = value < limits->min ? limits->min : limits->max;
-        step_[c] = (bound - phi[column_dof_[c]]) / column_unit_[c];
-        held_[c] = 1;
-        crossed = true;
-      }
-    }
-    if (!crossed) return true;
-  }
-  return true;
-}
-
-// H's entry for two columns, from the lower triangle assemble filled.
-double IkSolver::hessian(std::size_t a, std::size_t b) const {
-  const std::size_t n = column_dof_.size();
-  return a >= b ? hessian_[a * n + b] : hessian_[b * n + a];
-}
-
-// Φ after the step: each column's DoF moved (kept within its limits against rounding), each
-// quaternion turned by its increment, R ← exp([δθ]×)·R, and renormalised.
-void IkSolver::apply_step(std::span<const double> from, std::span<double> to) const {
-  std::copy(from.begin(), from.end(), to.begin());
-  const std::vector<Dof>& dofs = skeleton_.dofs();
-  for (std::size_t c = 0; c < column_dof_.size(); ++c) {
-    const std::uint32_t d = column_dof_[c];
-    if (column_axis_[c] < 0) {
-      if (step_[c] == 0.0) continue;
-      double value = moved(from, c, step_[c]);
-      if (settings_.respect_limits && dofs[d].limits) value = std::clamp(value, dofs[d].limits->min, dofs[d].limits->max);
-      to[d] = value;
-      continue;
-    }
-    if (column_axis_[c] != 0) continue;
-    if (!column_euler_.empty() && column_euler_[c] >= 0) {
-      turn_euler(euler_joints_[static_cast<std::size_t>(column_euler_[c])], from, to);
-      continue;
-    }
-    const glm::dvec3 turn(step_[c], step_[c + 1], step_[c + 2]);
-    glm::dquat q(from[d + 3], from[d], from[d + 1], from[d + 2]);
-    const double norm = glm::length(q);
-    if (norm > 0.0) q /= norm;
-    const double angle = glm::length(turn);
-    if (angle > 0.0) q = glm::angleAxis(angle, turn / angle) * q;
-    q = glm::normalize(q);
-    to[d] = q.x;
-    to[d + 1] = q.y;
-    to[d + 2] = q.z;
-    to[d + 3] = q.w;
-  }
-}
-
-// R ← R·exp([δθ]×), as Euler angles again: of the two sets that give R, the one nearest the
-// angles before (each angle within a turn of its old value), so that curves do not jump.
-void IkSolver::turn_euler(const EulerJoint& euler, std::span<const double> from, std::span<double> to) const {
-  glm::dvec3 old;
-  glm::dmat3 r(1.0);
-  for (int k = 0; k < 3; ++k) {
-    const auto kk = static_cast<std::size_t>(k);
-    old[k] = euler.coefficient[kk] * from[euler.dof[kk]];
-    glm::dvec3 axis(0.0);
-    axis[euler.order[k] - 'x'] = 1.0;
-    r = r * glm::mat3_cast(glm::angleAxis(old[k], axis));
-  }
-  const glm::dvec3 turn(step_[euler.column[0]], step_[euler.column[1]], step_[euler.column[2]]);
-  const double angle = glm::length(turn);
-  if (angle == 0.0) return;
-  r = r * glm::mat3_cast(glm::angleAxis(angle, turn / angle));
-  Affine m;
-  for (int row = 0; row < 3; ++row) {
-    for (int column = 0; column < 3; ++column) m(row, column) = r[column][row];
-  }
-  const std::array<double, 3> a = euler_from_matrix(m, std::string_view(euler.order, 3));
-  const glm::dvec3 best = nearest_euler({a[0], a[1], a[2]}, old);
-  for (std::size_t k = 0; k < 3; ++k) to[euler.dof[k]] = best[static_cast<int>(k)] / euler.coefficient[k];
-}
-
-// Of the Euler angles equal to `angles` as a rotation (the two sets, each angle give or take
-// turns), those nearest `reference`.
-glm::dvec3 IkSolver::nearest_euler(const glm::dvec3& angles, const glm::dvec3& reference) {
-  const double pi = 3.14159265358979323846;
-  const glm::dvec3 branches[2] = {angles, {angles[0] + pi, pi - angles[1], angles[2] + pi}};
-  glm::dvec3 best(0.0);
-  double best_distance = INFINITY;
-  for (const glm::dvec3& branch : branches) {
-    glm::dvec3 near;
-    double distance = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      near[k] = nearest_turn(branch[k], reference[k]);
-      distance += std::abs(near[k] - reference[k]);
-    }
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = near;
-    }
-  }
-  return best;
-}
-
-// Each Euler joint's angles as the set nearest those it started from: the iterations may wander
-// (a root that jumps far turns on the way) and come back by the other set, which would be a flip
-// from the frame before.
-void IkSolver::keep_euler_branches(std::span<const double> start, std::span<double> phi) const {
-  for (const EulerJoint& euler : euler_joints_) {
-    glm::dvec3 angles, reference;
-    for (int k = 0; k < 3; ++k) {
-      const auto kk = static_cast<std::size_t>(k);
-      angles[k] = euler.coefficient[kk] * phi[euler.dof[kk]];
-      reference[k] = euler.coefficient[kk] * start[euler.dof[kk]];
-    }
-    const glm::dvec3 best = nearest_euler(angles, reference);
-    for (std::size_t k = 0; k < 3; ++k) phi[euler.dof[k]] = best[static_cast<int>(k)] / euler.coefficient[k];
-  }
-}
-
 IkResult IkSolver::measure(std::span<const IkGoal> goals, std::span<const double> phi) {
   IkResult result;
   workspace_.compute(skeleton_, phi, jacobian_options_);
@@ -613,22 +326,6 @@ double IkSolver::move_root_first(std::span<const IkGoal> goals, std::span<double
   }
   workspace_.compute(skeleton_, phi, jacobian_options_);
   return energy;
-}
-
-// The decrease of E the linear model predicts for the step: sᵀg − ½·sᵀHs.
-double IkSolver::predicted_decrease() const {
-  const std::size_t n = column_dof_.size();
-  double linear = 0.0;
-  double quadratic = 0.0;
-  for (std::size_t a = 0; a < n; ++a) {
-    if (step_[a] == 0.0) continue;
-    linear += step_[a] * gradient_[a];
-    const double* h = hessian_.data() + a * n;
-    double row = 0.5 * h[a] * step_[a];
-    for (std::size_t b = 0; b < a; ++b) row += h[b] * step_[b];
-    quadratic += step_[a] * row;
-  }
-  return linear - quadratic;
 }
 
 IkResult IkSolver::solve(std::span<const IkGoal> goals, std::span<double> phi, std::uint64_t seed) {
