@@ -51,6 +51,7 @@ add_library(posec
   src/model/ik_step.cpp
   src/model/ik_euler.cpp
   src/model/two_bone_ik.cpp
+  src/model/skin.cpp
   src/model/kinematics.cpp
   src/model/sin_cos_array.cpp
   src/model/fk_batch.cpp

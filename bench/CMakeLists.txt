@@ -17,6 +17,7 @@ set(POSEC_BENCH_SOURCES
   fk_bench.cpp
   writer_bench.cpp
   jacobian_bench.cpp
+  skin_bench.cpp
 )
 add_executable(posec_bench ${POSEC_BENCH_SOURCES})
 # fast_float (found by the top level) for the reader's baseline: number parsing alone.

@@ -24,6 +24,7 @@ add_executable(posec_unit_tests
   unit/jacobian_test.cpp
   unit/kinematics_test.cpp
   unit/ik_test.cpp
+  unit/skin_test.cpp
 )
 # hwy: fk_batch_test checks posec's choice of instruction set against libhwy's detection.
 target_link_libraries(posec_unit_tests PRIVATE posec nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main
