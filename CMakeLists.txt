@@ -30,6 +30,10 @@ find_package(Threads REQUIRED)
 find_package(hwy REQUIRED)
 # Eigen (libeigen3-dev, headers): the linear algebra of Jacobians.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# cairo draws every picture (PNG, SVG, PDF); Debian ships it with a pkg-config file, not a CMake
+# package, so it is found through CMake's pkg-config module.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET GLOBAL cairo)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -52,6 +56,7 @@ add_library(posec
   src/model/ik_euler.cpp
   src/model/two_bone_ik.cpp
   src/model/skin.cpp
+  src/model/camera.cpp
   src/model/kinematics.cpp
   src/model/sin_cos_array.cpp
   src/model/fk_batch.cpp
@@ -78,6 +83,8 @@ add_library(posec
   src/formats/ik_targets_csv_reader.cpp
   src/formats/ik_targets_json_reader.cpp
   src/formats/ik_report_writer.cpp
+  src/formats/picture_drawing.cpp
+  src/formats/picture_writer.cpp
   src/formats/kinematics_csv_writer.cpp
   src/base/parallel.cpp
   src/model/frame_source.cpp
@@ -148,7 +155,7 @@ target_include_directories(posec
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(posec
   PUBLIC glm::glm
-  PRIVATE nlohmann_json::nlohmann_json FastFloat::fast_float TinyGLTF::TinyGLTF Threads::Threads)
+  PRIVATE nlohmann_json::nlohmann_json FastFloat::fast_float TinyGLTF::TinyGLTF Threads::Threads PkgConfig::Cairo)
 # Highway's headers only: posec chooses the instruction set itself (src/model/simd_targets.hpp), so it
 # does not load libhwy.so, whose static initializer costs about 8 ms per process.
 target_include_directories(posec SYSTEM PRIVATE $<TARGET_PROPERTY:hwy::hwy,INTERFACE_INCLUDE_DIRECTORIES>)
@@ -160,6 +167,7 @@ add_executable(posec_cli
   src/cli/main.cpp
   src/cli/jacobian_command.cpp
   src/cli/ik_command.cpp
+  src/cli/render_command.cpp
   src/cli/common_options.cpp
   src/cli/option_checks.cpp
   src/cli/option_names.cpp

@@ -25,6 +25,7 @@ add_executable(posec_unit_tests
   unit/kinematics_test.cpp
   unit/ik_test.cpp
   unit/skin_test.cpp
+  unit/camera_test.cpp
 )
 # hwy: fk_batch_test checks posec's choice of instruction set against libhwy's detection.
 target_link_libraries(posec_unit_tests PRIVATE posec nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main
@@ -53,8 +54,10 @@ add_executable(posec_cli_tests
   cli/jacobian_command_test.cpp
   cli/quantities_test.cpp
   cli/ik_command_test.cpp
+  cli/render_command_test.cpp
 )
-target_link_libraries(posec_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+# cairo reads the rendered PNGs back (render_command_test.cpp).
+target_link_libraries(posec_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main PkgConfig::Cairo)
 target_include_directories(posec_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(posec_cli_tests PRIVATE
   POSEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

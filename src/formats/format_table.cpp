@@ -14,9 +14,12 @@ constexpr std::array<std::string_view, 1> kJson = {"json"};
 constexpr std::array<std::string_view, 1> kPoseJson = {"pose.json"};
 constexpr std::array<std::string_view, 1> kGlb = {"glb"};
 constexpr std::array<std::string_view, 1> kGltf = {"gltf"};
+constexpr std::array<std::string_view, 1> kPng = {"png"};
+constexpr std::array<std::string_view, 1> kSvg = {"svg"};
+constexpr std::array<std::string_view, 1> kPdf = {"pdf"};
 
 // Outputs first, in the order --help lists them.
-const std::array<FormatEntry, 7> kTable = {{
+const std::array<FormatEntry, 10> kTable = {{
     {FileKind::WorldCsv, "csv", "a world CSV (posec's world matrices or positions)", "world-matrix CSV", {},
      OutputFormat::WorldCsv, nullptr, nullptr, &make_world_csv_writer, &check_world_csv_file},
     {FileKind::Bvh, "bvh", "a BVH file", "BVH", kBvh, OutputFormat::Bvh, &open_bvh_input, nullptr, &make_bvh_writer,
@@ -28,6 +31,12 @@ const std::array<FormatEntry, 7> kTable = {{
      nullptr, &make_gltf_writer, &check_gltf_file},
     {FileKind::GltfJson, "gltf", "a glTF file", "glTF JSON with a .bin or embedded buffers", kGltf,
      OutputFormat::Gltf, &open_gltf_input, nullptr, &make_gltf_writer, &check_gltf_file},
+    {FileKind::Png, "png", "a PNG picture", "a picture of the clip (see posec render)", kPng, OutputFormat::Png, nullptr,
+     nullptr, &make_picture_writer, nullptr},
+    {FileKind::Svg, "svg", "an SVG picture", "a picture of the clip as SVG", kSvg, OutputFormat::Svg, nullptr, nullptr,
+     &make_picture_writer, nullptr},
+    {FileKind::Pdf, "pdf", "a PDF picture", "a picture of the clip as PDF", kPdf, OutputFormat::Pdf, nullptr, nullptr,
+     &make_picture_writer, nullptr},
     {FileKind::PoseJson, "", "a posec pose file (JSON)", "", kPoseJson, std::nullopt, nullptr, &open_pose_file,
      nullptr, &check_pose_json_file},
     {FileKind::PoseCsv, "", "a pose CSV", "", kCsv, std::nullopt, nullptr, &open_pose_file, nullptr,

@@ -144,6 +144,8 @@ std::string_view describe(FileKind kind) { return format_entry(kind).what; }
 
 FileKind sniff_file(std::string_view path, std::string_view head) {
   if (head.starts_with("glTF")) return FileKind::Glb;
+  if (head.starts_with("\x89PNG\r\n\x1a\n")) return FileKind::Png;
+  if (head.starts_with("%PDF")) return FileKind::Pdf;
   const std::string_view text = skip_bom_and_blanks(head);
   if (text.empty()) return by_extension(path);
   if (text.starts_with("HIERARCHY")) return FileKind::Bvh;
@@ -154,6 +156,7 @@ FileKind sniff_file(std::string_view path, std::string_view head) {
     return named == FileKind::GltfJson || named == FileKind::PoseJson ? named : FileKind::SkeletonJson;
   }
   if (text.starts_with("frame,time,joint,")) return FileKind::WorldCsv;
+  if (text.starts_with("<svg") || text.starts_with("<?xml")) return FileKind::Svg;
   // Bytes that are none of these: what the name says, whose reader then says what is wrong with
   // them; else a pose CSV.
   const FileKind named = by_extension(path);

@@ -19,6 +19,11 @@ OpenedInput open_skeleton_input(InputStream& input, std::string head, const Read
                                        "; a skeleton (posec JSON, BVH or glTF) comes first, then its pose "
                                        "files: posec compile SKELETON POSE…"));
   }
+  if (entry.output && entry.check == nullptr) {
+    throw InputError(in_file(name, "this is " + std::string(entry.what) +
+                                       ", which posec writes but does not read; a skeleton (posec JSON, BVH or glTF) "
+                                       "was expected here"));
+  }
   throw InputError(in_file(name, head.empty() ? "the file is empty; a skeleton (posec JSON, BVH or glTF) was expected"
                                               : "not a skeleton posec reads (posec JSON, BVH or glTF)"));
 }

@@ -13,6 +13,7 @@
 #include "posec/base/units.hpp"
 #include "posec/formats/bvh.hpp"
 #include "posec/formats/gltf.hpp"
+#include "posec/formats/picture.hpp"
 #include "posec/formats/world_csv.hpp"
 #include "posec/model/frame_source.hpp"
 
@@ -24,6 +25,7 @@ struct WriteOptions {
   WorldCsvOptions csv;
   BvhWriteOptions bvh;
   GltfWriteOptions gltf;
+  PictureOptions picture;
   std::string clip_name;      // the name of the one clip, where a format names clips (glTF)
   std::string poses_path;     // skeleton JSON output: the clip goes to this pose file (.csv or .json)
   unsigned threads = 0;       // 0: one per core

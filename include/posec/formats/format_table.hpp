@@ -78,6 +78,7 @@ struct FormatEntry {
 [[nodiscard]] std::unique_ptr<FrameSource> open_pose_file(InputStream& input, std::string head,
                                                           const Skeleton& skeleton, const ReadOptions& options);
 [[nodiscard]] std::unique_ptr<ClipWriter> make_world_csv_writer(const WriteOptions& options);
+[[nodiscard]] std::unique_ptr<ClipWriter> make_picture_writer(const WriteOptions& options);
 [[nodiscard]] std::unique_ptr<ClipWriter> make_bvh_writer(const WriteOptions& options);
 [[nodiscard]] std::unique_ptr<ClipWriter> make_skeleton_json_writer(const WriteOptions& options);
 [[nodiscard]] std::unique_ptr<ClipWriter> make_gltf_writer(const WriteOptions& options);

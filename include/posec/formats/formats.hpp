@@ -11,13 +11,13 @@
 
 namespace posec {
 
-enum class OutputFormat { WorldCsv, Bvh, SkeletonJson, Glb, Gltf };
+enum class OutputFormat { WorldCsv, Bvh, SkeletonJson, Glb, Gltf, Png, Svg, Pdf };
 
 [[nodiscard]] std::string_view format_name(OutputFormat format);
 [[nodiscard]] std::optional<OutputFormat> parse_output_format(std::string_view name);
 // Every format posec writes, in the order --help lists them (the format table's).
 [[nodiscard]] std::vector<std::string_view> output_format_names();
-// "csv, bvh, json, glb and gltf", for messages.
+// "csv, bvh, json, glb, gltf, png, svg and pdf", for messages.
 [[nodiscard]] std::string output_format_list();
 
 // The output format for a path and --to (empty: not given): --to, or else the extension. A --to
@@ -25,7 +25,8 @@ enum class OutputFormat { WorldCsv, Bvh, SkeletonJson, Glb, Gltf };
 [[nodiscard]] OutputFormat resolve_output_format(const std::string& path, const std::string& explicit_format);
 
 // What a file is, as its first bytes tell.
-enum class FileKind { Bvh, Glb, GltfJson, SkeletonJson, PoseJson, PoseCsv, WorldCsv, Unknown };
+// Pictures are written only; read, they are named for what they are.
+enum class FileKind { Bvh, Glb, GltfJson, SkeletonJson, PoseJson, PoseCsv, WorldCsv, Png, Svg, Pdf, Unknown };
 
 // "a BVH file", "a posec pose file (JSON)", … for messages that say what a file is.
 [[nodiscard]] std::string_view describe(FileKind kind);
@@ -33,7 +34,7 @@ enum class FileKind { Bvh, Glb, GltfJson, SkeletonJson, PoseJson, PoseCsv, World
 // One rule for every command, from the first bytes of the file (`head`, after a UTF-8 byte order
 // mark and blanks): the GLB magic; JSON whose top level has "asset" (glTF) or "format"
 // ("posec-skeleton", "posec-pose"); HIERARCHY (BVH); a CSV whose header starts
-// "frame,time,joint," (world CSV). Only when the bytes do not say (an empty file, JSON that names
+// "frame,time,joint," (world CSV); the PNG signature, "%PDF", "<svg" or "<?xml" (pictures). Only when the bytes do not say (an empty file, JSON that names
 // none of these, bytes of no known format) does the extension decide; text with no known
 // extension is a pose CSV.
 [[nodiscard]] FileKind sniff_file(std::string_view path, std::string_view head);

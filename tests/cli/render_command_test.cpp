@@ -1,0 +1,178 @@
+// `posec render`: every joint where the README's camera formulas, worked out here, put it — in the
+// PNG (the joint's colour at its pixel, read back with cairo) and in the SVG (its dot's centre,
+// from the path cairo wrote, within 0.5 px) — the same bytes twice and for any -j, and the errors.
+#include <cairo.h>
+
+#include <cmath>
+#include <map>
+#include <regex>
+
+#include "cli/cli_support.hpp"
+
+namespace {
+
+using namespace posec_test;
+
+struct Point {
+  double x, y, z;
+};
+
+// Every joint's rest position, as `posec compile --csv positions` gives it.
+std::map<std::string, Point> positions(const std::string& csv) {
+  std::map<std::string, Point> out;
+  const auto rows = parse_csv(csv);
+  for (std::size_t i = 1; i < rows.size(); ++i) out[rows[i][2]] = {std::stod(rows[i][3]), std::stod(rows[i][4]), std::stod(rows[i][5])};
+  return out;
+}
+
+// The front view's pixel (README, "Pictures"): right = +x, up = +y; scale from the joints' box,
+// fitted into the picture less 8 % margins; the box's centre at the picture's centre.
+std::map<std::string, std::pair<double, double>> front_pixels(const std::map<std::string, Point>& joints, double w, double h) {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const auto& [name, p] : joints) {
+    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  }
+  const double margin = 0.08 * std::min(w, h);
+  const double s = std::min((w - 2 * margin) / (x1 - x0), (h - 2 * margin) / (y1 - y0));
+  std::map<std::string, std::pair<double, double>> out;
+  for (const auto& [name, p] : joints) out[name] = {w / 2 + s * (p.x - (x0 + x1) / 2), h / 2 - s * (p.y - (y0 + y1) / 2)};
+  return out;
+}
+
+class Render : public Cli {
+ protected:
+  void SetUp() override {
+    Cli::SetUp();
+    const Result r = posec({"compile", sample("humanoid/humanoid.skeleton.json"), "--csv", "positions", "-o", "rest.csv"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    joints_ = positions(slurp(dir_ / "rest.csv"));
+    pixels_ = front_pixels(joints_, 400, 600);
+  }
+  // Joints far enough from every other that no other dot or label covers their pixel.
+  [[nodiscard]] bool alone(const std::string& name) const {
+    for (const auto& [other, q] : pixels_) {
+      if (other != name && std::hypot(q.first - pixels_.at(name).first, q.second - pixels_.at(name).second) < 8.0) return false;
+    }
+    return true;
+  }
+  std::map<std::string, Point> joints_;
+  std::map<std::string, std::pair<double, double>> pixels_;
+};
+
+TEST_F(Render, PngHasEachJointsColourAtItsPixel) {
+  const Result r = posec({"render", sample("humanoid/humanoid.skeleton.json"), "-o", "front.png", "--view", "front", "--size", "400x600"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  cairo_surface_t* image = cairo_image_surface_create_from_png((dir_ / "front.png").c_str());
+  ASSERT_EQ(cairo_surface_status(image), CAIRO_STATUS_SUCCESS);
+  ASSERT_EQ(cairo_image_surface_get_width(image), 400);
+  ASSERT_EQ(cairo_image_surface_get_height(image), 600);
+  const unsigned char* data = cairo_image_surface_get_data(image);
+  const int stride = cairo_image_surface_get_stride(image);
+  int checked = 0;
+  for (const auto& [name, pixel] : pixels_) {
+    if (!alone(name)) continue;
+    const int x = static_cast<int>(std::floor(pixel.first));
+    const int y = static_cast<int>(std::floor(pixel.second));
+    const std::uint32_t argb = *reinterpret_cast<const std::uint32_t*>(data + y * stride + 4 * x);
+    const int red = static_cast<int>((argb >> 16) & 0xff), green = static_cast<int>((argb >> 8) & 0xff), blue = static_cast<int>(argb & 0xff);
+    // Left joints blue (31, 120, 181), right red (214, 38, 41), the middle dark grey (64, 64, 64).
+    const bool left = name.ends_with("_l");
+    const bool right = name.ends_with("_r");
+    if (left) {
+      EXPECT_TRUE(blue > 150 && red < 60) << name << " " << red << "," << green << "," << blue;
+    } else if (right) {
+      EXPECT_TRUE(red > 180 && blue < 70) << name << " " << red << "," << green << "," << blue;
+    } else {
+      EXPECT_TRUE(red < 90 && green < 90 && blue < 90) << name << " " << red << "," << green << "," << blue;
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 8);
+  cairo_surface_destroy(image);
+}
+
+TEST_F(Render, SvgDotsCentredOnEachJointsPixel) {
+  const Result r = posec({"render", sample("humanoid/humanoid.skeleton.json"), "-o", "front.svg", "--view", "front", "--size", "400x600"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = slurp(dir_ / "front.svg");
+  // A dot is a filled path of curves around it (two or four as cairo writes a small or a larger
+  // arc), ending at points evenly around it: its centre is their mean.
+  std::vector<std::pair<double, double>> centres;
+  const std::regex path(R"re(<path style="[^"]*stroke:none;[^"]*fill:rgb[^"]*" d="([^"]*)")re");
+  const std::regex curve_end(R"(C [-\d.e]+ [-\d.e]+ [-\d.e]+ [-\d.e]+ ([-\d.e]+) ([-\d.e]+))");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path); it != std::sregex_iterator(); ++it) {
+    const std::string d = (*it)[1];
+    double sx = 0, sy = 0;
+    int ends = 0;
+    for (auto c = std::sregex_iterator(d.begin(), d.end(), curve_end); c != std::sregex_iterator(); ++c, ++ends) {
+      sx += std::stod((*c)[1]);
+      sy += std::stod((*c)[2]);
+    }
+    if (ends == 2 || ends == 4) centres.emplace_back(sx / ends, sy / ends);
+  }
+  ASSERT_GE(centres.size(), joints_.size() - 1);  // every joint but the root, drawn as a square
+  for (const auto& [name, pixel] : pixels_) {
+    if (name == "hips") continue;
+    double best = INFINITY;
+    for (const auto& c : centres) best = std::min(best, std::hypot(c.first - pixel.first, c.second - pixel.second));
+    EXPECT_LT(best, 0.5) << name;
+  }
+}
+
+TEST_F(Render, SameBytesTwiceAndForAnyThreadCount) {
+  for (const std::string ext : {"png", "svg", "pdf"}) {
+    const std::string skeleton = sample("humanoid/humanoid.skeleton.json");
+    const std::string walk = sample("humanoid/walk.pose.csv");
+    ASSERT_EQ(posec({"render", skeleton, walk, "-o", "a." + ext, "--sheet", "4x2", "--labels", "-j", "1"}).status, 0);
+    ASSERT_EQ(posec({"render", skeleton, walk, "-o", "b." + ext, "--sheet", "4x2", "--labels", "-j", "4"}).status, 0);
+    EXPECT_EQ(slurp(dir_ / ("a." + ext)), slurp(dir_ / ("b." + ext))) << ext;
+  }
+}
+
+TEST_F(Render, EveryModeWrites) {
+  const std::string skeleton = sample("humanoid/humanoid.skeleton.json");
+  const std::string walk = sample("humanoid/walk.pose.csv");
+  for (const std::vector<std::string>& extra : std::vector<std::vector<std::string>>{
+           {"--view", "top"}, {"--view", "left", "--frame", "15"}, {"--frames", "0:16:3", "--trail", "foot_l,foot_r"},
+           {"--sheet", "2x2", "--background", "none"}, {"--view", "back", "--up", "z"}}) {
+    std::vector<std::string> args = {"render", skeleton, walk, "-o", "out.png"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Result r = posec(args);
+    EXPECT_EQ(r.status, 0) << extra.front() << ": " << r.err;
+  }
+}
+
+TEST_F(Render, Errors) {
+  const std::string skeleton = sample("humanoid/humanoid.skeleton.json");
+  const std::string walk = sample("humanoid/walk.pose.csv");
+  struct Case {
+    std::vector<std::string> args;
+    const char* message;
+  };
+  const Case cases[] = {
+      {{"--size", "0x10"}, "--size \"0x10\": expected WxH, two whole numbers from 1 to 16384"},
+      {{"--size", "20000x10"}, "--size \"20000x10\": expected WxH"},
+      {{"--frame", "16"}, "--frame 16: the clip has 16 frames (0 to 15)"},
+      {{"--frames", "20:30"}, "--frames: no frame of the clip's 16 in the range"},
+      {{"--trail", "foot_x"}, "--trail \"foot_x\": no such joint in the skeleton (did you mean \"foot_l\"?)"},
+      {{"--background", "red"}, "--background \"red\": expected #rrggbb or none"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"render", skeleton, walk, "-o", "out.png"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const Result r = posec(args);
+    EXPECT_EQ(r.status, 2) << c.message;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out.png")) << c.message;
+  }
+  const Result r = posec({"render", skeleton, "-o", "out.csv"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("posec render writes pictures: name the file .png, .svg or .pdf"), std::string::npos) << r.err;
+  // A picture read as an input is named for what it is.
+  ASSERT_EQ(posec({"render", skeleton, "-o", "p.png"}).status, 0);
+  const Result input = posec({"compile", "p.png", "-o", "x.csv"});
+  EXPECT_EQ(input.status, 2);
+  EXPECT_NE(input.err.find("a PNG picture"), std::string::npos) << input.err;
+}
+
+}  // namespace
