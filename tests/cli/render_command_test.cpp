@@ -176,3 +176,57 @@ TEST_F(Render, Errors) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace posec_test;
+
+// Pixels of two PNGs of one size that differ by more than a little in some channel.
+std::size_t differing_pixels(const fs::path& a, const fs::path& b, int& width, int& height) {
+  cairo_surface_t* x = cairo_image_surface_create_from_png(a.c_str());
+  cairo_surface_t* y = cairo_image_surface_create_from_png(b.c_str());
+  std::size_t differ = SIZE_MAX;
+  width = cairo_image_surface_get_width(x);
+  height = cairo_image_surface_get_height(x);
+  if (cairo_surface_status(x) == CAIRO_STATUS_SUCCESS && cairo_surface_status(y) == CAIRO_STATUS_SUCCESS &&
+      width == cairo_image_surface_get_width(y) && height == cairo_image_surface_get_height(y)) {
+    differ = 0;
+    for (int row = 0; row < height; ++row) {
+      const unsigned char* p = cairo_image_surface_get_data(x) + row * cairo_image_surface_get_stride(x);
+      const unsigned char* q = cairo_image_surface_get_data(y) + row * cairo_image_surface_get_stride(y);
+      for (int i = 0; i < 4 * width; i += 4) {
+        bool same = true;
+        for (int c = 0; c < 4; ++c) same = same && std::abs(p[i + c] - q[i + c]) <= 16;
+        differ += same ? 0 : 1;
+      }
+    }
+  }
+  cairo_surface_destroy(x);
+  cairo_surface_destroy(y);
+  return differ;
+}
+
+// The golden pictures of tests/expected/pictures (each looked at and described in
+// tests/expected/README.md), drawn again: at most 0.5 % of their pixels may differ (a cairo or
+// pixman of another version antialiases edges a little otherwise).
+TEST_F(Cli, RenderMatchesTheGoldenPictures) {
+  const fs::path golden = kSource / "tests/expected/pictures";
+  const std::string skeleton = sample("humanoid/humanoid.skeleton.json");
+  const std::string walk = sample("humanoid/walk.pose.csv");
+  std::vector<std::pair<std::string, std::vector<std::string>>> cases;
+  for (const char* view : {"front", "back", "left", "right", "top", "persp"}) {
+    cases.push_back({std::string("walk_") + view + ".png", {"--view", view, "--frame", "4", "--size", "240x240"}});
+  }
+  cases.push_back({"walk_sheet.png", {"--sheet", "4x2", "--size", "640x320"}});
+  for (const auto& [name, options] : cases) {
+    std::vector<std::string> args = {"render", skeleton, walk, "-o", name};
+    args.insert(args.end(), options.begin(), options.end());
+    ASSERT_EQ(posec(args).status, 0) << name;
+    int width = 0, height = 0;
+    const std::size_t differ = differing_pixels(golden / name, dir_ / name, width, height);
+    ASSERT_NE(differ, SIZE_MAX) << name << ": not a PNG of the golden's size";
+    EXPECT_LE(differ, static_cast<std::size_t>(width) * static_cast<std::size_t>(height) / 200) << name;
+  }
+}
+
+}  // namespace
