@@ -24,7 +24,11 @@ Exit status: 0 success, 2 error.)");
         text = "format   reads as          writes  what\n";
         for (const FormatEntry& entry : format_table()) {
           std::string name(entry.name.empty() ? entry.read_extensions.front() : entry.name);
-          const char* reads = entry.open_skeleton ? "skeleton + clip" : entry.open_poses ? "pose file" : "diff only";
+          // A format with no reader and no check (a picture) is written only.
+          const char* reads = entry.open_skeleton ? "skeleton + clip"
+                              : entry.open_poses  ? "pose file"
+                              : entry.check       ? "diff only"
+                                                  : "no";
           std::string line = name;
           line.resize(std::max<std::size_t>(line.size() + 1, 9), ' ');
           line += reads;
