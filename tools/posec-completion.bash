@@ -7,12 +7,12 @@ _posec() {
     cword=$COMP_CWORD
     words=("${COMP_WORDS[@]}")
   }
-  local commands="compile convert diff info jacobian validate formats"
+  local commands="compile convert diff info jacobian ik render validate formats"
   local command=""
   local i
   for ((i = 1; i < cword; i++)); do
     case ${words[i]} in
-      compile|convert|diff|info|jacobian|validate|formats) command=${words[i]}; break ;;
+      compile|convert|diff|info|jacobian|ik|render|validate|formats) command=${words[i]}; break ;;
     esac
   done
   local input="--bvh-position --bvh-units --no-end-sites --trust-frame-data --root --animation"
@@ -27,12 +27,14 @@ _posec() {
     --mesh) COMPREPLY=($(compgen -W "bones boxes none" -- "$cur")); return ;;
     --buffers) COMPREPLY=($(compgen -W "external embed" -- "$cur")); return ;;
     --quaternions) COMPREPLY=($(compgen -W "components increment" -- "$cur")); return ;;
+    --view) COMPREPLY=($(compgen -W "front back left right top persp" -- "$cur")); return ;;
+    --init) COMPREPLY=($(compgen -W "rest source" -- "$cur") $(compgen -f -- "$cur")); return ;;
     --up) COMPREPLY=($(compgen -W "y z" -- "$cur")); return ;;
     --bvh-position) COMPREPLY=($(compgen -W "replace add" -- "$cur")); return ;;
     --bvh-units|--length-unit|--units-a|--units-b) COMPREPLY=($(compgen -W "cm m mm in ft" -- "$cur")); return ;;
     --euler-order) COMPREPLY=($(compgen -W "xyz xzy yxz yzx zxy zyx" -- "$cur")); return ;;
     --out-dir) COMPREPLY=($(compgen -d -- "$cur")); return ;;
-    -o|--output|--poses|--depfile|--pose-a|--pose-b|-s|--skeleton|--rename-map) COMPREPLY=($(compgen -f -- "$cur")); return ;;
+    -o|--output|--poses|--depfile|--pose-a|--pose-b|-s|--skeleton|--rename-map|--report) COMPREPLY=($(compgen -f -- "$cur")); return ;;
   esac
   if [[ -z $command ]]; then
     COMPREPLY=($(compgen -W "$commands --help --version --quiet" -- "$cur"))
@@ -46,6 +48,10 @@ _posec() {
         --max-report --json --help $input $edits" ;;
       info) options="--json --help $input $edits" ;;
       jacobian) options="--joint --point --quaternions -o --output --precision --limits --help $input $edits" ;;
+      ik) options="--init --effectors --free --lock --two-bone --pole --limits --tolerance --angle-tolerance
+        --max-iterations --restarts --length-scale --report $pipeline" ;;
+      render) options="-o --output --to --view --up --size --background --frame --frames --sheet --labels --trail
+        --limits -j --threads --help $input" ;;
       formats) options="--names --help" ;;
       validate) options="--skeleton --help $input" ;;
     esac
