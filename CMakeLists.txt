@@ -85,6 +85,8 @@ add_library(posec
   src/formats/ik_report_writer.cpp
   src/formats/picture_drawing.cpp
   src/formats/picture_writer.cpp
+  src/formats/picture_surface.cpp
+  src/formats/plot_writer.cpp
   src/formats/kinematics_csv_writer.cpp
   src/base/parallel.cpp
   src/model/frame_source.cpp
@@ -111,6 +113,7 @@ add_library(posec
   src/pipeline/ik.cpp
   src/pipeline/ik_problem.cpp
   src/pipeline/ik_source.cpp
+  src/pipeline/plot.cpp
   src/model/euler.cpp
   src/model/trs.cpp
   src/formats/gltf_writer.cpp
@@ -168,6 +171,7 @@ add_executable(posec_cli
   src/cli/jacobian_command.cpp
   src/cli/ik_command.cpp
   src/cli/render_command.cpp
+  src/cli/plot_command.cpp
   src/cli/common_options.cpp
   src/cli/option_checks.cpp
   src/cli/option_names.cpp

@@ -7,12 +7,12 @@ _posec() {
     cword=$COMP_CWORD
     words=("${COMP_WORDS[@]}")
   }
-  local commands="compile convert diff info jacobian ik render validate formats"
+  local commands="compile convert diff info jacobian ik render plot validate formats"
   local command=""
   local i
   for ((i = 1; i < cword; i++)); do
     case ${words[i]} in
-      compile|convert|diff|info|jacobian|ik|render|validate|formats) command=${words[i]}; break ;;
+      compile|convert|diff|info|jacobian|ik|render|plot|validate|formats) command=${words[i]}; break ;;
     esac
   done
   local input="--bvh-position --bvh-units --no-end-sites --trust-frame-data --root --animation"
@@ -50,6 +50,7 @@ _posec() {
       jacobian) options="--joint --point --quaternions -o --output --precision --limits --help $input $edits" ;;
       ik) options="--init --effectors --free --lock --two-bone --pole --limits --tolerance --angle-tolerance
         --max-iterations --restarts --length-scale --report $pipeline" ;;
+      plot) options="--dofs -o --output --to --width --height --title --help $input $edits" ;;
       render) options="-o --output --to --view --up --size --background --frame --frames --sheet --labels --trail
         --limits -j --threads --help $input" ;;
       formats) options="--names --help" ;;

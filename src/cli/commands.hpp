@@ -36,6 +36,7 @@ void add_diff_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_jacobian_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_ik_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_render_command(CLI::App& app, const GlobalOptions& global, Runner& run);
+void add_plot_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_info_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_formats_command(CLI::App& app, const GlobalOptions& global, Runner& run);
 void add_validate_command(CLI::App& app, const GlobalOptions& global, Runner& run);

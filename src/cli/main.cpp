@@ -37,6 +37,7 @@ Run `posec COMMAND --help` for a command's options. File formats: docs/formats.m
   add_jacobian_command(app, global, run);
   add_ik_command(app, global, run);
   add_render_command(app, global, run);
+  add_plot_command(app, global, run);
   add_validate_command(app, global, run);
   add_formats_command(app, global, run);
 

@@ -7,7 +7,7 @@
 namespace posec::cli {
 
 std::string cli_option(std::string_view library_name) {
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 18> kNames = {{
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 19> kNames = {{
       {"trust_frame_data", "--trust-frame-data"},
       {"out_dir", "--out-dir DIR"},
       {"output_format", "--to"},
@@ -26,6 +26,7 @@ std::string cli_option(std::string_view library_name) {
       {"free", "--free"},
       {"lock", "--lock"},
       {"two_bone", "--two-bone"},
+      {"dofs", "--dofs"},
   }};
   for (const auto& [library, cli] : kNames) {
     if (library == library_name) return std::string(cli);

@@ -1,28 +1,21 @@
 // The picture writer (picture.hpp): a cairo surface of the output's kind (an image written as PNG,
 // SVG or PDF), the frames laid out on it, the bytes written through OutputFile.
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
 #include <cairo.h>
 
-#include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "formats/picture_drawing.hpp"
+#include "formats/picture_surface.hpp"
 #include "posec/base/number_format.hpp"
-#include "posec/base/parallel.hpp"
 #include "posec/formats/format_table.hpp"
 #include "posec/formats/output_file.hpp"
 
 namespace posec {
 
 namespace {
-
-cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
 
 // "#rrggbb" as three channels; false for anything else.
 bool parse_colour(const std::string& text, double rgb[3]) {
@@ -36,13 +29,6 @@ bool parse_colour(const std::string& text, double rgb[3]) {
   }
   return true;
 }
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
 
 class PictureWriter final : public ClipWriter {
  public:
@@ -70,29 +56,14 @@ class PictureWriter final : public ClipWriter {
   std::string draw(const PictureClip& clip, const PictureOptions& o) const {
     const double width = o.width;
     const double height = o.height;
-    std::string bytes;
-    std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface;
-    if (format_ == OutputFormat::Png) {
-      surface.reset(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, o.width, o.height));
-    } else if (format_ == OutputFormat::Svg) {
-      surface.reset(cairo_svg_surface_create_for_stream(&append_bytes, &bytes, width, height));
-    } else {
-      surface.reset(cairo_pdf_surface_create_for_stream(&append_bytes, &bytes, width, height));
-      // A fixed date, so that the same input gives the same bytes.
-      cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
-    }
-    if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
-      throw InputError(in_file(options_.output_path, std::string("cannot make the picture: ") +
-                                                         cairo_status_to_string(cairo_surface_status(surface.get()))));
-    }
-    std::unique_ptr<cairo_t, ContextDeleter> cr(cairo_create(surface.get()));
+    PictureSurface surface(format_, o.width, o.height, options_.output_path);
+    cairo_t* cr = surface.context();
     double rgb[3] = {1.0, 1.0, 1.0};
     if (o.background != "none" && parse_colour(o.background, rgb)) {
-      cairo_set_source_rgb(cr.get(), rgb[0], rgb[1], rgb[2]);
-      cairo_paint(cr.get());
+      cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+      cairo_paint(cr);
     }
-    cairo_select_font_face(cr.get(), "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    const SkeletonPainter painter(cr.get(), clip, o);
+    const SkeletonPainter painter(cr, clip, o);
     if (o.sheet_columns > 0) {
       const auto cells = static_cast<std::size_t>(o.sheet_columns) * static_cast<std::size_t>(o.sheet_rows);
       const double cw = width / o.sheet_columns;
@@ -122,18 +93,7 @@ class PictureWriter final : public ClipWriter {
       }
       painter.draw(0.0, 0.0, width, height, frames, "");
     }
-    cr.reset();
-    if (format_ == OutputFormat::Png) {
-      cairo_surface_flush(surface.get());
-      cairo_surface_write_to_png_stream(surface.get(), &append_bytes, &bytes);
-    } else {
-      cairo_surface_finish(surface.get());
-    }
-    if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
-      throw InputError(in_file(options_.output_path, std::string("cannot draw the picture: ") +
-                                                         cairo_status_to_string(cairo_surface_status(surface.get()))));
-    }
-    return bytes;
+    return surface.finish();
   }
 
   WriteOptions options_;
