@@ -16,10 +16,6 @@ namespace posec {
 
 namespace {
 
-bool ends_with(const std::string& text, std::string_view suffix) {
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 // The summary, and the report when one is asked for, streamed frame by frame: CSV, or JSON for a
 // .json path.
 class IkOutcomes final : public IkOutcomeSink {
@@ -29,7 +25,7 @@ class IkOutcomes final : public IkOutcomeSink {
     if (report_path.empty()) return;
     report_file_ = std::make_unique<OutputFile>(report_path);
     report_ = std::make_unique<IkReportWriter>(
-        *report_file_, ends_with(report_path, ".json") ? IkReportWriter::Form::Json : IkReportWriter::Form::Csv);
+        *report_file_, report_path.ends_with(".json") ? IkReportWriter::Form::Json : IkReportWriter::Form::Csv);
   }
 
   void frame(std::size_t frame, const IkFrameOutcome& outcome) override {

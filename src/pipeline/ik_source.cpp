@@ -90,8 +90,11 @@ void IkSource::take_starts(std::size_t count, std::vector<double>& values) {
 // The targets ended: so must the start clip, when each frame starts from its own.
 void IkSource::check_start_ended() {
   if (!per_frame_start_) return;
-  const bool more = pending_first_ < pending_count_ || (pending_count_ = start_->next(pending_), pending_first_ = 0, pending_count_ > 0);
-  if (more) {
+  if (pending_first_ == pending_count_) {
+    pending_count_ = start_->next(pending_);
+    pending_first_ = 0;
+  }
+  if (pending_count_ > 0) {
     throw InputError(targets_->at_line(0, "the targets end after " + std::to_string(next_frame_) +
                                                " frames and the start clip goes on: start from one frame, or from one per "
                                                "target frame"));
