@@ -56,6 +56,7 @@ add_library(posec
   src/model/ik_euler.cpp
   src/model/two_bone_ik.cpp
   src/model/skin.cpp
+  src/model/skin_mesh.cpp
   src/model/camera.cpp
   src/model/kinematics.cpp
   src/model/sin_cos_array.cpp
@@ -84,6 +85,7 @@ add_library(posec
   src/formats/ik_targets_json_reader.cpp
   src/formats/ik_report_writer.cpp
   src/formats/picture_drawing.cpp
+  src/formats/picture_mesh.cpp
   src/formats/picture_writer.cpp
   src/formats/picture_surface.cpp
   src/formats/plot_writer.cpp
@@ -119,6 +121,7 @@ add_library(posec
   src/formats/gltf_writer.cpp
   src/formats/gltf_write_nodes.cpp
   src/formats/gltf_write_skin.cpp
+  src/formats/gltf_skinned_mesh.cpp
   src/formats/gltf_write_tracks.cpp
   src/formats/gltf_write_document.cpp
   src/formats/gltf_reader.cpp

@@ -25,6 +25,7 @@ add_executable(posec_unit_tests
   unit/kinematics_test.cpp
   unit/ik_test.cpp
   unit/skin_test.cpp
+  unit/skinned_mesh_test.cpp
   unit/camera_test.cpp
 )
 # hwy: fk_batch_test checks posec's choice of instruction set against libhwy's detection.

@@ -66,6 +66,7 @@ void add_render_command(CLI::App& app, const GlobalOptions& global, Runner& run)
     std::string frames;
     long long frame = 0;
     std::string limits = "clamp";
+    std::string mesh = "auto";
     InputOptions input;
   };
   auto state = std::make_shared<State>();
@@ -89,6 +90,9 @@ void add_render_command(CLI::App& app, const GlobalOptions& global, Runner& run)
   cmd->add_flag("--labels", s.options.write.picture.labels, "Write every joint's name beside it");
   cmd->add_option("--trail", s.options.write.picture.trails, "Draw this joint's path through the clip (repeatable, or comma-separated)")
       ->delimiter(',');
+  cmd->add_option("--mesh", s.mesh, "auto (a glTF's skinned mesh, when it has one), boxes (the joints' boxes), or none")
+      ->check(CLI::IsMember({"auto", "boxes", "none"}))
+      ->default_str("auto");
   cmd->add_option("--limits", s.limits, "What to do with values outside a DoF's limits")
       ->check(CLI::IsMember({"clamp", "warn", "error", "ignore"}))
       ->default_str("clamp");
@@ -99,13 +103,15 @@ void add_render_command(CLI::App& app, const GlobalOptions& global, Runner& run)
 "Pictures", for its formulas. Bones go from each joint to its children; joints are dots (End
 Sites smaller), the root a square; left and right in two colours (names with Left/Right, L_/R_,
 .L/.R, _l/_r); a ground grid under the lowest point and the world's axes at the bottom left
-(x red, y green, z blue).
+(x red, y green, z blue). A glTF's skinned mesh is drawn under the bones, posed by linear blend
+skinning and flat-shaded (--mesh boxes draws a posec skeleton's joint boxes the same way).
 
 Examples:
   posec render samples/humanoid/humanoid.skeleton.json samples/humanoid/walk.pose.csv -o walk.png
   posec render take.bvh -o take.svg --view front --frame 120 --labels
   posec render take.bvh -o sheet.png --sheet 5x4 --size 1600x1280
   posec render take.bvh -o steps.pdf --frames 0:200:20 --trail LeftFoot,RightFoot
+  posec render samples/humanoid/humanoid.skeleton.json samples/humanoid/walk.pose.csv -o boxes.png --mesh boxes
 
 Exit status: 0 success, 2 error (nothing is written).)");
   cmd->callback([state, &global, &run] {
@@ -125,6 +131,8 @@ Exit status: 0 success, 2 error (nothing is written).)");
       }
       PictureOptions& p = o.write.picture;
       p.view = *parse_view(st.view);
+      p.mesh = st.mesh == "boxes" ? PictureMesh::Boxes : st.mesh == "none" ? PictureMesh::None : PictureMesh::Input;
+      o.read.gltf.read_mesh = p.mesh == PictureMesh::Input;
       p.up = st.up == "z" ? WorldUp::Z : WorldUp::Y;
       std::tie(p.width, p.height) = parse_size(st.size, "--size", kMaxPictureSide);
       p.frame = static_cast<std::size_t>(st.frame);

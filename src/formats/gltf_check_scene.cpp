@@ -16,6 +16,16 @@ void check_meshes(const Json& doc, const Counts& counts, const std::vector<bool>
       const Json& prim = (*primitives)[k];
       const std::string pat = child(child(at, "primitives"), k);
       if (!prim.is_object()) continue;
+      if (const Json* attributes = Checker::member(prim, "attributes"); attributes != nullptr) {
+        if (c.object(*attributes, pat + "/attributes")) {
+          for (const auto& [name, value] : attributes->items()) {
+            (void)c.index_value(value, child(pat + "/attributes", name), counts.accessors, "accessor");
+          }
+        }
+      }
+      if (const auto mode = c.whole(prim, pat, "mode", false); mode && *mode > 6) {
+        c.add(pat + "/mode", "unknown primitive mode " + std::to_string(*mode) + "; glTF has 0 to 6");
+      }
       if (const auto indices = c.index(prim, pat, "indices", false, counts.accessors, "accessor");
           indices && !accessor_has_view[*indices]) {
         c.add(pat + "/indices", "accessor " + std::to_string(*indices) + " has no buffer view, which mesh indices need");

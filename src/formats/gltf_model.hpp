@@ -1,11 +1,14 @@
 // What posec reads of a glTF document, as gltf_input::load leaves it: every index in range and every
 // required value present (checked at its JSON pointer before), each buffer's bytes at hand. Only the
-// parts that become a skeleton and a clip: nodes, skins, animations, accessors, buffer views, buffers.
+// parts that become a skeleton, a clip and a skinned mesh: nodes, skins, meshes, animations, accessors,
+// buffer views, buffers.
 #pragma once
 
 #include <cstddef>
 #include <span>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace posec::gltf_input {
@@ -26,10 +29,29 @@ struct Node {
   std::vector<double> translation;
   std::vector<double> rotation;
   std::vector<double> scale;
+  int mesh = -1;  // -1: none
+  int skin = -1;
 };
 
 struct Skin {
   std::vector<int> joints;
+  int inverse_bind_matrices = -1;  // accessor; -1: identities
+};
+
+struct Primitive {
+  std::vector<std::pair<std::string, int>> attributes;  // name, accessor; in the file's order
+  int indices = -1;                                     // accessor; -1: the vertices in order
+  int mode = 4;                                         // glTF's TRIANGLES by default
+  [[nodiscard]] int attribute(std::string_view name) const {
+    for (const auto& [key, accessor] : attributes) {
+      if (key == name) return accessor;
+    }
+    return -1;
+  }
+};
+
+struct Mesh {
+  std::vector<Primitive> primitives;
 };
 
 struct AnimationSampler {
@@ -84,6 +106,7 @@ struct Buffer {
 struct Model {
   std::vector<Node> nodes;
   std::vector<Skin> skins;
+  std::vector<Mesh> meshes;
   std::vector<Animation> animations;
   std::vector<Accessor> accessors;
   std::vector<BufferView> buffer_views;

@@ -75,15 +75,35 @@ Animation animation_of(const Json& a) {
   return animation;
 }
 
+Mesh mesh_of(const Json& m) {
+  Mesh mesh;
+  for (const Json& p : array_of(m, "primitives")) {
+    Primitive primitive;
+    if (const Json* attributes = member(p, "attributes")) {
+      for (const auto& [name, value] : attributes->items()) {
+        primitive.attributes.emplace_back(name, static_cast<int>(value.get<std::uint64_t>()));
+      }
+    }
+    primitive.indices = index_at(p, "indices");
+    primitive.mode = index_at(p, "mode", 4);
+    mesh.primitives.push_back(std::move(primitive));
+  }
+  return mesh;
+}
+
 }  // namespace
 
 Model build_model(const Json& doc) {
   Model model;
   for (const Json& n : array_of(doc, "nodes")) {
     model.nodes.push_back({string_at(n, "name"), indices_at(n, "children"), numbers_at(n, "matrix"),
-                           numbers_at(n, "translation"), numbers_at(n, "rotation"), numbers_at(n, "scale")});
+                           numbers_at(n, "translation"), numbers_at(n, "rotation"), numbers_at(n, "scale"),
+                           index_at(n, "mesh"), index_at(n, "skin")});
   }
-  for (const Json& s : array_of(doc, "skins")) model.skins.push_back({indices_at(s, "joints")});
+  for (const Json& s : array_of(doc, "skins")) {
+    model.skins.push_back({indices_at(s, "joints"), index_at(s, "inverseBindMatrices")});
+  }
+  for (const Json& m : array_of(doc, "meshes")) model.meshes.push_back(mesh_of(m));
   for (const Json& a : array_of(doc, "animations")) model.animations.push_back(animation_of(a));
   for (const Json& a : array_of(doc, "accessors")) {
     const Json* normalized = member(a, "normalized");

@@ -1,13 +1,14 @@
 // glTF reader: a skin's joints (or a node tree) become posec joints whose channels are the T·R·S of
 // every node between a joint and its parent joint, and the chosen animation is sampled into a clip.
 // Each step has its file: gltf_input (container, JSON, checks, buffers), gltf_node_forest,
-// gltf_animation_channels, gltf_joint_chains, gltf_clip_sampling.
+// gltf_animation_channels, gltf_joint_chains, gltf_clip_sampling, gltf_skinned_mesh.
 #include "formats/gltf_animation_channels.hpp"
 #include "formats/gltf_clip_sampling.hpp"
 #include "formats/gltf_input.hpp"
 #include "formats/gltf_joint_chains.hpp"
 #include "formats/gltf_node_forest.hpp"
 #include "formats/gltf_read_fault.hpp"
+#include "formats/gltf_skinned_mesh.hpp"
 #include "posec/formats/gltf.hpp"
 
 namespace posec {
@@ -46,6 +47,7 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
   }
 
   sample_clip(document.skeleton, joints.sources, channels, options, path, warnings, document.clip);
+  if (options.read_mesh) document.mesh = read_skinned_meshes(model, joints, path, warnings);
   return document;
 }
 

@@ -12,6 +12,7 @@ OpenedInput open_gltf_input(InputStream& input, std::string head, const ReadOpti
   opened.files_read.push_back(input.path());
   for (std::string& file : document.external_files) opened.files_read.push_back(std::move(file));
   opened.resampled = options.gltf.resample.has_value();
+  if (document.mesh) opened.mesh = std::make_shared<const SkinnedMesh>(std::move(*document.mesh));
   opened.frames = std::make_unique<HeldClip>(std::move(document.skeleton), std::move(document.clip));
   return opened;
 }

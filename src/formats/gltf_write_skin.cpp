@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "posec/base/error.hpp"
+#include "posec/model/skin_mesh.hpp"
 
 namespace posec::gltf_write {
 
@@ -28,12 +29,6 @@ Affine inverse(const Affine& m, bool& ok) {
     r(row, 3) = -(inv[row * 3] * m(0, 3) + inv[row * 3 + 1] * m(1, 3) + inv[row * 3 + 2] * m(2, 3));
   }
   return r;
-}
-
-Vec3 transform_point(const Affine& m, const Vec3& p) {
-  return {m(0, 0) * p[0] + m(0, 1) * p[1] + m(0, 2) * p[2] + m(0, 3),
-          m(1, 0) * p[0] + m(1, 1) * p[1] + m(1, 2) * p[2] + m(1, 3),
-          m(2, 0) * p[0] + m(2, 1) * p[1] + m(2, 2) * p[2] + m(2, 3)};
 }
 
 // A thin double pyramid from each joint to each child, weighted to the parent.
@@ -75,22 +70,23 @@ void bone_mesh(const Skeleton& skeleton, const std::vector<Affine>& world, MeshD
   }
 }
 
-// Each joint's "box" (in its own frame), weighted to the joint.
+// Each joint's "box" (in its own frame), weighted to the joint, placed at the bind pose. The
+// corners come from the boxes' doubles, not the shared mesh's floats, so that they are placed
+// before they are rounded.
 void box_mesh(const Skeleton& skeleton, const std::vector<Affine>& world, double length, MeshData& mesh) {
-  static const std::uint32_t faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                                             {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  for (std::size_t j = 0; j < skeleton.joints().size(); ++j) {
-    const auto& box = skeleton.spec(j).box;
-    if (!box) continue;
-    const std::uint32_t base = mesh.count();
-    for (int corner = 0; corner < 8; ++corner) {
-      const Vec3 local = {((corner & 1) ? box->max.x : box->min.x) * length,
-                          ((corner & 2) ? box->max.y : box->min.y) * length,
-                          ((corner & 4) ? box->max.z : box->min.z) * length};
-      mesh.vertex(transform_point(world[j], local), static_cast<std::uint16_t>(j));
-    }
-    for (const auto& f : faces) mesh.indices.insert(mesh.indices.end(), {base + f[0], base + f[1], base + f[2]});
+  const SkinnedMesh boxes = joint_box_mesh(skeleton);
+  const std::vector<std::uint32_t> joint_of = skin_joint_indices(skeleton, boxes);
+  const std::uint32_t base = mesh.count();
+  for (std::size_t v = 0; v < boxes.vertex_count(); ++v) {
+    const std::uint32_t j = joint_of[boxes.joints[v * boxes.influences]];
+    const Box& box = *skeleton.spec(j).box;
+    const std::size_t corner = v % 8;
+    const glm::dvec3 local((corner & 1) != 0 ? box.max.x : box.min.x, (corner & 2) != 0 ? box.max.y : box.min.y,
+                           (corner & 4) != 0 ? box.max.z : box.min.z);
+    const glm::dvec3 p = transform_point(world[j], local * length);
+    mesh.vertex({p.x, p.y, p.z}, static_cast<std::uint16_t>(j));
   }
+  for (const std::uint32_t index : boxes.triangles) mesh.indices.push_back(base + index);
 }
 
 // Skin: inverse bind matrices, column-major.

@@ -35,8 +35,6 @@ std::string lower(const std::string& text) {
   return out;
 }
 
-glm::dvec3 origin(const Affine& w) { return {w.m[3], w.m[7], w.m[11]}; }
-
 // A round step (1, 2 or 5 times a power of ten) near extent / 8.
 double grid_step(double extent) {
   if (!(extent > 0.0)) return 1.0;
@@ -68,15 +66,27 @@ Side side_of(const std::string& name) {
   return Side::Centre;
 }
 
-Bounds clip_bounds(const PictureClip& clip) {
+Bounds clip_bounds(const PictureClip& clip, const MeshPainter* mesh) {
   Bounds bounds = Bounds::of_point(origin(clip.world.front()));
   for (const Affine& w : clip.world) bounds.add(origin(w));
+  if (mesh != nullptr) {
+    const std::size_t n = clip.skeleton->joint_count();
+    for (std::size_t f = 0; f < clip.frames; ++f) mesh->add_to_bounds(clip.world.subspan(f * n, n), bounds);
+  }
   return bounds;
 }
 
 SkeletonPainter::SkeletonPainter(cairo_t* cr, const PictureClip& clip, const PictureOptions& options)
-    : cr_(cr), clip_(clip), options_(options), bounds_(clip_bounds(clip)) {
+    : cr_(cr), clip_(clip), options_(options) {
   const Skeleton& skeleton = *clip.skeleton;
+  if (options.mesh == PictureMesh::Boxes) {
+    auto boxes = std::make_shared<const SkinnedMesh>(joint_box_mesh(skeleton));
+    if (boxes->triangles.empty()) throw InputError(in_options("--mesh boxes: no joint of the skeleton has a box"));
+    mesh_.emplace(skeleton, std::move(boxes));
+  } else if (options.mesh == PictureMesh::Input && options.input_mesh) {
+    mesh_.emplace(skeleton, options.input_mesh);
+  }
+  bounds_ = clip_bounds(clip, mesh_ ? &*mesh_ : nullptr);
   std::vector<std::uint8_t> has_child(skeleton.joint_count(), 0);
   for (const Joint& joint : skeleton.joints()) {
     if (joint.parent >= 0) has_child[static_cast<std::size_t>(joint.parent)] = 1;
@@ -106,6 +116,10 @@ void SkeletonPainter::draw(double x, double y, double width, double height, std:
   draw_trails(camera);
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const double alpha = frames.size() == 1 ? 1.0 : 0.2 + 0.8 * static_cast<double>(k) / static_cast<double>(frames.size() - 1);
+    if (mesh_) {
+      const std::size_t n = clip_.skeleton->joint_count();
+      mesh_->draw(cr_, camera, clip_.world.subspan(frames[k] * n, n), width, height, alpha);
+    }
     draw_frame(camera, frames[k], alpha);
   }
   if (!caption.empty()) {

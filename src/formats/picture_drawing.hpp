@@ -1,14 +1,17 @@
 // Drawing a skeleton's frames on a cairo context (picture_writer.cpp makes the surface): the
-// ground grid, the axis triad, bones, joints, the root, labels and trails.
+// ground grid, the axis triad, the mesh (picture_mesh.hpp), bones, joints, the root, labels and
+// trails.
 #pragma once
 
 #include <cairo.h>
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "formats/picture_mesh.hpp"
 #include "posec/formats/picture.hpp"
 #include "posec/model/camera.hpp"
 #include "posec/model/fk.hpp"
@@ -33,8 +36,8 @@ struct PictureClip {
   }
 };
 
-// Every joint of every frame.
-[[nodiscard]] Bounds clip_bounds(const PictureClip& clip);
+// Every joint of every frame, and the mesh's vertices in every frame when there is one.
+[[nodiscard]] Bounds clip_bounds(const PictureClip& clip, const MeshPainter* mesh = nullptr);
 
 // The picture of `options` in a width × height box at (x, y) of the context: one frame, an
 // overlay, or (the caller lays out cells) one cell of a sheet with its label.
@@ -58,6 +61,7 @@ class SkeletonPainter {
   std::vector<Side> sides_;
   std::vector<std::uint8_t> tip_;  // per joint: a leaf without DoFs (an End Site), drawn smaller
   std::vector<std::uint32_t> trails_;
+  std::optional<MeshPainter> mesh_;  // drawn under each frame's skeleton
 };
 
 }  // namespace posec

@@ -23,12 +23,6 @@ namespace {
 constexpr double kMaxDamping = 1e12;
 constexpr double kMinScale = 1e-6;
 
-glm::dvec3 transform_point(const Affine& w, const glm::dvec3& p) {
-  return {w.m[0] * p.x + w.m[1] * p.y + w.m[2] * p.z + w.m[3],
-          w.m[4] * p.x + w.m[5] * p.y + w.m[6] * p.z + w.m[7],
-          w.m[8] * p.x + w.m[9] * p.y + w.m[10] * p.z + w.m[11]};
-}
-
 }  // namespace
 
 glm::dquat frame_rotation(const Affine& w) {

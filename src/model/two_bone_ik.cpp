@@ -12,13 +12,6 @@ namespace posec {
 
 namespace {
 
-glm::dvec3 origin(const Affine& w) { return {w.m[3], w.m[7], w.m[11]}; }
-
-glm::dvec3 apply(const Affine& w, const glm::dvec3& p) {
-  return {w.m[0] * p.x + w.m[1] * p.y + w.m[2] * p.z + w.m[3], w.m[4] * p.x + w.m[5] * p.y + w.m[6] * p.z + w.m[7],
-          w.m[8] * p.x + w.m[9] * p.y + w.m[10] * p.z + w.m[11]};
-}
-
 glm::dvec3 turn_vector(const Affine& w, const glm::dvec3& v) {
   return {w.m[0] * v.x + w.m[1] * v.y + w.m[2] * v.z, w.m[4] * v.x + w.m[5] * v.y + w.m[6] * v.z,
           w.m[8] * v.x + w.m[9] * v.y + w.m[10] * v.z};
@@ -148,7 +141,7 @@ void TwoBoneSolver::bend(const glm::dvec3& target, const glm::dvec3& pole, std::
   evaluate_pose(skeleton_, phi, world_);
   const glm::dvec3 a = origin(world_[joints_.root]);
   const glm::dvec3 b = origin(world_[joints_.mid]);
-  const glm::dvec3 c = apply(world_[joints_.tip], joints_.tip_point);
+  const glm::dvec3 c = transform_point(world_[joints_.tip], joints_.tip_point);
   const double d = glm::length(target - a);
   if (mid_hinge_ >= 0) {
     const glm::dvec3 u = glm::normalize(turn_vector(world_[joints_.mid], mid_hinge_axis_));
@@ -188,7 +181,7 @@ void TwoBoneSolver::aim(const glm::dvec3& target, const glm::dvec3& pole, std::s
   evaluate_pose(skeleton_, phi, world_);
   const glm::dvec3 a = origin(world_[joints_.root]);
   const glm::dvec3 b = origin(world_[joints_.mid]);
-  const glm::dvec3 c = apply(world_[joints_.tip], joints_.tip_point);
+  const glm::dvec3 c = transform_point(world_[joints_.tip], joints_.tip_point);
   const glm::dvec3 to_tip = c - a;
   const glm::dvec3 to_target = target - a;
   if (glm::length(to_tip) == 0.0 || glm::length(to_target) == 0.0) return;
@@ -220,7 +213,7 @@ TwoBoneResult TwoBoneSolver::solve(const glm::dvec3& target, const glm::dvec3& p
   }
   evaluate_pose(skeleton_, phi, world_);
   TwoBoneResult result;
-  result.distance = glm::length(apply(world_[joints_.tip], joints_.tip_point) - target);
+  result.distance = glm::length(transform_point(world_[joints_.tip], joints_.tip_point) - target);
   result.reached = result.distance <= tolerance_;
   return result;
 }

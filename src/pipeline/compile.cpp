@@ -219,6 +219,8 @@ void compile(const CompileOptions& options) {
   WriteOptions write = options.write;
   // A BVH written from a BVH keeps its rotation order.
   if (write.bvh.euler_order.empty()) write.bvh.euler_order = run.inputs.front().euler_order;
+  // A picture draws the input's skinned mesh.
+  if (!write.picture.input_mesh) write.picture.input_mesh = run.inputs.front().mesh;
   write_clips(run, write, options.hold_whole);
   if (!options.depfile.empty()) {
     OutputFile depfile(options.depfile);

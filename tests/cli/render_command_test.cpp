@@ -3,6 +3,7 @@
 // from the path cairo wrote, within 0.5 px) — the same bytes twice and for any -j, and the errors.
 #include <cairo.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <regex>
@@ -142,6 +143,48 @@ TEST_F(Render, EveryModeWrites) {
   }
 }
 
+// Two boxes seen from the front: a small one near the camera on a joint named for the left (drawn
+// bluish), a large one behind it on a joint named for the right (reddish), the near one first in
+// the skeleton so that drawing order alone would bury it. The near box shows where they overlap —
+// in the PNG by its depth buffer, in the SVG by the far box's triangles coming first.
+TEST_F(Render, TheNearerBoxHidesTheFartherOne) {
+  write_file(dir_ / "boxes.skeleton.json", R"({"format": "posec-skeleton", "version": 1, "name": "boxes",
+    "units": {"length": "m", "angle": "deg"},
+    "joints": [
+      {"name": "near_l", "type": "fixed", "offset": [0, 0, 0], "box": {"min": [-0.3, -0.3, 0.5], "max": [0.3, 0.3, 0.7]}},
+      {"name": "far_r", "parent": "near_l", "type": "fixed", "offset": [0, 0, 0], "box": {"min": [-1, -1, -1], "max": [1, 1, -0.5]}}]})");
+  ASSERT_EQ(posec({"render", "boxes.skeleton.json", "-o", "boxes.png", "--view", "front", "--size", "400x400", "--mesh", "boxes"}).status, 0);
+  cairo_surface_t* png = cairo_image_surface_create_from_png((dir_ / "boxes.png").c_str());
+  ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
+  const auto rgb = [&](int x, int y) {
+    const unsigned char* p = cairo_image_surface_get_data(png) + y * cairo_image_surface_get_stride(png) + 4 * x;
+    return std::array<int, 3>{p[2], p[1], p[0]};
+  };
+  // 400 px less 8 % margins over the 2 m wide box: 168 px per metre about the centre (200, 200).
+  const auto near_pixel = rgb(200 + 30, 200 - 30);  // inside the near box (±50 px), off the root's square
+  const auto far_pixel = rgb(200 + 120, 200 - 120);
+  cairo_surface_destroy(png);
+  EXPECT_GT(near_pixel[2], near_pixel[0]) << "near box not on top";
+  EXPECT_GT(far_pixel[0], far_pixel[2]) << "far box not drawn";
+
+  ASSERT_EQ(posec({"render", "boxes.skeleton.json", "-o", "boxes.svg", "--view", "front", "--mesh", "boxes"}).status, 0);
+  // Each box's faces are filled in their own tint: the last filled triangle is the near box's.
+  const std::string svg = slurp(dir_ / "boxes.svg");
+  // (The mesh's triangles are the filled paths stroked 0.5 wide; the skeleton's dots come after.)
+  const std::regex fill(R"(fill:rgb\(([0-9.]+)%, ?([0-9.]+)%, ?([0-9.]+)%\);fill-opacity:1;stroke-width:0.5;)");
+  std::vector<std::array<double, 3>> fills;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), fill); it != std::sregex_iterator(); ++it) {
+    fills.push_back({std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3])});
+  }
+  ASSERT_GE(fills.size(), 8u);  // the faces towards and away from the camera; the others are edge-on
+  std::size_t last_red = 0, first_blue = SIZE_MAX;
+  for (std::size_t i = 0; i < fills.size(); ++i) {
+    if (fills[i][0] > fills[i][2] + 5) last_red = i;
+    if (fills[i][2] > fills[i][0] + 5) first_blue = std::min(first_blue, i);
+  }
+  EXPECT_LT(last_red, first_blue) << "a far triangle is filled after a near one";
+}
+
 TEST_F(Render, Errors) {
   const std::string skeleton = sample("humanoid/humanoid.skeleton.json");
   const std::string walk = sample("humanoid/walk.pose.csv");
@@ -156,6 +199,7 @@ TEST_F(Render, Errors) {
       {{"--frames", "20:30"}, "--frames: no frame of the clip's 16 in the range"},
       {{"--trail", "foot_x"}, "--trail \"foot_x\": no such joint in the skeleton (did you mean \"foot_l\"?)"},
       {{"--background", "red"}, "--background \"red\": expected #rrggbb or none"},
+      {{"--mesh", "cubes"}, "--mesh: cubes not in {auto,boxes,none}"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"render", skeleton, walk, "-o", "out.png"};
@@ -165,6 +209,11 @@ TEST_F(Render, Errors) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "out.png")) << c.message;
   }
+  write_file(dir_ / "bare.skeleton.json", R"({"format": "posec-skeleton", "version": 1, "name": "bare",
+    "units": {"length": "m", "angle": "deg"}, "joints": [{"name": "root", "type": "fixed", "offset": [0, 0, 0]}]})");
+  const Result boxes = posec({"render", "bare.skeleton.json", "-o", "out.png", "--mesh", "boxes"});
+  EXPECT_EQ(boxes.status, 2);
+  EXPECT_NE(boxes.err.find("--mesh boxes: no joint of the skeleton has a box"), std::string::npos) << boxes.err;
   const Result r = posec({"render", skeleton, "-o", "out.csv"});
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("posec render writes pictures: name the file .png, .svg or .pdf"), std::string::npos) << r.err;
@@ -218,6 +267,8 @@ TEST_F(Cli, RenderMatchesTheGoldenPictures) {
     cases.push_back({std::string("walk_") + view + ".png", {"--view", view, "--frame", "4", "--size", "240x240"}});
   }
   cases.push_back({"walk_sheet.png", {"--sheet", "4x2", "--size", "640x320"}});
+  cases.push_back({"walk_boxes.png", {"--mesh", "boxes", "--frame", "4", "--size", "240x240"}});
+  cases.push_back({"walk_boxes_overlay.png", {"--mesh", "boxes", "--frames", "0:16:5", "--view", "left", "--size", "240x240"}});
   for (const auto& [name, options] : cases) {
     std::vector<std::string> args = {"render", skeleton, walk, "-o", name};
     args.insert(args.end(), options.begin(), options.end());

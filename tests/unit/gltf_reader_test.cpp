@@ -27,27 +27,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string base64(const std::string& bytes) {
-  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
-    if (i + 2 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 2]);
-    out += table[(v >> 18) & 63];
-    out += table[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? table[(v >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? table[v & 63] : '=';
-  }
-  return out;
-}
-
-std::string floats(std::initializer_list<float> values) {
-  std::string bytes(values.size() * 4, '\0');
-  std::size_t i = 0;
-  for (float v : values) std::memcpy(bytes.data() + 4 * i++, &v, 4);
-  return bytes;
-}
+using test::base64;
+using test::floats;
 
 TEST(GltfReader, InterpolationModes) {
   const std::string data = floats({0, 1}) + floats({0, 0, 0, 1, 2, 3}) +

@@ -30,8 +30,6 @@ Skeleton from_json(const std::string& text) { return read_skeleton_json(text, "t
 
 std::uint32_t joint(const Skeleton& skeleton, const std::string& name) { return *skeleton.find_joint(name); }
 
-glm::dvec3 origin(const Affine& w) { return {w.m[3], w.m[7], w.m[11]}; }
-
 std::vector<Affine> world_of(const Skeleton& skeleton, std::span<const double> phi) {
   std::vector<Affine> world(skeleton.joint_count());
   evaluate_pose(skeleton, phi, world);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <initializer_list>
 #include <random>
 #include <string>
 #include <vector>
@@ -16,6 +17,9 @@ namespace posec::test {
 // (angles within a half turn either way, scales 0.5 to 2, shears ±0.5, the rest ±1).
 [[nodiscard]] std::vector<double> random_pose(const posec::Skeleton& skeleton, std::mt19937_64& rng);
 [[nodiscard]] std::string read_text(const std::filesystem::path& path);
+// Bytes as a data URI's base64, and floats as their little-endian bytes: for hand-made glTF files.
+[[nodiscard]] std::string base64(const std::string& bytes);
+[[nodiscard]] std::string floats(std::initializer_list<float> values);
 // The real mocap folder: $POSEC_TEST_DATA, else ../shared/data/bvh beside the source tree. Empty
 // when it is absent (tests then skip, never pass).
 [[nodiscard]] std::filesystem::path bvh_data_dir();

@@ -11,6 +11,7 @@
 #include "posec/model/frame_source.hpp"
 #include "posec/base/error.hpp"
 #include "posec/model/skeleton.hpp"
+#include "posec/model/skin_mesh.hpp"
 
 namespace posec {
 
@@ -57,12 +58,16 @@ struct GltfReadOptions {
   // from the start instead (for diff, at the other side's frame times).
   std::optional<FrameRate> resample;
   std::optional<std::vector<double>> sample_times;
+  bool read_mesh = false;  // also read the skinned meshes (for pictures)
 };
 
 struct GltfDocument {
   Skeleton skeleton;
   Clip clip;
   std::vector<std::string> external_files;  // buffers read from beside the file
+  // The skinned meshes bound to the joints read, when GltfReadOptions::read_mesh asks and the file
+  // has any.
+  std::optional<SkinnedMesh> mesh;
 };
 
 // Reads a GLB or .gltf (external buffers are looked up beside `path`).

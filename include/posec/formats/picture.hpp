@@ -4,13 +4,17 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "posec/model/camera.hpp"
+#include "posec/model/skin_mesh.hpp"
 
 namespace posec {
+
+enum class PictureMesh { Input, Boxes, None };
 
 struct PictureOptions {
   ViewKind view = ViewKind::Perspective;
@@ -31,6 +35,10 @@ struct PictureOptions {
   bool labels = false;               // every joint's name beside it
   std::vector<std::string> trails;   // joints whose paths through the clip are drawn
   std::string background = "#ffffff";  // #rrggbb, or "none" for a transparent PNG
+  // The mesh drawn under the skeleton: the input's skinned mesh (when it has one), the joints'
+  // boxes (JointSpec::box), or none.
+  PictureMesh mesh = PictureMesh::Input;
+  std::shared_ptr<const SkinnedMesh> input_mesh;  // the pipeline sets it from the input
 };
 
 inline constexpr int kMaxPictureSide = 16384;

@@ -35,6 +35,9 @@ class Camera {
   [[nodiscard]] glm::dvec3 project(const glm::dvec3& world) const;
   // The world's up direction, in world coordinates.
   [[nodiscard]] glm::dvec3 world_up() const;
+  // Whether depth grows along rays from an eye (then 1 / depth, not depth, is affine across the
+  // picture).
+  [[nodiscard]] bool perspective() const { return perspective_; }
 
  private:
   glm::dvec3 to_y_up(const glm::dvec3& world) const;

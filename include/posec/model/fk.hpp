@@ -21,6 +21,8 @@
 #include <span>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "posec/model/clip.hpp"
 #include "posec/model/skeleton.hpp"
 
@@ -36,6 +38,14 @@ struct Affine {
 };
 
 [[nodiscard]] Affine operator*(const Affine& a, const Affine& b);
+
+// Where a joint's frame has its origin: the matrix's translation column.
+[[nodiscard]] inline glm::dvec3 origin(const Affine& w) { return {w.m[3], w.m[7], w.m[11]}; }
+// The point p of a frame, in the frame's parent space: w · (p, 1).
+[[nodiscard]] inline glm::dvec3 transform_point(const Affine& w, const glm::dvec3& p) {
+  return {w.m[0] * p.x + w.m[1] * p.y + w.m[2] * p.z + w.m[3], w.m[4] * p.x + w.m[5] * p.y + w.m[6] * p.z + w.m[7],
+          w.m[8] * p.x + w.m[9] * p.y + w.m[10] * p.z + w.m[11]};
+}
 
 // The local matrix L = T(offset) · C1 · … · Cn of one joint for pose phi (all of Φ).
 [[nodiscard]] Affine local_matrix(const Skeleton& skeleton, std::size_t joint,
