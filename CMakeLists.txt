@@ -89,6 +89,7 @@ add_library(posec
   src/formats/picture_writer.cpp
   src/formats/picture_surface.cpp
   src/formats/plot_writer.cpp
+  src/formats/diff_picture_writer.cpp
   src/formats/kinematics_csv_writer.cpp
   src/base/parallel.cpp
   src/model/frame_source.cpp
@@ -145,6 +146,7 @@ add_library(posec
   src/pipeline/validate.cpp
   src/pipeline/diff.cpp
   src/pipeline/diff_inputs.cpp
+  src/pipeline/diff_picture.cpp
   src/pipeline/batch.cpp
   src/model/length_units.cpp
   src/formats/formats.cpp

@@ -5,6 +5,7 @@
 #include "cli/clip_options.hpp"
 #include "cli/input_options.hpp"
 #include "cli/option_checks.hpp"
+#include "posec/formats/picture.hpp"
 #include "posec/pipeline/diff.hpp"
 
 namespace posec::cli {
@@ -19,6 +20,8 @@ void add_diff_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
     std::size_t max_report = 10;
     bool json = false;
     bool resample = false;
+    std::string picture, picture_size = "800x900", picture_view = "persp", picture_up = "y";
+    bool picture_always = false;
   };
   auto state = std::make_shared<State>();
   cmd->add_option("a", state->a, "First input: world CSV, glTF/GLB, BVH, or posec skeleton (with --pose-a)")->required();
@@ -41,6 +44,17 @@ void add_diff_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
   cmd->add_option("--max-report", state->max_report, "Report at most N worst differences")
       ->check(whole_number_in(0, 1000000))->default_str("10");
   cmd->add_flag("--json", state->json, "Write the report as JSON");
+  cmd->add_option("--picture", state->picture,
+                  "When A and B differ, draw the worst frame (A and B overlaid, the joints that differ circled) and "
+                  "each frame's largest position difference to this .png, .svg or .pdf");
+  cmd->add_flag("--picture-always", state->picture_always, "Draw --picture even when A and B are the same");
+  cmd->add_option("--picture-size", state->picture_size, "The picture's WxH, each 1 to 16384")->default_str("800x900");
+  cmd->add_option("--picture-view", state->picture_view, "The picture's view: front, back, left, right, top or persp")
+      ->check(CLI::IsMember({"front", "back", "left", "right", "top", "persp"}))
+      ->default_str("persp");
+  cmd->add_option("--picture-up", state->picture_up, "The world's up axis for the picture: y or z")
+      ->check(CLI::IsMember({"y", "z"}))
+      ->default_str("y");
   add_input_options(cmd, state->input);
   add_clip_edit_options(cmd, state->edits);
   cmd->add_option("--units-a", state->units_a,
@@ -56,10 +70,13 @@ void add_diff_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
   posec diff clip.bvh clip.pack.glb          # a 30 fps glTF evaluated at the BVH's 120 fps times
   posec diff clip.bvh clip60.bvh --resample  # B's frames interpolated at A's times
   posec diff clip.bvh clip.csv --units-b m   # a world CSV written with --length-unit m
+  posec diff golden.glb out.glb --picture diff.png   # a picture for the CI job to attach, when they differ
 
 Frames are matched by time: frame times that differ by more than --time-tol are a difference,
 unless one side is a glTF animation (or --resample is given), which is then evaluated at the other
 side's times; the report says so. Joints are matched by name.
+
+With --picture, the picture is written only when A and B differ (always with --picture-always).
 
 Exit status: 0 same, 1 different, 2 error.)");
   cmd->callback([state, &global, &run] {
@@ -78,6 +95,11 @@ Exit status: 0 same, 1 different, 2 error.)");
         }
         return input;
       };
+      // The picture's options checked before anything is read, whether or not it is drawn.
+      DiffPictureOptions picture;
+      std::tie(picture.width, picture.height) = parse_size(state->picture_size, "--picture-size", kMaxPictureSide);
+      picture.view = *parse_view(state->picture_view);
+      picture.up = state->picture_up == "z" ? WorldUp::Z : WorldUp::Y;
       DiffOptions options;
       if (state->pos_tol >= 0) options.pos_tol = state->pos_tol;
       if (state->time_tol >= 0) options.time_tol = state->time_tol;
@@ -87,6 +109,9 @@ Exit status: 0 same, 1 different, 2 error.)");
       options.max_report = state->max_report;
       const DiffReport report = diff_inputs(side(state->a, state->pose_a, state->units_a),
                                             side(state->b, state->pose_b, state->units_b), options);
+      if (!state->picture.empty() && (!report.same || state->picture_always)) {
+        write_diff_picture(report, state->picture, "", picture);
+      }
       const std::string text = state->json ? report.json() : report.text();
       std::fwrite(text.data(), 1, text.size(), stdout);
       if (std::fflush(stdout) != 0) return kExitError;

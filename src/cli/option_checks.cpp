@@ -59,6 +59,20 @@ CLI::Validator whole_number_in(long long min, long long max) {
           "INTEGER in " + range};
 }
 
+std::pair<int, int> parse_size(const std::string& text, const char* option, int most) {
+  const std::size_t x = text.find('x');
+  if (x != std::string::npos) {
+    char* end = nullptr;
+    const long w = std::strtol(text.c_str(), &end, 10);
+    const bool w_ok = end == text.c_str() + x && x > 0;
+    const long h = std::strtol(text.c_str() + x + 1, &end, 10);
+    const bool h_ok = end == text.c_str() + text.size() && x + 1 < text.size();
+    if (w_ok && h_ok && w >= 1 && h >= 1 && w <= most && h <= most) return {static_cast<int>(w), static_cast<int>(h)};
+  }
+  throw InputError(in_options(std::string(option) + " \"" + text + "\": expected WxH, two whole numbers from 1 to " +
+                              std::to_string(most)));
+}
+
 glm::dvec3 parse_point(const std::string& text, const std::string& option) {
   glm::dvec3 point{0.0};
   std::size_t start = 0;

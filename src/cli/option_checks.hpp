@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 #include <glm/vec3.hpp>
@@ -16,6 +17,10 @@ namespace posec::cli {
 [[nodiscard]] CLI::Validator non_negative_number();
 // A whole number in [min, max].
 [[nodiscard]] CLI::Validator whole_number_in(long long min, long long max);
+
+// "WxH" (or "COLSxROWS"): two whole numbers from 1 to `most`; throws InputError naming `option`
+// otherwise.
+[[nodiscard]] std::pair<int, int> parse_size(const std::string& text, const char* option, int most);
 
 // "x,y,z": three finite numbers; throws InputError naming `option` otherwise.
 [[nodiscard]] glm::dvec3 parse_point(const std::string& text, const std::string& option);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "formats/picture_surface.hpp"
+#include "formats/plot_drawing.hpp"
 #include "posec/base/error.hpp"
 #include "posec/base/number_format.hpp"
 #include "posec/formats/plot.hpp"
@@ -37,8 +38,8 @@ std::vector<double> ticks(double low, double high) {
 
 }  // namespace
 
-std::string draw_plot(std::span<const PlotSeries> series, double seconds_per_frame, const PlotOptions& options,
-                      OutputFormat format, const std::string& output_name) {
+void paint_plot(cairo_t* cr, double left, double top, double w, double h, std::span<const PlotSeries> series,
+                double seconds_per_frame, const PlotOptions& options, const std::string& output_name) {
   std::size_t frames = 0;
   double low = INFINITY, high = -INFINITY;
   for (const PlotSeries& s : series) {
@@ -48,20 +49,18 @@ std::string draw_plot(std::span<const PlotSeries> series, double seconds_per_fra
     }
     if (s.limits) low = std::min(low, s.limits->min), high = std::max(high, s.limits->max);
   }
+  if (options.threshold) low = std::min(low, *options.threshold), high = std::max(high, *options.threshold);
   if (frames == 0 || !std::isfinite(low)) throw InputError(in_file(output_name, "nothing to plot: no frames"));
   if (high == low) low -= 0.5, high += 0.5;
   const double pad = 0.05 * (high - low);
   low -= pad, high += pad;
   const double duration = std::max(seconds_per_frame * static_cast<double>(frames - 1), 1e-9);
-  const double w = options.width, h = options.height;
   const double x0 = kLeft, x1 = w - kRight, y0 = kTop, y1 = h - kBottom;
   auto px = [&](double t) { return x0 + (x1 - x0) * t / duration; };
   auto py = [&](double v) { return y1 - (y1 - y0) * (v - low) / (high - low); };
 
-  PictureSurface surface(format, options.width, options.height, output_name);
-  cairo_t* cr = surface.context();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
+  cairo_save(cr);
+  cairo_translate(cr, left, top);
   // Axes, ticks and their numbers, the grid light.
   cairo_set_font_size(cr, 11.0);
   cairo_set_line_width(cr, 1.0);
@@ -88,6 +87,30 @@ std::string draw_plot(std::span<const PlotSeries> series, double seconds_per_fra
   cairo_stroke(cr);
   cairo_move_to(cr, 0.5 * (x0 + x1) - 20.0, h - 10.0);
   cairo_show_text(cr, "time (s)");
+  // The values' unit above their axis, when the series share one.
+  const std::string unit = series.front().unit;
+  if (!unit.empty() && std::all_of(series.begin(), series.end(), [&](const PlotSeries& s) { return s.unit == unit; })) {
+    cairo_move_to(cr, 6.0, y0 - 8.0);
+    cairo_show_text(cr, ("(" + unit + ")").c_str());
+  }
+  if (options.marked_time) {
+    cairo_set_source_rgba(cr, 0.2, 0.2, 0.2, 0.5);
+    cairo_move_to(cr, px(*options.marked_time), y0);
+    cairo_line_to(cr, px(*options.marked_time), y1);
+    cairo_stroke(cr);
+  }
+  if (options.threshold) {
+    // A dashed line across, labelled at its right end.
+    const double dash[] = {6.0, 4.0};
+    cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
+    cairo_set_dash(cr, dash, 2, 0.0);
+    cairo_move_to(cr, x0, py(*options.threshold));
+    cairo_line_to(cr, x1, py(*options.threshold));
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+    cairo_move_to(cr, x1 - 190.0, py(*options.threshold) - 4.0);
+    cairo_show_text(cr, options.threshold_label.c_str());
+  }
   if (!options.title.empty()) {
     cairo_set_font_size(cr, 13.0);
     cairo_move_to(cr, x0, 22.0);
@@ -134,6 +157,16 @@ std::string draw_plot(std::span<const PlotSeries> series, double seconds_per_fra
     cairo_move_to(cr, x1 - 170.0, ly - 2.0);
     cairo_show_text(cr, (s.name + (s.unit.empty() ? "" : " (" + s.unit + ")")).c_str());
   }
+  cairo_restore(cr);
+}
+
+std::string draw_plot(std::span<const PlotSeries> series, double seconds_per_frame, const PlotOptions& options,
+                      OutputFormat format, const std::string& output_name) {
+  PictureSurface surface(format, options.width, options.height, output_name);
+  cairo_t* cr = surface.context();
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  paint_plot(cr, 0.0, 0.0, options.width, options.height, series, seconds_per_frame, options, output_name);
   return surface.finish();
 }
 

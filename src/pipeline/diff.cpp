@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
 #include "model/trs.hpp"
@@ -44,6 +45,38 @@ double height_of(const WorldSeries& s) {
   }
   return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                    (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
+// Frame f of the joints both sides have, positions only; circled: the joints whose position
+// differs there beyond the tolerance, or that a worst entry names at that frame.
+OverlaidFrame overlaid_frame(const WorldSeries& a, const WorldSeries& b,
+                             const std::vector<std::pair<std::size_t, std::size_t>>& pairs, double to_a, std::size_t f,
+                             const DiffReport& report) {
+  OverlaidFrame out;
+  out.frame = f;
+  out.time = f < a.times.size() ? a.times[f] : 0.0;
+  std::vector<std::int32_t> pair_of_a(a.joints.size(), -1), pair_of_b(b.joints.size(), -1);
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    pair_of_a[pairs[p].first] = static_cast<std::int32_t>(p);
+    pair_of_b[pairs[p].second] = static_cast<std::int32_t>(p);
+  }
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const auto [ja, jb] = pairs[p];
+    out.joints.push_back(a.joints[ja]);
+    std::int32_t parent = -1;
+    if (!a.parents.empty() && a.parents[ja] >= 0) {
+      parent = pair_of_a[static_cast<std::size_t>(a.parents[ja])];
+    } else if (a.parents.empty() && !b.parents.empty() && b.parents[jb] >= 0) {
+      parent = pair_of_b[static_cast<std::size_t>(b.parents[jb])];
+    }
+    out.parents.push_back(parent);
+    out.a.push_back(origin(a.world[f * a.joints.size() + ja]));
+    out.b.push_back(origin(b.world[f * b.joints.size() + jb]) * to_a);
+    bool circled = glm::length(out.a.back() - out.b.back()) > report.pos_tol;
+    for (const DiffEntry& e : report.worst) circled = circled || (e.frame == f && e.joint == a.joints[ja]);
+    out.circled.push_back(circled ? 1 : 0);
+  }
+  return out;
 }
 
 }  // namespace
@@ -113,6 +146,9 @@ DiffReport diff_worlds(const WorldSeries& a, const WorldSeries& b, const DiffOpt
   std::map<std::pair<std::size_t, int>, DiffEntry> worst;
   std::vector<bool> frame_differs(frames, false);
   std::vector<bool> joint_differs(pairs.size(), false);
+  report.frame_position_difference.assign(frames, 0.0);
+  if (frames > 1) report.seconds_per_frame = (a.times[frames - 1] - a.times[0]) / static_cast<double>(frames - 1);
+  if (a.length_unit) report.length_unit = std::string(to_string(*a.length_unit));
   auto consider = [&](std::size_t p, std::size_t f, Quantity quantity, double difference, double tolerance,
                       const auto& values_a, const auto& values_b) {
     if (difference <= tolerance) return;
@@ -142,6 +178,7 @@ DiffReport diff_worlds(const WorldSeries& a, const WorldSeries& b, const DiffOpt
                                   (pa.position[1] - pb.position[1]) * (pa.position[1] - pb.position[1]) +
                                   (pa.position[2] - pb.position[2]) * (pa.position[2] - pb.position[2]));
       report.max_position = std::max(report.max_position, dp);
+      report.frame_position_difference[f] = std::max(report.frame_position_difference[f], dp);
       // float32 keys: a point within 4 float32 steps of its distance from the origin passes too.
       const double float32_floor =
           report.float32 ? 4 * std::ldexp(std::hypot(pa.position[0], pa.position[1], pa.position[2]), -24) : 0.0;
@@ -166,6 +203,12 @@ DiffReport diff_worlds(const WorldSeries& a, const WorldSeries& b, const DiffOpt
   for (auto& [key, entry] : worst) report.worst.push_back(std::move(entry));
   std::stable_sort(report.worst.begin(), report.worst.end(),
                    [](const DiffEntry& x, const DiffEntry& y) { return x.excess > y.excess; });
+  if (!report.worst.empty() || frames > 0) {
+    const auto& d = report.frame_position_difference;
+    const std::size_t f = !report.worst.empty() ? report.worst.front().frame
+                                                : static_cast<std::size_t>(std::max_element(d.begin(), d.end()) - d.begin());
+    report.worst_frame = overlaid_frame(a, b, pairs, to_a, f, report);
+  }
   if (report.worst.size() > options.max_report) report.worst.resize(options.max_report);
   report.frames_differing = static_cast<std::size_t>(std::count(frame_differs.begin(), frame_differs.end(), true));
   report.joints_differing = static_cast<std::size_t>(std::count(joint_differs.begin(), joint_differs.end(), true));

@@ -69,7 +69,10 @@ Side read_side(const DiffInput& input) {
 
 WorldSeries evaluate(const Skeleton& skeleton, const Clip& clip, std::vector<double> times) {
   WorldSeries series;
-  for (const Joint& joint : skeleton.joints()) series.joints.push_back(joint.name);
+  for (const Joint& joint : skeleton.joints()) {
+    series.joints.push_back(joint.name);
+    series.parents.push_back(joint.parent);
+  }
   series.frames = clip.frame_count();
   series.times = std::move(times);
   series.length_unit = skeleton.length_unit();

@@ -26,6 +26,9 @@ struct PlotOptions {
   int width = 900;   // pixels (points for SVG and PDF)
   int height = 500;
   std::string title;
+  std::optional<double> threshold;  // a dashed line across at this value (a tolerance)
+  std::string threshold_label;
+  std::optional<double> marked_time;  // a vertical line at this time (seconds)
 };
 
 // The plot's bytes in `format` (Png, Svg or Pdf); frame f is at f · seconds_per_frame. Throws

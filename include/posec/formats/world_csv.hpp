@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <span>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -55,6 +56,7 @@ struct WorldSeries {
   bool positions_only = false;              // a `--csv positions` file: no rotations or scales
   bool float32 = false;                     // from a glTF animation: key times and values are float32
   std::optional<LengthUnit> length_unit;    // unknown for world CSV files
+  std::vector<std::int32_t> parents;        // per joint: its parent's index, −1 for a root; empty: unknown (a CSV)
 };
 
 // Reads a world-matrix (or positions) CSV as posec writes it.

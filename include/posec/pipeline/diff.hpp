@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "posec/formats/diff_picture.hpp"
 #include "posec/formats/world_csv.hpp"
 #include "posec/pipeline/compile.hpp"
 #include "posec/model/fk.hpp"
@@ -70,6 +71,13 @@ struct DiffReport {
   std::vector<std::string> notes;  // how the sides were matched (a side evaluated at the other's times)
   std::string ended_early;         // "B ends at … s, A at … s" when the side evaluated so is shorter
   std::vector<DiffEntry> worst;    // at most max_report, worst first
+  // For a picture of the difference (write_diff_picture): each compared frame's largest distance
+  // between a joint's two positions, and the frame to show — the worst entry's, or the frame of
+  // the largest position difference when there is none — with the joints that differ in it.
+  std::vector<double> frame_position_difference;
+  OverlaidFrame worst_frame;
+  double seconds_per_frame = 0.0;  // A's, over the frames compared
+  std::string length_unit;         // A's ("m", …), empty when unknown
 
   [[nodiscard]] std::string summary() const;
   [[nodiscard]] std::string text() const;
@@ -91,5 +99,11 @@ struct DiffReport {
 
 // Compares two world series frame by frame.
 [[nodiscard]] DiffReport diff_worlds(const WorldSeries& a, const WorldSeries& b, const DiffOptions& options);
+
+// Writes the picture of the report's worst frame and its per-frame position differences to `path`
+// (its format from `format`, a format table name, or else the name's extension: png, svg, pdf).
+// Throws InputError for another format; nothing is written on error.
+void write_diff_picture(const DiffReport& report, const std::string& path, const std::string& format,
+                        const DiffPictureOptions& options);
 
 }  // namespace posec
