@@ -97,6 +97,7 @@ Exit status: 0 same, 1 different, 2 error.)");
       };
       // The picture's options checked before anything is read, whether or not it is drawn.
       DiffPictureOptions picture;
+      if (!state->picture.empty()) (void)diff_picture_format(state->picture, "");
       std::tie(picture.width, picture.height) = parse_size(state->picture_size, "--picture-size", kMaxPictureSide);
       picture.view = *parse_view(state->picture_view);
       picture.up = state->picture_up == "z" ? WorldUp::Z : WorldUp::Y;

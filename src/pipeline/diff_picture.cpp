@@ -24,12 +24,17 @@ std::string caption_of(const DiffReport& report) {
 
 }  // namespace
 
-void write_diff_picture(const DiffReport& report, const std::string& path, const std::string& format,
-                        const DiffPictureOptions& options) {
+OutputFormat diff_picture_format(const std::string& path, const std::string& format) {
   const OutputFormat kind = resolve_output_format(path, format);
   if (kind != OutputFormat::Png && kind != OutputFormat::Svg && kind != OutputFormat::Pdf) {
     throw InputError(in_file(path, "the diff's picture is a PNG, SVG or PDF: name the file .png, .svg or .pdf"));
   }
+  return kind;
+}
+
+void write_diff_picture(const DiffReport& report, const std::string& path, const std::string& format,
+                        const DiffPictureOptions& options) {
+  const OutputFormat kind = diff_picture_format(path, format);
   DiffPicture picture;
   picture.worst = report.worst_frame;
   picture.frame_difference = report.frame_position_difference;

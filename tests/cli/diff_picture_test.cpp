@@ -64,7 +64,7 @@ TEST_F(DiffPicture, NotWrittenWhenTheSame) {
 }
 
 TEST_F(DiffPicture, Errors) {
-  const Result ext = posec({"diff", "a.csv", "b.csv", "--picture", "d.csv"});
+  const Result ext = posec({"diff", "a.csv", "a.csv", "--picture", "d.csv"});  // refused even when the same
   EXPECT_EQ(ext.status, 2);
   EXPECT_NE(ext.err.find("the diff's picture is a PNG, SVG or PDF"), std::string::npos) << ext.err;
   const Result size = posec({"diff", "a.csv", "b.csv", "--picture", "d.png", "--picture-size", "0x5"});

@@ -105,5 +105,8 @@ struct DiffReport {
 // Throws InputError for another format; nothing is written on error.
 void write_diff_picture(const DiffReport& report, const std::string& path, const std::string& format,
                         const DiffPictureOptions& options);
+// The picture format write_diff_picture would write, or InputError for one that is not a picture:
+// for checking the options before a diff is run.
+[[nodiscard]] OutputFormat diff_picture_format(const std::string& path, const std::string& format);
 
 }  // namespace posec
