@@ -26,6 +26,7 @@ add_executable(posec_unit_tests
   unit/ik_test.cpp
   unit/skin_test.cpp
   unit/skinned_mesh_test.cpp
+  unit/plot_data_test.cpp
   unit/camera_test.cpp
 )
 # hwy: fk_batch_test checks posec's choice of instruction set against libhwy's detection.

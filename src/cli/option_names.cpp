@@ -7,7 +7,7 @@
 namespace posec::cli {
 
 std::string cli_option(std::string_view library_name) {
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 19> kNames = {{
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 21> kNames = {{
       {"trust_frame_data", "--trust-frame-data"},
       {"out_dir", "--out-dir DIR"},
       {"output_format", "--to"},
@@ -27,6 +27,8 @@ std::string cli_option(std::string_view library_name) {
       {"lock", "--lock"},
       {"two_bone", "--two-bone"},
       {"dofs", "--dofs"},
+      {"quantity", "--quantity"},
+      {"joints", "--joints"},
   }};
   for (const auto& [library, cli] : kNames) {
     if (library == library_name) return std::string(cli);

@@ -8,12 +8,13 @@
 namespace posec::cli {
 
 void add_plot_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
-  CLI::App* cmd = app.add_subcommand("plot", "Plot DoF values over a clip's time (SVG, PNG or PDF)");
+  CLI::App* cmd = app.add_subcommand("plot", "Plot DoF values, or joints' speeds and velocities, over a clip's time (SVG, PNG or PDF)");
   struct State {
     std::vector<std::string> inputs;
     PlotRunOptions options;
     int width = 900;
     int height = 500;
+    std::string quantity;
     InputOptions input;
     ClipEditOptions edits;
   };
@@ -23,8 +24,12 @@ void add_plot_command(CLI::App& app, const GlobalOptions& global, Runner& run) {
       ->required()
       ->expected(1, 2);
   cmd->add_option("--dofs", s.options.dofs, "The DoFs to plot, named as in Φ (<joint>.<dof>), comma-separated")
-      ->required()
       ->delimiter(',');
+  cmd->add_option("--quantity", s.quantity,
+                  "Instead of DoFs, a kinematic quantity of --joints: speed, velocity, acceleration, angular-velocity "
+                  "or angular-acceleration (world frame)")
+      ->check(CLI::IsMember({"speed", "velocity", "acceleration", "angular-velocity", "angular-acceleration"}));
+  cmd->add_option("--joints", s.options.joints, "The joints whose --quantity is plotted, comma-separated")->delimiter(',');
   cmd->add_option("-o,--output", s.options.input.write.output_path, "The plot: .svg, .png or .pdf")->required();
   cmd->add_option("--to", s.options.input.write.output_format, "The plot's format when the name does not say (needed with -o -)")
       ->check(CLI::IsMember({"png", "svg", "pdf"}));
@@ -38,9 +43,14 @@ lengths), against time in seconds; axes with ticks, a legend. A DoF with limits 
 band shaded in its colour; where the file's value is outside the limits, the curve is drawn at the
 limit (as forward kinematics takes it) and the frame is marked with a cross.
 
+--quantity plots joints' motion instead, from forward kinematics and finite differences (README,
+"Kinematic quantities"): speed one curve a joint, the others x, y and z a joint; lengths in the
+skeleton's unit, angles in its angle unit, per second.
+
 Examples:
   posec plot samples/arm/arm.skeleton.json samples/arm/wave.pose.csv --dofs shoulder.rz,elbow.angle -o arm.svg
   posec plot take.bvh --dofs Hips.Yrotation,LeftKnee.Xrotation --frames 0:300 -o knee.png
+  posec plot take.bvh --quantity speed --joints LeftFoot,RightFoot -o feet.svg
 
 Exit status: 0 success, 2 error (nothing is written).)");
   cmd->callback([state, &global, &run] {
@@ -52,6 +62,7 @@ Exit status: 0 success, 2 error (nothing is written).)");
       st.input.apply(o.read);
       st.edits.apply(o.clip);
       o.read.warnings = stderr_warnings(global);
+      if (!st.quantity.empty()) st.options.quantity = parse_quantities(st.quantity).front().kind;
       st.options.plot.width = st.width;
       st.options.plot.height = st.height;
       write_plot(st.options);

@@ -27,6 +27,25 @@ TEST_F(Cli, PlotTakesValuesOutsideTheirLimits) {
   EXPECT_EQ(r.status, 0) << r.err;
 }
 
+TEST_F(Cli, PlotDrawsJointsQuantities) {
+  const std::string skeleton = sample("humanoid/humanoid.skeleton.json");
+  const std::string walk = sample("humanoid/walk.pose.csv");
+  for (const char* quantity : {"speed", "velocity", "acceleration", "angular-velocity", "angular-acceleration"}) {
+    const Result r = posec({"plot", skeleton, walk, "--quantity", quantity, "--joints", "foot_l,foot_r", "-o", "q.svg"});
+    EXPECT_EQ(r.status, 0) << quantity << ": " << r.err;
+  }
+  Result r = posec({"plot", skeleton, walk, "--quantity", "speed", "-o", "q.png"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--joints: name at least one joint to plot"), std::string::npos) << r.err;
+  r = posec({"plot", skeleton, walk, "--quantity", "speed", "--joints", "foot_x", "-o", "q.png"});
+  EXPECT_NE(r.err.find("--joints \"foot_x\": no such joint in the skeleton (did you mean \"foot_l\"?)"), std::string::npos) << r.err;
+  r = posec({"plot", skeleton, walk, "--quantity", "speed", "--joints", "foot_l", "--dofs", "hips.tx", "-o", "q.png"});
+  EXPECT_NE(r.err.find("--dofs and --quantity: plot one or the other"), std::string::npos) << r.err;
+  r = posec({"plot", skeleton, walk, "-o", "q.png"});
+  EXPECT_NE(r.err.find("--dofs or --quantity: name what to plot"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "q.png"));
+}
+
 TEST_F(Cli, PlotErrors) {
   const std::string skeleton = sample("arm/arm.skeleton.json");
   Result r = posec({"plot", skeleton, "--dofs", "elbow.angel", "-o", "p.svg"});
