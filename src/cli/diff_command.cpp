@@ -101,6 +101,7 @@ Exit status: 0 same, 1 different, 2 error.)");
       std::tie(picture.width, picture.height) = parse_size(state->picture_size, "--picture-size", kMaxPictureSide);
       picture.view = *parse_view(state->picture_view);
       picture.up = state->picture_up == "z" ? WorldUp::Z : WorldUp::Y;
+      picture.warnings = stderr_warnings(global);
       DiffOptions options;
       if (state->pos_tol >= 0) options.pos_tol = state->pos_tol;
       if (state->time_tol >= 0) options.time_tol = state->time_tol;

@@ -63,6 +63,7 @@ Exit status: 0 success, 2 error (nothing is written).)");
       st.edits.apply(o.clip);
       o.read.warnings = stderr_warnings(global);
       if (!st.quantity.empty()) st.options.quantity = parse_quantities(st.quantity).front().kind;
+      st.options.plot.warnings = o.read.warnings;
       st.options.plot.width = st.width;
       st.options.plot.height = st.height;
       write_plot(st.options);

@@ -69,7 +69,7 @@ std::string draw_diff_picture(const DiffPicture& picture, const DiffPictureOptio
   const OverlaidFrame& frame = picture.worst;
   const double w = options.width;
   const double figure_h = std::floor(kFigureShare * options.height);
-  PictureSurface surface(format, options.width, options.height, output_name);
+  PictureSurface surface(format, options.width, options.height, output_name, options.warnings);
   cairo_t* cr = surface.context();
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);

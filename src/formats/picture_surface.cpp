@@ -1,8 +1,12 @@
 // Picture surfaces (picture_surface.hpp).
 #include "formats/picture_surface.hpp"
 
+#include <cairo-ft.h>
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
+
+#include <atomic>
+#include <string_view>
 
 #include "posec/base/error.hpp"
 
@@ -15,9 +19,35 @@ cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned i
   return CAIRO_STATUS_SUCCESS;
 }
 
+constexpr const char* kFont = "DejaVu Sans";
+
+// The family fontconfig gave for the context's font: kFont when it is installed, another when text
+// falls back, cairo's own line font when there is no font at all; empty when nothing can be told.
+std::string font_family(cairo_t* cr) {
+  cairo_scaled_font_t* font = cairo_get_scaled_font(cr);
+  if (cairo_scaled_font_get_type(font) == CAIRO_FONT_TYPE_USER) return "cairo's built-in line font";
+  if (cairo_scaled_font_get_type(font) != CAIRO_FONT_TYPE_FT) return {};
+  const FT_Face face = cairo_ft_scaled_font_lock_face(font);
+  std::string family = face != nullptr && face->family_name != nullptr ? face->family_name : "no font at all";
+  cairo_ft_scaled_font_unlock_face(font);
+  return family;
+}
+
+// Once a process: every picture would fall back alike.
+void check_font(cairo_t* cr, const Warnings& warnings) {
+  static std::atomic<bool> checked{false};
+  if (warnings.sink == nullptr || checked.exchange(true)) return;
+  const std::string family = font_family(cr);
+  if (!family.empty() && !std::string_view(family).starts_with(kFont)) {
+    warnings(std::string("the pictures' font, ") + kFont + ", is not installed (Debian: fonts-dejavu-core); their text is in " +
+             family + " instead");
+  }
+}
+
 }  // namespace
 
-PictureSurface::PictureSurface(OutputFormat format, int width, int height, const std::string& output_name)
+PictureSurface::PictureSurface(OutputFormat format, int width, int height, const std::string& output_name,
+                               const Warnings& warnings)
     : format_(format), name_(output_name) {
   if (format == OutputFormat::Png) {
     surface_ = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
@@ -34,7 +64,8 @@ PictureSurface::PictureSurface(OutputFormat format, int width, int height, const
     throw InputError(in_file(name_, "cannot make the picture: " + why));
   }
   context_ = cairo_create(surface_);
-  cairo_select_font_face(context_, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_select_font_face(context_, kFont, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  check_font(context_, warnings);
 }
 
 PictureSurface::~PictureSurface() {

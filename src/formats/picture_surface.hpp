@@ -7,14 +7,17 @@
 #include <memory>
 #include <string>
 
+#include "posec/base/error.hpp"
 #include "posec/formats/formats.hpp"
 
 namespace posec {
 
 class PictureSurface {
  public:
-  // Throws InputError (naming `output_name`) when cairo cannot make it.
-  PictureSurface(OutputFormat format, int width, int height, const std::string& output_name);
+  // Throws InputError (naming `output_name`) when cairo cannot make it. Its text is in DejaVu Sans;
+  // where that font is missing, the first surface of the process says so to `warnings`.
+  PictureSurface(OutputFormat format, int width, int height, const std::string& output_name,
+                 const Warnings& warnings = {});
   ~PictureSurface();
   PictureSurface(const PictureSurface&) = delete;
   PictureSurface& operator=(const PictureSurface&) = delete;

@@ -56,7 +56,7 @@ class PictureWriter final : public ClipWriter {
   std::string draw(const PictureClip& clip, const PictureOptions& o) const {
     const double width = o.width;
     const double height = o.height;
-    PictureSurface surface(format_, o.width, o.height, options_.output_path);
+    PictureSurface surface(format_, o.width, o.height, options_.output_path, options_.warnings);
     cairo_t* cr = surface.context();
     double rgb[3] = {1.0, 1.0, 1.0};
     if (o.background != "none" && parse_colour(o.background, rgb)) {

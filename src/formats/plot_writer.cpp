@@ -162,7 +162,7 @@ void paint_plot(cairo_t* cr, double left, double top, double w, double h, std::s
 
 std::string draw_plot(std::span<const PlotSeries> series, double seconds_per_frame, const PlotOptions& options,
                       OutputFormat format, const std::string& output_name) {
-  PictureSurface surface(format, options.width, options.height, output_name);
+  PictureSurface surface(format, options.width, options.height, output_name, options.warnings);
   cairo_t* cr = surface.context();
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);

@@ -2,6 +2,7 @@
 // PNG (the joint's colour at its pixel, read back with cairo) and in the SVG (its dot's centre,
 // from the path cairo wrote, within 0.5 px) — the same bytes twice and for any -j, and the errors.
 #include <cairo.h>
+#include <stdlib.h>
 
 #include <array>
 #include <cmath>
@@ -183,6 +184,24 @@ TEST_F(Render, TheNearerBoxHidesTheFartherOne) {
     if (fills[i][2] > fills[i][0] + 5) first_blue = std::min(first_blue, i);
   }
   EXPECT_LT(last_red, first_blue) << "a far triangle is filled after a near one";
+}
+
+// A fontconfig that knows no fonts stands for a machine without fonts-dejavu-core.
+TEST_F(Render, AMissingFontIsSaidOnce) {
+  const std::string skeleton = sample("humanoid/humanoid.skeleton.json");
+  const Result installed = posec({"render", skeleton, "-o", "f.png", "--sheet", "2x2", "--labels"});
+  ASSERT_EQ(installed.status, 0);
+  EXPECT_EQ(installed.err.find("font"), std::string::npos) << installed.err;
+  write_file(dir_ / "fonts.conf", "<?xml version=\"1.0\"?>\n<fontconfig><dir>/nonexistent</dir><cachedir>" +
+                                      (dir_ / "fc-cache").string() + "</cachedir></fontconfig>\n");
+  ::setenv("FONTCONFIG_FILE", (dir_ / "fonts.conf").c_str(), 1);
+  const Result missing = posec({"render", skeleton, "-o", "nf.png", "--sheet", "2x2", "--labels"});
+  ::unsetenv("FONTCONFIG_FILE");
+  EXPECT_EQ(missing.status, 0) << missing.err;
+  const std::string warning = "the pictures' font, DejaVu Sans, is not installed (Debian: fonts-dejavu-core)";
+  const std::size_t first = missing.err.find(warning);
+  EXPECT_NE(first, std::string::npos) << missing.err;
+  EXPECT_EQ(missing.err.find(warning, first + 1), std::string::npos) << "said more than once: " << missing.err;
 }
 
 TEST_F(Render, Errors) {

@@ -10,6 +10,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "posec/base/error.hpp"
 #include "posec/formats/formats.hpp"
 #include "posec/model/camera.hpp"
 
@@ -40,6 +41,7 @@ struct DiffPictureOptions {
   int height = 900;
   ViewKind view = ViewKind::Perspective;
   WorldUp up = WorldUp::Y;
+  Warnings warnings;  // a missing font is said here
 };
 
 // The picture's bytes in `format` (Png, Svg or Pdf). Throws InputError naming `output_name` when

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "posec/base/error.hpp"
 #include "posec/formats/formats.hpp"
 #include "posec/model/skeleton_description.hpp"
 
@@ -29,6 +30,7 @@ struct PlotOptions {
   std::optional<double> threshold;  // a dashed line across at this value (a tolerance)
   std::string threshold_label;
   std::optional<double> marked_time;  // a vertical line at this time (seconds)
+  Warnings warnings;                  // a missing font is said here
 };
 
 // The plot's bytes in `format` (Png, Svg or Pdf); frame f is at f · seconds_per_frame. Throws
