@@ -24,17 +24,20 @@ _posec() {
     --to) COMPREPLY=($(compgen -W "$(${words[0]} formats --names 2>/dev/null)" -- "$cur")); return ;;
     --csv) COMPREPLY=($(compgen -W "matrices positions" -- "$cur")); return ;;
     --limits) COMPREPLY=($(compgen -W "clamp warn error ignore" -- "$cur")); return ;;
-    --mesh) COMPREPLY=($(compgen -W "bones boxes none" -- "$cur")); return ;;
+    --mesh)
+      if [[ $command == render ]]; then COMPREPLY=($(compgen -W "auto boxes none" -- "$cur")); else COMPREPLY=($(compgen -W "bones boxes none" -- "$cur")); fi
+      return ;;
+    --quantity) COMPREPLY=($(compgen -W "speed velocity acceleration angular-velocity angular-acceleration" -- "$cur")); return ;;
     --buffers) COMPREPLY=($(compgen -W "external embed" -- "$cur")); return ;;
     --quaternions) COMPREPLY=($(compgen -W "components increment" -- "$cur")); return ;;
-    --view) COMPREPLY=($(compgen -W "front back left right top persp" -- "$cur")); return ;;
+    --view|--picture-view) COMPREPLY=($(compgen -W "front back left right top persp" -- "$cur")); return ;;
     --init) COMPREPLY=($(compgen -W "rest source" -- "$cur") $(compgen -f -- "$cur")); return ;;
-    --up) COMPREPLY=($(compgen -W "y z" -- "$cur")); return ;;
+    --up|--picture-up) COMPREPLY=($(compgen -W "y z" -- "$cur")); return ;;
     --bvh-position) COMPREPLY=($(compgen -W "replace add" -- "$cur")); return ;;
     --bvh-units|--length-unit|--units-a|--units-b) COMPREPLY=($(compgen -W "cm m mm in ft" -- "$cur")); return ;;
     --euler-order) COMPREPLY=($(compgen -W "xyz xzy yxz yzx zxy zyx" -- "$cur")); return ;;
     --out-dir) COMPREPLY=($(compgen -d -- "$cur")); return ;;
-    -o|--output|--poses|--depfile|--pose-a|--pose-b|-s|--skeleton|--rename-map|--report) COMPREPLY=($(compgen -f -- "$cur")); return ;;
+    -o|--output|--poses|--depfile|--pose-a|--pose-b|-s|--skeleton|--rename-map|--report|--picture) COMPREPLY=($(compgen -f -- "$cur")); return ;;
   esac
   if [[ -z $command ]]; then
     COMPREPLY=($(compgen -W "$commands --help --version --quiet" -- "$cur"))
@@ -45,14 +48,14 @@ _posec() {
     case $command in
       compile|convert) options=$pipeline ;;
       diff) options="--pose-a --pose-b --pos-tol --rot-tol --scale-tol --time-tol --resample --units-a --units-b
-        --max-report --json --help $input $edits" ;;
+        --max-report --json --picture --picture-always --picture-size --picture-view --picture-up --help $input $edits" ;;
       info) options="--json --help $input $edits" ;;
       jacobian) options="--joint --point --quaternions -o --output --precision --limits --help $input $edits" ;;
       ik) options="--init --effectors --free --lock --two-bone --pole --limits --tolerance --angle-tolerance
         --max-iterations --restarts --length-scale --report $pipeline" ;;
-      plot) options="--dofs -o --output --to --width --height --title --help $input $edits" ;;
+      plot) options="--dofs --quantity --joints -o --output --to --width --height --title --help $input $edits" ;;
       render) options="-o --output --to --view --up --size --background --frame --frames --sheet --labels --trail
-        --limits -j --threads --help $input" ;;
+        --mesh --limits -j --threads --help $input" ;;
       formats) options="--names --help" ;;
       validate) options="--skeleton --help $input" ;;
     esac
