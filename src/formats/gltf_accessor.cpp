@@ -69,6 +69,9 @@ std::optional<double> component_value(int type, bool normalized, const unsigned 
   }
 }
 
+// The most components an accessor without a buffer view (all zeros) may have: 128 MiB of doubles.
+constexpr std::size_t kMostZeros = std::size_t{1} << 24;
+
 // Where an accessor's elements are, once checked.
 struct ElementLayout {
   const unsigned char* first = nullptr;
@@ -85,7 +88,7 @@ ElementLayout checked_layout(const gltf_input::Model& model, const gltf_input::A
   if (size <= 0) fail_at(path, at + "/componentType", where + " has an unknown component type");
   if (accessor.sparse) fail_at(path, at + "/sparse", where + " is sparse, and posec reads no sparse accessor");
   if (accessor.buffer_view < 0 || static_cast<std::size_t>(accessor.buffer_view) >= model.buffer_views.size()) {
-    fail_at(path, at, where + " has no buffer view (sparse accessors are not read)");
+    fail_at(path, at, where + " names a buffer view the file does not have");
   }
   const auto view_index = static_cast<std::size_t>(accessor.buffer_view);
   const std::string view_at = item("bufferViews", view_index);
@@ -132,6 +135,13 @@ std::vector<double> read_accessor(const gltf_input::Model& model, int index, con
   const std::string at = item("accessors", static_cast<std::size_t>(index));
   const std::string where = "accessor " + std::to_string(index) + " (" + what + ")";
   const gltf_input::Accessor& accessor = model.accessors[static_cast<std::size_t>(index)];
+  if (accessor.buffer_view < 0 && !accessor.sparse && accessor.components > 0 && component_size(accessor.component_type) > 0) {
+    // glTF: an accessor without a buffer view holds zeros. Bounded, as its count is the file's say.
+    if (accessor.count > kMostZeros / static_cast<std::size_t>(accessor.components)) {
+      fail_at(path, at + "/count", where + ": " + std::to_string(accessor.count) + " elements of zeros (it has no buffer view) are more than posec holds");
+    }
+    return std::vector<double>(accessor.count * static_cast<std::size_t>(accessor.components), 0.0);
+  }
   const ElementLayout layout = checked_layout(model, accessor, path, at, where);
   std::vector<double> out;
   out.reserve(accessor.count * static_cast<std::size_t>(layout.components));

@@ -1,6 +1,7 @@
 // The glTF reader's skinned meshes (gltf_skinned_mesh.hpp).
 #include "formats/gltf_skinned_mesh.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -47,6 +48,8 @@ struct MeshReader {
   SkinnedMesh out;
   std::size_t normalised = 0;   // vertices whose weights were normalised
   std::string first_normalised; // where the first of them is
+  std::size_t weightless = 0;   // vertices whose weights are all 0: left out, with their triangles
+  std::string first_weightless;
 
   // The skin's joints appended to out's, named; their first index there.
   std::uint32_t add_skin(std::size_t skin_index, const std::vector<std::string>& names) {
@@ -94,6 +97,7 @@ struct MeshReader {
       joints_at.push_back(attribute_at(mesh, k, jn));
     }
     const std::size_t influences = joints.size() / std::max<std::size_t>(count, 1);
+    std::vector<std::uint32_t> without_weight;  // in order
     widen(std::max(out.influences, influences));
     for (std::size_t v = 0; v < count; ++v) {
       double sum = 0.0;
@@ -108,8 +112,11 @@ struct MeshReader {
         if (weight < 0.0) fail_at(path, joints_at[i / 4], "vertex " + std::to_string(v) + " has a negative weight");
         sum += weight;
       }
-      if (!(sum > 0.0)) fail_at(path, attribute_at(mesh, k, "WEIGHTS_0"), "vertex " + std::to_string(v) + "'s weights are all 0");
-      if (std::abs(sum - 1.0) > kWeightSlack && normalised++ == 0) {
+      if (!(sum > 0.0)) {
+        if (weightless++ == 0) first_weightless = attribute_at(mesh, k, "WEIGHTS_0") + ", vertex " + std::to_string(v);
+        without_weight.push_back(static_cast<std::uint32_t>(v));
+        sum = 1.0;
+      } else if (std::abs(sum - 1.0) > kWeightSlack && normalised++ == 0) {
         first_normalised = attribute_at(mesh, k, "WEIGHTS_0") + ", vertex " + std::to_string(v) + ": sum " + std::to_string(sum);
       }
       for (int c = 0; c < 3; ++c) out.positions.push_back(static_cast<float>(positions[3 * v + static_cast<std::size_t>(c)]));
@@ -119,7 +126,7 @@ struct MeshReader {
         out.weights.push_back(used ? static_cast<float>(weights[v * influences + i] / sum) : 0.0f);
       }
     }
-    add_triangles(mesh, k, p, first, count);
+    add_triangles(mesh, k, p, first, count, without_weight);
   }
 
   // Every vertex to `influences` (the new ones weighing 0).
@@ -143,23 +150,27 @@ struct MeshReader {
     out.influences = influences;
   }
 
-  void add_triangles(std::size_t mesh, std::size_t k, const Primitive& p, std::uint32_t first, std::size_t count) {
+  // The primitive's triangles, but those with a vertex of no weight.
+  void add_triangles(std::size_t mesh, std::size_t k, const Primitive& p, std::uint32_t first, std::size_t count,
+                     const std::vector<std::uint32_t>& without_weight) {
+    std::vector<std::uint32_t> corners;
     if (p.indices < 0) {
-      for (std::size_t v = 0; v + 2 < count; v += 3) {
-        for (std::size_t c = 0; c < 3; ++c) out.triangles.push_back(first + static_cast<std::uint32_t>(v + c));
-      }
-      return;
-    }
-    const std::string at = item("meshes", mesh) + "/primitives/" + std::to_string(k) + "/indices";
-    const std::vector<double> indices = elements(model, p.indices, 1, std::nullopt, path, "indices", at);
-    for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
-      for (std::size_t c = 0; c < 3; ++c) {
-        if (indices[i + c] >= static_cast<double>(count)) {
-          fail_at(path, at, "index " + std::to_string(i + c) + " is " + std::to_string(static_cast<std::uint64_t>(indices[i + c])) +
+      for (std::size_t v = 0; v < count - count % 3; ++v) corners.push_back(static_cast<std::uint32_t>(v));
+    } else {
+      const std::string at = item("meshes", mesh) + "/primitives/" + std::to_string(k) + "/indices";
+      const std::vector<double> indices = elements(model, p.indices, 1, std::nullopt, path, "indices", at);
+      for (std::size_t i = 0; i < indices.size() - indices.size() % 3; ++i) {
+        if (indices[i] >= static_cast<double>(count)) {
+          fail_at(path, at, "index " + std::to_string(i) + " is " + std::to_string(static_cast<std::uint64_t>(indices[i])) +
                                 ", past the primitive's " + std::to_string(count) + " vertices");
         }
-        out.triangles.push_back(first + static_cast<std::uint32_t>(indices[i + c]));
+        corners.push_back(static_cast<std::uint32_t>(indices[i]));
       }
+    }
+    const auto weightless = [&](std::uint32_t v) { return std::binary_search(without_weight.begin(), without_weight.end(), v); };
+    for (std::size_t t = 0; t < corners.size(); t += 3) {
+      if (weightless(corners[t]) || weightless(corners[t + 1]) || weightless(corners[t + 2])) continue;
+      for (std::size_t c = 0; c < 3; ++c) out.triangles.push_back(first + corners[t + c]);
     }
   }
 };
@@ -170,7 +181,7 @@ std::optional<SkinnedMesh> read_skinned_meshes(const Model& model, const JointCh
                                                const Warnings& warnings) {
   std::vector<int> spec_of_node(model.nodes.size(), -1);
   for (std::size_t k = 0; k < joints.spec_node.size(); ++k) spec_of_node[joints.spec_node[k]] = static_cast<int>(k);
-  MeshReader reader{model, path, warnings, {}, 0, {}};
+  MeshReader reader{model, path, warnings, {}, 0, {}, 0, {}};
   bool any = false;
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
     const auto& node = model.nodes[n];
@@ -197,7 +208,8 @@ std::optional<SkinnedMesh> read_skinned_meshes(const Model& model, const JointCh
                         : p.attribute("JOINTS_0") < 0        ? "it has no JOINTS_0"
                                                              : nullptr;
       if (why != nullptr) {
-        warnings(path + ": primitive " + std::to_string(k) + " of mesh " + std::to_string(mesh_index) + " is not drawn: " + why);
+        warnings(path + ": node " + std::to_string(n) + ", mesh " + std::to_string(mesh_index) + ", primitive " + std::to_string(k) +
+                 " is not drawn: " + why);
         continue;
       }
       if (!skin_added) base = reader.add_skin(static_cast<std::size_t>(node.skin), names);
@@ -207,9 +219,14 @@ std::optional<SkinnedMesh> read_skinned_meshes(const Model& model, const JointCh
     }
   }
   if (!any) return std::nullopt;
+  const auto vertices = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " vertex" : " vertices"); };
+  if (reader.weightless > 0) {
+    warnings(path + ": " + vertices(reader.weightless) + " with skin weights that are all 0 (the first at " +
+             reader.first_weightless + "): not drawn, nor their triangles");
+  }
   if (reader.normalised > 0) {
-    warnings(path + ": " + std::to_string(reader.normalised) + " vertices' skin weights do not sum to 1 (the first at " +
-             reader.first_normalised + "); normalised");
+    warnings(path + ": " + vertices(reader.normalised) + " with skin weights that do not sum to 1 (the first at " +
+             reader.first_normalised + "): normalised");
   }
   return std::move(reader.out);
 }

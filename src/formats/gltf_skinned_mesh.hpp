@@ -16,9 +16,10 @@ namespace posec::gltf_read {
 // primitives' vertices (positions, up to any number of JOINTS_n/WEIGHTS_n sets) in node order.
 // Nothing when no node has a skinned mesh. A skin with a joint that was not read, and a primitive
 // that is not triangles or not skinned, is left out with a warning; weights that do not sum to 1
-// are normalised with one warning. Throws InputError (at the JSON pointer to blame) for a vertex
-// that names a joint outside its skin, all-zero weights, an index past the vertices, and accessors
-// of the wrong type or count.
+// are normalised with one warning, and vertices whose weights are all 0 are left out with their
+// triangles and one warning. Throws InputError (at the JSON pointer to blame) for a vertex that
+// names a joint outside its skin, a negative weight, an index past the vertices, and accessors of
+// the wrong type or count.
 [[nodiscard]] std::optional<SkinnedMesh> read_skinned_meshes(const gltf_input::Model& model, const JointChains& joints,
                                                               const std::string& path, const Warnings& warnings);
 

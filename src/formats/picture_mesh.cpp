@@ -57,6 +57,11 @@ MeshPainter::MeshPainter(const Skeleton& skeleton, std::shared_ptr<const Skinned
     }
     side_.push_back(joint_side[m.joints[v * m.influences + best]]);
   }
+  std::vector<std::uint8_t> used(m.vertex_count(), 0);
+  for (const std::uint32_t v : m.triangles) used[v] = 1;
+  for (std::size_t v = 0; v < used.size(); ++v) {
+    if (used[v] != 0) drawn_.push_back(static_cast<std::uint32_t>(v));
+  }
   matrices_.resize(m.joint_names.size());
   posed_.resize(m.positions.size());
   pixel_.resize(m.vertex_count());
@@ -88,7 +93,7 @@ void MeshPainter::skin(std::span<const Affine> world) const {
 
 void MeshPainter::add_to_bounds(std::span<const Affine> world, Bounds& bounds) const {
   skin(world);
-  for (std::size_t v = 0; v < pixel_.size(); ++v) bounds.add({posed_[3 * v], posed_[3 * v + 1], posed_[3 * v + 2]});
+  for (const std::uint32_t v : drawn_) bounds.add({posed_[3 * v], posed_[3 * v + 1], posed_[3 * v + 2]});
 }
 
 // The vertices skinned and projected; each triangle's shade and mean depth.

@@ -43,6 +43,7 @@ class MeshPainter {
   std::shared_ptr<const SkinnedMesh> mesh_;
   std::vector<std::uint32_t> skin_joints_;
   std::vector<std::uint8_t> side_;  // per triangle: 0 centre, 1 left, 2 right (its first joint's side)
+  std::vector<std::uint32_t> drawn_;  // the vertices some triangle uses: those the framing takes
   // Per frame, reused.
   mutable std::vector<SkinMatrix> matrices_;
   mutable std::vector<float> posed_;

@@ -5,6 +5,7 @@
 // (src/formats/gltf_input.hpp) and nothing else touches the disk (images are never read). This target replaces that function with one that reads nothing and counts
 // the lookups; LLVMFuzzerInitialize checks that a .gltf naming a real file beside it reaches the
 // replacement, and aborts if not, rather than fuzz a reader that can open files.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -53,14 +54,41 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   return 0;
 }
 
+namespace {
+
+// A skinned mesh the reader gives: every index in range, every vertex's weights summing to 1.
+void check_mesh(const std::optional<posec::SkinnedMesh>& mesh) {
+  if (!mesh) return;
+  const std::size_t vertices = mesh->vertex_count();
+  bool ok = mesh->positions.size() == 3 * vertices && mesh->joints.size() == mesh->influences * vertices &&
+            mesh->weights.size() == mesh->joints.size() && mesh->inverse_bind.size() == mesh->joint_names.size() &&
+            mesh->triangles.size() % 3 == 0;
+  for (const std::uint32_t v : mesh->triangles) ok = ok && v < vertices;
+  for (const std::uint32_t j : mesh->joints) ok = ok && j < mesh->joint_names.size();
+  for (std::size_t v = 0; ok && v < vertices; ++v) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < mesh->influences; ++i) sum += mesh->weights[v * mesh->influences + i];
+    // A vertex without weight is kept (its triangles are not): all 0.
+    ok = std::abs(sum - 1.0) < 1e-5 || sum == 0.0;
+  }
+  if (!ok) {
+    std::fprintf(stderr, "fuzz_gltf: a skinned mesh with an index out of range or weights not summing to 1\n");
+    std::abort();
+  }
+}
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes = posec_fuzz::as_text(data, size);
   posec_fuzz::WarningCounter counter;
-  const posec::GltfReadOptions options;
+  posec::GltfReadOptions options;
+  options.read_mesh = true;
   posec_fuzz::expect_success_or_input_error([&] {
     const posec::GltfDocument document = posec::read_gltf(bytes, "fuzz.glb", options, counter.warnings());
     posec_fuzz::check_skeleton(document.skeleton);
     posec_fuzz::check_clip(document.skeleton, document.clip);
+    check_mesh(document.mesh);
   });
   if (!bytes.empty() && bytes.front() == '{') {
     posec_fuzz::expect_success_or_input_error([&] {

@@ -132,7 +132,7 @@ TEST(SkinnedMesh, WeightsThatDoNotSumToOneAreNormalisedWithOneWarning) {
   const GltfDocument document = read_gltf(gltf, "t.gltf", read, {collect, &warnings});
   ASSERT_TRUE(document.mesh.has_value());
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("2 vertices' skin weights do not sum to 1"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("2 vertices with skin weights that do not sum to 1"), std::string::npos) << warnings[0];
   EXPECT_NE(warnings[0].find("/meshes/0/primitives/0/attributes/WEIGHTS_0, vertex 1"), std::string::npos) << warnings[0];
   const std::vector<float>& w = document.mesh->weights;
   EXPECT_FLOAT_EQ(w[4], 0.625f);
@@ -141,6 +141,34 @@ TEST(SkinnedMesh, WeightsThatDoNotSumToOneAreNormalisedWithOneWarning) {
   EXPECT_EQ(document.mesh->joint_names, (std::vector<std::string>{"a", "b"}));
   // Nothing of the mesh is read when it is not asked for.
   EXPECT_FALSE(read_gltf(gltf, "t.gltf", {}, {}).mesh.has_value());
+}
+
+TEST(SkinnedMesh, AVertexWithoutWeightIsLeftOutWithItsTriangles) {
+  GltfReadOptions read;
+  read.read_mesh = true;
+  std::vector<std::string> warnings;
+  const std::string gltf = two_joint_gltf({0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0}, {1, 0, 0, 0, 0.5f, 0.5f, 0, 0, 0, 0, 0, 0});
+  const GltfDocument document = read_gltf(gltf, "t.gltf", read, {collect, &warnings});
+  ASSERT_TRUE(document.mesh.has_value());
+  EXPECT_TRUE(document.mesh->triangles.empty());
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("1 vertex with skin weights that are all 0 (the first at "
+                             "/meshes/0/primitives/0/attributes/WEIGHTS_0, vertex 2): not drawn, nor their triangles"),
+            std::string::npos)
+      << warnings[0];
+}
+
+// glTF: an accessor without a buffer view (and not sparse) holds zeros.
+TEST(SkinnedMesh, AnAccessorWithoutABufferViewHoldsZeros) {
+  GltfReadOptions read;
+  read.read_mesh = true;
+  std::string gltf = two_joint_gltf({0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0}, {1, 0, 0, 0, 0.5f, 0.5f, 0, 0, 1, 0, 0, 0});
+  const std::string position = R"({"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3")";
+  ASSERT_NE(gltf.find(position), std::string::npos);
+  gltf.replace(gltf.find(position), position.size(), R"({"componentType": 5126, "count": 3, "type": "VEC3")");
+  const GltfDocument document = read_gltf(gltf, "t.gltf", read, {});
+  ASSERT_TRUE(document.mesh.has_value());
+  EXPECT_EQ(document.mesh->positions, std::vector<float>(9, 0.0f));
 }
 
 TEST(SkinnedMesh, AJointOutsideTheSkinIsAnErrorAtItsPointer) {
