@@ -128,6 +128,9 @@ TEST_F(Render, SameBytesTwiceAndForAnyThreadCount) {
     ASSERT_EQ(posec({"render", skeleton, walk, "-o", "a." + ext, "--sheet", "4x2", "--labels", "-j", "1"}).status, 0);
     ASSERT_EQ(posec({"render", skeleton, walk, "-o", "b." + ext, "--sheet", "4x2", "--labels", "-j", "4"}).status, 0);
     EXPECT_EQ(slurp(dir_ / ("a." + ext)), slurp(dir_ / ("b." + ext))) << ext;
+    ASSERT_EQ(posec({"render", skeleton, walk, "-o", "c." + ext, "--frames", "0:16:5", "--mesh", "boxes", "-j", "1"}).status, 0);
+    ASSERT_EQ(posec({"render", skeleton, walk, "-o", "d." + ext, "--frames", "0:16:5", "--mesh", "boxes", "-j", "3"}).status, 0);
+    EXPECT_EQ(slurp(dir_ / ("c." + ext)), slurp(dir_ / ("d." + ext))) << ext << " with boxes";
   }
 }
 
