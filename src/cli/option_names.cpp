@@ -7,7 +7,7 @@
 namespace posec::cli {
 
 std::string cli_option(std::string_view library_name) {
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 21> kNames = {{
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 26> kNames = {{
       {"trust_frame_data", "--trust-frame-data"},
       {"out_dir", "--out-dir DIR"},
       {"output_format", "--to"},
@@ -29,6 +29,11 @@ std::string cli_option(std::string_view library_name) {
       {"dofs", "--dofs"},
       {"quantity", "--quantity"},
       {"joints", "--joints"},
+      {"background", "--background"},
+      {"overlay", "--frames"},
+      {"frame", "--frame"},
+      {"mesh_boxes", "--mesh boxes"},
+      {"trails", "--trail"},
   }};
   for (const auto& [library, cli] : kNames) {
     if (library == library_name) return std::string(cli);

@@ -123,10 +123,6 @@ Exit status: 0 success, 2 error (nothing is written).)");
       p.frame = static_cast<std::size_t>(st.frame);
       if (!st.frames.empty()) p.overlay = parse_overlay(st.frames);
       if (!st.sheet.empty()) std::tie(p.sheet_columns, p.sheet_rows) = parse_size(st.sheet, "--sheet", 100);
-      if (p.background != "none" && (p.background.size() != 7 || p.background[0] != '#' ||
-                                     p.background.find_first_not_of("0123456789abcdefABCDEF", 1) != std::string::npos)) {
-        throw InputError(in_options("--background \"" + p.background + "\": expected #rrggbb or none"));
-      }
       compile(o);
       return kExitOk;
     };

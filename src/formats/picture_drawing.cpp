@@ -81,7 +81,7 @@ SkeletonPainter::SkeletonPainter(cairo_t* cr, const PictureClip& clip, const Pic
   const Skeleton& skeleton = *clip.skeleton;
   if (options.mesh == PictureMesh::Boxes) {
     auto boxes = std::make_shared<const SkinnedMesh>(joint_box_mesh(skeleton));
-    if (boxes->triangles.empty()) throw InputError(in_options("--mesh boxes: no joint of the skeleton has a box"));
+    if (boxes->triangles.empty()) throw InputError(in_options(option_ref("mesh_boxes") + ": no joint of the skeleton has a box"));
     mesh_.emplace(skeleton, std::move(boxes));
   } else if (options.mesh == PictureMesh::Input && options.input_mesh) {
     mesh_.emplace(skeleton, options.input_mesh);
@@ -99,7 +99,7 @@ SkeletonPainter::SkeletonPainter(cairo_t* cr, const PictureClip& clip, const Pic
   for (const Joint& joint : skeleton.joints()) names.push_back(joint.name);
   for (const std::string& name : options.trails) {
     const auto j = skeleton.find_joint(name);
-    if (!j) throw InputError(in_options("--trail \"" + name + "\": no such joint in the skeleton" + suggestion_suffix(name, names)));
+    if (!j) throw InputError(in_options(option_ref("trails") + " \"" + name + "\": no such joint in the skeleton" + suggestion_suffix(name, names)));
     trails_.push_back(*j);
   }
 }

@@ -2,6 +2,7 @@
 // SVG or PDF), the frames laid out on it, the bytes written through OutputFile.
 #include <cairo.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -23,6 +24,7 @@ bool parse_colour(const std::string& text, double rgb[3]) {
   for (int i = 0; i < 3; ++i) {
     const std::string hex = text.substr(1 + 2 * static_cast<std::size_t>(i), 2);
     char* end = nullptr;
+    if (!std::isxdigit(static_cast<unsigned char>(hex[0])) || !std::isxdigit(static_cast<unsigned char>(hex[1]))) return false;
     const long value = std::strtol(hex.c_str(), &end, 16);
     if (end != hex.c_str() + 2) return false;
     rgb[i] = static_cast<double>(value) / 255.0;
@@ -59,7 +61,10 @@ class PictureWriter final : public ClipWriter {
     PictureSurface surface(format_, o.width, o.height, options_.output_path, options_.warnings);
     cairo_t* cr = surface.context();
     double rgb[3] = {1.0, 1.0, 1.0};
-    if (o.background != "none" && parse_colour(o.background, rgb)) {
+    if (o.background != "none") {
+      if (!parse_colour(o.background, rgb)) {
+        throw InputError(in_options(option_ref("background") + " \"" + o.background + "\": expected #rrggbb or none"));
+      }
       cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
       cairo_paint(cr);
     }
@@ -82,11 +87,11 @@ class PictureWriter final : public ClipWriter {
         const std::size_t end = std::min(o.overlay->end.value_or(clip.frames), clip.frames);
         for (std::size_t f = o.overlay->first; f < end; f += o.overlay->step) frames.push_back(f);
         if (frames.empty()) {
-          throw InputError(in_options("--frames: no frame of the clip's " + std::to_string(clip.frames) + " in the range"));
+          throw InputError(in_options(option_ref("overlay") + ": no frame of the clip's " + std::to_string(clip.frames) + " in the range"));
         }
       } else {
         if (o.frame >= clip.frames) {
-          throw InputError(in_options("--frame " + std::to_string(o.frame) + ": the clip has " + std::to_string(clip.frames) +
+          throw InputError(in_options(option_ref("frame") + " " + std::to_string(o.frame) + ": the clip has " + std::to_string(clip.frames) +
                                       " frames (0 to " + std::to_string(clip.frames - 1) + ")"));
         }
         frames.push_back(o.frame);
