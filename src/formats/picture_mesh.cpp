@@ -72,16 +72,12 @@ void MeshPainter::draw(cairo_t* cr, const Camera& camera, std::span<const Affine
   if (mesh_->triangles.empty()) return;
   pose(camera, world);
   const bool raster = cairo_surface_get_type(cairo_get_target(cr)) == CAIRO_SURFACE_TYPE_IMAGE;
+  // No cairo groups: cairo 1.16's SVG surface leaks their snapshots.
   cairo_save(cr);
-  if (alpha < 1.0) cairo_push_group(cr);
   if (raster) {
-    fill_raster(cr, camera, width, height);
+    fill_raster(cr, camera, width, height, alpha);
   } else {
-    fill_vector(cr);
-  }
-  if (alpha < 1.0) {
-    cairo_pop_group_to_source(cr);
-    cairo_paint_with_alpha(cr, alpha);
+    fill_vector(cr, alpha);
   }
   cairo_restore(cr);
 }
@@ -119,8 +115,10 @@ void MeshPainter::pose(const Camera& camera, std::span<const Affine> world) cons
 }
 
 // Far to near, each triangle filled and its edge stroked in its own colour, which closes the
-// hairline seams antialiasing leaves between neighbours. Triangles seen edge-on are left out.
-void MeshPainter::fill_vector(cairo_t* cr) const {
+// hairline seams antialiasing leaves between neighbours. Triangles seen edge-on are left out. A
+// faded mesh is filled translucent, unstroked (a stroke over a translucent fill would draw the
+// edges darker).
+void MeshPainter::fill_vector(cairo_t* cr, double alpha) const {
   std::vector<Shaded> order = shaded_;
   std::stable_sort(order.begin(), order.end(), [](const Shaded& x, const Shaded& y) { return x.depth > y.depth; });
   cairo_set_line_width(cr, 0.5);
@@ -128,20 +126,24 @@ void MeshPainter::fill_vector(cairo_t* cr) const {
   for (const Shaded& s : order) {
     const std::uint32_t* i = &mesh_->triangles[3 * s.triangle];
     if (!(std::abs(screen_area(pixel_[i[0]], pixel_[i[1]], pixel_[i[2]])) > kEdgeOn)) continue;
-    cairo_set_source_rgb(cr, ((s.argb >> 16) & 0xff) / 255.0, ((s.argb >> 8) & 0xff) / 255.0, (s.argb & 0xff) / 255.0);
+    cairo_set_source_rgba(cr, ((s.argb >> 16) & 0xff) / 255.0, ((s.argb >> 8) & 0xff) / 255.0, (s.argb & 0xff) / 255.0, alpha);
     cairo_move_to(cr, pixel_[i[0]].x, pixel_[i[0]].y);
     cairo_line_to(cr, pixel_[i[1]].x, pixel_[i[1]].y);
     cairo_line_to(cr, pixel_[i[2]].x, pixel_[i[2]].y);
     cairo_close_path(cr);
-    cairo_fill_preserve(cr);
-    cairo_stroke(cr);
+    if (alpha < 1.0) {
+      cairo_fill(cr);
+    } else {
+      cairo_fill_preserve(cr);
+      cairo_stroke(cr);
+    }
   }
 }
 
 // A depth buffer over the cell's pixels: each pixel centre inside a triangle takes the triangle's
 // colour where it is nearer than what the pixel holds. Nearness is affine across the picture: 1 /
 // depth in perspective, −depth in the orthographic views.
-void MeshPainter::fill_raster(cairo_t* cr, const Camera& camera, double width, double height) const {
+void MeshPainter::fill_raster(cairo_t* cr, const Camera& camera, double width, double height, double alpha) const {
   const int w = static_cast<int>(std::ceil(width));
   const int h = static_cast<int>(std::ceil(height));
   cairo_surface_t* image = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
@@ -185,7 +187,7 @@ void MeshPainter::fill_raster(cairo_t* cr, const Camera& camera, double width, d
   }
   cairo_surface_mark_dirty(image);
   cairo_set_source_surface(cr, image, 0.0, 0.0);
-  cairo_paint(cr);
+  cairo_paint_with_alpha(cr, alpha);
   cairo_surface_destroy(image);
 }
 

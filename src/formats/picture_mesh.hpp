@@ -37,8 +37,8 @@ class MeshPainter {
   };
   void skin(std::span<const Affine> world) const;
   void pose(const Camera& camera, std::span<const Affine> world) const;
-  void fill_vector(cairo_t* cr) const;
-  void fill_raster(cairo_t* cr, const Camera& camera, double width, double height) const;
+  void fill_vector(cairo_t* cr, double alpha) const;
+  void fill_raster(cairo_t* cr, const Camera& camera, double width, double height, double alpha) const;
 
   std::shared_ptr<const SkinnedMesh> mesh_;
   std::vector<std::uint32_t> skin_joints_;

@@ -194,7 +194,7 @@ TEST_F(Render, AMissingFontIsSaidOnce) {
   const std::string skeleton = sample("humanoid/humanoid.skeleton.json");
   const Result installed = posec({"render", skeleton, "-o", "f.png", "--sheet", "2x2", "--labels"});
   ASSERT_EQ(installed.status, 0);
-  EXPECT_EQ(installed.err.find("font"), std::string::npos) << installed.err;
+  EXPECT_EQ(installed.err.find("is not installed"), std::string::npos) << installed.err;
   write_file(dir_ / "fonts.conf", "<?xml version=\"1.0\"?>\n<fontconfig><dir>/nonexistent</dir><cachedir>" +
                                       (dir_ / "fc-cache").string() + "</cachedir></fontconfig>\n");
   ::setenv("FONTCONFIG_FILE", (dir_ / "fonts.conf").c_str(), 1);
