@@ -61,6 +61,63 @@ void choose_rate(FrameGrid& grid) {
   if (grid.uniform) grid.rate = fits(whole, 0.0) ? whole : FrameRate::period(spacing);
 }
 
+// Channels with keyframes of their own that all fall on one evenly spaced grid (a reduced
+// animation's: each channel keeps some frames of the clip it came from) are sampled on that grid,
+// its step the smallest gap between key times, a whole rate when every key time is on it: the
+// frames of the clip they came from. False when the key times are on no such grid.
+bool on_common_grid(FrameGrid& grid, const std::vector<DofSource>& sources, const AnimationChannels& channels) {
+  std::vector<double> times;
+  for (const DofSource& source : sources) {
+    const Sampler& s = channels.samplers.at({source.node, source.path});
+    times.insert(times.end(), s.times.begin(), s.times.end());
+  }
+  std::sort(times.begin(), times.end());
+  const auto slack = [](double t) { return 8 * std::ldexp(std::max(std::abs(t), 1e-3), -24); };
+  // The gaps between distinct key times; the grid's step is their greatest common divisor, found
+  // by Euclid's algorithm up to the times' rounding.
+  std::vector<double> gaps;
+  for (std::size_t k = 1; k < times.size(); ++k) {
+    if (times[k] - times[k - 1] > 2 * slack(times[k])) gaps.push_back(times[k] - times[k - 1]);
+  }
+  if (gaps.empty()) return false;
+  const double noise = 4 * slack(times.back());
+  double step = gaps.front();
+  for (const double gap : gaps) {
+    double a = std::max(step, gap), b = std::min(step, gap);
+    while (b > noise) {
+      double r = std::fmod(a, b);
+      if (r > b - noise) r = 0.0;
+      a = b;
+      b = r;
+    }
+    step = a;
+  }
+  // Each gap is a whole number of steps: their sum over those numbers is a truer step than any
+  // one gap (over thousands of steps the rounding of the times adds up).
+  double sum = 0.0, steps = 0.0;
+  for (const double gap : gaps) sum += gap, steps += std::round(gap / step);
+  step = sum / steps;
+  // A grid much finer than the keys is no grid of theirs.
+  if (!(steps <= 100.0 * static_cast<double>(gaps.size() + 1))) return false;
+  const FrameRate whole = FrameRate::per_second(std::max(1.0, std::round(1.0 / step)));
+  const auto fits = [&](const FrameRate& r) {
+    const double period = r.seconds_per_frame();
+    for (const double t : times) {
+      const double k = std::round((t - grid.start) / period);
+      if (!(std::abs(grid.start + r.time(static_cast<std::size_t>(k)) - t) <= slack(t) + 1e-4 * period)) return false;
+    }
+    return true;
+  };
+  if (fits(whole)) {
+    grid.rate = whole;
+  } else if (fits(FrameRate::period(step))) {
+    grid.rate = FrameRate::period(step);
+  } else {
+    return false;
+  }
+  return true;
+}
+
 // How many frames: resampling must not make more than the data can justify (and the count must fit).
 void count_frames(FrameGrid& grid, const std::vector<DofSource>& sources, const AnimationChannels& channels,
                   const GltfReadOptions& options, const std::string& path) {
@@ -118,7 +175,8 @@ void sample_clip(const Skeleton& skeleton, const std::vector<DofSource>& sources
   if (options.sample_times || options.resample) {
     grid.uniform = false;
     if (options.resample) grid.rate = *options.resample;
-  } else if (!grid.uniform && grid.reference != nullptr && grid.reference->size() > 1) {
+  } else if (!grid.uniform && grid.reference != nullptr && grid.reference->size() > 1 &&
+             !on_common_grid(grid, sources, channels)) {
     warnings(path + ": the keyframes are not evenly spaced or differ between channels; resampled at 30 fps");
   }
   count_frames(grid, sources, channels, options, path);
