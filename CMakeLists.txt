@@ -124,6 +124,7 @@ add_library(posec
   src/formats/gltf_write_skin.cpp
   src/formats/gltf_skinned_mesh.cpp
   src/formats/gltf_write_tracks.cpp
+  src/formats/gltf_reduce_tracks.cpp
   src/formats/gltf_write_document.cpp
   src/formats/gltf_reader.cpp
   src/formats/gltf_accessor.cpp

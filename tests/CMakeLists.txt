@@ -59,6 +59,7 @@ add_executable(posec_cli_tests
   cli/render_command_test.cpp
   cli/plot_command_test.cpp
   cli/diff_picture_test.cpp
+  cli/optimize_test.cpp
 )
 # cairo reads the rendered PNGs back (render_command_test.cpp).
 target_link_libraries(posec_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main PkgConfig::Cairo)

@@ -4,9 +4,11 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "posec/base/error.hpp"
+#include "posec/base/units.hpp"
 #include "posec/base/number_format.hpp"
 
 namespace posec::cli {
@@ -71,6 +73,19 @@ std::pair<int, int> parse_size(const std::string& text, const char* option, int 
   }
   throw InputError(in_options(std::string(option) + " \"" + text + "\": expected WxH, two whole numbers from 1 to " +
                               std::to_string(most)));
+}
+
+double parse_length_in_metres(const std::string& text, const char* option) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  std::string unit = text.substr(static_cast<std::size_t>(end - text.c_str()));
+  unit.erase(0, unit.find_first_not_of(' '));
+  const std::optional<LengthUnit> parsed = unit.empty() ? std::optional<LengthUnit>(LengthUnit::Metre) : parse_length_unit(unit);
+  if (end == text.c_str() || !parsed || !std::isfinite(value) || !(value > 0.0)) {
+    throw InputError(in_options(std::string(option) + " \"" + text +
+                                "\": expected a length above 0: a number of metres, or with a unit (1mm, 0.5cm, 2in)"));
+  }
+  return value * metres_per(*parsed);
 }
 
 glm::dvec3 parse_point(const std::string& text, const std::string& option) {

@@ -22,6 +22,10 @@ namespace posec::cli {
 // otherwise.
 [[nodiscard]] std::pair<int, int> parse_size(const std::string& text, const char* option, int most);
 
+// A length above 0 in metres: a number, in metres, or a number and a unit (m, cm, mm, in, ft):
+// "0.001", "1mm", "2.5 cm". Throws InputError naming `option` otherwise.
+[[nodiscard]] double parse_length_in_metres(const std::string& text, const char* option);
+
 // "x,y,z": three finite numbers; throws InputError naming `option` otherwise.
 [[nodiscard]] glm::dvec3 parse_point(const std::string& text, const std::string& option);
 

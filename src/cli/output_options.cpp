@@ -29,6 +29,14 @@ struct OutputOption {
 
 void warn_options_without_effect(const CLI::App& cmd, OutputFormat format, const Warnings& warnings) {
   const std::vector<OutputFormat> gltf = {OutputFormat::Glb, OutputFormat::Gltf};
+  // Options that change what is stored: without their effect the output would not be what was
+  // asked for, so they are refused rather than warned of.
+  for (const char* name : {"--optimize", "--shell"}) {
+    if (cmd.count(name) > 0 && std::find(gltf.begin(), gltf.end(), format) == gltf.end()) {
+      throw InputError(in_options(std::string(name) + " applies to glTF output (.glb, .gltf) only, not " +
+                                  std::string(format_name(format)) + " output"));
+    }
+  }
   const OutputOption options[] = {
       {"--mesh", gltf, "glTF"},          {"--bind-frame", gltf, "glTF"},
       {"--keep-constant", gltf, "glTF"}, {"--no-split", gltf, "glTF"},
@@ -96,6 +104,12 @@ void OutputOptions::add(CLI::App* cmd, WriteOptions& write) {
       ->check(CLI::IsMember({"y", "z"}))
       ->default_str("y");
   cmd->add_option("--name", write.clip_name, "glTF: the animation's name (one clip); default the file's name");
+  cmd->add_option("--optimize", optimize,
+                  "glTF: remove keys while every joint (and its --shell) stays within this distance of the "
+                  "per-frame animation at every frame, as players interpolate: 1mm, 0.5cm, 0.001 (metres)");
+  cmd->add_option("--shell", shell,
+                  "glTF, with --optimize: points this far along each joint's axes count too (default a tenth "
+                  "of the skeleton's height)");
 }
 
 void OutputOptions::apply(const CLI::App& cmd, WriteOptions& write, const ReadOptions& read) const {
@@ -109,6 +123,11 @@ void OutputOptions::apply(const CLI::App& cmd, WriteOptions& write, const ReadOp
   write.gltf.split = !no_split;
   if (!length_unit.empty()) write.length_unit = parse_length_unit(length_unit);
   if (bind_frame >= 0) write.gltf.bind_frame = static_cast<std::size_t>(bind_frame);
+  if (!optimize.empty()) write.gltf.optimize = parse_length_in_metres(optimize, "--optimize");
+  if (!shell.empty()) {
+    if (optimize.empty()) throw InputError(in_options("--shell sizes --optimize's measure: give --optimize TOL too"));
+    write.gltf.shell_radius = parse_length_in_metres(shell, "--shell");
+  }
 }
 
 }  // namespace posec::cli

@@ -20,6 +20,8 @@ struct OutputOptions {
   bool no_split = false;
   long long bind_frame = -1;
   std::string length_unit;
+  std::string optimize;  // a length, "1mm", "0.001", …
+  std::string shell;
 
   // Declares -o, --to and the formats' options on cmd, the plain ones bound to `write`.
   void add(CLI::App* cmd, WriteOptions& write);

@@ -3,6 +3,10 @@
 // the channels that are written, and nothing else.
 #include "formats/gltf_write_tracks.hpp"
 
+#include <map>
+
+#include "formats/gltf_reduce_tracks.hpp"
+
 #include <algorithm>
 #include <barrier>
 #include <exception>
@@ -280,30 +284,67 @@ void track_clip(const GltfClip& clip, const JointSpace& joints, const NodeTree& 
   for (std::size_t f = 0; f < frames; ++f) out.times[f] = static_cast<float>(rate.time(f));
 }
 
-ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTracks& tracks, BinaryData& data) {
+ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTracks& tracks, BinaryData& data,
+                            const ReducedClip* reduced) {
   const std::size_t frames = tracks.times.size();
   std::vector<float> tmin = {tracks.times.front()}, tmax = {tracks.times.back()};
-  const int input = data.add_accessor(tracks.times.data(), frames * 4, 0, kFloat, frames, "SCALAR", &tmin, &tmax);
+  // Every frame's times, added when a channel first needs them (a reduced clip may not).
+  int every_frame = -1;
+  const auto input = [&] {
+    if (every_frame < 0) every_frame = data.add_accessor(tracks.times.data(), frames * 4, 0, kFloat, frames, "SCALAR", &tmin, &tmax);
+    return every_frame;
+  };
   ordered_json samplers = ordered_json::array();
   ordered_json channels = ordered_json::array();
-  auto add_channel = [&](std::size_t node, const char* target, const std::vector<float>& values, const char* type) {
-    const int output = data.add_accessor(values.data(), values.size() * 4, 0, kFloat, frames, type);
-    samplers.push_back({{"input", input}, {"interpolation", "LINEAR"}, {"output", output}});
+  auto add_channel = [&](std::size_t node, const char* target, const std::vector<float>& values, const char* type,
+                         int times, std::size_t count) {
+    const int output = data.add_accessor(values.data(), values.size() * 4, 0, kFloat, count, type);
+    samplers.push_back({{"input", times}, {"interpolation", "LINEAR"}, {"output", output}});
     channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", target}}}});
+  };
+  // A reduced track's keys, and one input per distinct set of keys.
+  std::map<std::vector<std::uint32_t>, int> inputs;
+  auto add_reduced = [&](std::size_t node, int path, Track& track, const char* target, const char* type, int width) {
+    const std::vector<std::uint32_t>& keys = reduced->keys[node][static_cast<std::size_t>(path)];
+    if (keys.size() == frames) {
+      add_channel(node, target, track.values, type, input(), frames);
+      return;
+    }
+    auto [it, added] = inputs.emplace(keys, -1);
+    if (added) {
+      std::vector<float>& times = tracks.key_times.emplace_back();
+      for (const std::uint32_t f : keys) times.push_back(tracks.times[f]);
+      std::vector<float> lo = {times.front()}, hi = {times.back()};
+      it->second = data.add_accessor(times.data(), times.size() * 4, 0, kFloat, times.size(), "SCALAR", &lo, &hi);
+    }
+    std::vector<float> kept;
+    kept.reserve(keys.size() * static_cast<std::size_t>(width));
+    for (const std::uint32_t f : keys) {
+      kept.insert(kept.end(), track.values.begin() + static_cast<std::ptrdiff_t>(f) * width,
+                  track.values.begin() + static_cast<std::ptrdiff_t>(f + 1) * width);
+    }
+    track.values = std::move(kept);
+    add_channel(node, target, track.values, type, it->second, keys.size());
   };
   for (std::size_t node = 0; node < tree.size(); ++node) {
     if (static_cast<int>(node) == tree.common_root) continue;
-    const NodeTracks& t = tracks.nodes[node];
-    if (t.translation.varying) add_channel(node, "translation", t.translation.values, "VEC3");
-    if (t.rotation.varying) add_channel(node, "rotation", t.rotation.values, "VEC4");
-    if (t.scale.varying) add_channel(node, "scale", t.scale.values, "VEC3");
+    NodeTracks& t = tracks.nodes[node];
+    if (reduced != nullptr) {
+      if (t.translation.varying) add_reduced(node, 0, t.translation, "translation", "VEC3", 3);
+      if (t.rotation.varying) add_reduced(node, 1, t.rotation, "rotation", "VEC4", 4);
+      if (t.scale.varying) add_reduced(node, 2, t.scale, "scale", "VEC3", 3);
+      continue;
+    }
+    if (t.translation.varying) add_channel(node, "translation", t.translation.values, "VEC3", input(), frames);
+    if (t.rotation.varying) add_channel(node, "rotation", t.rotation.values, "VEC4", input(), frames);
+    if (t.scale.varying) add_channel(node, "scale", t.scale.values, "VEC3", input(), frames);
   }
   if (channels.empty()) {
     // A glTF animation needs a channel: keep the first joint's rotation, constant as it is.
     const std::size_t node = static_cast<std::size_t>(tree.joint_node[0]);
     Track& track = tracks.nodes[node].rotation;
     for (std::size_t f = 0; f < frames; ++f) push(track.values, tree.rest[node].rotation.data(), 4);
-    add_channel(node, "rotation", track.values, "VEC4");
+    add_channel(node, "rotation", track.values, "VEC4", input(), frames);
   }
   return {{"name", clip.name}, {"channels", channels}, {"samplers", samplers}};
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <deque>
 #include <vector>
 
 #include "formats/gltf_joint_space.hpp"
@@ -12,6 +13,8 @@
 #include "posec/formats/gltf.hpp"
 
 namespace posec::gltf_write {
+
+struct ReducedClip;
 
 // One animated property of a node; `varying` once it has left the rest value (or always, with
 // --keep-constant), and only then are its values stored.
@@ -30,6 +33,7 @@ struct NodeTracks {
 struct ClipTracks {
   std::vector<NodeTracks> nodes;  // per node
   std::vector<float> times;       // per frame, in seconds
+  std::deque<std::vector<float>> key_times;  // a reduced clip's inputs (a deque: they must not move)
 };
 
 // Per joint, which of its tracks cannot move, so that they are not even compared with the rest
@@ -54,7 +58,9 @@ void track_clip(const GltfClip& clip, const JointSpace& joints, const NodeTree& 
 
 // Adds the clip's time and track accessors to `data` and returns its animation's JSON. A clip with
 // no varying track keeps the first joint's rotation, as a glTF animation needs a channel.
+// With `reduced`, each track keeps only its keys, over an input of their times (tracks with the
+// same keys share one).
 [[nodiscard]] ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTracks& tracks,
-                                          BinaryData& data);
+                                          BinaryData& data, const ReducedClip* reduced = nullptr);
 
 }  // namespace posec::gltf_write

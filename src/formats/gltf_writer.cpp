@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "formats/gltf_joint_space.hpp"
+#include "formats/gltf_reduce_tracks.hpp"
 #include "formats/gltf_write_document.hpp"
 #include "formats/gltf_write_nodes.hpp"
 #include "formats/gltf_write_skin.hpp"
@@ -46,7 +47,13 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
   const unsigned workers = track_workers(options.threads, n);
   for (std::size_t a = 0; a < clips.size(); ++a) {
     track_clip(clips[a], joints, tree, undriven, options, workers, tracks[a]);
-    animations.push_back(animation_json(clips[a], tree, tracks[a], data));
+    if (options.optimize) {
+      const ReductionOptions reduction{*options.optimize, options.shell_radius.value_or(default_shell_radius(tree))};
+      const ReducedClip reduced = reduce_clip(tree, tracks[a], reduction);
+      animations.push_back(animation_json(clips[a], tree, tracks[a], data, &reduced));
+    } else {
+      animations.push_back(animation_json(clips[a], tree, tracks[a], data));
+    }
   }
 
   ordered_json doc;

@@ -20,6 +20,14 @@ add_test(NAME oracle.gltf
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/oracle/gltf_check.sh $<TARGET_FILE:posec_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(oracle.gltf PROPERTIES SKIP_RETURN_CODE 77 LABELS oracle TIMEOUT 900)
 
+# oracle.gltf_optimize: `--optimize TOL` (0.1 mm, 1 mm, 1 cm) on every BVH clip in ../shared/data/bvh
+# (or $POSEC_TEST_DATA): the Khronos glTF-Validator reports 0 errors and 0 warnings, three.js's
+# GLTFLoader + AnimationMixer sampling the reduced file at every source frame time puts every
+# joint within TOL of the source's positions, and posec diff agrees. Skipped (77) as oracle.gltf.
+add_test(NAME oracle.gltf_optimize
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/oracle/gltf_optimize_check.sh $<TARGET_FILE:posec_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(oracle.gltf_optimize PROPERTIES SKIP_RETURN_CODE 77 LABELS oracle TIMEOUT 900)
+
 # oracle.pinocchio: posec's Jacobians (`posec jacobian --quaternions increment`, at joint origins
 # and at points of their frames) against Pinocchio's computeJointJacobians / computeFrameJacobian
 # (LOCAL_WORLD_ALIGNED) on random chains of a free flyer, revolute and prismatic joints about any

@@ -23,6 +23,10 @@
 // animation at all (as a writer may make of a clip that never leaves the rest pose) gives its
 // rest pose as frame 0, time 0, with a note on stderr.
 //
+// THREE_SAMPLE_AT=SPF:N samples at N frame times f · SPF from the animation's start instead (a
+// reduced animation's keys are not its frames: it is sampled at the source's frame times), the
+// time column then f · SPF.
+//
 // Anything three logs through console.error/console.warn while loading or playing (GLTFLoader
 // and PropertyBinding log and go on, e.g. for an animation channel whose node they cannot bind) is
 // repeated on stderr as `three.js: …`, and the exit status is then 3, after the positions are
@@ -102,10 +106,12 @@ if (typeof globalThis.ProgressEvent === "undefined") {
   };
 }
 
-let THREE, GLTFLoader;
+let THREE, GLTFLoader, MeshoptDecoder;
 try {
   THREE = await import("three");
   ({ GLTFLoader } = await import("three/examples/jsm/loaders/GLTFLoader.js"));
+  // EXT_meshopt_compression's buffers, decoded by meshoptimizer's own decoder as three ships it.
+  ({ MeshoptDecoder } = await import("three/examples/jsm/libs/meshopt_decoder.module.js"));
 } catch (e) {
   process.stderr.write(`three_gltf_positions: cannot load three (run npm ci in tests/oracle): ${e.message}\n`);
   process.exit(2);
@@ -124,7 +130,8 @@ function fail(reason) {
 const base = pathToFileURL(path.dirname(path.resolve(file)) + path.sep).href;
 let gltf;
 try {
-  gltf = await new Promise((resolve, reject) => new GLTFLoader().parse(data, base, resolve, reject));
+  gltf = await new Promise((resolve, reject) =>
+    new GLTFLoader().setMeshoptDecoder(MeshoptDecoder).parse(data, base, resolve, reject));
 } catch (e) {
   fail(e && e.message ? `${e.name}: ${e.message}` : String(e));
 }
@@ -200,6 +207,14 @@ if (animations.length === 0) {
                            `(spacing off by up to ${worst} s from 1/fps = ${dt})\n`);
     }
   }
+  const sampleAt = process.env.THREE_SAMPLE_AT;
+  if (sampleAt) {
+    const [spf, count] = sampleAt.split(":").map(Number);
+    if (!(spf > 0) || !(Number.isInteger(count) && count > 0)) usage(`bad THREE_SAMPLE_AT "${sampleAt}"`);
+    const start = frameTimes[0];
+    frameTimes = Array.from({ length: count }, (_, f) => start + f * spf);
+    fps = 1 / spf;
+  }
   mixer = new THREE.AnimationMixer(scene);
   var action = mixer.clipAction(clip);
   action.setLoop(THREE.LoopOnce, 1);
@@ -235,7 +250,7 @@ for (let f = 0; f < frameTimes.length; f++) {
     mixer.setTime(frameTimes[f]);
   }
   scene.updateMatrixWorld(true);
-  const time = String(Number.isFinite(fps) ? t0 + f / fps : frameTimes[f]);
+  const time = String(process.env.THREE_SAMPLE_AT ? frameTimes[f] : Number.isFinite(fps) ? t0 + f / fps : frameTimes[f]);
   for (let k = 0; k < joints.length; k++) {
     const e = joints[k].obj.matrixWorld.elements; // column-major: translation is 12, 13, 14
     chunk += `${f},${time},${quoted[k]},${e[12]},${e[13]},${e[14]}\n`;

@@ -30,6 +30,12 @@ struct GltfWriteOptions {
   UpAxis up = UpAxis::Y;                    // UpAxis::Z turns a Z-up source into glTF's Y-up
   unsigned threads = 0;
   std::function<void(std::size_t, std::size_t)> progress;  // frames done, frames in all
+  // Keyframe reduction: keys removed while every joint, and every point of a shell of
+  // `shell_radius` around it, stays within `optimize` metres of the per-frame animation at every
+  // frame, as a player interpolates (gltf_reduce_tracks.hpp). Shell default: a tenth of the bind
+  // pose's height.
+  std::optional<double> optimize;
+  std::optional<double> shell_radius;
 };
 
 struct GltfClip {

@@ -1,0 +1,335 @@
+// Keyframe reduction (gltf_reduce_tracks.hpp).
+#include "formats/gltf_reduce_tracks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "model/trs.hpp"
+
+namespace posec::gltf_write {
+
+namespace {
+
+constexpr int kWidth[3] = {3, 4, 3};
+// Segments longer than this are split at their middle before the worst frame is looked for, so
+// that choosing keys costs N log N however the track runs.
+constexpr std::uint32_t kLongestSegment = 4096;
+constexpr unsigned kRounds = 8;
+// Frames the levers are measured on, at most: they only share the tolerance out; the verification
+// measures every frame.
+constexpr std::size_t kLeverFrames = 20000;
+
+const Track& track_of(const NodeTracks& t, int path) { return path == 0 ? t.translation : path == 1 ? t.rotation : t.scale; }
+
+// One track's values and how its error becomes a world distance.
+struct TrackView {
+  const float* values = nullptr;
+  int path = 0;
+  double lever = 0.0;  // metres per unit of the track's own error
+};
+
+// The track's value at frame f, as a player interpolates between the keys at frames a ≤ f ≤ b.
+void interpolate(const TrackView& v, const std::vector<float>& times, std::size_t a, std::size_t b, std::size_t f,
+                 double out[4]) {
+  const int w = kWidth[v.path];
+  const float* p = v.values + a * static_cast<std::size_t>(w);
+  const float* q = v.values + b * static_cast<std::size_t>(w);
+  if (f == a || a == b) {
+    for (int k = 0; k < w; ++k) out[k] = p[k];
+    return;
+  }
+  if (f == b) {
+    for (int k = 0; k < w; ++k) out[k] = q[k];
+    return;
+  }
+  const double ta = times[a], tb = times[b];
+  const double u = tb > ta ? (static_cast<double>(times[f]) - ta) / (tb - ta) : 0.0;
+  if (v.path == 1) {
+    const Quat r = slerp({p[0], p[1], p[2], p[3]}, {q[0], q[1], q[2], q[3]}, u);
+    for (int k = 0; k < 4; ++k) out[k] = r[static_cast<std::size_t>(k)];
+    return;
+  }
+  for (int k = 0; k < w; ++k) out[k] = p[k] + (static_cast<double>(q[k]) - p[k]) * u;
+}
+
+// How far (metres, at most) the points under the track move when it plays `got` instead of frame
+// f's own value.
+double track_error(const TrackView& v, std::size_t f, const double got[4]) {
+  const float* want = v.values + f * static_cast<std::size_t>(kWidth[v.path]);
+  if (v.path == 1) {
+    const double dot = got[0] * want[0] + got[1] * want[1] + got[2] * want[2] + got[3] * want[3];
+    const double sign = dot < 0.0 ? -1.0 : 1.0;
+    double d2 = 0.0;
+    for (int k = 0; k < 4; ++k) d2 += (got[k] - sign * want[k]) * (got[k] - sign * want[k]);
+    // The rotation between them turns by 4·asin(|Δq| / 2), and a point at the lever moves at most
+    // that angle times the lever.
+    return 4.0 * std::asin(std::min(1.0, 0.5 * std::sqrt(d2))) * v.lever;
+  }
+  double e = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = std::abs(got[k] - want[k]);
+    e = v.path == 0 ? e + d * d : std::max(e, d / std::max(std::abs(static_cast<double>(want[k])), 1e-12));
+  }
+  return (v.path == 0 ? std::sqrt(e) : e) * v.lever;
+}
+
+// The frames kept of one track: the first and the last, and each segment split at its worst frame
+// until no frame of it is more than `budget` off.
+std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<float>& times, double budget) {
+  const auto n = static_cast<std::uint32_t>(times.size());
+  std::vector<std::uint8_t> keep(n, 0);
+  keep[0] = 1;
+  keep[n - 1] = 1;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
+  for (std::uint32_t a = 0; a + 1 < n; a += kLongestSegment) {
+    const std::uint32_t b = std::min(n - 1, a + kLongestSegment);
+    keep[b] = 1;
+    segments.emplace_back(a, b);
+  }
+  double got[4];
+  while (!segments.empty()) {
+    const auto [a, b] = segments.back();
+    segments.pop_back();
+    std::uint32_t worst = 0;
+    double worst_error = budget;
+    for (std::uint32_t f = a + 1; f < b; ++f) {
+      interpolate(v, times, a, b, f, got);
+      const double e = track_error(v, f, got);
+      if (e > worst_error) worst_error = e, worst = f;
+    }
+    if (worst == 0) continue;
+    keep[worst] = 1;
+    segments.emplace_back(a, worst);
+    segments.emplace_back(worst, b);
+  }
+  std::vector<std::uint32_t> keys;
+  for (std::uint32_t f = 0; f < n; ++f) {
+    if (keep[f] != 0) keys.push_back(f);
+  }
+  return keys;
+}
+
+// Every node's local matrix at one frame, from the tracks as sampled or as played from their keys.
+class Playback {
+ public:
+  Playback(const NodeTree& tree, const ClipTracks& tracks) : tree_(tree), tracks_(tracks), world_(tree.size()) {}
+
+  // World matrices at frame f; `keys` null: the sampled values.
+  const std::vector<Affine>& at(std::size_t f, const ReducedClip* keys, std::vector<std::array<std::size_t, 3>>* cursor) {
+    for (std::size_t node = 0; node < tree_.size(); ++node) {
+      Trs trs = tree_.rest[node];
+      for (int path = 0; path < 3; ++path) {
+        const Track& track = track_of(tracks_.nodes[node], path);
+        if (!track.varying) continue;
+        double v[4];
+        const TrackView view{track.values.data(), path, 0.0};
+        if (keys == nullptr) {
+          interpolate(view, tracks_.times, f, f, f, v);
+        } else {
+          const std::vector<std::uint32_t>& k = keys->keys[node][static_cast<std::size_t>(path)];
+          std::size_t& s = (*cursor)[node][static_cast<std::size_t>(path)];
+          while (s + 2 < k.size() && k[s + 1] < f) ++s;
+          interpolate(view, tracks_.times, k[s], k.size() > 1 ? k[s + 1] : k[s], f, v);
+        }
+        if (path == 0) trs.translation = {v[0], v[1], v[2]};
+        if (path == 1) trs.rotation = {v[0], v[1], v[2], v[3]};
+        if (path == 2) trs.scale = {v[0], v[1], v[2]};
+      }
+      const Affine local = trs_matrix(trs);
+      const int parent = tree_.parent[node];
+      world_[node] = parent < 0 ? local : world_[static_cast<std::size_t>(parent)] * local;
+    }
+    return world_;
+  }
+
+ private:
+  const NodeTree& tree_;
+  const ClipTracks& tracks_;
+  std::vector<Affine> world_;
+};
+
+double column_norm(const Affine& w, int c) { return std::sqrt(w(0, c) * w(0, c) + w(1, c) * w(1, c) + w(2, c) * w(2, c)); }
+double largest_scale(const Affine& w) { return std::max({column_norm(w, 0), column_norm(w, 1), column_norm(w, 2)}); }
+
+// Per node: the farthest a joint point below it (its shell included) gets from its origin, and its
+// parent's largest scale, over (a sample of) the sampled frames.
+void measure_levers(const NodeTree& tree, const ClipTracks& tracks, double shell, std::vector<double>& lever,
+                    std::vector<double>& parent_scale) {
+  const std::size_t nodes = tree.size();
+  lever.assign(nodes, 0.0);
+  parent_scale.assign(nodes, 1.0);
+  Playback playback(tree, tracks);
+  const std::size_t frames = tracks.times.size();
+  const std::size_t step = std::max<std::size_t>(1, frames / kLeverFrames);
+  for (std::size_t f = 0; f < frames; f += step) {
+    const std::vector<Affine>& w = playback.at(f, nullptr, nullptr);
+    for (std::size_t node = 0; node < nodes; ++node) {
+      if (tree.parent[node] >= 0) {
+        parent_scale[node] = std::max(parent_scale[node], largest_scale(w[static_cast<std::size_t>(tree.parent[node])]));
+      }
+    }
+    for (const int joint : tree.joint_node) {
+      const auto j = static_cast<std::size_t>(joint);
+      const double reach = shell * largest_scale(w[j]);
+      for (int a = joint; a >= 0; a = tree.parent[static_cast<std::size_t>(a)]) {
+        const Affine& wa = w[static_cast<std::size_t>(a)];
+        const double d = std::hypot(w[j](0, 3) - wa(0, 3), w[j](1, 3) - wa(1, 3), w[j](2, 3) - wa(2, 3));
+        lever[static_cast<std::size_t>(a)] = std::max(lever[static_cast<std::size_t>(a)], d + reach);
+      }
+    }
+  }
+}
+
+// Per node: the most varying tracks on a path from a root through it down to a leaf.
+std::vector<std::size_t> tracks_on_paths(const NodeTree& tree, const ClipTracks& tracks) {
+  const std::size_t nodes = tree.size();
+  std::vector<std::size_t> down(nodes, 0), most(nodes, 0);
+  for (std::size_t node = 0; node < nodes; ++node) {
+    std::size_t own = 0;
+    for (int path = 0; path < 3; ++path) own += track_of(tracks.nodes[node], path).varying ? 1 : 0;
+    down[node] = own + (tree.parent[node] < 0 ? 0 : down[static_cast<std::size_t>(tree.parent[node])]);
+    most[node] = down[node];
+  }
+  for (std::size_t node = nodes; node-- > 0;) {
+    if (tree.parent[node] >= 0) {
+      auto& up = most[static_cast<std::size_t>(tree.parent[node])];
+      up = std::max(up, most[node]);
+    }
+  }
+  return most;
+}
+
+// Plays the reduced clip at every frame against the sampled one; returns the largest distance of a
+// joint point, and marks the joints' nodes where it passes the tolerance.
+double verify(const NodeTree& tree, const ClipTracks& tracks, const ReducedClip& reduced, double tolerance,
+              double shell, std::vector<std::uint8_t>& violated) {
+  Playback sampled(tree, tracks), played(tree, tracks);
+  std::vector<std::array<std::size_t, 3>> cursor(tree.size(), {0, 0, 0});
+  violated.assign(tree.size(), 0);
+  double worst = 0.0;
+  for (std::size_t f = 0; f < tracks.times.size(); ++f) {
+    const std::vector<Affine>& want = sampled.at(f, nullptr, nullptr);
+    const std::vector<Affine>& got = played.at(f, &reduced, &cursor);
+    for (const int joint : tree.joint_node) {
+      const Affine& a = want[static_cast<std::size_t>(joint)];
+      const Affine& b = got[static_cast<std::size_t>(joint)];
+      double e = 0.0;
+      // The origin, and the shell's points o + R·column_c.
+      for (int c = -1; c < 3; ++c) {
+        double d2 = 0.0;
+        for (int r = 0; r < 3; ++r) {
+          const double d = b(r, 3) - a(r, 3) + (c < 0 ? 0.0 : shell * (b(r, c) - a(r, c)));
+          d2 += d * d;
+        }
+        e = std::max(e, std::sqrt(d2));
+      }
+      worst = std::max(worst, e);
+      if (e > tolerance) violated[static_cast<std::size_t>(joint)] = 1;
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+double default_shell_radius(const NodeTree& tree) {
+  if (tree.bind_world.empty()) return 0.01;
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (const Affine& w : tree.bind_world) {
+    for (int r = 0; r < 3; ++r) lo[r] = std::min(lo[r], w(r, 3)), hi[r] = std::max(hi[r], w(r, 3));
+  }
+  const double height = hi[1] - lo[1];
+  const double extent = std::max({hi[0] - lo[0], height, hi[2] - lo[2]});
+  return height > 0.1 * extent && height > 0.0 ? 0.1 * height : extent > 0.0 ? 0.1 * extent : 0.01;
+}
+
+ReducedClip reduce_clip(const NodeTree& tree, const ClipTracks& tracks, const ReductionOptions& options) {
+  const std::size_t nodes = tree.size();
+  const std::size_t frames = tracks.times.size();
+  ReducedClip out;
+  out.keys.resize(nodes);
+  std::vector<double> lever, parent_scale;
+  measure_levers(tree, tracks, options.shell_radius, lever, parent_scale);
+  const std::vector<std::size_t> paths = tracks_on_paths(tree, tracks);
+  // Each track's share of the tolerance, halved where the verification finds it spent.
+  std::vector<std::array<double, 3>> share(nodes);
+  for (std::size_t node = 0; node < nodes; ++node) {
+    share[node].fill(options.tolerance / std::sqrt(static_cast<double>(std::max<std::size_t>(paths[node], 1))));
+  }
+  const auto choose = [&](std::size_t node, int path) {
+    const Track& track = track_of(tracks.nodes[node], path);
+    auto& keys = out.keys[node][static_cast<std::size_t>(path)];
+    keys.clear();
+    if (!track.varying) return;
+    const TrackView view{track.values.data(), path, path == 0 ? parent_scale[node] : lever[node]};
+    if (out.rounds >= kRounds || frames <= 2) {
+      for (std::size_t f = 0; f < frames; ++f) keys.push_back(static_cast<std::uint32_t>(f));
+      return;
+    }
+    keys = choose_keys(view, tracks.times, share[node][static_cast<std::size_t>(path)]);
+    // Keys with an input of their own cost more than every frame on the clip's shared input once
+    // they are more than w / (w + 1) of the frames (w floats a value, one a time).
+    const std::size_t w = static_cast<std::size_t>(kWidth[path]);
+    if (keys.size() * (w + 1) >= frames * w) {
+      keys.resize(frames);
+      for (std::size_t f = 0; f < frames; ++f) keys[f] = static_cast<std::uint32_t>(f);
+    }
+  };
+  for (std::size_t node = 0; node < nodes; ++node) {
+    for (int path = 0; path < 3; ++path) choose(node, path);
+  }
+  std::vector<std::uint8_t> violated;
+  while (true) {
+    ++out.rounds;
+    out.max_error = verify(tree, tracks, out, options.tolerance, options.shell_radius, violated);
+    if (std::none_of(violated.begin(), violated.end(), [](std::uint8_t v) { return v != 0; })) break;
+    // Every track above a joint off by too much: half the share, chosen again (every frame after
+    // the last round, which then holds exactly).
+    std::vector<std::uint8_t> redo(nodes, 0);
+    for (std::size_t node = 0; node < nodes; ++node) {
+      if (violated[node] == 0) continue;
+      for (int a = static_cast<int>(node); a >= 0; a = tree.parent[static_cast<std::size_t>(a)]) redo[static_cast<std::size_t>(a)] = 1;
+    }
+    for (std::size_t node = 0; node < nodes; ++node) {
+      if (redo[node] == 0) continue;
+      for (int path = 0; path < 3; ++path) {
+        share[node][static_cast<std::size_t>(path)] *= 0.5;
+        choose(node, path);
+      }
+    }
+  }
+  // Bytes of the reduced clip's values and inputs (floats, and the JSON of an accessor and its
+  // buffer view for each input but the first) against every frame's; where the keys save nothing,
+  // every frame.
+  std::map<std::vector<std::uint32_t>, bool> inputs;
+  std::size_t reduced_floats = 0, full_floats = frames;
+  for (std::size_t node = 0; node < nodes; ++node) {
+    for (int path = 0; path < 3; ++path) {
+      if (!track_of(tracks.nodes[node], path).varying) continue;
+      const auto& keys = out.keys[node][static_cast<std::size_t>(path)];
+      reduced_floats += keys.size() * static_cast<std::size_t>(kWidth[path]);
+      if (inputs.emplace(keys, true).second) reduced_floats += keys.size();
+      full_floats += frames * static_cast<std::size_t>(kWidth[path]);
+    }
+  }
+  constexpr std::size_t kInputJsonBytes = 160;
+  const bool keep_all = 4 * reduced_floats + kInputJsonBytes * (inputs.size() - std::min<std::size_t>(inputs.size(), 1)) >=
+                        4 * full_floats;
+  for (std::size_t node = 0; node < nodes; ++node) {
+    for (int path = 0; path < 3; ++path) {
+      if (!track_of(tracks.nodes[node], path).varying) continue;
+      auto& keys = out.keys[node][static_cast<std::size_t>(path)];
+      if (keep_all) {
+        keys.resize(frames);
+        for (std::size_t f = 0; f < frames; ++f) keys[f] = static_cast<std::uint32_t>(f);
+      }
+      out.kept += keys.size();
+      out.sampled += frames;
+    }
+  }
+  if (keep_all) out.max_error = 0.0;
+  return out;
+}
+
+}  // namespace posec::gltf_write

@@ -1,0 +1,52 @@
+// The glTF writer's keyframe reduction (--optimize): of each sampled track, the frames kept as keys,
+// so that at every frame of the clip every joint's world position, and every point of a shell
+// around it, played back as a glTF player interpolates (LINEAR: lerp, slerp for rotations), stays
+// within the tolerance of the track-per-frame animation.
+//
+// The tolerance is spent down the node tree: a track's error moves the points below its node by at
+// most its error times its lever (a rotation: the angle times the farthest point below the node; a
+// translation: the distance times the parent's scale; a scale: the relative change times the lever),
+// and the errors of the tracks on a path from a root add up, at worst linearly, more often as a
+// random walk: each track starts with the tolerance over the square root of the most varying
+// tracks on a path through its node (as ozz-animation derives a joint's tolerance from its
+// descendants), the verification below catching where the errors do line up. On
+// cmu_12_01_walk.bvh at 1 mm that start gave 125.0 KB; the tolerance itself 126.5 KB, half of it
+// 126.5 KB (more tightening rounds), the tolerance over the count (the linear worst case) 204.5 KB. Each track's keys are chosen by splitting at the worst frame
+// (Douglas–Peucker on the track's own error), every removed frame checked against the segment that
+// replaces it. Then the whole skeleton is played back at every frame and measured in world space;
+// where a point is off by more than the tolerance, the shares of the tracks above it are halved and
+// their keys chosen again (after 8 rounds such tracks keep every frame).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "formats/gltf_write_nodes.hpp"
+#include "formats/gltf_write_tracks.hpp"
+
+namespace posec::gltf_write {
+
+struct ReductionOptions {
+  double tolerance = 1e-3;     // metres (glTF space)
+  double shell_radius = 0.1;   // metres: points this far along each joint's axes count too
+};
+
+// Per node, per path (translation, rotation, scale): the frames kept as keys, in order, the first
+// and the last always; empty for a track that does not vary.
+struct ReducedClip {
+  std::vector<std::array<std::vector<std::uint32_t>, 3>> keys;
+  double max_error = 0.0;    // the largest world-space distance found in the verification
+  std::size_t kept = 0;      // keys kept over all varying tracks
+  std::size_t sampled = 0;   // frames × varying tracks
+  unsigned rounds = 0;       // verifications run
+};
+
+[[nodiscard]] ReducedClip reduce_clip(const NodeTree& tree, const ClipTracks& tracks, const ReductionOptions& options);
+
+// A default shell radius: a tenth of the bind pose's height (its extent along glTF's up axis, y),
+// or of its largest extent when it is flat, or 1 cm for a single point.
+[[nodiscard]] double default_shell_radius(const NodeTree& tree);
+
+}  // namespace posec::gltf_write

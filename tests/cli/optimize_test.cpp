@@ -1,0 +1,67 @@
+// `--optimize TOL`: a smaller GLB whose joints posec diff finds within TOL of the source at every
+// source frame (three.js's playback of it is checked by oracle.gltf_optimize), the same bytes for
+// any -j, and its errors.
+#include <cmath>
+
+#include "cli/cli_support.hpp"
+
+namespace {
+
+using namespace posec_test;
+
+TEST_F(Cli, OptimizeKeepsEveryJointWithinTheTolerance) {
+  // samples/arm waving slowly for 10 s at 30 fps: smooth, so that most frames can go.
+  std::string wave = "shoulder.rz,elbow.angle\n";
+  for (int f = 0; f < 300; ++f) {
+    wave += std::to_string(60.0 * std::sin(f / 30.0)) + "," + std::to_string(70.0 + 50.0 * std::sin(f / 20.0)) + "\n";
+  }
+  write_file(dir_ / "wave.pose.csv", wave);
+  const std::string skeleton = sample("arm/arm.skeleton.json");
+  const std::string walk = "wave.pose.csv";
+  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "full.glb"}).status, 0);
+  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "ref.csv", "--csv", "positions"}).status, 0);
+  for (const char* tol : {"0.1mm", "1mm", "1cm"}) {
+    const Result r = posec({"compile", skeleton, walk, "-o", "opt.glb", "--optimize", tol});
+    ASSERT_EQ(r.status, 0) << tol << ": " << r.err;
+    EXPECT_LE(fs::file_size(dir_ / "opt.glb"), fs::file_size(dir_ / "full.glb")) << tol;
+    const std::string metres = tol == std::string("0.1mm") ? "0.0001" : tol == std::string("1mm") ? "0.001" : "0.01";
+    const Result d = posec({"diff", "ref.csv", "opt.glb", "--units-a", "m", "--pos-tol", metres});
+    EXPECT_EQ(d.status, 0) << tol << ": " << d.out << d.err;
+    EXPECT_EQ(d.err.find("warning"), std::string::npos) << d.err;  // read back on its frames' grid
+  }
+  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "a.glb", "--optimize", "1cm", "-j", "1"}).status, 0);
+  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "b.glb", "--optimize", "1cm", "-j", "3"}).status, 0);
+  EXPECT_EQ(slurp(dir_ / "a.glb"), slurp(dir_ / "b.glb"));
+  EXPECT_LT(fs::file_size(dir_ / "a.glb"), fs::file_size(dir_ / "full.glb") / 2);
+}
+
+TEST_F(Cli, OptimizeErrors) {
+  const std::string skeleton = sample("humanoid/humanoid.skeleton.json");
+  const std::string walk = sample("humanoid/walk.pose.csv");
+  struct Case {
+    std::vector<std::string> args;
+    const char* message;
+  };
+  const Case cases[] = {
+      {{"-o", "x.glb", "--optimize", "0"}, "--optimize \"0\": expected a length above 0"},
+      {{"-o", "x.glb", "--optimize", "-1mm"}, "--optimize \"-1mm\": expected a length above 0"},
+      {{"-o", "x.glb", "--optimize", "nan"}, "--optimize \"nan\": expected a length above 0"},
+      {{"-o", "x.glb", "--optimize", "1 furlong"}, "--optimize \"1 furlong\": expected a length above 0"},
+      {{"-o", "x.glb", "--optimize", "1mm", "--shell", "0"}, "--shell \"0\": expected a length above 0"},
+      {{"-o", "x.glb", "--shell", "1cm"}, "--shell sizes --optimize's measure: give --optimize TOL too"},
+      {{"-o", "x.bvh", "--optimize", "1mm"}, "--optimize applies to glTF output (.glb, .gltf) only, not bvh output"},
+      {{"-o", "x.csv", "--optimize", "1mm"}, "--optimize applies to glTF output (.glb, .gltf) only"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"compile", skeleton, walk};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const Result r = posec(args);
+    EXPECT_EQ(r.status, 2) << c.message;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "x.glb"));
+    EXPECT_FALSE(fs::exists(dir_ / "x.bvh"));
+    EXPECT_FALSE(fs::exists(dir_ / "x.csv"));
+  }
+}
+
+}  // namespace
