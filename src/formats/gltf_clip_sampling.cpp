@@ -73,33 +73,16 @@ bool on_common_grid(FrameGrid& grid, const std::vector<DofSource>& sources, cons
   }
   std::sort(times.begin(), times.end());
   const auto slack = [](double t) { return 8 * std::ldexp(std::max(std::abs(t), 1e-3), -24); };
-  // The gaps between distinct key times; the grid's step is their greatest common divisor, found
-  // by Euclid's algorithm up to the times' rounding.
+  // The gaps between distinct key times; the grid's step is their greatest common divisor: the
+  // smallest gap over the first m that puts every key time on the grid (up to the times' float32
+  // rounding), m no larger than makes a grid a hundred times finer than the keys.
   std::vector<double> gaps;
   for (std::size_t k = 1; k < times.size(); ++k) {
     if (times[k] - times[k - 1] > 2 * slack(times[k])) gaps.push_back(times[k] - times[k - 1]);
   }
   if (gaps.empty()) return false;
-  const double noise = 4 * slack(times.back());
-  double step = gaps.front();
-  for (const double gap : gaps) {
-    double a = std::max(step, gap), b = std::min(step, gap);
-    while (b > noise) {
-      double r = std::fmod(a, b);
-      if (r > b - noise) r = 0.0;
-      a = b;
-      b = r;
-    }
-    step = a;
-  }
-  // Each gap is a whole number of steps: their sum over those numbers is a truer step than any
-  // one gap (over thousands of steps the rounding of the times adds up).
-  double sum = 0.0, steps = 0.0;
-  for (const double gap : gaps) sum += gap, steps += std::round(gap / step);
-  step = sum / steps;
-  // A grid much finer than the keys is no grid of theirs.
-  if (!(steps <= 100.0 * static_cast<double>(gaps.size() + 1))) return false;
-  const FrameRate whole = FrameRate::per_second(std::max(1.0, std::round(1.0 / step)));
+  const double smallest = *std::min_element(gaps.begin(), gaps.end());
+  const double span = times.back() - times.front();
   const auto fits = [&](const FrameRate& r) {
     const double period = r.seconds_per_frame();
     for (const double t : times) {
@@ -108,14 +91,29 @@ bool on_common_grid(FrameGrid& grid, const std::vector<DofSource>& sources, cons
     }
     return true;
   };
-  if (fits(whole)) {
-    grid.rate = whole;
-  } else if (fits(FrameRate::period(step))) {
-    grid.rate = FrameRate::period(step);
-  } else {
-    return false;
+  for (double m = 1.0; span / (smallest / m) <= 100.0 * static_cast<double>(gaps.size() + 1); m += 1.0) {
+    const double candidate = smallest / m;
+    if (!std::all_of(gaps.begin(), gaps.end(), [&](double gap) {
+          return std::abs(gap / candidate - std::round(gap / candidate)) <= 0.01;
+        })) {
+      continue;
+    }
+    // Each gap is a whole number of steps: their sum over those numbers is a truer step than any
+    // one gap (over thousands of steps the rounding of the times adds up).
+    double sum = 0.0, steps = 0.0;
+    for (const double gap : gaps) sum += gap, steps += std::round(gap / candidate);
+    const double step = sum / steps;
+    const FrameRate whole = FrameRate::per_second(std::max(1.0, std::round(1.0 / step)));
+    if (fits(whole)) {
+      grid.rate = whole;
+      return true;
+    }
+    if (fits(FrameRate::period(step))) {
+      grid.rate = FrameRate::period(step);
+      return true;
+    }
   }
-  return true;
+  return false;
 }
 
 // How many frames: resampling must not make more than the data can justify (and the count must fit).
