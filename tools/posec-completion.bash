@@ -17,7 +17,7 @@ _posec() {
   done
   local input="--bvh-position --bvh-units --no-end-sites --trust-frame-data --root --animation"
   local edits="--frames --time --rename --rename-map --strip-prefix --drop --keep"
-  local pipeline="-o --output --to --csv --precision --poses --euler-order --mesh --buffers --bind-frame --optimize --shell
+  local pipeline="-o --output --to --csv --precision --poses --euler-order --mesh --buffers --bind-frame --optimize --shell --quantize-rotations
     --keep-constant --no-split --scale --up --name --limits --fps --resample
     --length-unit --out-dir --fail-fast --depfile -j --threads --help $input $edits"
   case $prev in

@@ -7,7 +7,7 @@
 namespace posec::cli {
 
 std::string cli_option(std::string_view library_name) {
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 26> kNames = {{
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 28> kNames = {{
       {"trust_frame_data", "--trust-frame-data"},
       {"out_dir", "--out-dir DIR"},
       {"output_format", "--to"},
@@ -34,6 +34,8 @@ std::string cli_option(std::string_view library_name) {
       {"frame", "--frame"},
       {"mesh_boxes", "--mesh boxes"},
       {"trails", "--trail"},
+      {"quantize_rotations", "--quantize-rotations"},
+      {"optimize", "--optimize"},
   }};
   for (const auto& [library, cli] : kNames) {
     if (library == library_name) return std::string(cli);

@@ -31,7 +31,7 @@ void warn_options_without_effect(const CLI::App& cmd, OutputFormat format, const
   const std::vector<OutputFormat> gltf = {OutputFormat::Glb, OutputFormat::Gltf};
   // Options that change what is stored: without their effect the output would not be what was
   // asked for, so they are refused rather than warned of.
-  for (const char* name : {"--optimize", "--shell"}) {
+  for (const char* name : {"--optimize", "--shell", "--quantize-rotations"}) {
     if (cmd.count(name) > 0 && std::find(gltf.begin(), gltf.end(), format) == gltf.end()) {
       throw InputError(in_options(std::string(name) + " applies to glTF output (.glb, .gltf) only, not " +
                                   std::string(format_name(format)) + " output"));
@@ -110,6 +110,10 @@ void OutputOptions::add(CLI::App* cmd, WriteOptions& write) {
   cmd->add_option("--shell", shell,
                   "glTF, with --optimize: points this far along each joint's axes count too (default a tenth "
                   "of the skeleton's height)");
+  cmd->add_option("--quantize-rotations", rotation_bits,
+                  "glTF, with --optimize: rotations as normalised 16-bit shorts or 8-bit bytes, their error spent "
+                  "from --optimize's tolerance")
+      ->check(CLI::IsMember({16, 8}));
 }
 
 void OutputOptions::apply(const CLI::App& cmd, WriteOptions& write, const ReadOptions& read) const {
@@ -127,6 +131,12 @@ void OutputOptions::apply(const CLI::App& cmd, WriteOptions& write, const ReadOp
   if (!shell.empty()) {
     if (optimize.empty()) throw InputError(in_options("--shell sizes --optimize's measure: give --optimize TOL too"));
     write.gltf.shell_radius = parse_length_in_metres(shell, "--shell");
+  }
+  if (rotation_bits != 0) {
+    if (optimize.empty()) {
+      throw InputError(in_options("--quantize-rotations spends --optimize's tolerance: give --optimize TOL too"));
+    }
+    write.gltf.rotation_bits = rotation_bits;
   }
 }
 

@@ -6,6 +6,8 @@
 #include <map>
 
 #include "model/trs.hpp"
+#include "posec/base/error.hpp"
+#include "posec/base/number_format.hpp"
 
 namespace posec::gltf_write {
 
@@ -24,17 +26,19 @@ const Track& track_of(const NodeTracks& t, int path) { return path == 0 ? t.tran
 
 // One track's values and how its error becomes a world distance.
 struct TrackView {
-  const float* values = nullptr;
+  const float* values = nullptr;  // the sampled values, what the keys must reproduce
   int path = 0;
-  double lever = 0.0;  // metres per unit of the track's own error
+  double lever = 0.0;             // metres per unit of the track's own error
+  const float* stored = nullptr;  // what a player reads of the keys (quantised rotations), or values
 };
 
 // The track's value at frame f, as a player interpolates between the keys at frames a ≤ f ≤ b.
 void interpolate(const TrackView& v, const std::vector<float>& times, std::size_t a, std::size_t b, std::size_t f,
                  double out[4]) {
   const int w = kWidth[v.path];
-  const float* p = v.values + a * static_cast<std::size_t>(w);
-  const float* q = v.values + b * static_cast<std::size_t>(w);
+  const float* stored = v.stored != nullptr ? v.stored : v.values;
+  const float* p = stored + a * static_cast<std::size_t>(w);
+  const float* q = stored + b * static_cast<std::size_t>(w);
   if (f == a || a == b) {
     for (int k = 0; k < w; ++k) out[k] = p[k];
     return;
@@ -113,7 +117,10 @@ std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<flo
 // Every node's local matrix at one frame, from the tracks as sampled or as played from their keys.
 class Playback {
  public:
-  Playback(const NodeTree& tree, const ClipTracks& tracks) : tree_(tree), tracks_(tracks), world_(tree.size()) {}
+  // `stored`: per node, a quantised rotation's decoded values (or null), played instead of the
+  // sampled ones when keys are given.
+  Playback(const NodeTree& tree, const ClipTracks& tracks, const std::vector<std::vector<float>>* stored = nullptr)
+      : tree_(tree), tracks_(tracks), stored_(stored), world_(tree.size()) {}
 
   // World matrices at frame f; `keys` null: the sampled values.
   const std::vector<Affine>& at(std::size_t f, const ReducedClip* keys, std::vector<std::array<std::size_t, 3>>* cursor) {
@@ -123,7 +130,8 @@ class Playback {
         const Track& track = track_of(tracks_.nodes[node], path);
         if (!track.varying) continue;
         double v[4];
-        const TrackView view{track.values.data(), path, 0.0};
+        TrackView view{track.values.data(), path, 0.0, nullptr};
+        if (keys != nullptr && path == 1 && stored_ != nullptr && !(*stored_)[node].empty()) view.stored = (*stored_)[node].data();
         if (keys == nullptr) {
           interpolate(view, tracks_.times, f, f, f, v);
         } else {
@@ -146,8 +154,65 @@ class Playback {
  private:
   const NodeTree& tree_;
   const ClipTracks& tracks_;
+  const std::vector<std::vector<float>>* stored_;
   std::vector<Affine> world_;
 };
+
+// A unit quaternion as normalised integers of `bits` (8 or 16): of the roundings up and down of
+// each component, the one nearest unit length (glTF wants unit rotations; players do not
+// normalise), then nearest the value. Writes the integers and what a player decodes of them.
+void quantize(const float* q, int bits, std::int16_t* out, float* decoded) {
+  const double levels = bits == 8 ? 127.0 : 32767.0;
+  double best = INFINITY;
+  for (int pick = 0; pick < 16; ++pick) {
+    double c[4], length = 0.0, off = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const double x = static_cast<double>(q[k]) * levels;
+      c[k] = (pick >> k & 1) != 0 ? std::ceil(x) : std::floor(x);
+      length += (c[k] / levels) * (c[k] / levels);
+      off += (c[k] - x) * (c[k] - x);
+    }
+    const double score = std::abs(std::sqrt(length) - 1.0) * levels * 4.0 + std::sqrt(off);
+    if (score < best) {
+      best = score;
+      for (int k = 0; k < 4; ++k) {
+        out[k] = static_cast<std::int16_t>(c[k]);
+        decoded[k] = static_cast<float>(c[k] * (1.0 / levels));
+      }
+    }
+  }
+}
+
+[[noreturn]] void quantisation_too_coarse(const NodeTree& tree, const std::vector<std::uint8_t>& violated, double error,
+                                         const ReductionOptions& options) {
+  const auto joint = static_cast<std::size_t>(std::find(violated.begin(), violated.end(), 1) - violated.begin());
+  throw InputError(in_options(option_ref("quantize_rotations") + " " + std::to_string(options.rotation_bits) +
+                              ": the quantised rotations alone put joint \"" + tree.names[joint] + "\" up to " +
+                              format_number(error, 3) + " m from the animation, more than " + option_ref("optimize") +
+                              " " + format_number(options.tolerance, 6) + " m allows; " +
+                              (options.rotation_bits < 16 ? "quantise to 16 bits" : "store rotations as floats") + " or allow more"));
+}
+
+// Whether the keys take no fewer bytes than every frame: values (4 bytes a float, 2 or 1 a
+// quantised rotation component) and inputs (4 bytes a time, and the JSON of an accessor and its
+// buffer view for each input but the first).
+bool no_smaller(const ClipTracks& tracks, int rotation_bits, const ReducedClip& reduced) {
+  constexpr std::size_t kInputJsonBytes = 160;
+  const std::size_t frames = tracks.times.size();
+  std::map<std::vector<std::uint32_t>, bool> inputs;
+  std::size_t keyed = 0, every = 4 * frames;
+  for (std::size_t node = 0; node < tracks.nodes.size(); ++node) {
+    for (int path = 0; path < 3; ++path) {
+      if (!track_of(tracks.nodes[node], path).varying) continue;
+      const std::size_t value = static_cast<std::size_t>(kWidth[path]) * (path == 1 && rotation_bits != 0 ? static_cast<std::size_t>(rotation_bits / 8) : 4);
+      const auto& keys = reduced.keys[node][static_cast<std::size_t>(path)];
+      keyed += keys.size() * value;
+      if (inputs.emplace(keys, true).second) keyed += 4 * keys.size() + (inputs.size() > 1 ? kInputJsonBytes : 0);
+      every += frames * value;
+    }
+  }
+  return keyed >= every;
+}
 
 double column_norm(const Affine& w, int c) { return std::sqrt(w(0, c) * w(0, c) + w(1, c) * w(1, c) + w(2, c) * w(2, c)); }
 double largest_scale(const Affine& w) { return std::max({column_norm(w, 0), column_norm(w, 1), column_norm(w, 2)}); }
@@ -202,9 +267,9 @@ std::vector<std::size_t> tracks_on_paths(const NodeTree& tree, const ClipTracks&
 
 // Plays the reduced clip at every frame against the sampled one; returns the largest distance of a
 // joint point, and marks the joints' nodes where it passes the tolerance.
-double verify(const NodeTree& tree, const ClipTracks& tracks, const ReducedClip& reduced, double tolerance,
-              double shell, std::vector<std::uint8_t>& violated) {
-  Playback sampled(tree, tracks), played(tree, tracks);
+double verify(const NodeTree& tree, const ClipTracks& tracks, const std::vector<std::vector<float>>& stored,
+              const ReducedClip& reduced, double tolerance, double shell, std::vector<std::uint8_t>& violated) {
+  Playback sampled(tree, tracks), played(tree, tracks, &stored);
   std::vector<std::array<std::size_t, 3>> cursor(tree.size(), {0, 0, 0});
   violated.assign(tree.size(), 0);
   double worst = 0.0;
@@ -244,11 +309,25 @@ double default_shell_radius(const NodeTree& tree) {
   return height > 0.1 * extent && height > 0.0 ? 0.1 * height : extent > 0.0 ? 0.1 * extent : 0.01;
 }
 
-ReducedClip reduce_clip(const NodeTree& tree, const ClipTracks& tracks, const ReductionOptions& options) {
+ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const ReductionOptions& options) {
   const std::size_t nodes = tree.size();
   const std::size_t frames = tracks.times.size();
   ReducedClip out;
   out.keys.resize(nodes);
+  // Quantised rotations: the integers written, and the floats a player decodes from them.
+  std::vector<std::vector<float>> stored(nodes);
+  if (options.rotation_bits != 0) {
+    for (std::size_t node = 0; node < nodes; ++node) {
+      Track& rotation = tracks.nodes[node].rotation;
+      if (!rotation.varying) continue;
+      rotation.bits = options.rotation_bits;
+      rotation.quantized.resize(rotation.values.size());
+      stored[node].resize(rotation.values.size());
+      for (std::size_t f = 0; f < frames; ++f) {
+        quantize(&rotation.values[4 * f], options.rotation_bits, &rotation.quantized[4 * f], &stored[node][4 * f]);
+      }
+    }
+  }
   std::vector<double> lever, parent_scale;
   measure_levers(tree, tracks, options.shell_radius, lever, parent_scale);
   const std::vector<std::size_t> paths = tracks_on_paths(tree, tracks);
@@ -262,7 +341,8 @@ ReducedClip reduce_clip(const NodeTree& tree, const ClipTracks& tracks, const Re
     auto& keys = out.keys[node][static_cast<std::size_t>(path)];
     keys.clear();
     if (!track.varying) return;
-    const TrackView view{track.values.data(), path, path == 0 ? parent_scale[node] : lever[node]};
+    const TrackView view{track.values.data(), path, path == 0 ? parent_scale[node] : lever[node],
+                         stored[node].empty() || path != 1 ? nullptr : stored[node].data()};
     if (out.rounds >= kRounds || frames <= 2) {
       for (std::size_t f = 0; f < frames; ++f) keys.push_back(static_cast<std::uint32_t>(f));
       return;
@@ -282,8 +362,10 @@ ReducedClip reduce_clip(const NodeTree& tree, const ClipTracks& tracks, const Re
   std::vector<std::uint8_t> violated;
   while (true) {
     ++out.rounds;
-    out.max_error = verify(tree, tracks, out, options.tolerance, options.shell_radius, violated);
+    out.max_error = verify(tree, tracks, stored, out, options.tolerance, options.shell_radius, violated);
     if (std::none_of(violated.begin(), violated.end(), [](std::uint8_t v) { return v != 0; })) break;
+    // Every frame kept, and still off: the quantised rotations alone are.
+    if (out.rounds > kRounds) quantisation_too_coarse(tree, violated, out.max_error, options);
     // Every track above a joint off by too much: half the share, chosen again (every frame after
     // the last round, which then holds exactly).
     std::vector<std::uint8_t> redo(nodes, 0);
@@ -299,36 +381,29 @@ ReducedClip reduce_clip(const NodeTree& tree, const ClipTracks& tracks, const Re
       }
     }
   }
-  // Bytes of the reduced clip's values and inputs (floats, and the JSON of an accessor and its
-  // buffer view for each input but the first) against every frame's; where the keys save nothing,
-  // every frame.
-  std::map<std::vector<std::uint32_t>, bool> inputs;
-  std::size_t reduced_floats = 0, full_floats = frames;
-  for (std::size_t node = 0; node < nodes; ++node) {
-    for (int path = 0; path < 3; ++path) {
-      if (!track_of(tracks.nodes[node], path).varying) continue;
-      const auto& keys = out.keys[node][static_cast<std::size_t>(path)];
-      reduced_floats += keys.size() * static_cast<std::size_t>(kWidth[path]);
-      if (inputs.emplace(keys, true).second) reduced_floats += keys.size();
-      full_floats += frames * static_cast<std::size_t>(kWidth[path]);
-    }
-  }
-  constexpr std::size_t kInputJsonBytes = 160;
-  const bool keep_all = 4 * reduced_floats + kInputJsonBytes * (inputs.size() - std::min<std::size_t>(inputs.size(), 1)) >=
-                        4 * full_floats;
-  for (std::size_t node = 0; node < nodes; ++node) {
-    for (int path = 0; path < 3; ++path) {
-      if (!track_of(tracks.nodes[node], path).varying) continue;
-      auto& keys = out.keys[node][static_cast<std::size_t>(path)];
-      if (keep_all) {
+  if (no_smaller(tracks, options.rotation_bits, out)) {
+    for (std::size_t node = 0; node < nodes; ++node) {
+      for (int path = 0; path < 3; ++path) {
+        if (!track_of(tracks.nodes[node], path).varying) continue;
+        auto& keys = out.keys[node][static_cast<std::size_t>(path)];
         keys.resize(frames);
         for (std::size_t f = 0; f < frames; ++f) keys[f] = static_cast<std::uint32_t>(f);
       }
-      out.kept += keys.size();
+    }
+    // Every frame: exact, but for quantised rotations, which are measured again.
+    out.max_error = options.rotation_bits == 0 ? 0.0
+                                               : verify(tree, tracks, stored, out, options.tolerance, options.shell_radius, violated);
+    if (std::any_of(violated.begin(), violated.end(), [](std::uint8_t v) { return v != 0; })) {
+      quantisation_too_coarse(tree, violated, out.max_error, options);
+    }
+  }
+  for (std::size_t node = 0; node < nodes; ++node) {
+    for (int path = 0; path < 3; ++path) {
+      if (!track_of(tracks.nodes[node], path).varying) continue;
+      out.kept += out.keys[node][static_cast<std::size_t>(path)].size();
       out.sampled += frames;
     }
   }
-  if (keep_all) out.max_error = 0.0;
   return out;
 }
 

@@ -31,6 +31,9 @@ namespace posec::gltf_write {
 struct ReductionOptions {
   double tolerance = 1e-3;     // metres (glTF space)
   double shell_radius = 0.1;   // metres: points this far along each joint's axes count too
+  // Rotations stored as normalised integers of 16 (shorts) or 8 (bytes) bits, 0: floats. The keys
+  // are then chosen, and verified, on the values a player decodes from them.
+  int rotation_bits = 0;
 };
 
 // Per node, per path (translation, rotation, scale): the frames kept as keys, in order, the first
@@ -43,7 +46,9 @@ struct ReducedClip {
   unsigned rounds = 0;       // verifications run
 };
 
-[[nodiscard]] ReducedClip reduce_clip(const NodeTree& tree, const ClipTracks& tracks, const ReductionOptions& options);
+// With rotation_bits, fills each varying rotation track's `quantized` (every frame). Throws
+// InputError when the quantised rotations alone put a joint farther than the tolerance.
+[[nodiscard]] ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const ReductionOptions& options);
 
 // A default shell radius: a tenth of the bind pose's height (its extent along glTF's up axis, y),
 // or of its largest extent when it is flat, or 1 cm for a single point.

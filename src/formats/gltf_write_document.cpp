@@ -97,9 +97,11 @@ void write_with_bin(const std::string& path, ordered_json& doc, const BinaryLayo
 }  // namespace
 
 int BinaryData::add_accessor(const void* data, std::size_t bytes, int target, int component, std::size_t count,
-                             const char* type, const std::vector<float>* min, const std::vector<float>* max) {
+                             const char* type, const std::vector<float>* min, const std::vector<float>* max,
+                             bool normalized) {
   const int view = layout.add(data, bytes, target, views);
   ordered_json accessor = {{"bufferView", view}, {"componentType", component}, {"count", count}, {"type", type}};
+  if (normalized) accessor["normalized"] = true;
   if (min != nullptr) {
     accessor["min"] = ordered_json::array();
     accessor["max"] = ordered_json::array();

@@ -17,6 +17,8 @@ namespace posec::gltf_write {
 using nlohmann::ordered_json;
 
 constexpr int kFloat = 5126;
+constexpr int kByte = 5120;
+constexpr int kShort = 5122;
 constexpr int kUnsignedShort = 5123;
 constexpr int kUnsignedInt = 5125;
 constexpr int kArrayBuffer = 34962;
@@ -60,7 +62,8 @@ struct BinaryData {
   // `count` elements over it; returns the accessor's index. `min` and `max`, when given, are
   // written as the accessor's bounds.
   int add_accessor(const void* data, std::size_t bytes, int target, int component, std::size_t count,
-                   const char* type, const std::vector<float>* min = nullptr, const std::vector<float>* max = nullptr);
+                   const char* type, const std::vector<float>* min = nullptr, const std::vector<float>* max = nullptr,
+                   bool normalized = false);
 };
 
 // Adds "accessors", "bufferViews" and "buffers" to `doc` and writes it to `path` as `options` say

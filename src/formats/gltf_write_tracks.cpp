@@ -21,6 +21,16 @@ void push(std::vector<float>& out, const double* v, int n) {
   for (int i = 0; i < n; ++i) out.push_back(static_cast<float>(v[i]));
 }
 
+// A track's values at its keys only, in place.
+template <typename T>
+void keep_keys(std::vector<T>& values, const std::vector<std::uint32_t>& keys, int width) {
+  const auto w = static_cast<std::size_t>(width);
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    for (std::size_t c = 0; c < w; ++c) values[k * w + c] = values[keys[k] * w + c];
+  }
+  values.resize(keys.size() * w);
+}
+
 // Runs work(w) for each worker w on every block next_block() makes, all workers on one block at a
 // time (worker 0 on this thread), then after_block(). Workers wait at the barrier for each block;
 // `finished` tells them there is none left. An exception anywhere ends the loop only after every
@@ -296,9 +306,17 @@ ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTrac
   };
   ordered_json samplers = ordered_json::array();
   ordered_json channels = ordered_json::array();
-  auto add_channel = [&](std::size_t node, const char* target, const std::vector<float>& values, const char* type,
-                         int times, std::size_t count) {
-    const int output = data.add_accessor(values.data(), values.size() * 4, 0, kFloat, count, type);
+  auto add_channel = [&](std::size_t node, const char* target, Track& track, const char* type, int times,
+                         std::size_t count) {
+    int output = -1;
+    if (track.bits == 16) {
+      output = data.add_accessor(track.quantized.data(), track.quantized.size() * 2, 0, kShort, count, type, nullptr, nullptr, true);
+    } else if (track.bits == 8) {
+      track.narrow.assign(track.quantized.begin(), track.quantized.end());
+      output = data.add_accessor(track.narrow.data(), track.narrow.size(), 0, kByte, count, type, nullptr, nullptr, true);
+    } else {
+      output = data.add_accessor(track.values.data(), track.values.size() * 4, 0, kFloat, count, type);
+    }
     samplers.push_back({{"input", times}, {"interpolation", "LINEAR"}, {"output", output}});
     channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", target}}}});
   };
@@ -307,7 +325,7 @@ ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTrac
   auto add_reduced = [&](std::size_t node, int path, Track& track, const char* target, const char* type, int width) {
     const std::vector<std::uint32_t>& keys = reduced->keys[node][static_cast<std::size_t>(path)];
     if (keys.size() == frames) {
-      add_channel(node, target, track.values, type, input(), frames);
+      add_channel(node, target, track, type, input(), frames);
       return;
     }
     auto [it, added] = inputs.emplace(keys, -1);
@@ -317,14 +335,9 @@ ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTrac
       std::vector<float> lo = {times.front()}, hi = {times.back()};
       it->second = data.add_accessor(times.data(), times.size() * 4, 0, kFloat, times.size(), "SCALAR", &lo, &hi);
     }
-    std::vector<float> kept;
-    kept.reserve(keys.size() * static_cast<std::size_t>(width));
-    for (const std::uint32_t f : keys) {
-      kept.insert(kept.end(), track.values.begin() + static_cast<std::ptrdiff_t>(f) * width,
-                  track.values.begin() + static_cast<std::ptrdiff_t>(f + 1) * width);
-    }
-    track.values = std::move(kept);
-    add_channel(node, target, track.values, type, it->second, keys.size());
+    keep_keys(track.values, keys, width);
+    if (!track.quantized.empty()) keep_keys(track.quantized, keys, width);
+    add_channel(node, target, track, type, it->second, keys.size());
   };
   for (std::size_t node = 0; node < tree.size(); ++node) {
     if (static_cast<int>(node) == tree.common_root) continue;
@@ -335,16 +348,16 @@ ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTrac
       if (t.scale.varying) add_reduced(node, 2, t.scale, "scale", "VEC3", 3);
       continue;
     }
-    if (t.translation.varying) add_channel(node, "translation", t.translation.values, "VEC3", input(), frames);
-    if (t.rotation.varying) add_channel(node, "rotation", t.rotation.values, "VEC4", input(), frames);
-    if (t.scale.varying) add_channel(node, "scale", t.scale.values, "VEC3", input(), frames);
+    if (t.translation.varying) add_channel(node, "translation", t.translation, "VEC3", input(), frames);
+    if (t.rotation.varying) add_channel(node, "rotation", t.rotation, "VEC4", input(), frames);
+    if (t.scale.varying) add_channel(node, "scale", t.scale, "VEC3", input(), frames);
   }
   if (channels.empty()) {
     // A glTF animation needs a channel: keep the first joint's rotation, constant as it is.
     const std::size_t node = static_cast<std::size_t>(tree.joint_node[0]);
     Track& track = tracks.nodes[node].rotation;
     for (std::size_t f = 0; f < frames; ++f) push(track.values, tree.rest[node].rotation.data(), 4);
-    add_channel(node, "rotation", track.values, "VEC4", input(), frames);
+    add_channel(node, "rotation", track, "VEC4", input(), frames);
   }
   return {{"name", clip.name}, {"channels", channels}, {"samplers", samplers}};
 }

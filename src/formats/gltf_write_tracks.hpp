@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <vector>
 
@@ -21,6 +22,11 @@ struct ReducedClip;
 struct Track {
   bool varying = false;
   std::vector<float> values;
+  // A rotation quantised to normalised integers (--quantize-rotations): 16 bits as shorts, 8 as
+  // bytes (in the low byte of each short until written); empty otherwise.
+  std::vector<std::int16_t> quantized;
+  std::vector<std::int8_t> narrow;  // 8-bit rotations as written
+  int bits = 0;
 };
 
 struct NodeTracks {

@@ -48,7 +48,8 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
   for (std::size_t a = 0; a < clips.size(); ++a) {
     track_clip(clips[a], joints, tree, undriven, options, workers, tracks[a]);
     if (options.optimize) {
-      const ReductionOptions reduction{*options.optimize, options.shell_radius.value_or(default_shell_radius(tree))};
+      const ReductionOptions reduction{*options.optimize, options.shell_radius.value_or(default_shell_radius(tree)),
+                                       options.rotation_bits};
       const ReducedClip reduced = reduce_clip(tree, tracks[a], reduction);
       animations.push_back(animation_json(clips[a], tree, tracks[a], data, &reduced));
     } else {

@@ -29,6 +29,16 @@ TEST_F(Cli, OptimizeKeepsEveryJointWithinTheTolerance) {
     EXPECT_EQ(d.status, 0) << tol << ": " << d.out << d.err;
     EXPECT_EQ(d.err.find("warning"), std::string::npos) << d.err;  // read back on its frames' grid
   }
+  // 16-bit rotations: smaller again, still within the tolerance.
+  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "q.glb", "--optimize", "1mm", "--quantize-rotations", "16"}).status, 0);
+  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "f.glb", "--optimize", "1mm"}).status, 0);
+  EXPECT_LT(fs::file_size(dir_ / "q.glb"), fs::file_size(dir_ / "f.glb"));
+  EXPECT_EQ(posec({"diff", "ref.csv", "q.glb", "--units-a", "m", "--pos-tol", "0.001"}).status, 0);
+  // 8-bit rotations cannot hold a tenth of a millimetre on a shell of 0.2 m: refused, nothing written.
+  const Result coarse = posec({"compile", skeleton, walk, "-o", "c.glb", "--optimize", "0.1mm", "--quantize-rotations", "8"});
+  EXPECT_EQ(coarse.status, 2);
+  EXPECT_NE(coarse.err.find("--quantize-rotations 8: the quantised rotations alone put joint"), std::string::npos) << coarse.err;
+  EXPECT_FALSE(fs::exists(dir_ / "c.glb"));
   ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "a.glb", "--optimize", "1cm", "-j", "1"}).status, 0);
   ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "b.glb", "--optimize", "1cm", "-j", "3"}).status, 0);
   EXPECT_EQ(slurp(dir_ / "a.glb"), slurp(dir_ / "b.glb"));
@@ -51,6 +61,8 @@ TEST_F(Cli, OptimizeErrors) {
       {{"-o", "x.glb", "--shell", "1cm"}, "--shell sizes --optimize's measure: give --optimize TOL too"},
       {{"-o", "x.bvh", "--optimize", "1mm"}, "--optimize applies to glTF output (.glb, .gltf) only, not bvh output"},
       {{"-o", "x.csv", "--optimize", "1mm"}, "--optimize applies to glTF output (.glb, .gltf) only"},
+      {{"-o", "x.glb", "--quantize-rotations", "16"}, "--quantize-rotations spends --optimize's tolerance: give --optimize TOL too"},
+      {{"-o", "x.glb", "--optimize", "1mm", "--quantize-rotations", "12"}, "--quantize-rotations: 12 not in {16,8}"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"compile", skeleton, walk};

@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
 # oracle.gltf_optimize: proves `--optimize TOL` with tools no one in this project wrote. For every
-# BVH of ${POSEC_TEST_DATA:-SOURCE_DIR/../shared/data/bvh} and TOL = 0.1 mm, 1 mm and 1 cm:
+# BVH of ${POSEC_TEST_DATA:-SOURCE_DIR/../shared/data/bvh} and TOL = 0.1 mm, 1 mm and 1 cm, and 1 mm
+# with --quantize-rotations 16:
 #
 #   ref     posec convert IN --csv positions --length-unit m: every joint's world position at every
 #           source frame, from the source itself (not from a glTF)
-#   write   posec convert IN -o TOL.glb --optimize TOL
+#   write   posec convert IN -o TOL.glb --optimize TOL [--quantize-rotations 16]
 #   valid   the Khronos glTF-Validator (validate_gltf.mjs): 0 errors and 0 warnings
 #   three   three.js's GLTFLoader + AnimationMixer (three_gltf_positions.mjs) sampling the file at
 #           every source frame time (THREE_SAMPLE_AT), compared with ref by compare_positions.mjs:
 #           the largest distance must be at most TOL (plus 2e-6 m for float32 keys)
 #   diff    posec diff ref.csv TOL.glb --pos-tol TOL (positions, at the source's frame times) says same
 #
+# Where 16-bit rotations alone cannot stay within TOL (a giant skeleton's), posec must refuse and
+# write nothing, and does.
 # One line per input and tolerance (bytes of the unreduced and the reduced GLB, the largest
 # distance three.js measured), then "N passed, N failed". Exit 0 when none failed, 1 otherwise, 77
 # (skipped) when node, tests/oracle/node_modules or the data folder is missing, 2 on bad usage.
@@ -54,12 +57,21 @@ for bvh in "$data"/*.bvh; do
   fi
   read -r spf frames < <("$posec" info "$bvh" "${trust[@]}" --json |
     "$node" -e 'let s="";process.stdin.on("data",d=>s+=d).on("end",()=>{const c=JSON.parse(s).clip;console.log(c.frame_time, c.frames)})')
-  for tol in 0.0001 0.001 0.01; do
-    out="$dir/$tol.glb"
+  for run in 0.0001 0.001 0.01 0.001-q16; do
+    tol=${run%%-*}
+    extra=()
+    [ "$run" = "$tol" ] || extra=(--quantize-rotations "${run#*-q}")
+    out="$dir/$run.glb"
     why=""
-    if ! "$posec" convert "$bvh" "${trust[@]}" -o "$out" --optimize "$tol" 2> "$dir/$tol.err"; then
+    if ! "$posec" convert "$bvh" "${trust[@]}" -o "$out" --optimize "$tol" "${extra[@]}" 2> "$dir/$tol.err"; then
+      if grep -q "the quantised rotations alone put joint" "$dir/$tol.err" && [ ! -e "$out" ]; then
+        # The bound cannot be met with quantised rotations: refusing, with nothing written, is right.
+        echo "ok   $name at $tol m ${extra[*]}: refused, as it must be: $(sed 's/^posec: error: //' "$dir/$tol.err")"
+        passed=$((passed + 1))
+        continue
+      fi
       why="posec --optimize failed: $(head -c 300 "$dir/$tol.err")"
-    elif ! (cd "$dir" && "$node" "$here/validate_gltf.mjs" --max-messages 20 "$tol.glb") > "$dir/$tol.valid" 2>&1; then
+    elif ! (cd "$dir" && "$node" "$here/validate_gltf.mjs" --max-messages 20 "$run.glb") > "$dir/$tol.valid" 2>&1; then
       why="the validator: $(head -c 600 "$dir/$tol.valid")"
     elif ! THREE_SAMPLE_AT="$spf:$frames" "$node" "$here/three_gltf_positions.mjs" "$out" > "$dir/$tol.three.csv" 2> "$dir/$tol.three.err"; then
       why="three.js: $(head -c 300 "$dir/$tol.three.err")"
@@ -74,10 +86,10 @@ for bvh in "$data"/*.bvh; do
       fi
     fi
     if [ -n "$why" ]; then
-      echo "FAIL $name at $tol m: $why"
+      echo "FAIL $name at $tol m${extra[*]:+ ${extra[*]}}: $why"
       failed=$((failed + 1))
     else
-      printf 'ok   %-52s %6s m  %8d -> %8d bytes  three.js max %s m\n' "$name" "$tol" \
+      printf 'ok   %-46s %6s m %-25s %8d -> %8d bytes  three.js max %s m\n' "$name" "$tol" "${extra[*]:-}" \
         "$(stat -c %s "$dir/full.glb")" "$(stat -c %s "$out")" "$max"
       passed=$((passed + 1))
     fi

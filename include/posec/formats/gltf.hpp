@@ -36,6 +36,9 @@ struct GltfWriteOptions {
   // pose's height.
   std::optional<double> optimize;
   std::optional<double> shell_radius;
+  // With optimize: rotations stored as normalised shorts (16) or bytes (8), their error spent from
+  // the same tolerance and verified the same way; 0: floats.
+  int rotation_bits = 0;
 };
 
 struct GltfClip {
