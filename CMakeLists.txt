@@ -30,6 +30,8 @@ find_package(Threads REQUIRED)
 find_package(hwy REQUIRED)
 # Eigen (libeigen3-dev, headers): the linear algebra of Jacobians.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# meshoptimizer (libmeshoptimizer-dev): EXT_meshopt_compression of the glTF writer's buffers.
+find_package(meshoptimizer REQUIRED)
 # cairo draws every picture (PNG, SVG, PDF); Debian ships it with a pkg-config file, not a CMake
 # package, so it is found through CMake's pkg-config module.
 find_package(PkgConfig REQUIRED)
@@ -125,6 +127,7 @@ add_library(posec
   src/formats/gltf_skinned_mesh.cpp
   src/formats/gltf_write_tracks.cpp
   src/formats/gltf_reduce_tracks.cpp
+  src/formats/gltf_meshopt.cpp
   src/formats/gltf_write_document.cpp
   src/formats/gltf_reader.cpp
   src/formats/gltf_accessor.cpp
@@ -164,7 +167,8 @@ target_include_directories(posec
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(posec
   PUBLIC glm::glm
-  PRIVATE nlohmann_json::nlohmann_json FastFloat::fast_float TinyGLTF::TinyGLTF Threads::Threads PkgConfig::Cairo)
+  PRIVATE nlohmann_json::nlohmann_json FastFloat::fast_float TinyGLTF::TinyGLTF Threads::Threads PkgConfig::Cairo
+          meshoptimizer::meshoptimizer)
 # Highway's headers only: posec chooses the instruction set itself (src/model/simd_targets.hpp), so it
 # does not load libhwy.so, whose static initializer costs about 8 ms per process.
 target_include_directories(posec SYSTEM PRIVATE $<TARGET_PROPERTY:hwy::hwy,INTERFACE_INCLUDE_DIRECTORIES>)

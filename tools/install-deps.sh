@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(cmake ninja-build g++ pkg-config libglm-dev nlohmann-json3-dev libcli11-dev
-          libtinygltf-dev libfast-float-dev libhwy-dev libeigen3-dev libcairo2-dev fonts-dejavu-core)
+          libtinygltf-dev libfast-float-dev libhwy-dev libeigen3-dev libcairo2-dev fonts-dejavu-core libmeshoptimizer-dev)
 if [[ "${1:-}" == "--tests" ]]; then
   # clang and its runtime for the sanitizer build and libFuzzer; script(1) for the terminal test.
   packages+=(libgtest-dev libbenchmark-dev clang libclang-rt-dev bsdutils universal-ctags)

@@ -17,7 +17,7 @@ _posec() {
   done
   local input="--bvh-position --bvh-units --no-end-sites --trust-frame-data --root --animation"
   local edits="--frames --time --rename --rename-map --strip-prefix --drop --keep"
-  local pipeline="-o --output --to --csv --precision --poses --euler-order --mesh --buffers --bind-frame --optimize --shell --quantize-rotations
+  local pipeline="-o --output --to --csv --precision --poses --euler-order --mesh --buffers --bind-frame --optimize --shell --quantize-rotations --compress
     --keep-constant --no-split --scale --up --name --limits --fps --resample
     --length-unit --out-dir --fail-fast --depfile -j --threads --help $input $edits"
   case $prev in
@@ -29,6 +29,8 @@ _posec() {
       return ;;
     --quantity) COMPREPLY=($(compgen -W "speed velocity acceleration angular-velocity angular-acceleration" -- "$cur")); return ;;
     --buffers) COMPREPLY=($(compgen -W "external embed" -- "$cur")); return ;;
+    --compress) COMPREPLY=($(compgen -W "meshopt" -- "$cur")); return ;;
+    --quantize-rotations) COMPREPLY=($(compgen -W "16 8" -- "$cur")); return ;;
     --quaternions) COMPREPLY=($(compgen -W "components increment" -- "$cur")); return ;;
     --view|--picture-view) COMPREPLY=($(compgen -W "front back left right top persp" -- "$cur")); return ;;
     --init) COMPREPLY=($(compgen -W "rest source" -- "$cur") $(compgen -f -- "$cur")); return ;;

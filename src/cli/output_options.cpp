@@ -31,7 +31,7 @@ void warn_options_without_effect(const CLI::App& cmd, OutputFormat format, const
   const std::vector<OutputFormat> gltf = {OutputFormat::Glb, OutputFormat::Gltf};
   // Options that change what is stored: without their effect the output would not be what was
   // asked for, so they are refused rather than warned of.
-  for (const char* name : {"--optimize", "--shell", "--quantize-rotations"}) {
+  for (const char* name : {"--optimize", "--shell", "--quantize-rotations", "--compress"}) {
     if (cmd.count(name) > 0 && std::find(gltf.begin(), gltf.end(), format) == gltf.end()) {
       throw InputError(in_options(std::string(name) + " applies to glTF output (.glb, .gltf) only, not " +
                                   std::string(format_name(format)) + " output"));
@@ -114,6 +114,10 @@ void OutputOptions::add(CLI::App* cmd, WriteOptions& write) {
                   "glTF, with --optimize: rotations as normalised 16-bit shorts or 8-bit bytes, their error spent "
                   "from --optimize's tolerance")
       ->check(CLI::IsMember({16, 8}));
+  cmd->add_option("--compress", compress,
+                  "glTF: meshopt compresses every buffer (EXT_meshopt_compression, lossless; players need "
+                  "meshoptimizer's decoder, as three.js's MeshoptDecoder)")
+      ->check(CLI::IsMember({"meshopt"}));
 }
 
 void OutputOptions::apply(const CLI::App& cmd, WriteOptions& write, const ReadOptions& read) const {
@@ -132,6 +136,7 @@ void OutputOptions::apply(const CLI::App& cmd, WriteOptions& write, const ReadOp
     if (optimize.empty()) throw InputError(in_options("--shell sizes --optimize's measure: give --optimize TOL too"));
     write.gltf.shell_radius = parse_length_in_metres(shell, "--shell");
   }
+  write.gltf.meshopt = compress == "meshopt";
   if (rotation_bits != 0) {
     if (optimize.empty()) {
       throw InputError(in_options("--quantize-rotations spends --optimize's tolerance: give --optimize TOL too"));

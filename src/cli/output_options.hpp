@@ -23,6 +23,7 @@ struct OutputOptions {
   std::string optimize;  // a length, "1mm", "0.001", …
   std::string shell;
   int rotation_bits = 0;
+  std::string compress;
 
   // Declares -o, --to and the formats' options on cmd, the plain ones bound to `write`.
   void add(CLI::App* cmd, WriteOptions& write);

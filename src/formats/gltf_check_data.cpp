@@ -44,6 +44,58 @@ void check_data_buffer(std::string_view uri, std::uint64_t length, const std::st
   }
 }
 
+bool is_meshopt_fallback(const Json& buffer) {
+  const Json* extensions = Checker::member(buffer, "extensions");
+  const Json* ext = extensions != nullptr && extensions->is_object() ? Checker::member(*extensions, "EXT_meshopt_compression") : nullptr;
+  const Json* fallback = ext != nullptr && ext->is_object() ? Checker::member(*ext, "fallback") : nullptr;
+  return fallback != nullptr && fallback->is_boolean() && fallback->get<bool>();
+}
+
+// A view's EXT_meshopt_compression: its compressed bytes inside a buffer that has bytes, a mode and
+// filter meshoptimizer decodes, and count × byteStride the view's byteLength.
+void check_meshopt_view(const Json& ext, const std::string& at, std::uint64_t view_length, const Counts& counts,
+                        const std::vector<BufferSource>& buffers, Checker& c) {
+  if (!c.object(ext, at)) return;
+  const auto buffer = c.index(ext, at, "buffer", true, counts.buffers, "buffer");
+  const auto offset = c.whole(ext, at, "byteOffset", false);
+  const auto length = c.whole(ext, at, "byteLength", true, 1);
+  const auto stride = c.whole(ext, at, "byteStride", true, 1);
+  const auto count = c.whole(ext, at, "count", true, 1);
+  const auto mode = c.string(ext, at, "mode", true);
+  const auto filter = c.string(ext, at, "filter", false);
+  if (mode && *mode != "ATTRIBUTES" && *mode != "TRIANGLES" && *mode != "INDICES") {
+    c.add(at + "/mode", "unknown mode \"" + shown(*mode) + "\"; EXT_meshopt_compression has ATTRIBUTES, TRIANGLES and INDICES");
+  }
+  if (filter && *filter != "NONE" && *filter != "OCTAHEDRAL" && *filter != "QUATERNION" && *filter != "EXPONENTIAL") {
+    c.add(at + "/filter", "unknown filter \"" + shown(*filter) + "\"; EXT_meshopt_compression has NONE, OCTAHEDRAL, QUATERNION and EXPONENTIAL");
+  }
+  if (stride && mode) {
+    const bool ok = *mode == "ATTRIBUTES" ? *stride % 4 == 0 && *stride <= 256 : *stride == 2 || *stride == 4;
+    if (!ok) c.add(at + "/byteStride", "byteStride " + std::to_string(*stride) + " does not suit mode " + *mode);
+    // What meshoptimizer's decoders take: a filter over attributes of its own size, whole triangles.
+    const std::string f = filter.value_or("NONE");
+    const bool filter_ok = f == "NONE" || (*mode == "ATTRIBUTES" && (f == "QUATERNION" ? *stride == 8
+                                                                    : f == "OCTAHEDRAL" ? *stride == 4 || *stride == 8
+                                                                                         : true));
+    if (!filter_ok) c.add(at + "/filter", "filter " + f + " does not suit mode " + *mode + " and byteStride " + std::to_string(*stride));
+    if (*mode == "TRIANGLES" && count && *count % 3 != 0) c.add(at + "/count", "TRIANGLES takes whole triangles: count " + std::to_string(*count));
+  }
+  if (stride && count && (*count > view_length / *stride || *count * *stride != view_length)) {
+    c.add(at + "/count", "count " + std::to_string(*count) + " × byteStride " + std::to_string(*stride) +
+                             " is not the buffer view's byteLength " + std::to_string(view_length));
+  }
+  if (!buffer || !length) return;
+  if (buffers[*buffer].kind == BufferSource::Kind::Fallback) {
+    c.add(at + "/buffer", "buffer " + std::to_string(*buffer) + " is a fallback, with no bytes to decode");
+    return;
+  }
+  const std::uint64_t start = offset.value_or(0), size = buffers[*buffer].length;
+  if (size != 0 && (start >= size || *length > size - start)) {
+    c.add(at + "/byteLength", "the compressed bytes reach past the " + std::to_string(size) + " bytes of buffer " +
+                                  std::to_string(*buffer));
+  }
+}
+
 }  // namespace
 
 Counts count_arrays(const Json& doc) {
@@ -80,6 +132,11 @@ std::vector<BufferSource> check_buffers(const Json& doc, const Counts& counts, b
     if (!length) continue;
     if (!uri) {
       if (Checker::member(b, "uri") != nullptr) continue;  // mistyped: reported
+      if (is_meshopt_fallback(b)) {
+        sources[i].kind = BufferSource::Kind::Fallback;
+        sources[i].length = *length;
+        continue;
+      }
       check_chunk_buffer(i, *length, binary, glb, at, sources[i], c);
       continue;
     }
@@ -115,6 +172,14 @@ std::vector<bool> check_buffer_views(const Json& doc, const Counts& counts, cons
     const auto length = c.whole(v, at, "byteLength", true, 1);
     if (const auto stride = c.whole(v, at, "byteStride", false); stride && (*stride < 4 || *stride > 252 || *stride % 4 != 0)) {
       c.add(at + "/byteStride", "byteStride " + std::to_string(*stride) + " is not a multiple of 4 from 4 to 252");
+    }
+    const Json* extensions = Checker::member(v, "extensions");
+    const Json* meshopt = extensions != nullptr && extensions->is_object() ? Checker::member(*extensions, "EXT_meshopt_compression") : nullptr;
+    if (meshopt != nullptr && length) check_meshopt_view(*meshopt, at + "/extensions/EXT_meshopt_compression", *length, counts, buffers, c);
+    if (buffer && buffers[*buffer].kind == BufferSource::Kind::Fallback && meshopt == nullptr) {
+      c.add(at + "/buffer", "buffer " + std::to_string(*buffer) + " is an EXT_meshopt_compression fallback, with no bytes; "
+                            "this view has no compressed bytes of its own");
+      continue;
     }
     if (!buffer || !length || buffers[*buffer].length == 0) continue;
     if (Checker::member(v, "byteOffset") != nullptr && !offset) continue;

@@ -31,7 +31,8 @@ struct Counts {
 
 // Where a buffer's bytes are, as its check found them.
 struct BufferSource {
-  enum class Kind { GlbChunk, DataUri, File };
+  // Fallback: an EXT_meshopt_compression fallback, no bytes of its own; its views are decoded into it.
+  enum class Kind { GlbChunk, DataUri, File, Fallback };
   Kind kind = Kind::GlbChunk;
   std::uint64_t length = 0;  // byteLength; 0 when the buffer is not usable (a fault is recorded)
   std::string_view payload;  // DataUri: the base64 text, inside the document

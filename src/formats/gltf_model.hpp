@@ -84,11 +84,23 @@ struct Accessor {
   bool sparse = false;
 };
 
+// A buffer view's EXT_meshopt_compression: where its compressed bytes are and how to decode them.
+struct MeshoptSource {
+  int buffer = -1;  // -1: the view is not compressed
+  std::size_t byte_offset = 0;
+  std::size_t byte_length = 0;
+  std::size_t byte_stride = 0;
+  std::size_t count = 0;
+  std::string mode;              // ATTRIBUTES, TRIANGLES, INDICES
+  std::string filter = "NONE";   // NONE, OCTAHEDRAL, QUATERNION, EXPONENTIAL
+};
+
 struct BufferView {
   int buffer = -1;
   std::size_t byte_offset = 0;
   std::size_t byte_length = 0;
   std::size_t byte_stride = 0;  // 0: tightly packed
+  MeshoptSource meshopt;
 };
 
 // A buffer's bytes: decoded from a data URI or read from a file (owned), or a GLB's BIN chunk

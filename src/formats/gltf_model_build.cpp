@@ -2,6 +2,8 @@
 // value read here valid; what is absent gets glTF's default.
 #include "formats/gltf_model_build.hpp"
 
+#include <meshoptimizer.h>
+
 #include "formats/gltf_input.hpp"
 #include "formats/gltf_uri.hpp"
 #include "posec/base/error.hpp"
@@ -91,6 +93,49 @@ Mesh mesh_of(const Json& m) {
   return mesh;
 }
 
+// Every EXT_meshopt_compression view decoded into its fallback buffer, which is first given its
+// byteLength in zeros. That length is bounded by the compressed bytes (256 times them: far more
+// than meshoptimizer's codecs reach), so that a small file cannot make posec allocate gigabytes.
+void decode_meshopt_views(const std::vector<BufferSource>& sources, const std::string& path, Model& model) {
+  std::uint64_t compressed = 0, fallback = 0;
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    (sources[i].kind == BufferSource::Kind::Fallback ? fallback : compressed) += sources[i].length;
+  }
+  if (fallback == 0) return;
+  if (fallback > 256 * compressed + (std::uint64_t{1} << 20)) {
+    throw InputError(at_pointer(path, "/buffers", "EXT_meshopt_compression fallback buffers of " + std::to_string(fallback) +
+                                                      " bytes from " + std::to_string(compressed) +
+                                                      " bytes of data: more than compression can hold"));
+  }
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    if (sources[i].kind == BufferSource::Kind::Fallback) model.buffers[i].owned.assign(sources[i].length, 0);
+  }
+  for (std::size_t v = 0; v < model.buffer_views.size(); ++v) {
+    const BufferView& view = model.buffer_views[v];
+    const MeshoptSource& m = view.meshopt;
+    if (m.buffer < 0) continue;
+    const std::string at = "/bufferViews/" + std::to_string(v) + "/extensions/EXT_meshopt_compression";
+    const std::span<const unsigned char> from = model.buffers[static_cast<std::size_t>(m.buffer)].bytes().subspan(m.byte_offset, m.byte_length);
+    Buffer& into = model.buffers[static_cast<std::size_t>(view.buffer)];
+    if (!into.is_borrowed && view.byte_offset + view.byte_length > into.owned.size()) {
+      throw InputError(at_pointer(path, at, "the buffer view reaches past its fallback buffer"));
+    }
+    unsigned char* out = into.owned.data() + view.byte_offset;
+    int status = 0;
+    if (m.mode == "ATTRIBUTES") {
+      status = meshopt_decodeVertexBuffer(out, m.count, m.byte_stride, from.data(), from.size());
+    } else if (m.mode == "TRIANGLES") {
+      status = meshopt_decodeIndexBuffer(out, m.count, m.byte_stride, from.data(), from.size());
+    } else {
+      status = meshopt_decodeIndexSequence(out, m.count, m.byte_stride, from.data(), from.size());
+    }
+    if (status != 0) throw InputError(at_pointer(path, at, "the compressed bytes do not decode (meshoptimizer: " + std::to_string(status) + ")"));
+    if (m.filter == "OCTAHEDRAL") meshopt_decodeFilterOct(out, m.count, m.byte_stride);
+    if (m.filter == "QUATERNION") meshopt_decodeFilterQuat(out, m.count, m.byte_stride);
+    if (m.filter == "EXPONENTIAL") meshopt_decodeFilterExp(out, m.count, m.byte_stride);
+  }
+}
+
 }  // namespace
 
 Model build_model(const Json& doc) {
@@ -113,7 +158,14 @@ Model build_model(const Json& doc) {
   }
   for (const Json& v : array_of(doc, "bufferViews")) {
     model.buffer_views.push_back(
-        {index_at(v, "buffer"), whole_at(v, "byteOffset"), whole_at(v, "byteLength"), whole_at(v, "byteStride")});
+        {index_at(v, "buffer"), whole_at(v, "byteOffset"), whole_at(v, "byteLength"), whole_at(v, "byteStride"), {}});
+    const Json* extensions = member(v, "extensions");
+    const Json* ext = extensions != nullptr && extensions->is_object() ? member(*extensions, "EXT_meshopt_compression") : nullptr;
+    if (ext != nullptr) {
+      model.buffer_views.back().meshopt = {index_at(*ext, "buffer"), whole_at(*ext, "byteOffset"), whole_at(*ext, "byteLength"),
+                                           whole_at(*ext, "byteStride"), whole_at(*ext, "count"), string_at(*ext, "mode"),
+                                           string_at(*ext, "filter", "NONE")};
+    }
   }
   return model;
 }
@@ -138,8 +190,10 @@ void read_buffers(std::string_view bytes, const Glb& glb, const std::vector<Buff
         }
         model.external_files.push_back(join(base_dir, source.file));
         break;
+      case BufferSource::Kind::Fallback: break;  // decoded below
     }
   }
+  decode_meshopt_views(sources, path, model);
 }
 
 }  // namespace posec::gltf_input

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "formats/gltf_meshopt.hpp"
 #include "posec/formats/output_file.hpp"
 
 namespace posec::gltf_write {
@@ -46,9 +47,9 @@ std::string stem_of(const std::string& path) {
 }
 
 // GLB: the header, the JSON chunk (padded with spaces) and the BIN chunk.
-void write_glb(const std::string& path, ordered_json& doc, const BinaryLayout& layout, ordered_json buffer) {
+void write_glb(const std::string& path, ordered_json& doc, const BinaryLayout& layout, ordered_json buffers) {
   const std::size_t bin_size = layout.size();
-  doc["buffers"] = ordered_json::array({std::move(buffer)});
+  doc["buffers"] = std::move(buffers);
   std::string json = doc.dump();
   while (json.size() % 4 != 0) json += ' ';
   std::string header = "glTF";
@@ -68,24 +69,24 @@ void write_glb(const std::string& path, ordered_json& doc, const BinaryLayout& l
 }
 
 // A .gltf whose buffer is a base64 data URI.
-void write_embedded(const std::string& path, ordered_json& doc, const BinaryLayout& layout, ordered_json buffer) {
+void write_embedded(const std::string& path, ordered_json& doc, const BinaryLayout& layout, ordered_json buffers) {
   std::string bin;
   bin.reserve(layout.size());
   layout.write([&](std::string_view bytes) { bin.append(bytes); });
-  buffer["uri"] = "data:application/octet-stream;base64," + base64(bin);
-  doc["buffers"] = ordered_json::array({std::move(buffer)});
+  buffers[0]["uri"] = "data:application/octet-stream;base64," + base64(bin);
+  doc["buffers"] = std::move(buffers);
   OutputFile out(path);
   out.write(doc.dump(1) + "\n");
   out.commit();
 }
 
 // A .gltf and `<stem>.bin` beside it, both committed only once both are written.
-void write_with_bin(const std::string& path, ordered_json& doc, const BinaryLayout& layout, ordered_json buffer) {
+void write_with_bin(const std::string& path, ordered_json& doc, const BinaryLayout& layout, ordered_json buffers) {
   const std::string bin_name = stem_of(path) + ".bin";
   const auto slash = path.find_last_of('/');
   const std::string bin_path = slash == std::string::npos ? bin_name : path.substr(0, slash + 1) + bin_name;
-  buffer["uri"] = bin_name;
-  doc["buffers"] = ordered_json::array({std::move(buffer)});
+  buffers[0]["uri"] = bin_name;
+  doc["buffers"] = std::move(buffers);
   OutputFile bin(bin_path);
   layout.write([&](std::string_view bytes) { bin.write(bytes); });
   OutputFile out(path);
@@ -113,15 +114,21 @@ int BinaryData::add_accessor(const void* data, std::size_t bytes, int target, in
 }
 
 void write_document(const std::string& path, ordered_json doc, BinaryData& data, const GltfWriteOptions& options) {
+  CompressedBuffer compressed;
+  ordered_json buffers = ordered_json::array({{{"byteLength", data.layout.size()}}});
+  if (options.meshopt) {
+    compress_views(data, compressed);
+    buffers = meshopt_buffers(doc, compressed, data.layout.size());
+  }
+  const BinaryLayout& layout = options.meshopt ? compressed.layout : data.layout;
   doc["accessors"] = std::move(data.accessors);
   doc["bufferViews"] = std::move(data.views);
-  ordered_json buffer = {{"byteLength", data.layout.size()}};
   if (options.binary) {
-    write_glb(path, doc, data.layout, std::move(buffer));
+    write_glb(path, doc, layout, std::move(buffers));
   } else if (options.buffers == GltfBuffers::Embed) {
-    write_embedded(path, doc, data.layout, std::move(buffer));
+    write_embedded(path, doc, layout, std::move(buffers));
   } else {
-    write_with_bin(path, doc, data.layout, std::move(buffer));
+    write_with_bin(path, doc, layout, std::move(buffers));
   }
 }
 

@@ -37,6 +37,8 @@ class BinaryLayout {
     return static_cast<int>(views.size()) - 1;
   }
   [[nodiscard]] std::size_t size() const { return size_; }
+  // Each piece, in order: a buffer view's bytes.
+  [[nodiscard]] const std::vector<std::pair<const char*, std::size_t>>& pieces() const { return pieces_; }
   template <typename Sink>
   void write(Sink&& sink) const {
     static const char zeros[4] = {0, 0, 0, 0};

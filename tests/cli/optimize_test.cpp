@@ -34,6 +34,13 @@ TEST_F(Cli, OptimizeKeepsEveryJointWithinTheTolerance) {
   ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "f.glb", "--optimize", "1mm"}).status, 0);
   EXPECT_LT(fs::file_size(dir_ / "q.glb"), fs::file_size(dir_ / "f.glb"));
   EXPECT_EQ(posec({"diff", "ref.csv", "q.glb", "--units-a", "m", "--pos-tol", "0.001"}).status, 0);
+  // meshopt compression: lossless, smaller, read back by posec itself.
+  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "m.glb", "--optimize", "1mm", "--quantize-rotations", "16", "--compress", "meshopt"}).status, 0);
+  EXPECT_LT(fs::file_size(dir_ / "m.glb"), fs::file_size(dir_ / "q.glb"));
+  EXPECT_EQ(posec({"diff", "ref.csv", "m.glb", "--units-a", "m", "--pos-tol", "0.001"}).status, 0);
+  ASSERT_EQ(posec({"convert", "q.glb", "-o", "q.csv", "--csv", "positions"}).status, 0);
+  ASSERT_EQ(posec({"convert", "m.glb", "-o", "m.csv", "--csv", "positions"}).status, 0);
+  EXPECT_EQ(slurp(dir_ / "q.csv"), slurp(dir_ / "m.csv"));  // the same values, decoded
   // 8-bit rotations cannot hold a tenth of a millimetre on a shell of 0.2 m: refused, nothing written.
   const Result coarse = posec({"compile", skeleton, walk, "-o", "c.glb", "--optimize", "0.1mm", "--quantize-rotations", "8"});
   EXPECT_EQ(coarse.status, 2);
@@ -63,6 +70,8 @@ TEST_F(Cli, OptimizeErrors) {
       {{"-o", "x.csv", "--optimize", "1mm"}, "--optimize applies to glTF output (.glb, .gltf) only"},
       {{"-o", "x.glb", "--quantize-rotations", "16"}, "--quantize-rotations spends --optimize's tolerance: give --optimize TOL too"},
       {{"-o", "x.glb", "--optimize", "1mm", "--quantize-rotations", "12"}, "--quantize-rotations: 12 not in {16,8}"},
+      {{"-o", "x.bvh", "--compress", "meshopt"}, "--compress applies to glTF output (.glb, .gltf) only, not bvh output"},
+      {{"-o", "x.glb", "--compress", "zip"}, "--compress: zip not in {meshopt}"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"compile", skeleton, walk};

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # oracle.gltf_optimize: proves `--optimize TOL` with tools no one in this project wrote. For every
 # BVH of ${POSEC_TEST_DATA:-SOURCE_DIR/../shared/data/bvh} and TOL = 0.1 mm, 1 mm and 1 cm, and 1 mm
-# with --quantize-rotations 16:
+# with --quantize-rotations 16, with and without --compress meshopt (three.js decoding with its
+# MeshoptDecoder):
 #
 #   ref     posec convert IN --csv positions --length-unit m: every joint's world position at every
 #           source frame, from the source itself (not from a glTF)
-#   write   posec convert IN -o TOL.glb --optimize TOL [--quantize-rotations 16]
+#   write   posec convert IN -o TOL.glb --optimize TOL [--quantize-rotations 16 [--compress meshopt]]
 #   valid   the Khronos glTF-Validator (validate_gltf.mjs): 0 errors and 0 warnings
 #   three   three.js's GLTFLoader + AnimationMixer (three_gltf_positions.mjs) sampling the file at
 #           every source frame time (THREE_SAMPLE_AT), compared with ref by compare_positions.mjs:
@@ -57,10 +58,11 @@ for bvh in "$data"/*.bvh; do
   fi
   read -r spf frames < <("$posec" info "$bvh" "${trust[@]}" --json |
     "$node" -e 'let s="";process.stdin.on("data",d=>s+=d).on("end",()=>{const c=JSON.parse(s).clip;console.log(c.frame_time, c.frames)})')
-  for run in 0.0001 0.001 0.01 0.001-q16; do
+  for run in 0.0001 0.001 0.01 0.001-q16 0.001-q16-meshopt; do
     tol=${run%%-*}
     extra=()
-    [ "$run" = "$tol" ] || extra=(--quantize-rotations "${run#*-q}")
+    case $run in *-q16*) extra+=(--quantize-rotations 16) ;; esac
+    case $run in *-meshopt) extra+=(--compress meshopt) ;; esac
     out="$dir/$run.glb"
     why=""
     if ! "$posec" convert "$bvh" "${trust[@]}" -o "$out" --optimize "$tol" "${extra[@]}" 2> "$dir/$tol.err"; then

@@ -39,6 +39,9 @@ struct GltfWriteOptions {
   // With optimize: rotations stored as normalised shorts (16) or bytes (8), their error spent from
   // the same tolerance and verified the same way; 0: floats.
   int rotation_bits = 0;
+  // EXT_meshopt_compression of every buffer view (meshoptimizer's vertex codec, lossless: the
+  // bytes decoded are the bytes the file would hold without it).
+  bool meshopt = false;
 };
 
 struct GltfClip {
