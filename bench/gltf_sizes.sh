@@ -4,6 +4,7 @@
 #
 #   posec            posec convert IN -o full.glb (every frame of every channel that moves)
 #   posec 1mm        posec convert IN -o opt.glb --optimize 1mm
+#   posec 1mm q c    … --optimize 1mm --quantize-rotations 16 --compress meshopt
 #   gltfpack         gltfpack -i full.glb -o gp.glb (its defaults: 30 Hz, 12-bit rotations)
 #   gltfpack -c      gltfpack -c -i full.glb -o gpc.glb (meshopt compression)
 #
@@ -51,7 +52,7 @@ error_mm() {
 }
 
 echo "posec: $("$posec" --version); gltfpack $(gltfpack -v 2>&1 | head -1 | sed 's/[^0-9.]*//'); $(machine_line)"
-printf '%-44s %9s %9s %7s %9s %7s %9s %7s %7s\n' file posec "1mm" "err mm" gltfpack "err mm" "gp -c" "err mm" "raw:1mm"
+printf '%-44s %9s %9s %7s %9s %7s %9s %7s %9s %7s %7s\n' file posec "1mm" "err mm" "1mm q c" "err mm" gltfpack "err mm" "gp -c" "err mm" "raw:1mm"
 declare -A total=()
 for bvh in "$bench_data"/*.bvh; do
   name=$(basename "$bvh" .bvh)
@@ -61,20 +62,23 @@ for bvh in "$bench_data"/*.bvh; do
   "$posec" convert "$bvh" "${trust[@]}" -o "$work/ref.csv" --csv positions --length-unit m
   "$posec" convert "$bvh" "${trust[@]}" -o "$work/full.glb"
   "$posec" convert "$bvh" "${trust[@]}" -o "$work/opt.glb" --optimize 1mm
+  "$posec" convert "$bvh" "${trust[@]}" -o "$work/optqc.glb" --optimize 1mm --quantize-rotations 16 --compress meshopt 2>/dev/null ||
+    cp "$work/opt.glb" "$work/optqc.glb"  # where 16-bit rotations cannot hold 1 mm (refused): the float file
   gltfpack -i "$work/full.glb" -o "$work/gp.glb" >/dev/null 2>&1
   gltfpack -c -i "$work/full.glb" -o "$work/gpc.glb" >/dev/null 2>&1
   read -r spf frames joints < <("$posec" info "$bvh" "${trust[@]}" --json |
     node -e 'let s="";process.stdin.on("data",d=>s+=d).on("end",()=>{const j=JSON.parse(s);console.log(j.clip.frame_time, j.clip.frames, j.joint_count)})')
   raw=$((frames * joints * 40))
   declare -A size=()
-  for f in full opt gp gpc; do size[$f]=$(stat -c %s "$work/$f.glb"); total[$f]=$((${total[$f]:-0} + size[$f])); done
+  for f in full opt optqc gp gpc; do size[$f]=$(stat -c %s "$work/$f.glb"); total[$f]=$((${total[$f]:-0} + size[$f])); done
   total[raw]=$((${total[raw]:-0} + raw))
-  printf '%-44s %9d %9d %7s %9d %7s %9d %7s %7.1f\n' "$name" "${size[full]}" "${size[opt]}" \
-    "$(error_mm "$work/opt.glb" "$work/ref.csv" "$spf" "$frames")" "${size[gp]}" \
+  printf '%-44s %9d %9d %7s %9d %7s %9d %7s %9d %7s %7.1f\n' "$name" "${size[full]}" "${size[opt]}" \
+    "$(error_mm "$work/opt.glb" "$work/ref.csv" "$spf" "$frames")" "${size[optqc]}" \
+    "$(error_mm "$work/optqc.glb" "$work/ref.csv" "$spf" "$frames")" "${size[gp]}" \
     "$(error_mm "$work/gp.glb" "$work/ref.csv" "$spf" "$frames")" "${size[gpc]}" \
     "$(error_mm "$work/gpc.glb" "$work/ref.csv" "$spf" "$frames")" "$(awk -v r=$raw -v o="${size[opt]}" 'BEGIN { print r / o }')"
 done
-printf '%-44s %9d %9d %7s %9d %7s %9d %7s %7.1f\n' total "${total[full]}" "${total[opt]}" "" "${total[gp]}" "" \
-  "${total[gpc]}" "" "$(awk -v r="${total[raw]}" -v o="${total[opt]}" 'BEGIN { print r / o }')"
-awk -v o="${total[opt]}" -v g="${total[gp]}" -v c="${total[gpc]}" 'BEGIN {
-  printf "posec 1mm / gltfpack: %.2f; posec 1mm / gltfpack -c: %.2f\n", o / g, o / c }'
+printf '%-44s %9d %9d %7s %9d %7s %9d %7s %9d %7s %7.1f\n' total "${total[full]}" "${total[opt]}" "" "${total[optqc]}" "" \
+  "${total[gp]}" "" "${total[gpc]}" "" "$(awk -v r="${total[raw]}" -v o="${total[opt]}" 'BEGIN { print r / o }')"
+awk -v o="${total[opt]}" -v q="${total[optqc]}" -v g="${total[gp]}" -v c="${total[gpc]}" -v r="${total[raw]}" 'BEGIN {
+  printf "posec 1mm / gltfpack: %.2f; posec 1mm q16 meshopt / gltfpack -c: %.2f; raw float32 : posec 1mm q16 meshopt = %.1f : 1\n", o / g, q / c, r / q }'

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 #include "model/trs.hpp"
 #include "posec/base/error.hpp"
@@ -18,6 +19,8 @@ constexpr int kWidth[3] = {3, 4, 3};
 // that choosing keys costs N log N however the track runs.
 constexpr std::uint32_t kLongestSegment = 4096;
 constexpr unsigned kRounds = 8;
+// Times the shares are widened where the verification finds the tolerance unspent.
+constexpr unsigned kGrowths = 3;
 // Frames the levers are measured on, at most: they only share the tolerance out; the verification
 // measures every frame.
 constexpr std::size_t kLeverFrames = 20000;
@@ -183,9 +186,10 @@ void quantize(const float* q, int bits, std::int16_t* out, float* decoded) {
   }
 }
 
-[[noreturn]] void quantisation_too_coarse(const NodeTree& tree, const std::vector<std::uint8_t>& violated, double error,
+[[noreturn]] void quantisation_too_coarse(const NodeTree& tree, const std::vector<std::uint32_t>& violated, double error,
                                          const ReductionOptions& options) {
-  const auto joint = static_cast<std::size_t>(std::find(violated.begin(), violated.end(), 1) - violated.begin());
+  const auto joint = static_cast<std::size_t>(
+      std::find_if(violated.begin(), violated.end(), [](std::uint32_t v) { return v != 0; }) - violated.begin());
   throw InputError(in_options(option_ref("quantize_rotations") + " " + std::to_string(options.rotation_bits) +
                               ": the quantised rotations alone put joint \"" + tree.names[joint] + "\" up to " +
                               format_number(error, 3) + " m from the animation, more than " + option_ref("optimize") +
@@ -193,25 +197,28 @@ void quantize(const float* q, int bits, std::int16_t* out, float* decoded) {
                               (options.rotation_bits < 16 ? "quantise to 16 bits" : "store rotations as floats") + " or allow more"));
 }
 
-// Whether the keys take no fewer bytes than every frame: values (4 bytes a float, 2 or 1 a
-// quantised rotation component) and inputs (4 bytes a time, and the JSON of an accessor and its
-// buffer view for each input but the first).
-bool no_smaller(const ClipTracks& tracks, int rotation_bits, const ReducedClip& reduced) {
+// The bytes the keys take: values (4 a float, 2 or 1 a quantised rotation component) and inputs (4
+// a time, and the JSON of an accessor and its buffer view for each input but the first). `all`:
+// as if every track kept every frame.
+std::size_t key_bytes(const ClipTracks& tracks, int rotation_bits, const ReducedClip& reduced, bool all) {
   constexpr std::size_t kInputJsonBytes = 160;
   const std::size_t frames = tracks.times.size();
   std::map<std::vector<std::uint32_t>, bool> inputs;
-  std::size_t keyed = 0, every = 4 * frames;
+  std::size_t bytes = all ? 4 * frames : 0;
   for (std::size_t node = 0; node < tracks.nodes.size(); ++node) {
     for (int path = 0; path < 3; ++path) {
       if (!track_of(tracks.nodes[node], path).varying) continue;
       const std::size_t value = static_cast<std::size_t>(kWidth[path]) * (path == 1 && rotation_bits != 0 ? static_cast<std::size_t>(rotation_bits / 8) : 4);
+      if (all) {
+        bytes += frames * value;
+        continue;
+      }
       const auto& keys = reduced.keys[node][static_cast<std::size_t>(path)];
-      keyed += keys.size() * value;
-      if (inputs.emplace(keys, true).second) keyed += 4 * keys.size() + (inputs.size() > 1 ? kInputJsonBytes : 0);
-      every += frames * value;
+      bytes += keys.size() * value;
+      if (inputs.emplace(keys, true).second) bytes += 4 * keys.size() + (inputs.size() > 1 ? kInputJsonBytes : 0);
     }
   }
-  return keyed >= every;
+  return bytes;
 }
 
 double column_norm(const Affine& w, int c) { return std::sqrt(w(0, c) * w(0, c) + w(1, c) * w(1, c) + w(2, c) * w(2, c)); }
@@ -266,12 +273,14 @@ std::vector<std::size_t> tracks_on_paths(const NodeTree& tree, const ClipTracks&
 }
 
 // Plays the reduced clip at every frame against the sampled one; returns the largest distance of a
-// joint point, and marks the joints' nodes where it passes the tolerance.
+// joint point, and marks the joints' nodes where it passes the tolerance (with the frame where it
+// does most: violated[node] = frame + 1; 0 where it holds).
 double verify(const NodeTree& tree, const ClipTracks& tracks, const std::vector<std::vector<float>>& stored,
-              const ReducedClip& reduced, double tolerance, double shell, std::vector<std::uint8_t>& violated) {
+              const ReducedClip& reduced, double tolerance, double shell, std::vector<std::uint32_t>& violated) {
   Playback sampled(tree, tracks), played(tree, tracks, &stored);
   std::vector<std::array<std::size_t, 3>> cursor(tree.size(), {0, 0, 0});
   violated.assign(tree.size(), 0);
+  std::vector<double> worst_at(tree.size(), tolerance);
   double worst = 0.0;
   for (std::size_t f = 0; f < tracks.times.size(); ++f) {
     const std::vector<Affine>& want = sampled.at(f, nullptr, nullptr);
@@ -290,11 +299,118 @@ double verify(const NodeTree& tree, const ClipTracks& tracks, const std::vector<
         e = std::max(e, std::sqrt(d2));
       }
       worst = std::max(worst, e);
-      if (e > tolerance) violated[static_cast<std::size_t>(joint)] = 1;
+      const auto j = static_cast<std::size_t>(joint);
+      if (e > worst_at[j]) worst_at[j] = e, violated[j] = static_cast<std::uint32_t>(f + 1);
     }
   }
   return worst;
 }
+
+// Chooses and verifies keys for one scale of the tracks' shares.
+class Reducer {
+ public:
+  Reducer(const NodeTree& tree, const ClipTracks& tracks, const ReductionOptions& options,
+          const std::vector<std::vector<float>>& stored)
+      : tree_(tree), tracks_(tracks), options_(options), stored_(stored), frames_(tracks.times.size()) {
+    measure_levers(tree, tracks, options.shell_radius, lever_, parent_scale_);
+    paths_ = tracks_on_paths(tree, tracks);
+  }
+
+  // Every track starts with its share of the tolerance (see the header) times `scale`; the shares
+  // above any joint the verification finds off by too much are halved and their keys chosen again
+  // (every frame after the last round, which then holds exactly, quantisation aside).
+  ReducedClip attempt(double scale) {
+    const std::size_t nodes = tree_.size();
+    ReducedClip out;
+    out.keys.resize(nodes);
+    std::vector<std::array<double, 3>> share(nodes);
+    for (std::size_t node = 0; node < nodes; ++node) {
+      share[node].fill(scale * options_.tolerance / std::sqrt(static_cast<double>(std::max<std::size_t>(paths_[node], 1))));
+      for (int path = 0; path < 3; ++path) choose(out, node, path, share[node][static_cast<std::size_t>(path)]);
+    }
+    std::vector<std::uint32_t> violated;
+    while (true) {
+      ++out.rounds;
+      out.max_error = verify(tree_, tracks_, stored_, out, options_.tolerance, options_.shell_radius, violated);
+      if (std::none_of(violated.begin(), violated.end(), [](std::uint32_t v) { return v != 0; })) return out;
+      // Every frame kept, and still off: the quantised rotations alone are.
+      if (out.rounds > kRounds) quantisation_too_coarse(tree_, violated, out.max_error, options_);
+      // At each joint off by too much, the tracks above it that move it most at its worst frame
+      // (at least half as much as the one that moves it most) get half their share.
+      std::vector<std::array<std::uint8_t, 3>> redo(nodes, {0, 0, 0});
+      for (std::size_t node = 0; node < nodes; ++node) {
+        if (violated[node] == 0) continue;
+        const std::size_t f = violated[node] - 1;
+        std::vector<std::tuple<double, std::size_t, int>> moves;
+        double most = 0.0;
+        for (int a = static_cast<int>(node); a >= 0; a = tree_.parent[static_cast<std::size_t>(a)]) {
+          for (int path = 0; path < 3; ++path) {
+            const double e = error_at(out, static_cast<std::size_t>(a), path, f);
+            moves.emplace_back(e, static_cast<std::size_t>(a), path);
+            most = std::max(most, e);
+          }
+        }
+        for (const auto& [e, a, path] : moves) {
+          if (e >= 0.5 * most) redo[a][static_cast<std::size_t>(path)] = 1;
+        }
+      }
+      for (std::size_t node = 0; node < nodes; ++node) {
+        for (int path = 0; path < 3; ++path) {
+          if (redo[node][static_cast<std::size_t>(path)] == 0) continue;
+          share[node][static_cast<std::size_t>(path)] *= 0.5;
+          choose(out, node, path, share[node][static_cast<std::size_t>(path)]);
+        }
+      }
+    }
+  }
+
+ private:
+  [[nodiscard]] TrackView view_of(std::size_t node, int path) const {
+    const Track& track = track_of(tracks_.nodes[node], path);
+    return {track.values.data(), path, path == 0 ? parent_scale_[node] : lever_[node],
+            stored_[node].empty() || path != 1 ? nullptr : stored_[node].data()};
+  }
+
+  // How far (at most) the track's keys put the points below it at frame f; 0 for a still track.
+  [[nodiscard]] double error_at(const ReducedClip& out, std::size_t node, int path, std::size_t f) const {
+    if (!track_of(tracks_.nodes[node], path).varying) return 0.0;
+    const auto& keys = out.keys[node][static_cast<std::size_t>(path)];
+    const auto after = std::lower_bound(keys.begin(), keys.end(), static_cast<std::uint32_t>(f));
+    const std::size_t b = after == keys.end() ? keys.back() : *after;
+    const std::size_t a = after == keys.begin() || (after != keys.end() && *after == f) ? b : *(after - 1);
+    double got[4];
+    const TrackView view = view_of(node, path);
+    interpolate(view, tracks_.times, a, b, f, got);
+    return track_error(view, f, got);
+  }
+
+  void choose(ReducedClip& out, std::size_t node, int path, double share) const {
+    auto& keys = out.keys[node][static_cast<std::size_t>(path)];
+    keys.clear();
+    if (!track_of(tracks_.nodes[node], path).varying) return;
+    const TrackView view = view_of(node, path);
+    if (out.rounds >= kRounds || frames_ <= 2) {
+      for (std::size_t f = 0; f < frames_; ++f) keys.push_back(static_cast<std::uint32_t>(f));
+      return;
+    }
+    keys = choose_keys(view, tracks_.times, share);
+    // Keys with an input of their own cost more than every frame on the clip's shared input once
+    // they are more than w / (w + 1) of the frames (w floats a value, one a time).
+    const std::size_t w = static_cast<std::size_t>(kWidth[path]);
+    if (keys.size() * (w + 1) >= frames_ * w) {
+      keys.resize(frames_);
+      for (std::size_t f = 0; f < frames_; ++f) keys[f] = static_cast<std::uint32_t>(f);
+    }
+  }
+
+  const NodeTree& tree_;
+  const ClipTracks& tracks_;
+  const ReductionOptions& options_;
+  const std::vector<std::vector<float>>& stored_;
+  const std::size_t frames_;
+  std::vector<double> lever_, parent_scale_;
+  std::vector<std::size_t> paths_;
+};
 
 }  // namespace
 
@@ -312,8 +428,6 @@ double default_shell_radius(const NodeTree& tree) {
 ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const ReductionOptions& options) {
   const std::size_t nodes = tree.size();
   const std::size_t frames = tracks.times.size();
-  ReducedClip out;
-  out.keys.resize(nodes);
   // Quantised rotations: the integers written, and the floats a player decodes from them.
   std::vector<std::vector<float>> stored(nodes);
   if (options.rotation_bits != 0) {
@@ -328,60 +442,18 @@ ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const Reductio
       }
     }
   }
-  std::vector<double> lever, parent_scale;
-  measure_levers(tree, tracks, options.shell_radius, lever, parent_scale);
-  const std::vector<std::size_t> paths = tracks_on_paths(tree, tracks);
-  // Each track's share of the tolerance, halved where the verification finds it spent.
-  std::vector<std::array<double, 3>> share(nodes);
-  for (std::size_t node = 0; node < nodes; ++node) {
-    share[node].fill(options.tolerance / std::sqrt(static_cast<double>(std::max<std::size_t>(paths[node], 1))));
+  Reducer reducer(tree, tracks, options, stored);
+  ReducedClip out = reducer.attempt(1.0);
+  // The shares are a bound on the worst case; where the verification finds the tolerance far from
+  // spent, larger shares are tried, kept while they save bytes.
+  double scale = 1.0;
+  for (unsigned growth = 0; growth < kGrowths && out.max_error < 0.75 * options.tolerance; ++growth) {
+    scale *= std::min(2.0, 0.9 * options.tolerance / std::max(out.max_error, 1e-3 * options.tolerance));
+    ReducedClip wider = reducer.attempt(scale);
+    if (key_bytes(tracks, options.rotation_bits, wider, false) >= key_bytes(tracks, options.rotation_bits, out, false)) break;
+    out = std::move(wider);
   }
-  const auto choose = [&](std::size_t node, int path) {
-    const Track& track = track_of(tracks.nodes[node], path);
-    auto& keys = out.keys[node][static_cast<std::size_t>(path)];
-    keys.clear();
-    if (!track.varying) return;
-    const TrackView view{track.values.data(), path, path == 0 ? parent_scale[node] : lever[node],
-                         stored[node].empty() || path != 1 ? nullptr : stored[node].data()};
-    if (out.rounds >= kRounds || frames <= 2) {
-      for (std::size_t f = 0; f < frames; ++f) keys.push_back(static_cast<std::uint32_t>(f));
-      return;
-    }
-    keys = choose_keys(view, tracks.times, share[node][static_cast<std::size_t>(path)]);
-    // Keys with an input of their own cost more than every frame on the clip's shared input once
-    // they are more than w / (w + 1) of the frames (w floats a value, one a time).
-    const std::size_t w = static_cast<std::size_t>(kWidth[path]);
-    if (keys.size() * (w + 1) >= frames * w) {
-      keys.resize(frames);
-      for (std::size_t f = 0; f < frames; ++f) keys[f] = static_cast<std::uint32_t>(f);
-    }
-  };
-  for (std::size_t node = 0; node < nodes; ++node) {
-    for (int path = 0; path < 3; ++path) choose(node, path);
-  }
-  std::vector<std::uint8_t> violated;
-  while (true) {
-    ++out.rounds;
-    out.max_error = verify(tree, tracks, stored, out, options.tolerance, options.shell_radius, violated);
-    if (std::none_of(violated.begin(), violated.end(), [](std::uint8_t v) { return v != 0; })) break;
-    // Every frame kept, and still off: the quantised rotations alone are.
-    if (out.rounds > kRounds) quantisation_too_coarse(tree, violated, out.max_error, options);
-    // Every track above a joint off by too much: half the share, chosen again (every frame after
-    // the last round, which then holds exactly).
-    std::vector<std::uint8_t> redo(nodes, 0);
-    for (std::size_t node = 0; node < nodes; ++node) {
-      if (violated[node] == 0) continue;
-      for (int a = static_cast<int>(node); a >= 0; a = tree.parent[static_cast<std::size_t>(a)]) redo[static_cast<std::size_t>(a)] = 1;
-    }
-    for (std::size_t node = 0; node < nodes; ++node) {
-      if (redo[node] == 0) continue;
-      for (int path = 0; path < 3; ++path) {
-        share[node][static_cast<std::size_t>(path)] *= 0.5;
-        choose(node, path);
-      }
-    }
-  }
-  if (no_smaller(tracks, options.rotation_bits, out)) {
+  if (key_bytes(tracks, options.rotation_bits, out, false) >= key_bytes(tracks, options.rotation_bits, out, true)) {
     for (std::size_t node = 0; node < nodes; ++node) {
       for (int path = 0; path < 3; ++path) {
         if (!track_of(tracks.nodes[node], path).varying) continue;
@@ -391,9 +463,10 @@ ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const Reductio
       }
     }
     // Every frame: exact, but for quantised rotations, which are measured again.
+    std::vector<std::uint32_t> violated;
     out.max_error = options.rotation_bits == 0 ? 0.0
                                                : verify(tree, tracks, stored, out, options.tolerance, options.shell_radius, violated);
-    if (std::any_of(violated.begin(), violated.end(), [](std::uint8_t v) { return v != 0; })) {
+    if (std::any_of(violated.begin(), violated.end(), [](std::uint32_t v) { return v != 0; })) {
       quantisation_too_coarse(tree, violated, out.max_error, options);
     }
   }
