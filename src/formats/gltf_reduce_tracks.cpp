@@ -35,6 +35,30 @@ struct TrackView {
   const float* stored = nullptr;  // what a player reads of the keys (quantised rotations), or values
 };
 
+// Spherical interpolation as three.js's Quaternion.slerpFlat makes it: the result normalised only
+// where the two are so close that it falls back to a linear blend. Quantised rotations are a little
+// off unit length, and this is what a player then shows (a normalising player comes nearer the
+// unquantised rotation, not farther).
+void slerp_as_players(const float* a, const float* b, double t, double out[4]) {
+  double s = 1.0 - t;
+  const double cos = a[0] * static_cast<double>(b[0]) + a[1] * static_cast<double>(b[1]) +
+                     a[2] * static_cast<double>(b[2]) + a[3] * static_cast<double>(b[3]);
+  const double dir = cos >= 0.0 ? 1.0 : -1.0;
+  const double sqr_sin = 1.0 - cos * cos;
+  if (sqr_sin > 2.220446049250313e-16) {
+    const double sin = std::sqrt(sqr_sin);
+    const double len = std::atan2(sin, cos * dir);
+    s = std::sin(s * len) / sin;
+    t = std::sin(t * len) / sin;
+  }
+  const double t_dir = t * dir;
+  for (int k = 0; k < 4; ++k) out[k] = a[k] * s + b[k] * t_dir;
+  if (s == 1.0 - t) {
+    const double f = 1.0 / std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3]);
+    for (int k = 0; k < 4; ++k) out[k] *= f;
+  }
+}
+
 // The track's value at frame f, as a player interpolates between the keys at frames a ≤ f ≤ b.
 void interpolate(const TrackView& v, const std::vector<float>& times, std::size_t a, std::size_t b, std::size_t f,
                  double out[4]) {
@@ -53,8 +77,7 @@ void interpolate(const TrackView& v, const std::vector<float>& times, std::size_
   const double ta = times[a], tb = times[b];
   const double u = tb > ta ? (static_cast<double>(times[f]) - ta) / (tb - ta) : 0.0;
   if (v.path == 1) {
-    const Quat r = slerp({p[0], p[1], p[2], p[3]}, {q[0], q[1], q[2], q[3]}, u);
-    for (int k = 0; k < 4; ++k) out[k] = r[static_cast<std::size_t>(k)];
+    slerp_as_players(p, q, u, out);
     return;
   }
   for (int k = 0; k < w; ++k) out[k] = p[k] + (static_cast<double>(q[k]) - p[k]) * u;
