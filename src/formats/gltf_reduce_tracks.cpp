@@ -19,8 +19,6 @@ constexpr int kWidth[3] = {3, 4, 3};
 // that choosing keys costs N log N however the track runs.
 constexpr std::uint32_t kLongestSegment = 4096;
 constexpr unsigned kRounds = 8;
-// Times the shares are widened where the verification finds the tolerance unspent.
-constexpr unsigned kGrowths = 3;
 // Frames the levers are measured on, at most: they only share the tolerance out; the verification
 // measures every frame.
 constexpr std::size_t kLeverFrames = 20000;
@@ -83,6 +81,54 @@ void interpolate(const TrackView& v, const std::vector<float>& times, std::size_
   for (int k = 0; k < w; ++k) out[k] = p[k] + (static_cast<double>(q[k]) - p[k]) * u;
 }
 
+// interpolate for every frame between two keys, what depends only on the keys worked out once: the
+// same numbers (slerp_as_players' weights), for the many frames a segment holds.
+class Segment {
+ public:
+  Segment(const TrackView& v, const std::vector<float>& times, std::size_t a, std::size_t b)
+      : v_(v), times_(times), a_(a), b_(b) {
+    if (v.path != 1 || a == b) return;
+    const float* stored = v.stored != nullptr ? v.stored : v.values;
+    p_ = stored + 4 * a;
+    q_ = stored + 4 * b;
+    const double cos = p_[0] * static_cast<double>(q_[0]) + p_[1] * static_cast<double>(q_[1]) +
+                       p_[2] * static_cast<double>(q_[2]) + p_[3] * static_cast<double>(q_[3]);
+    dir_ = cos >= 0.0 ? 1.0 : -1.0;
+    const double sqr_sin = 1.0 - cos * cos;
+    spherical_ = sqr_sin > 2.220446049250313e-16;
+    if (spherical_) sin_ = std::sqrt(sqr_sin), len_ = std::atan2(sin_, cos * dir_);
+  }
+
+  void at(std::size_t f, double out[4]) const {
+    if (v_.path != 1 || f == a_ || f == b_ || a_ == b_) {
+      interpolate(v_, times_, a_, b_, f, out);
+      return;
+    }
+    const double ta = times_[a_], tb = times_[b_];
+    double t = tb > ta ? (static_cast<double>(times_[f]) - ta) / (tb - ta) : 0.0;
+    double s = 1.0 - t;
+    if (spherical_) {
+      s = std::sin(s * len_) / sin_;
+      t = std::sin(t * len_) / sin_;
+    }
+    const double t_dir = t * dir_;
+    for (int k = 0; k < 4; ++k) out[k] = p_[k] * s + q_[k] * t_dir;
+    if (!spherical_) {
+      const double n = 1.0 / std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3]);
+      for (int k = 0; k < 4; ++k) out[k] *= n;
+    }
+  }
+
+ private:
+  const TrackView& v_;
+  const std::vector<float>& times_;
+  std::size_t a_, b_;
+  const float* p_ = nullptr;
+  const float* q_ = nullptr;
+  double dir_ = 1.0, sin_ = 0.0, len_ = 0.0;
+  bool spherical_ = false;
+};
+
 // How far (metres, at most) the points under the track move when it plays `got` instead of frame
 // f's own value.
 double track_error(const TrackView& v, std::size_t f, const double got[4]) {
@@ -123,8 +169,9 @@ std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<flo
     segments.pop_back();
     std::uint32_t worst = 0;
     double worst_error = budget;
+    const Segment segment(v, times, a, b);
     for (std::uint32_t f = a + 1; f < b; ++f) {
-      interpolate(v, times, a, b, f, got);
+      segment.at(f, got);
       const double e = track_error(v, f, got);
       if (e > worst_error) worst_error = e, worst = f;
     }
@@ -466,16 +513,9 @@ ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const Reductio
     }
   }
   Reducer reducer(tree, tracks, options, stored);
+  // Larger shares tried again where the verification found the tolerance unspent saved 0.4 % of
+  // the bytes over ../shared/data/bvh at 1 mm, for two to four times the time: not done.
   ReducedClip out = reducer.attempt(1.0);
-  // The shares are a bound on the worst case; where the verification finds the tolerance far from
-  // spent, larger shares are tried, kept while they save bytes.
-  double scale = 1.0;
-  for (unsigned growth = 0; growth < kGrowths && out.max_error < 0.75 * options.tolerance; ++growth) {
-    scale *= std::min(2.0, 0.9 * options.tolerance / std::max(out.max_error, 1e-3 * options.tolerance));
-    ReducedClip wider = reducer.attempt(scale);
-    if (key_bytes(tracks, options.rotation_bits, wider, false) >= key_bytes(tracks, options.rotation_bits, out, false)) break;
-    out = std::move(wider);
-  }
   if (key_bytes(tracks, options.rotation_bits, out, false) >= key_bytes(tracks, options.rotation_bits, out, true)) {
     for (std::size_t node = 0; node < nodes; ++node) {
       for (int path = 0; path < 3; ++path) {
