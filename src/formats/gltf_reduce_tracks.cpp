@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <thread>
 #include <tuple>
 
 #include "model/trs.hpp"
@@ -345,14 +346,22 @@ std::vector<std::size_t> tracks_on_paths(const NodeTree& tree, const ClipTracks&
 // Plays the reduced clip at every frame against the sampled one; returns the largest distance of a
 // joint point, and marks the joints' nodes where it passes the tolerance (with the frame where it
 // does most: violated[node] = frame + 1; 0 where it holds).
-double verify(const NodeTree& tree, const ClipTracks& tracks, const std::vector<std::vector<float>>& stored,
-              const ReducedClip& reduced, double tolerance, double shell, std::vector<std::uint32_t>& violated) {
+// Frames [first, end) of the verification below: per joint node its largest distance over the
+// tolerance and the first frame of it (frame + 1; 0 where it holds); the largest of all.
+struct VerifiedBlock {
+  std::vector<double> worst_at;
+  std::vector<std::uint32_t> frame;
+  double worst = 0.0;
+};
+
+void verify_block(const NodeTree& tree, const ClipTracks& tracks, const std::vector<std::vector<float>>& stored,
+                  const ReducedClip& reduced, double tolerance, double shell, std::size_t first, std::size_t end,
+                  VerifiedBlock& out) {
   Playback sampled(tree, tracks), played(tree, tracks, &stored);
   std::vector<std::array<std::size_t, 3>> cursor(tree.size(), {0, 0, 0});
-  violated.assign(tree.size(), 0);
-  std::vector<double> worst_at(tree.size(), tolerance);
-  double worst = 0.0;
-  for (std::size_t f = 0; f < tracks.times.size(); ++f) {
+  out.worst_at.assign(tree.size(), tolerance);
+  out.frame.assign(tree.size(), 0);
+  for (std::size_t f = first; f < end; ++f) {
     const std::vector<Affine>& want = sampled.at(f, nullptr, nullptr);
     const std::vector<Affine>& got = played.at(f, &reduced, &cursor);
     for (const int joint : tree.joint_node) {
@@ -368,9 +377,39 @@ double verify(const NodeTree& tree, const ClipTracks& tracks, const std::vector<
         }
         e = std::max(e, std::sqrt(d2));
       }
-      worst = std::max(worst, e);
+      out.worst = std::max(out.worst, e);
       const auto j = static_cast<std::size_t>(joint);
-      if (e > worst_at[j]) worst_at[j] = e, violated[j] = static_cast<std::uint32_t>(f + 1);
+      if (e > out.worst_at[j]) out.worst_at[j] = e, out.frame[j] = static_cast<std::uint32_t>(f + 1);
+    }
+  }
+}
+
+// Plays the reduced clip at every frame against the sampled one, blocks of frames on `threads`
+// threads; returns the largest distance of a joint point, and marks the joints' nodes where it
+// passes the tolerance with the frame where it does most (violated[node] = frame + 1, the first
+// such frame; 0 where it holds). The same result for any number of threads.
+double verify(const NodeTree& tree, const ClipTracks& tracks, const std::vector<std::vector<float>>& stored,
+              const ReducedClip& reduced, double tolerance, double shell, unsigned threads,
+              std::vector<std::uint32_t>& violated) {
+  const std::size_t frames = tracks.times.size();
+  const std::size_t blocks = std::max<std::size_t>(1, std::min<std::size_t>(threads, frames / 1024));
+  std::vector<VerifiedBlock> results(blocks);
+  {
+    std::vector<std::jthread> pool;
+    for (std::size_t k = 1; k < blocks; ++k) {
+      pool.emplace_back([&, k] {
+        verify_block(tree, tracks, stored, reduced, tolerance, shell, frames * k / blocks, frames * (k + 1) / blocks, results[k]);
+      });
+    }
+    verify_block(tree, tracks, stored, reduced, tolerance, shell, 0, frames / blocks, results[0]);
+  }
+  violated.assign(tree.size(), 0);
+  double worst = 0.0;
+  std::vector<double> worst_at(tree.size(), tolerance);
+  for (const VerifiedBlock& block : results) {
+    worst = std::max(worst, block.worst);
+    for (std::size_t j = 0; j < tree.size(); ++j) {
+      if (block.frame[j] != 0 && block.worst_at[j] > worst_at[j]) worst_at[j] = block.worst_at[j], violated[j] = block.frame[j];
     }
   }
   return worst;
@@ -401,7 +440,7 @@ class Reducer {
     std::vector<std::uint32_t> violated;
     while (true) {
       ++out.rounds;
-      out.max_error = verify(tree_, tracks_, stored_, out, options_.tolerance, options_.shell_radius, violated);
+      out.max_error = verify(tree_, tracks_, stored_, out, options_.tolerance, options_.shell_radius, options_.threads, violated);
       if (std::none_of(violated.begin(), violated.end(), [](std::uint32_t v) { return v != 0; })) return out;
       // Every frame kept, and still off: the quantised rotations alone are.
       if (out.rounds > kRounds) quantisation_too_coarse(tree_, violated, out.max_error, options_);
@@ -528,7 +567,7 @@ ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const Reductio
     // Every frame: exact, but for quantised rotations, which are measured again.
     std::vector<std::uint32_t> violated;
     out.max_error = options.rotation_bits == 0 ? 0.0
-                                               : verify(tree, tracks, stored, out, options.tolerance, options.shell_radius, violated);
+                                               : verify(tree, tracks, stored, out, options.tolerance, options.shell_radius, options.threads, violated);
     if (std::any_of(violated.begin(), violated.end(), [](std::uint32_t v) { return v != 0; })) {
       quantisation_too_coarse(tree, violated, out.max_error, options);
     }

@@ -34,6 +34,7 @@ struct ReductionOptions {
   // Rotations stored as normalised integers of 16 (shorts) or 8 (bytes) bits, 0: floats. The keys
   // are then chosen, and verified, on the values a player decodes from them.
   int rotation_bits = 0;
+  unsigned threads = 1;  // the verification's
 };
 
 // Per node, per path (translation, rotation, scale): the frames kept as keys, in order, the first

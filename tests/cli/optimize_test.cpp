@@ -46,10 +46,18 @@ TEST_F(Cli, OptimizeKeepsEveryJointWithinTheTolerance) {
   EXPECT_EQ(coarse.status, 2);
   EXPECT_NE(coarse.err.find("--quantize-rotations 8: the quantised rotations alone put joint"), std::string::npos) << coarse.err;
   EXPECT_FALSE(fs::exists(dir_ / "c.glb"));
-  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "a.glb", "--optimize", "1cm", "-j", "1"}).status, 0);
-  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "b.glb", "--optimize", "1cm", "-j", "3"}).status, 0);
-  EXPECT_EQ(slurp(dir_ / "a.glb"), slurp(dir_ / "b.glb"));
+  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "a.glb", "--optimize", "1cm"}).status, 0);
   EXPECT_LT(fs::file_size(dir_ / "a.glb"), fs::file_size(dir_ / "full.glb") / 2);
+  // Long enough (5000 frames) for the verification to run in blocks on several threads: the same
+  // bytes for any -j.
+  std::string long_wave = "shoulder.rz,elbow.angle\n";
+  for (int f = 0; f < 5000; ++f) {
+    long_wave += std::to_string(60.0 * std::sin(f / 30.0)) + "," + std::to_string(70.0 + 50.0 * std::sin(f / 7.0)) + "\n";
+  }
+  write_file(dir_ / "long.pose.csv", long_wave);
+  ASSERT_EQ(posec({"compile", skeleton, "long.pose.csv", "-o", "j1.glb", "--optimize", "0.1mm", "-j", "1"}).status, 0);
+  ASSERT_EQ(posec({"compile", skeleton, "long.pose.csv", "-o", "j3.glb", "--optimize", "0.1mm", "-j", "3"}).status, 0);
+  EXPECT_EQ(slurp(dir_ / "j1.glb"), slurp(dir_ / "j3.glb"));
 }
 
 TEST_F(Cli, OptimizeErrors) {
