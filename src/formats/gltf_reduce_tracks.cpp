@@ -435,7 +435,18 @@ class Reducer {
     std::vector<std::array<double, 3>> share(nodes);
     for (std::size_t node = 0; node < nodes; ++node) {
       share[node].fill(scale * options_.tolerance / std::sqrt(static_cast<double>(std::max<std::size_t>(paths_[node], 1))));
-      for (int path = 0; path < 3; ++path) choose(out, node, path, share[node][static_cast<std::size_t>(path)]);
+    }
+    // Tracks are independent: the threads take nodes in turn.
+    {
+      const unsigned workers = std::max(1u, std::min<unsigned>(options_.threads, static_cast<unsigned>(nodes)));
+      const auto work = [&](unsigned w) {
+        for (std::size_t node = w; node < nodes; node += workers) {
+          for (int path = 0; path < 3; ++path) choose(out, node, path, share[node][static_cast<std::size_t>(path)]);
+        }
+      };
+      std::vector<std::jthread> pool;
+      for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
+      work(0);
     }
     std::vector<std::uint32_t> violated;
     while (true) {
