@@ -82,8 +82,11 @@ void interpolate(const TrackView& v, const std::vector<float>& times, std::size_
   for (int k = 0; k < w; ++k) out[k] = p[k] + (static_cast<double>(q[k]) - p[k]) * u;
 }
 
-// interpolate for every frame between two keys, what depends only on the keys worked out once: the
-// same numbers (slerp_as_players' weights), for the many frames a segment holds.
+// interpolate for the frames between two keys in order, for the key choice: what depends only on
+// the keys worked out once, and a rotation's angle stepped from frame to frame by the sine and
+// cosine of one frame's step (the frames evenly spaced, as the source's are), where slerp_as_players
+// takes two sines a frame. Within 1e-12 of it; the verification plays back with slerp_as_players
+// itself.
 class Segment {
  public:
   Segment(const TrackView& v, const std::vector<float>& times, std::size_t a, std::size_t b)
@@ -97,10 +100,16 @@ class Segment {
     dir_ = cos >= 0.0 ? 1.0 : -1.0;
     const double sqr_sin = 1.0 - cos * cos;
     spherical_ = sqr_sin > 2.220446049250313e-16;
-    if (spherical_) sin_ = std::sqrt(sqr_sin), len_ = std::atan2(sin_, cos * dir_);
+    if (!spherical_) return;
+    sin_ = std::sqrt(sqr_sin);
+    len_ = std::atan2(sin_, cos * dir_);
+    const double step = len_ / static_cast<double>(b - a);
+    step_cos_ = std::cos(step), step_sin_ = std::sin(step);
+    len_cos_ = std::cos(len_), len_sin_ = std::sin(len_);
   }
 
-  void at(std::size_t f, double out[4]) const {
+  // Frame f's value; f one after the last asked for steps the angle, any other is worked out.
+  void at(std::size_t f, double out[4]) {
     if (v_.path != 1 || f == a_ || f == b_ || a_ == b_) {
       interpolate(v_, times_, a_, b_, f, out);
       return;
@@ -109,8 +118,18 @@ class Segment {
     double t = tb > ta ? (static_cast<double>(times_[f]) - ta) / (tb - ta) : 0.0;
     double s = 1.0 - t;
     if (spherical_) {
-      s = std::sin(s * len_) / sin_;
-      t = std::sin(t * len_) / sin_;
+      if (f == last_ + 1) {
+        // φ = (f − a) · step: its sine and cosine turned on by one step.
+        const double c = phi_cos_ * step_cos_ - phi_sin_ * step_sin_;
+        phi_sin_ = phi_sin_ * step_cos_ + phi_cos_ * step_sin_;
+        phi_cos_ = c;
+      } else {
+        const double phi = static_cast<double>(f - a_) * len_ / static_cast<double>(b_ - a_);
+        phi_cos_ = std::cos(phi), phi_sin_ = std::sin(phi);
+      }
+      last_ = f;
+      s = (len_sin_ * phi_cos_ - len_cos_ * phi_sin_) / sin_;  // sin(len − φ) / sin len
+      t = phi_sin_ / sin_;
     }
     const double t_dir = t * dir_;
     for (int k = 0; k < 4; ++k) out[k] = p_[k] * s + q_[k] * t_dir;
@@ -127,6 +146,9 @@ class Segment {
   const float* p_ = nullptr;
   const float* q_ = nullptr;
   double dir_ = 1.0, sin_ = 0.0, len_ = 0.0;
+  double step_cos_ = 1.0, step_sin_ = 0.0, len_cos_ = 1.0, len_sin_ = 0.0;
+  double phi_cos_ = 1.0, phi_sin_ = 0.0;
+  std::size_t last_ = SIZE_MAX - 1;  // the frame asked for last
   bool spherical_ = false;
 };
 
@@ -170,7 +192,7 @@ std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<flo
     segments.pop_back();
     std::uint32_t worst = 0;
     double worst_error = budget;
-    const Segment segment(v, times, a, b);
+    Segment segment(v, times, a, b);
     for (std::uint32_t f = a + 1; f < b; ++f) {
       segment.at(f, got);
       const double e = track_error(v, f, got);
