@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <map>
-#include <sstream>
 
 #include "posec/pipeline/compile.hpp"
 #include "posec/pipeline/plot.hpp"
@@ -17,13 +16,7 @@ namespace {
 // frame → joint → (x, y, z) from a `--csv positions` file (frame, time, joint, x, y, z).
 std::vector<std::map<std::string, std::array<double, 3>>> positions(const std::string& csv) {
   std::vector<std::map<std::string, std::array<double, 3>>> out;
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+  for (const std::vector<std::string>& cells : test::csv_rows(csv)) {
     const auto f = static_cast<std::size_t>(std::stoul(cells[0]));
     if (out.size() <= f) out.resize(f + 1);
     out[f][cells[2]] = {std::stod(cells[3]), std::stod(cells[4]), std::stod(cells[5])};

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -24,13 +23,7 @@ struct Corner {
 // Each row of a world-matrix CSV (frame, time, joint, m00 … m33) as frame → joint → 12 numbers.
 std::vector<std::map<std::string, std::array<double, 12>>> world_rows(const std::string& csv) {
   std::vector<std::map<std::string, std::array<double, 12>>> frames;
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+  for (const std::vector<std::string>& cells : test::csv_rows(csv)) {
     const auto frame = static_cast<std::size_t>(std::stoul(cells[0]));
     if (frames.size() <= frame) frames.resize(frame + 1);
     std::array<double, 12>& m = frames[frame][cells[2]];

@@ -63,6 +63,19 @@ std::string floats(std::initializer_list<float> values) {
   return bytes;
 }
 
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string>& cells = rows.emplace_back();
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+  }
+  return rows;
+}
+
 std::filesystem::path bvh_data_dir() {
   const char* env = std::getenv("POSEC_TEST_DATA");
   const std::filesystem::path dir = env != nullptr && *env != '\0'

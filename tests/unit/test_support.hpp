@@ -17,6 +17,8 @@ namespace posec::test {
 // (angles within a half turn either way, scales 0.5 to 2, shears ±0.5, the rest ±1).
 [[nodiscard]] std::vector<double> random_pose(const posec::Skeleton& skeleton, std::mt19937_64& rng);
 [[nodiscard]] std::string read_text(const std::filesystem::path& path);
+// The rows of a CSV posec writes (no quoted fields), split at commas, the header line left out.
+[[nodiscard]] std::vector<std::vector<std::string>> csv_rows(const std::string& text);
 // Bytes as a data URI's base64, and floats as their little-endian bytes: for hand-made glTF files.
 [[nodiscard]] std::string base64(const std::string& bytes);
 [[nodiscard]] std::string floats(std::initializer_list<float> values);
