@@ -5,34 +5,13 @@
 
 namespace posec::gltf_write {
 
-namespace {
-
-int component_bytes(int component) {
-  switch (component) {
-    case kByte: return 1;
-    case kShort:
-    case kUnsignedShort: return 2;
-    default: return 4;
-  }
-}
-
-int components(const std::string& type) {
-  if (type == "SCALAR") return 1;
-  if (type == "VEC2") return 2;
-  if (type == "VEC3") return 3;
-  if (type == "VEC4") return 4;
-  return type == "MAT4" ? 16 : 0;
-}
-
-}  // namespace
-
 void compress_views(BinaryData& data, CompressedBuffer& out) {
-  // Each view holds one accessor's elements, packed: its element size is the vertex size.
+  // Each view holds one accessor's elements, packed: its bytes over their count are the vertex size.
   std::vector<std::size_t> element(data.views.size(), 0);
   for (const ordered_json& accessor : data.accessors) {
     const auto view = accessor["bufferView"].get<std::size_t>();
-    element[view] = static_cast<std::size_t>(component_bytes(accessor["componentType"].get<int>()) *
-                                              components(accessor["type"].get<std::string>()));
+    const auto count = accessor["count"].get<std::size_t>();
+    if (count != 0) element[view] = data.views[view]["byteLength"].get<std::size_t>() / count;
   }
   const auto& pieces = data.layout.pieces();
   out.pieces.resize(pieces.size());

@@ -44,7 +44,6 @@ std::vector<double> elements(const Model& model, int accessor, int components, s
 struct MeshReader {
   const Model& model;
   const std::string& path;
-  const Warnings& warnings;
   SkinnedMesh out;
   std::size_t normalised = 0;   // vertices whose weights were normalised
   std::string first_normalised; // where the first of them is
@@ -181,7 +180,7 @@ std::optional<SkinnedMesh> read_skinned_meshes(const Model& model, const JointCh
                                                const Warnings& warnings) {
   std::vector<int> spec_of_node(model.nodes.size(), -1);
   for (std::size_t k = 0; k < joints.spec_node.size(); ++k) spec_of_node[joints.spec_node[k]] = static_cast<int>(k);
-  MeshReader reader{model, path, warnings, {}, 0, {}, 0, {}};
+  MeshReader reader{model, path, {}, 0, {}, 0, {}};
   bool any = false;
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
     const auto& node = model.nodes[n];
