@@ -112,11 +112,13 @@ void OutputOptions::add(CLI::App* cmd, WriteOptions& write) {
                   "of the skeleton's height)");
   cmd->add_option("--quantize-rotations", rotation_bits,
                   "glTF, with --optimize: rotations as normalised 16-bit shorts or 8-bit bytes, their error spent "
-                  "from --optimize's tolerance")
-      ->check(CLI::IsMember({16, 8}));
+                  "from --optimize's tolerance; with --compress meshopt, 4 to 16 bits a component (meshopt's "
+                  "QUATERNION filter)")
+      ->check(CLI::Range(4, 16));
   cmd->add_option("--compress", compress,
-                  "glTF: meshopt compresses every buffer (EXT_meshopt_compression, lossless; players need "
-                  "meshoptimizer's decoder, as three.js's MeshoptDecoder)")
+                  "glTF: meshopt compresses every buffer (EXT_meshopt_compression; players need meshoptimizer's "
+                  "decoder, as three.js's MeshoptDecoder). Lossless, but with --optimize translations are rounded "
+                  "within a sixteenth of its tolerance")
       ->check(CLI::IsMember({"meshopt"}));
 }
 
@@ -140,6 +142,11 @@ void OutputOptions::apply(const CLI::App& cmd, WriteOptions& write, const ReadOp
   if (rotation_bits != 0) {
     if (optimize.empty()) {
       throw InputError(in_options("--quantize-rotations spends --optimize's tolerance: give --optimize TOL too"));
+    }
+    if (!write.gltf.meshopt && rotation_bits != 8 && rotation_bits != 16) {
+      throw InputError(in_options("--quantize-rotations " + std::to_string(rotation_bits) +
+                                  ": glTF stores rotations as 16-bit shorts or 8-bit bytes; 4 to 16 bits need "
+                                  "--compress meshopt (its QUATERNION filter)"));
     }
     write.gltf.rotation_bits = rotation_bits;
   }

@@ -7,6 +7,7 @@
 #include <thread>
 #include <tuple>
 
+#include "formats/gltf_meshopt.hpp"
 #include "model/trs.hpp"
 #include "posec/base/error.hpp"
 #include "posec/base/number_format.hpp"
@@ -31,8 +32,17 @@ struct TrackView {
   const float* values = nullptr;  // the sampled values, what the keys must reproduce
   int path = 0;
   double lever = 0.0;             // metres per unit of the track's own error
-  const float* stored = nullptr;  // what a player reads of the keys (quantised rotations), or values
+  const float* stored = nullptr;  // what a player reads of the keys (quantised values), or null: values
 };
+
+// Per node and path (translation, rotation, scale): what a player decodes of a quantised track's
+// values, every frame; empty for a track stored as sampled.
+using StoredTracks = std::vector<std::array<std::vector<float>, 3>>;
+
+const float* stored_of(const StoredTracks& stored, std::size_t node, int path) {
+  const std::vector<float>& values = stored[node][static_cast<std::size_t>(path)];
+  return values.empty() ? nullptr : values.data();
+}
 
 // Spherical interpolation as three.js's Quaternion.slerpFlat makes it: the result normalised only
 // where the two are so close that it falls back to a linear blend. Quantised rotations are a little
@@ -173,6 +183,38 @@ double track_error(const TrackView& v, std::size_t f, const double got[4]) {
   return (v.path == 0 ? std::sqrt(e) : e) * v.lever;
 }
 
+// For the key choice, where only comparisons with a budget count: a measure of the error that
+// orders errors as track_error does without its arc sine and square root (|Δq|² of a rotation,
+// |Δ|² of a translation), and the measure of a budget.
+double error_measure(const TrackView& v, std::size_t f, const double got[4]) {
+  const float* want = v.values + f * static_cast<std::size_t>(kWidth[v.path]);
+  if (v.path == 1) {
+    const double dot = got[0] * want[0] + got[1] * want[1] + got[2] * want[2] + got[3] * want[3];
+    const double sign = dot < 0.0 ? -1.0 : 1.0;
+    double d2 = 0.0;
+    for (int k = 0; k < 4; ++k) d2 += (got[k] - sign * want[k]) * (got[k] - sign * want[k]);
+    return d2;
+  }
+  if (v.path == 0) {
+    double d2 = 0.0;
+    for (int k = 0; k < 3; ++k) d2 += (got[k] - want[k]) * (got[k] - want[k]);
+    return d2;
+  }
+  return track_error(v, f, got);
+}
+
+double budget_measure(const TrackView& v, double budget) {
+  if (v.path == 1) {
+    // 4·asin(|Δq| / 2)·lever ≤ budget ⟺ |Δq|² ≤ (2·sin(budget / (4·lever)))², while the angle is
+    // below a quarter turn; beyond it every rotation is within the budget.
+    const double a = budget / (4.0 * v.lever);
+    if (!(a < 1.5707963267948966)) return INFINITY;
+    return 4.0 * std::sin(a) * std::sin(a);
+  }
+  if (v.path == 0) return (budget / v.lever) * (budget / v.lever);
+  return budget;
+}
+
 // The frames kept of one track: the first and the last, and each segment split at its worst frame
 // until no frame of it is more than `budget` off.
 std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<float>& times, double budget) {
@@ -181,6 +223,7 @@ std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<flo
   keep[0] = 1;
   keep[n - 1] = 1;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
+  const double limit = budget_measure(v, budget);
   for (std::uint32_t a = 0; a + 1 < n; a += kLongestSegment) {
     const std::uint32_t b = std::min(n - 1, a + kLongestSegment);
     keep[b] = 1;
@@ -191,11 +234,11 @@ std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<flo
     const auto [a, b] = segments.back();
     segments.pop_back();
     std::uint32_t worst = 0;
-    double worst_error = budget;
+    double worst_error = limit;
     Segment segment(v, times, a, b);
     for (std::uint32_t f = a + 1; f < b; ++f) {
       segment.at(f, got);
-      const double e = track_error(v, f, got);
+      const double e = error_measure(v, f, got);
       if (e > worst_error) worst_error = e, worst = f;
     }
     if (worst == 0) continue;
@@ -210,12 +253,42 @@ std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<flo
   return keys;
 }
 
+// The longest step s ≤ kLongestStep such that keys every s frames (and at the last) keep every frame
+// of the track within `budget`, trying 2, 3, … until one fails; 1 when 2 does.
+constexpr std::uint32_t kLongestStep = 32;
+
+std::uint32_t uniform_step(const TrackView& v, const std::vector<float>& times, double budget) {
+  const auto n = static_cast<std::uint32_t>(times.size());
+  double got[4];
+  const double limit = budget_measure(v, budget);
+  std::uint32_t passed = 1;
+  for (std::uint32_t step = 2; step <= kLongestStep && step < n; ++step) {
+    for (std::uint32_t a = 0; a + 1 < n; a += step) {
+      const std::uint32_t b = std::min(n - 1, a + step);
+      Segment segment(v, times, a, b);
+      for (std::uint32_t f = a + 1; f < b; ++f) {
+        segment.at(f, got);
+        if (error_measure(v, f, got) > limit) return passed;
+      }
+    }
+    passed = step;
+  }
+  return passed;
+}
+
+std::vector<std::uint32_t> every(std::uint32_t step, std::size_t frames) {
+  std::vector<std::uint32_t> keys;
+  for (std::size_t f = 0; f < frames; f += step) keys.push_back(static_cast<std::uint32_t>(f));
+  if (keys.back() != frames - 1) keys.push_back(static_cast<std::uint32_t>(frames - 1));
+  return keys;
+}
+
 // Every node's local matrix at one frame, from the tracks as sampled or as played from their keys.
 class Playback {
  public:
-  // `stored`: per node, a quantised rotation's decoded values (or null), played instead of the
-  // sampled ones when keys are given.
-  Playback(const NodeTree& tree, const ClipTracks& tracks, const std::vector<std::vector<float>>* stored = nullptr)
+  // `stored`: per node and path, a quantised track's decoded values (or empty), played instead of
+  // the sampled ones when keys are given.
+  Playback(const NodeTree& tree, const ClipTracks& tracks, const StoredTracks* stored = nullptr)
       : tree_(tree), tracks_(tracks), stored_(stored), world_(tree.size()) {}
 
   // World matrices at frame f; `keys` null: the sampled values.
@@ -227,7 +300,7 @@ class Playback {
         if (!track.varying) continue;
         double v[4];
         TrackView view{track.values.data(), path, 0.0, nullptr};
-        if (keys != nullptr && path == 1 && stored_ != nullptr && !(*stored_)[node].empty()) view.stored = (*stored_)[node].data();
+        if (keys != nullptr && stored_ != nullptr) view.stored = stored_of(*stored_, node, path);
         if (keys == nullptr) {
           interpolate(view, tracks_.times, f, f, f, v);
         } else {
@@ -250,7 +323,7 @@ class Playback {
  private:
   const NodeTree& tree_;
   const ClipTracks& tracks_;
-  const std::vector<std::vector<float>>* stored_;
+  const StoredTracks* stored_;
   std::vector<Affine> world_;
 };
 
@@ -290,6 +363,12 @@ void quantize(const float* q, int bits, std::int16_t* out, float* decoded) {
                               (options.rotation_bits < 16 ? "quantise to 16 bits" : "store rotations as floats") + " or allow more"));
 }
 
+// The bytes of a value's component: a quantised rotation's are bytes at 8 bits, else shorts (the
+// QUATERNION filter's too); all else floats.
+std::size_t value_bytes(int path, int rotation_bits) {
+  return path == 1 && rotation_bits == 8 ? 1 : path == 1 && rotation_bits != 0 ? 2 : 4;
+}
+
 // The bytes the keys take: values (4 a float, 2 or 1 a quantised rotation component) and inputs (4
 // a time, and the JSON of an accessor and its buffer view for each input but the first). `all`:
 // as if every track kept every frame.
@@ -301,7 +380,7 @@ std::size_t key_bytes(const ClipTracks& tracks, int rotation_bits, const Reduced
   for (std::size_t node = 0; node < tracks.nodes.size(); ++node) {
     for (int path = 0; path < 3; ++path) {
       if (!track_of(tracks.nodes[node], path).varying) continue;
-      const std::size_t value = static_cast<std::size_t>(kWidth[path]) * (path == 1 && rotation_bits != 0 ? static_cast<std::size_t>(rotation_bits / 8) : 4);
+      const std::size_t value = static_cast<std::size_t>(kWidth[path]) * value_bytes(path, rotation_bits);
       if (all) {
         bytes += frames * value;
         continue;
@@ -376,7 +455,7 @@ struct VerifiedBlock {
   double worst = 0.0;
 };
 
-void verify_block(const NodeTree& tree, const ClipTracks& tracks, const std::vector<std::vector<float>>& stored,
+void verify_block(const NodeTree& tree, const ClipTracks& tracks, const StoredTracks& stored,
                   const ReducedClip& reduced, double tolerance, double shell, std::size_t first, std::size_t end,
                   VerifiedBlock& out) {
   Playback sampled(tree, tracks), played(tree, tracks, &stored);
@@ -410,7 +489,7 @@ void verify_block(const NodeTree& tree, const ClipTracks& tracks, const std::vec
 // threads; returns the largest distance of a joint point, and marks the joints' nodes where it
 // passes the tolerance with the frame where it does most (violated[node] = frame + 1, the first
 // such frame; 0 where it holds). The same result for any number of threads.
-double verify(const NodeTree& tree, const ClipTracks& tracks, const std::vector<std::vector<float>>& stored,
+double verify(const NodeTree& tree, const ClipTracks& tracks, const StoredTracks& stored,
               const ReducedClip& reduced, double tolerance, double shell, unsigned threads,
               std::vector<std::uint32_t>& violated) {
   const std::size_t frames = tracks.times.size();
@@ -441,7 +520,7 @@ double verify(const NodeTree& tree, const ClipTracks& tracks, const std::vector<
 class Reducer {
  public:
   Reducer(const NodeTree& tree, const ClipTracks& tracks, const ReductionOptions& options,
-          const std::vector<std::vector<float>>& stored)
+          const StoredTracks& stored)
       : tree_(tree), tracks_(tracks), options_(options), stored_(stored), frames_(tracks.times.size()) {
     measure_levers(tree, tracks, options.shell_radius, lever_, parent_scale_);
     paths_ = tracks_on_paths(tree, tracks);
@@ -456,7 +535,7 @@ class Reducer {
     out.keys.resize(nodes);
     std::vector<std::array<double, 3>> share(nodes);
     for (std::size_t node = 0; node < nodes; ++node) {
-      share[node].fill(scale * options_.tolerance / std::sqrt(static_cast<double>(std::max<std::size_t>(paths_[node], 1))));
+      share[node].fill(scale * first_share(node));
     }
     // Tracks are independent: the threads take nodes in turn.
     {
@@ -509,8 +588,7 @@ class Reducer {
  private:
   [[nodiscard]] TrackView view_of(std::size_t node, int path) const {
     const Track& track = track_of(tracks_.nodes[node], path);
-    return {track.values.data(), path, path == 0 ? parent_scale_[node] : lever_[node],
-            stored_[node].empty() || path != 1 ? nullptr : stored_[node].data()};
+    return {track.values.data(), path, path == 0 ? parent_scale_[node] : lever_[node], stored_of(stored_, node, path)};
   }
 
   // How far (at most) the track's keys put the points below it at frame f; 0 for a still track.
@@ -535,24 +613,87 @@ class Reducer {
       for (std::size_t f = 0; f < frames_; ++f) keys.push_back(static_cast<std::uint32_t>(f));
       return;
     }
-    keys = choose_keys(view, tracks_.times, share);
-    // Keys with an input of their own cost more than every frame on the clip's shared input once
-    // they are more than w / (w + 1) of the frames (w floats a value, one a time).
-    const std::size_t w = static_cast<std::size_t>(kWidth[path]);
-    if (keys.size() * (w + 1) >= frames_ * w) {
-      keys.resize(frames_);
-      for (std::size_t f = 0; f < frames_; ++f) keys[f] = static_cast<std::uint32_t>(f);
+    // Keys where they are needed, each with a time of its own; or keys every s frames, whose
+    // times all tracks of the same step share: whichever takes fewer bytes (w values a key of v
+    // bytes each, a time 4 bytes).
+    std::vector<std::uint32_t> chosen = choose_keys(view, tracks_.times, share);
+    const std::uint32_t step = uniform_step(view, tracks_.times, share);
+    const std::size_t value = static_cast<std::size_t>(kWidth[path]) * value_bytes(path, options_.rotation_bits);
+    const std::size_t on_grid = (frames_ + step - 1) / step + 1;
+    if (chosen.size() * (value + 4) < on_grid * value) {
+      keys = std::move(chosen);
+    } else {
+      keys = every(step, frames_);
     }
   }
 
   const NodeTree& tree_;
   const ClipTracks& tracks_;
   const ReductionOptions& options_;
-  const std::vector<std::vector<float>>& stored_;
+  const StoredTracks& stored_;
   const std::size_t frames_;
   std::vector<double> lever_, parent_scale_;
   std::vector<std::size_t> paths_;
+
+ public:
+  [[nodiscard]] double parent_scale(std::size_t node) const { return parent_scale_[node]; }
+  // A track's share of the tolerance before any tightening.
+  [[nodiscard]] double first_share(std::size_t node) const {
+    return options_.tolerance / std::sqrt(static_cast<double>(std::max<std::size_t>(paths_[node], 1)));
+  }
+  // The farthest the points below the rotation track move when it plays `decoded` at every frame.
+  [[nodiscard]] double rotation_error(std::size_t node, const std::vector<float>& decoded) const {
+    const TrackView view{tracks_.nodes[node].rotation.values.data(), 1, lever_[node], nullptr};
+    double worst = 0.0;
+    for (std::size_t f = 0; f < frames_; ++f) {
+      const double got[4] = {decoded[4 * f], decoded[4 * f + 1], decoded[4 * f + 2], decoded[4 * f + 3]};
+      worst = std::max(worst, track_error(view, f, got));
+    }
+    return worst;
+  }
 };
+
+// Quantised tracks: the values written, and the floats a player decodes from them, every frame.
+// Translations through meshopt's EXPONENTIAL filter are rounded to a multiple of a power of two
+// that moves the points below by at most a sixteenth of the tolerance.
+void quantize_tracks(ClipTracks& tracks, const ReductionOptions& options, const Reducer& levers, StoredTracks& stored) {
+  const std::size_t frames = tracks.times.size();
+  for (std::size_t node = 0; node < tracks.nodes.size(); ++node) {
+    Track& rotation = tracks.nodes[node].rotation;
+    std::vector<float>& decoded = stored[node][1];
+    if (rotation.varying && options.rotation_bits != 0) {
+      rotation.bits = options.rotation_bits;
+      rotation.quantized.resize(rotation.values.size());
+      decoded.resize(rotation.values.size());
+      if (options.meshopt_filters) {
+        rotation.filter = "QUATERNION";
+        quaternion_filter(rotation.values.data(), frames, options.rotation_bits, rotation.quantized.data(), decoded.data());
+      }
+      // The filter's rotations are a little off unit length, which players show as a scale: where
+      // its rounding alone takes the track's whole share, normalised shorts of the nearest unit
+      // length instead (at a quarter of the share, more tracks fell back, and the shared files
+      // took 1.3 % more bytes: plain shorts compress worse).
+      if (rotation.filter != nullptr && levers.rotation_error(node, decoded) > levers.first_share(node)) {
+        rotation.filter = nullptr;
+        rotation.bits = 16;
+      }
+      if (rotation.filter == nullptr) {
+        for (std::size_t f = 0; f < frames; ++f) {
+          quantize(&rotation.values[4 * f], rotation.bits, &rotation.quantized[4 * f], &decoded[4 * f]);
+        }
+      }
+    }
+    Track& translation = tracks.nodes[node].translation;
+    if (translation.varying && options.meshopt_filters) {
+      translation.filter = "EXPONENTIAL";
+      translation.encoded.resize(translation.values.size());
+      stored[node][0].resize(translation.values.size());
+      // A vector's rounding is at most √3/2 quanta, times the parent's scale in the world.
+      const double quantum = options.tolerance / (16.0 * 0.5 * std::sqrt(3.0) * levers.parent_scale(node));
+      exponential_filter(translation.values.data(), frames, 3, quantum, translation.encoded.data(), stored[node][0].data());
+    }
+  }
+}
 
 }  // namespace
 
@@ -570,21 +711,9 @@ double default_shell_radius(const NodeTree& tree) {
 ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const ReductionOptions& options) {
   const std::size_t nodes = tree.size();
   const std::size_t frames = tracks.times.size();
-  // Quantised rotations: the integers written, and the floats a player decodes from them.
-  std::vector<std::vector<float>> stored(nodes);
-  if (options.rotation_bits != 0) {
-    for (std::size_t node = 0; node < nodes; ++node) {
-      Track& rotation = tracks.nodes[node].rotation;
-      if (!rotation.varying) continue;
-      rotation.bits = options.rotation_bits;
-      rotation.quantized.resize(rotation.values.size());
-      stored[node].resize(rotation.values.size());
-      for (std::size_t f = 0; f < frames; ++f) {
-        quantize(&rotation.values[4 * f], options.rotation_bits, &rotation.quantized[4 * f], &stored[node][4 * f]);
-      }
-    }
-  }
+  StoredTracks stored(nodes);
   Reducer reducer(tree, tracks, options, stored);
+  quantize_tracks(tracks, options, reducer, stored);
   // Larger shares tried again where the verification found the tolerance unspent saved 0.4 % of
   // the bytes over ../shared/data/bvh at 1 mm, for two to four times the time: not done.
   ReducedClip out = reducer.attempt(1.0);
@@ -597,9 +726,9 @@ ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const Reductio
         for (std::size_t f = 0; f < frames; ++f) keys[f] = static_cast<std::uint32_t>(f);
       }
     }
-    // Every frame: exact, but for quantised rotations, which are measured again.
+    // Every frame: exact, but for quantised values, which are measured again.
     std::vector<std::uint32_t> violated;
-    out.max_error = options.rotation_bits == 0 ? 0.0
+    out.max_error = options.rotation_bits == 0 && !options.meshopt_filters ? 0.0
                                                : verify(tree, tracks, stored, out, options.tolerance, options.shell_radius, options.threads, violated);
     if (std::any_of(violated.begin(), violated.end(), [](std::uint32_t v) { return v != 0; })) {
       quantisation_too_coarse(tree, violated, out.max_error, options);

@@ -31,9 +31,13 @@ namespace posec::gltf_write {
 struct ReductionOptions {
   double tolerance = 1e-3;     // metres (glTF space)
   double shell_radius = 0.1;   // metres: points this far along each joint's axes count too
-  // Rotations stored as normalised integers of 16 (shorts) or 8 (bytes) bits, 0: floats. The keys
-  // are then chosen, and verified, on the values a player decodes from them.
+  // Rotations stored as normalised integers of 16 (shorts) or 8 (bytes) bits, 0: floats; with
+  // meshopt_filters, through meshopt's QUATERNION filter at 4 to 16 bits. The keys are then chosen,
+  // and verified, on the values a player decodes from them.
   int rotation_bits = 0;
+  // The file is meshopt-compressed: translations go through its EXPONENTIAL filter too, rounded to
+  // a sixteenth of the tolerance in world space, and quantised rotations through QUATERNION.
+  bool meshopt_filters = false;
   unsigned threads = 1;  // the verification's
 };
 
@@ -47,8 +51,9 @@ struct ReducedClip {
   unsigned rounds = 0;       // verifications run
 };
 
-// With rotation_bits, fills each varying rotation track's `quantized` (every frame). Throws
-// InputError when the quantised rotations alone put a joint farther than the tolerance.
+// With rotation_bits, fills each varying rotation track's `quantized` (every frame), and with
+// meshopt_filters each translation track's `encoded`. Throws InputError when the quantised values
+// alone put a joint farther than the tolerance.
 [[nodiscard]] ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const ReductionOptions& options);
 
 // A default shell radius: a tenth of the bind pose's height (its extent along glTF's up axis, y),

@@ -97,20 +97,55 @@ void write_with_bin(const std::string& path, ordered_json& doc, const BinaryLayo
 
 }  // namespace
 
-int BinaryData::add_accessor(const void* data, std::size_t bytes, int target, int component, std::size_t count,
-                             const char* type, const std::vector<float>* min, const std::vector<float>* max,
-                             bool normalized) {
-  const int view = layout.add(data, bytes, target, views);
-  ordered_json accessor = {{"bufferView", view}, {"componentType", component}, {"count", count}, {"type", type}};
-  if (normalized) accessor["normalized"] = true;
+namespace {
+
+ordered_json accessor_json(int view, std::size_t offset, const AccessorFormat& format, std::size_t count,
+                           const std::vector<float>* min, const std::vector<float>* max) {
+  ordered_json accessor = {{"bufferView", view}};
+  if (offset != 0) accessor["byteOffset"] = offset;
+  accessor["componentType"] = format.component;
+  accessor["count"] = count;
+  accessor["type"] = format.type;
+  if (format.normalized) accessor["normalized"] = true;
   if (min != nullptr) {
     accessor["min"] = ordered_json::array();
     accessor["max"] = ordered_json::array();
     for (float v : *min) accessor["min"].push_back(static_cast<double>(v));
     for (float v : *max) accessor["max"].push_back(static_cast<double>(v));
   }
-  accessors.push_back(std::move(accessor));
+  return accessor;
+}
+
+}  // namespace
+
+int BinaryData::add_accessor(const void* data, std::size_t bytes, int target, int component, std::size_t count,
+                             const char* type, const std::vector<float>* min, const std::vector<float>* max,
+                             bool normalized) {
+  const int view = layout.add(data, bytes, target, views);
+  accessors.push_back(accessor_json(view, 0, {component, type, normalized}, count, min, max));
   return static_cast<int>(accessors.size()) - 1;
+}
+
+int BinaryData::add_pending_accessor(std::size_t offset, const AccessorFormat& format, std::size_t count,
+                                     const std::vector<float>* min, const std::vector<float>* max) {
+  accessors.push_back(accessor_json(-1, offset, format, count, min, max));
+  return static_cast<int>(accessors.size()) - 1;
+}
+
+int SharedView::add(BinaryData& data, const void* bytes, std::size_t size, const AccessorFormat& format,
+                    std::size_t count, const std::vector<float>* min, const std::vector<float>* max) {
+  const int accessor = data.add_pending_accessor(bytes_.size, format, count, min, max);
+  bytes_.pieces.push_back({static_cast<const char*>(bytes), size});
+  bytes_.size += size;
+  accessors_.push_back(accessor);
+  return accessor;
+}
+
+void SharedView::close(BinaryData& data) {
+  if (accessors_.empty()) return;
+  const int view = data.layout.add(std::move(bytes_), 0, data.views);
+  for (const int a : accessors_) data.accessors[static_cast<std::size_t>(a)]["bufferView"] = view;
+  accessors_.clear();
 }
 
 void write_document(const std::string& path, ordered_json doc, BinaryData& data, const GltfWriteOptions& options) {

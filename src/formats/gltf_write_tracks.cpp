@@ -4,6 +4,7 @@
 #include "formats/gltf_write_tracks.hpp"
 
 #include <map>
+#include <string>
 
 #include "formats/gltf_reduce_tracks.hpp"
 
@@ -298,10 +299,20 @@ ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTrac
                             const ReducedClip* reduced) {
   const std::size_t frames = tracks.times.size();
   std::vector<float> tmin = {tracks.times.front()}, tmax = {tracks.times.back()};
+  // A reduced clip's inputs share one view, and its outputs one a format (and filter); a clip of
+  // every frame keeps a view an accessor, as it always has.
+  std::map<std::string, SharedView> shared;
+  const auto add = [&](const void* bytes, std::size_t size, const AccessorFormat& format, std::size_t count,
+                       const char* filter, const std::vector<float>* lo = nullptr, const std::vector<float>* hi = nullptr) {
+    if (reduced == nullptr) return data.add_accessor(bytes, size, 0, format.component, count, format.type, lo, hi, format.normalized);
+    const std::string group = std::to_string(format.component) + format.type + (filter != nullptr ? filter : "");
+    auto it = shared.try_emplace(group, filter).first;
+    return it->second.add(data, bytes, size, format, count, lo, hi);
+  };
   // Every frame's times, added when a channel first needs them (a reduced clip may not).
   int every_frame = -1;
   const auto input = [&] {
-    if (every_frame < 0) every_frame = data.add_accessor(tracks.times.data(), frames * 4, 0, kFloat, frames, "SCALAR", &tmin, &tmax);
+    if (every_frame < 0) every_frame = add(tracks.times.data(), frames * 4, {kFloat, "SCALAR"}, frames, nullptr, &tmin, &tmax);
     return every_frame;
   };
   ordered_json samplers = ordered_json::array();
@@ -309,13 +320,15 @@ ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTrac
   auto add_channel = [&](std::size_t node, const char* target, Track& track, const char* type, int times,
                          std::size_t count) {
     int output = -1;
-    if (track.bits == 16) {
-      output = data.add_accessor(track.quantized.data(), track.quantized.size() * 2, 0, kShort, count, type, nullptr, nullptr, true);
-    } else if (track.bits == 8) {
+    if (track.bits == 8 && track.filter == nullptr) {
       track.narrow.assign(track.quantized.begin(), track.quantized.end());
-      output = data.add_accessor(track.narrow.data(), track.narrow.size(), 0, kByte, count, type, nullptr, nullptr, true);
+      output = add(track.narrow.data(), track.narrow.size(), {kByte, type, true}, count, nullptr);
+    } else if (track.bits != 0) {
+      output = add(track.quantized.data(), track.quantized.size() * 2, {kShort, type, true}, count, track.filter);
+    } else if (!track.encoded.empty()) {
+      output = add(track.encoded.data(), track.encoded.size() * 4, {kFloat, type}, count, track.filter);
     } else {
-      output = data.add_accessor(track.values.data(), track.values.size() * 4, 0, kFloat, count, type);
+      output = add(track.values.data(), track.values.size() * 4, {kFloat, type}, count, nullptr);
     }
     samplers.push_back({{"input", times}, {"interpolation", "LINEAR"}, {"output", output}});
     channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", target}}}});
@@ -333,10 +346,11 @@ ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTrac
       std::vector<float>& times = tracks.key_times.emplace_back();
       for (const std::uint32_t f : keys) times.push_back(tracks.times[f]);
       std::vector<float> lo = {times.front()}, hi = {times.back()};
-      it->second = data.add_accessor(times.data(), times.size() * 4, 0, kFloat, times.size(), "SCALAR", &lo, &hi);
+      it->second = add(times.data(), times.size() * 4, {kFloat, "SCALAR"}, times.size(), nullptr, &lo, &hi);
     }
     keep_keys(track.values, keys, width);
     if (!track.quantized.empty()) keep_keys(track.quantized, keys, width);
+    if (!track.encoded.empty()) keep_keys(track.encoded, keys, width);
     add_channel(node, target, track, type, it->second, keys.size());
   };
   for (std::size_t node = 0; node < tree.size(); ++node) {
@@ -359,6 +373,7 @@ ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTrac
     for (std::size_t f = 0; f < frames; ++f) push(track.values, tree.rest[node].rotation.data(), 4);
     add_channel(node, "rotation", track, "VEC4", input(), frames);
   }
+  for (auto& [group, view] : shared) view.close(data);
   return {{"name", clip.name}, {"channels", channels}, {"samplers", samplers}};
 }
 

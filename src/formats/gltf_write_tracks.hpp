@@ -27,6 +27,11 @@ struct Track {
   std::vector<std::int16_t> quantized;
   std::vector<std::int8_t> narrow;  // 8-bit rotations as written
   int bits = 0;
+  // With --compress meshopt, the EXT_meshopt_compression filter a reduced track is stored for:
+  // "QUATERNION" (a rotation, its shorts in `quantized`) or "EXPONENTIAL" (a translation, its
+  // words in `encoded`); null: none.
+  const char* filter = nullptr;
+  std::vector<std::uint32_t> encoded;
 };
 
 struct NodeTracks {

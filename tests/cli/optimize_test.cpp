@@ -34,13 +34,19 @@ TEST_F(Cli, OptimizeKeepsEveryJointWithinTheTolerance) {
   ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "f.glb", "--optimize", "1mm"}).status, 0);
   EXPECT_LT(fs::file_size(dir_ / "q.glb"), fs::file_size(dir_ / "f.glb"));
   EXPECT_EQ(posec({"diff", "ref.csv", "q.glb", "--units-a", "m", "--pos-tol", "0.001"}).status, 0);
-  // meshopt compression: lossless, smaller, read back by posec itself.
-  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "m.glb", "--optimize", "1mm", "--quantize-rotations", "16", "--compress", "meshopt"}).status, 0);
-  EXPECT_LT(fs::file_size(dir_ / "m.glb"), fs::file_size(dir_ / "q.glb"));
-  EXPECT_EQ(posec({"diff", "ref.csv", "m.glb", "--units-a", "m", "--pos-tol", "0.001"}).status, 0);
-  ASSERT_EQ(posec({"convert", "q.glb", "-o", "q.csv", "--csv", "positions"}).status, 0);
-  ASSERT_EQ(posec({"convert", "m.glb", "-o", "m.csv", "--csv", "positions"}).status, 0);
-  EXPECT_EQ(slurp(dir_ / "q.csv"), slurp(dir_ / "m.csv"));  // the same values, decoded
+  // meshopt compression with its QUATERNION filter (16 and 12 bits): smaller, within the
+  // tolerance as posec reads it back.
+  for (const char* bits : {"16", "12"}) {
+    ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "m.glb", "--optimize", "1mm", "--quantize-rotations", bits, "--compress", "meshopt"}).status, 0);
+    EXPECT_LT(fs::file_size(dir_ / "m.glb"), fs::file_size(dir_ / "q.glb")) << bits;
+    EXPECT_NE(slurp(dir_ / "m.glb").find("\"filter\":\"QUATERNION\""), std::string::npos) << bits;
+    EXPECT_EQ(posec({"diff", "ref.csv", "m.glb", "--units-a", "m", "--pos-tol", "0.001"}).status, 0) << bits;
+  }
+  // Without --optimize, compression is lossless: the same values read back.
+  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "fm.glb", "--compress", "meshopt"}).status, 0);
+  ASSERT_EQ(posec({"convert", "full.glb", "-o", "full.csv", "--csv", "positions"}).status, 0);
+  ASSERT_EQ(posec({"convert", "fm.glb", "-o", "fm.csv", "--csv", "positions"}).status, 0);
+  EXPECT_EQ(slurp(dir_ / "full.csv"), slurp(dir_ / "fm.csv"));
   // 8-bit rotations cannot hold a tenth of a millimetre on a shell of 0.2 m: refused, nothing written.
   const Result coarse = posec({"compile", skeleton, walk, "-o", "c.glb", "--optimize", "0.1mm", "--quantize-rotations", "8"});
   EXPECT_EQ(coarse.status, 2);
@@ -60,6 +66,28 @@ TEST_F(Cli, OptimizeKeepsEveryJointWithinTheTolerance) {
   EXPECT_EQ(slurp(dir_ / "j1.glb"), slurp(dir_ / "j3.glb"));
 }
 
+TEST_F(Cli, OptimizeFiltersTranslationsWithinTheTolerance) {
+  // The humanoid's root walks: with meshopt, its translation goes through the EXPONENTIAL filter.
+  const std::string skeleton = sample("humanoid/humanoid.skeleton.json");
+  const std::string walk = sample("humanoid/walk.pose.csv");
+  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "ref.csv", "--csv", "positions", "--length-unit", "m"}).status, 0);
+  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "m.glb", "--optimize", "0.5mm", "--compress", "meshopt"}).status, 0);
+  const std::string glb = slurp(dir_ / "m.glb");
+  EXPECT_NE(glb.find("\"filter\":\"EXPONENTIAL\""), std::string::npos);
+  EXPECT_EQ(glb.find("\"filter\":\"QUATERNION\""), std::string::npos);  // rotations stay floats
+  const Result d = posec({"diff", "ref.csv", "m.glb", "--units-a", "m", "--pos-tol", "0.0005"});
+  EXPECT_EQ(d.status, 0) << d.out << d.err;
+  // A reduced animation's accessors share views: one for the inputs, one an output format.
+  const std::size_t views = glb.find("\"bufferViews\"");
+  ASSERT_NE(views, std::string::npos);
+  std::size_t count = 0;
+  for (std::size_t at = glb.find("\"EXT_meshopt_compression\":{\"buffer\"", views); at != std::string::npos;
+       at = glb.find("\"EXT_meshopt_compression\":{\"buffer\"", at + 1)) {
+    ++count;
+  }
+  EXPECT_LE(count, 8U);  // skin, mesh (4) and animation (inputs, rotations, translations)
+}
+
 TEST_F(Cli, OptimizeErrors) {
   const std::string skeleton = sample("humanoid/humanoid.skeleton.json");
   const std::string walk = sample("humanoid/walk.pose.csv");
@@ -77,7 +105,12 @@ TEST_F(Cli, OptimizeErrors) {
       {{"-o", "x.bvh", "--optimize", "1mm"}, "--optimize applies to glTF output (.glb, .gltf) only, not bvh output"},
       {{"-o", "x.csv", "--optimize", "1mm"}, "--optimize applies to glTF output (.glb, .gltf) only"},
       {{"-o", "x.glb", "--quantize-rotations", "16"}, "--quantize-rotations spends --optimize's tolerance: give --optimize TOL too"},
-      {{"-o", "x.glb", "--optimize", "1mm", "--quantize-rotations", "12"}, "--quantize-rotations: 12 not in {16,8}"},
+      {{"-o", "x.glb", "--optimize", "1mm", "--quantize-rotations", "12"},
+       "--quantize-rotations 12: glTF stores rotations as 16-bit shorts or 8-bit bytes; 4 to 16 bits need --compress meshopt"},
+      {{"-o", "x.glb", "--optimize", "1mm", "--quantize-rotations", "3", "--compress", "meshopt"},
+       "--quantize-rotations: Value 3 not in range 4 to 16"},
+      {{"-o", "x.glb", "--optimize", "1mm", "--quantize-rotations", "17", "--compress", "meshopt"},
+       "--quantize-rotations: Value 17 not in range 4 to 16"},
       {{"-o", "x.bvh", "--compress", "meshopt"}, "--compress applies to glTF output (.glb, .gltf) only, not bvh output"},
       {{"-o", "x.glb", "--compress", "zip"}, "--compress: zip not in {meshopt}"},
   };

@@ -37,10 +37,13 @@ struct GltfWriteOptions {
   std::optional<double> optimize;
   std::optional<double> shell_radius;
   // With optimize: rotations stored as normalised shorts (16) or bytes (8), their error spent from
-  // the same tolerance and verified the same way; 0: floats.
+  // the same tolerance and verified the same way; 0: floats. With meshopt, 4 to 16: the bits a
+  // component keeps in meshopt's QUATERNION filter (decoded to normalised shorts).
   int rotation_bits = 0;
   // EXT_meshopt_compression of every buffer view (meshoptimizer's vertex codec, lossless: the
-  // bytes decoded are the bytes the file would hold without it).
+  // bytes decoded are the bytes the file would hold without it). With optimize, translations also
+  // go through its EXPONENTIAL filter, rounded within a sixteenth of the tolerance, and quantised
+  // rotations through its QUATERNION filter; both verified with the rest.
   bool meshopt = false;
 };
 
