@@ -253,36 +253,6 @@ std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<flo
   return keys;
 }
 
-// The longest step s ≤ kLongestStep such that keys every s frames (and at the last) keep every frame
-// of the track within `budget`, trying 2, 3, … until one fails; 1 when 2 does.
-constexpr std::uint32_t kLongestStep = 32;
-
-std::uint32_t uniform_step(const TrackView& v, const std::vector<float>& times, double budget) {
-  const auto n = static_cast<std::uint32_t>(times.size());
-  double got[4];
-  const double limit = budget_measure(v, budget);
-  std::uint32_t passed = 1;
-  for (std::uint32_t step = 2; step <= kLongestStep && step < n; ++step) {
-    for (std::uint32_t a = 0; a + 1 < n; a += step) {
-      const std::uint32_t b = std::min(n - 1, a + step);
-      Segment segment(v, times, a, b);
-      for (std::uint32_t f = a + 1; f < b; ++f) {
-        segment.at(f, got);
-        if (error_measure(v, f, got) > limit) return passed;
-      }
-    }
-    passed = step;
-  }
-  return passed;
-}
-
-std::vector<std::uint32_t> every(std::uint32_t step, std::size_t frames) {
-  std::vector<std::uint32_t> keys;
-  for (std::size_t f = 0; f < frames; f += step) keys.push_back(static_cast<std::uint32_t>(f));
-  if (keys.back() != frames - 1) keys.push_back(static_cast<std::uint32_t>(frames - 1));
-  return keys;
-}
-
 // Every node's local matrix at one frame, from the tracks as sampled or as played from their keys.
 class Playback {
  public:
@@ -613,17 +583,13 @@ class Reducer {
       for (std::size_t f = 0; f < frames_; ++f) keys.push_back(static_cast<std::uint32_t>(f));
       return;
     }
-    // Keys where they are needed, each with a time of its own; or keys every s frames, whose
-    // times all tracks of the same step share: whichever takes fewer bytes (w values a key of v
-    // bytes each, a time 4 bytes).
-    std::vector<std::uint32_t> chosen = choose_keys(view, tracks_.times, share);
-    const std::uint32_t step = uniform_step(view, tracks_.times, share);
+    keys = choose_keys(view, tracks_.times, share);
+    // Keys with an input of their own cost more than every frame on the clip's shared input once
+    // they are more than v / (v + 4) of the frames (v bytes a value, 4 a time).
     const std::size_t value = static_cast<std::size_t>(kWidth[path]) * value_bytes(path, options_.rotation_bits);
-    const std::size_t on_grid = (frames_ + step - 1) / step + 1;
-    if (chosen.size() * (value + 4) < on_grid * value) {
-      keys = std::move(chosen);
-    } else {
-      keys = every(step, frames_);
+    if (keys.size() * (value + 4) >= frames_ * value) {
+      keys.resize(frames_);
+      for (std::size_t f = 0; f < frames_; ++f) keys[f] = static_cast<std::uint32_t>(f);
     }
   }
 

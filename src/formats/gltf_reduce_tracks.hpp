@@ -13,7 +13,10 @@
 // cmu_12_01_walk.bvh at 1 mm that start gave 125.0 KB; the tolerance itself 126.5 KB, half of it
 // 126.5 KB (more tightening rounds), the tolerance over the count (the linear worst case) 204.5 KB. Each track's keys are chosen by splitting at the worst frame
 // (Douglas–Peucker on the track's own error), every removed frame checked against the segment that
-// replaces it. Then the whole skeleton is played back at every frame and measured in world space;
+// replaces it; a track whose keys would take more bytes than every frame keeps every frame, on
+// the clip's shared input. Keys every s-th frame (the longest step that holds, tracks of one step
+// sharing their times) where they cost fewer bytes were tried: 0.01 % smaller over
+// ../shared/data/bvh at 1 mm, not kept. Then the whole skeleton is played back at every frame and measured in world space;
 // where a point is off by more than the tolerance, the shares of the tracks above it are halved and
 // their keys chosen again (after 8 rounds such tracks keep every frame).
 #pragma once
