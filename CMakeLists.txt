@@ -128,6 +128,7 @@ add_library(posec
   src/formats/gltf_write_tracks.cpp
   src/formats/gltf_reduce_tracks.cpp
   src/formats/gltf_meshopt.cpp
+  src/formats/gltf_cubic_fit.cpp
   src/formats/gltf_write_document.cpp
   src/formats/gltf_reader.cpp
   src/formats/gltf_accessor.cpp

@@ -31,7 +31,7 @@ void warn_options_without_effect(const CLI::App& cmd, OutputFormat format, const
   const std::vector<OutputFormat> gltf = {OutputFormat::Glb, OutputFormat::Gltf};
   // Options that change what is stored: without their effect the output would not be what was
   // asked for, so they are refused rather than warned of.
-  for (const char* name : {"--optimize", "--shell", "--quantize-rotations", "--compress"}) {
+  for (const char* name : {"--optimize", "--shell", "--quantize-rotations", "--compress", "--cubic"}) {
     if (cmd.count(name) > 0 && std::find(gltf.begin(), gltf.end(), format) == gltf.end()) {
       throw InputError(in_options(std::string(name) + " applies to glTF output (.glb, .gltf) only, not " +
                                   std::string(format_name(format)) + " output"));
@@ -115,6 +115,9 @@ void OutputOptions::add(CLI::App* cmd, WriteOptions& write) {
                   "from --optimize's tolerance; with --compress meshopt, 4 to 16 bits a component (meshopt's "
                   "QUATERNION filter)")
       ->check(CLI::Range(4, 16));
+  cmd->add_flag("--cubic", cubic,
+                "glTF, with --optimize: tracks stored as floats may take CUBICSPLINE keys (fitted tangents) where "
+                "they take fewer bytes, within the same tolerance");
   cmd->add_option("--compress", compress,
                   "glTF: meshopt compresses every buffer (EXT_meshopt_compression; players need meshoptimizer's "
                   "decoder, as three.js's MeshoptDecoder). Lossless, but with --optimize translations are rounded "
@@ -139,6 +142,10 @@ void OutputOptions::apply(const CLI::App& cmd, WriteOptions& write, const ReadOp
     write.gltf.shell_radius = parse_length_in_metres(shell, "--shell");
   }
   write.gltf.meshopt = compress == "meshopt";
+  if (cubic) {
+    if (optimize.empty()) throw InputError(in_options("--cubic fits --optimize's keys: give --optimize TOL too"));
+    write.gltf.cubic = true;
+  }
   if (rotation_bits != 0) {
     if (optimize.empty()) {
       throw InputError(in_options("--quantize-rotations spends --optimize's tolerance: give --optimize TOL too"));

@@ -24,6 +24,7 @@ struct OutputOptions {
   std::string shell;
   int rotation_bits = 0;
   std::string compress;
+  bool cubic = false;
 
   // Declares -o, --to and the formats' options on cmd, the plain ones bound to `write`.
   void add(CLI::App* cmd, WriteOptions& write);

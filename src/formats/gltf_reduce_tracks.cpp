@@ -7,6 +7,7 @@
 #include <thread>
 #include <tuple>
 
+#include "formats/gltf_cubic_fit.hpp"
 #include "formats/gltf_meshopt.hpp"
 #include "model/trs.hpp"
 #include "posec/base/error.hpp"
@@ -217,6 +218,7 @@ double budget_measure(const TrackView& v, double budget) {
 
 // The frames kept of one track: the first and the last, and each segment split at its worst frame
 // until no frame of it is more than `budget` off.
+template <typename SegmentOf>
 std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<float>& times, double budget) {
   const auto n = static_cast<std::uint32_t>(times.size());
   std::vector<std::uint8_t> keep(n, 0);
@@ -235,7 +237,7 @@ std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<flo
     segments.pop_back();
     std::uint32_t worst = 0;
     double worst_error = limit;
-    Segment segment(v, times, a, b);
+    SegmentOf segment(v, times, a, b);
     for (std::uint32_t f = a + 1; f < b; ++f) {
       segment.at(f, got);
       const double e = error_measure(v, f, got);
@@ -251,6 +253,52 @@ std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<flo
     if (keep[f] != 0) keys.push_back(f);
   }
   return keys;
+}
+
+// A CUBICSPLINE segment between frames a and b for the key choice: its tangents fitted to the
+// frames between, the frames evaluated as players do.
+class CubicSegment {
+ public:
+  CubicSegment(const TrackView& v, const std::vector<float>& times, std::size_t a, std::size_t b)
+      : v_(v), times_(times), a_(a), b_(b) {
+    fit_tangents(v.values, kWidth[v.path], times, a, b, leaving_, arriving_);
+  }
+  void at(std::size_t f, double out[4]) const {
+    const int w = kWidth[v_.path];
+    hermite_as_players(v_.values + a_ * static_cast<std::size_t>(w), leaving_, arriving_,
+                       v_.values + b_ * static_cast<std::size_t>(w), w, times_[a_], times_[b_], times_[f], v_.path == 1, out);
+  }
+
+ private:
+  const TrackView& v_;
+  const std::vector<float>& times_;
+  std::size_t a_, b_;
+  float leaving_[4] = {0, 0, 0, 0}, arriving_[4] = {0, 0, 0, 0};
+};
+
+// A cubic track's tangents for its keys: per key its in-tangent, then its out-tangent (w floats
+// each; the first key's in-tangent and the last's out-tangent, which no segment uses, zero).
+std::vector<float> cubic_tangents(const TrackView& v, const std::vector<float>& times, const std::vector<std::uint32_t>& keys) {
+  const auto w = static_cast<std::size_t>(kWidth[v.path]);
+  std::vector<float> tangents(2 * w * keys.size(), 0.0F);
+  for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+    fit_tangents(v.values, kWidth[v.path], times, keys[k], keys[k + 1], &tangents[(2 * k + 1) * w], &tangents[(2 * k + 2) * w]);
+  }
+  return tangents;
+}
+
+// The track's value at frame f, in the segment that starts at its s-th key (the last key: on it),
+// LINEAR or, with tangents, CUBICSPLINE.
+void play_keys(const TrackView& v, const std::vector<float>& times, const std::vector<std::uint32_t>& keys,
+               const std::vector<float>& tangents, std::size_t s, std::size_t f, double out[4]) {
+  const std::size_t a = keys[s], b = s + 1 < keys.size() ? keys[s + 1] : keys[s];
+  if (tangents.empty() || a == b || f == a || f == b) {
+    interpolate(v, times, a, b, f, out);
+    return;
+  }
+  const auto w = static_cast<std::size_t>(kWidth[v.path]);
+  hermite_as_players(v.values + a * w, &tangents[(2 * s + 1) * w], &tangents[(2 * s + 2) * w], v.values + b * w,
+                     kWidth[v.path], times[a], times[b], times[f], v.path == 1, out);
 }
 
 // Every node's local matrix at one frame, from the tracks as sampled or as played from their keys.
@@ -277,7 +325,7 @@ class Playback {
           const std::vector<std::uint32_t>& k = keys->keys[node][static_cast<std::size_t>(path)];
           std::size_t& s = (*cursor)[node][static_cast<std::size_t>(path)];
           while (s + 2 < k.size() && k[s + 1] < f) ++s;
-          interpolate(view, tracks_.times, k[s], k.size() > 1 ? k[s + 1] : k[s], f, v);
+          play_keys(view, tracks_.times, k, keys->tangents[node][static_cast<std::size_t>(path)], s, f, v);
         }
         if (path == 0) trs.translation = {v[0], v[1], v[2]};
         if (path == 1) trs.rotation = {v[0], v[1], v[2], v[3]};
@@ -356,7 +404,7 @@ std::size_t key_bytes(const ClipTracks& tracks, int rotation_bits, const Reduced
         continue;
       }
       const auto& keys = reduced.keys[node][static_cast<std::size_t>(path)];
-      bytes += keys.size() * value;
+      bytes += keys.size() * value * (reduced.tangents[node][static_cast<std::size_t>(path)].empty() ? 1 : 3);
       if (inputs.emplace(keys, true).second) bytes += 4 * keys.size() + (inputs.size() > 1 ? kInputJsonBytes : 0);
     }
   }
@@ -503,6 +551,7 @@ class Reducer {
     const std::size_t nodes = tree_.size();
     ReducedClip out;
     out.keys.resize(nodes);
+    out.tangents.resize(nodes);
     std::vector<std::array<double, 3>> share(nodes);
     for (std::size_t node = 0; node < nodes; ++node) {
       share[node].fill(scale * first_share(node));
@@ -565,29 +614,40 @@ class Reducer {
   [[nodiscard]] double error_at(const ReducedClip& out, std::size_t node, int path, std::size_t f) const {
     if (!track_of(tracks_.nodes[node], path).varying) return 0.0;
     const auto& keys = out.keys[node][static_cast<std::size_t>(path)];
-    const auto after = std::lower_bound(keys.begin(), keys.end(), static_cast<std::uint32_t>(f));
-    const std::size_t b = after == keys.end() ? keys.back() : *after;
-    const std::size_t a = after == keys.begin() || (after != keys.end() && *after == f) ? b : *(after - 1);
+    // The segment holding f: from the last key at or before it.
+    const auto after = std::upper_bound(keys.begin(), keys.end(), static_cast<std::uint32_t>(f));
+    const std::size_t s = after == keys.begin() ? 0 : static_cast<std::size_t>(after - keys.begin()) - 1;
     double got[4];
     const TrackView view = view_of(node, path);
-    interpolate(view, tracks_.times, a, b, f, got);
+    play_keys(view, tracks_.times, keys, out.tangents[node][static_cast<std::size_t>(path)], s, f, got);
     return track_error(view, f, got);
   }
 
   void choose(ReducedClip& out, std::size_t node, int path, double share) const {
     auto& keys = out.keys[node][static_cast<std::size_t>(path)];
+    auto& tangents = out.tangents[node][static_cast<std::size_t>(path)];
     keys.clear();
+    tangents.clear();
     if (!track_of(tracks_.nodes[node], path).varying) return;
     const TrackView view = view_of(node, path);
     if (out.rounds >= kRounds || frames_ <= 2) {
       for (std::size_t f = 0; f < frames_; ++f) keys.push_back(static_cast<std::uint32_t>(f));
       return;
     }
-    keys = choose_keys(view, tracks_.times, share);
+    keys = choose_keys<Segment>(view, tracks_.times, share);
     // Keys with an input of their own cost more than every frame on the clip's shared input once
-    // they are more than v / (v + 4) of the frames (v bytes a value, 4 a time).
+    // they are more than v / (v + 4) of the frames (v bytes a value, 4 a time); a CUBICSPLINE key
+    // holds three values.
     const std::size_t value = static_cast<std::size_t>(kWidth[path]) * value_bytes(path, options_.rotation_bits);
-    if (keys.size() * (value + 4) >= frames_ * value) {
+    const std::size_t bytes = std::min(keys.size() * (value + 4), frames_ * value);
+    if (options_.cubic && view.stored == nullptr && keys.size() > 2) {
+      std::vector<std::uint32_t> cubic = choose_keys<CubicSegment>(view, tracks_.times, share);
+      if (cubic.size() * (3 * value + 4) < bytes) {
+        keys = std::move(cubic);
+        tangents = cubic_tangents(view, tracks_.times, keys);
+      }
+    }
+    if (tangents.empty() && keys.size() * (value + 4) >= frames_ * value) {
       keys.resize(frames_);
       for (std::size_t f = 0; f < frames_; ++f) keys[f] = static_cast<std::uint32_t>(f);
     }
@@ -677,6 +737,18 @@ double default_shell_radius(const NodeTree& tree) {
 ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const ReductionOptions& options) {
   const std::size_t nodes = tree.size();
   const std::size_t frames = tracks.times.size();
+  if (options.cubic) {
+    // A cubic segment blends quaternion components: each rotation on the side of the one before.
+    for (NodeTracks& t : tracks.nodes) {
+      if (!t.rotation.varying) continue;
+      float* q = t.rotation.values.data();
+      for (std::size_t f = 1; f < frames; ++f, q += 4) {
+        if (q[0] * q[4] + q[1] * q[5] + q[2] * q[6] + q[3] * q[7] < 0.0F) {
+          for (int k = 4; k < 8; ++k) q[k] = -q[k];
+        }
+      }
+    }
+  }
   StoredTracks stored(nodes);
   Reducer reducer(tree, tracks, options, stored);
   quantize_tracks(tracks, options, reducer, stored);
@@ -690,6 +762,7 @@ ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const Reductio
         auto& keys = out.keys[node][static_cast<std::size_t>(path)];
         keys.resize(frames);
         for (std::size_t f = 0; f < frames; ++f) keys[f] = static_cast<std::uint32_t>(f);
+        out.tangents[node][static_cast<std::size_t>(path)].clear();
       }
     }
     // Every frame: exact, but for quantised values, which are measured again.

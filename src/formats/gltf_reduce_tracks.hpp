@@ -41,6 +41,8 @@ struct ReductionOptions {
   // The file is meshopt-compressed: translations go through its EXPONENTIAL filter too, rounded to
   // a sixteenth of the tolerance in world space, and quantised rotations through QUATERNION.
   bool meshopt_filters = false;
+  // Tracks stored as floats may take CUBICSPLINE keys where they take fewer bytes (gltf_cubic_fit).
+  bool cubic = false;
   unsigned threads = 1;  // the verification's
 };
 
@@ -48,6 +50,9 @@ struct ReductionOptions {
 // and the last always; empty for a track that does not vary.
 struct ReducedClip {
   std::vector<std::array<std::vector<std::uint32_t>, 3>> keys;
+  // Per node, per path: a CUBICSPLINE track's tangents, per key its in-tangent then its out-tangent
+  // (per second, as glTF stores them); empty for a LINEAR track.
+  std::vector<std::array<std::vector<float>, 3>> tangents;
   double max_error = 0.0;    // the largest world-space distance found in the verification
   std::size_t kept = 0;      // keys kept over all varying tracks
   std::size_t sampled = 0;   // frames × varying tracks

@@ -320,7 +320,11 @@ ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTrac
   auto add_channel = [&](std::size_t node, const char* target, Track& track, const char* type, int times,
                          std::size_t count) {
     int output = -1;
-    if (track.bits == 8 && track.filter == nullptr) {
+    const char* interpolation = "LINEAR";
+    if (!track.cubic.empty()) {
+      output = add(track.cubic.data(), track.cubic.size() * 4, {kFloat, type}, 3 * count, nullptr);
+      interpolation = "CUBICSPLINE";
+    } else if (track.bits == 8 && track.filter == nullptr) {
       track.narrow.assign(track.quantized.begin(), track.quantized.end());
       output = add(track.narrow.data(), track.narrow.size(), {kByte, type, true}, count, nullptr);
     } else if (track.bits != 0) {
@@ -330,7 +334,7 @@ ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTrac
     } else {
       output = add(track.values.data(), track.values.size() * 4, {kFloat, type}, count, nullptr);
     }
-    samplers.push_back({{"input", times}, {"interpolation", "LINEAR"}, {"output", output}});
+    samplers.push_back({{"input", times}, {"interpolation", interpolation}, {"output", output}});
     channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", target}}}});
   };
   // A reduced track's keys, and one input per distinct set of keys.
@@ -349,6 +353,18 @@ ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTrac
       it->second = add(times.data(), times.size() * 4, {kFloat, "SCALAR"}, times.size(), nullptr, &lo, &hi);
     }
     keep_keys(track.values, keys, width);
+    const std::vector<float>& tangents = reduced->tangents[node][static_cast<std::size_t>(path)];
+    if (!tangents.empty()) {
+      const auto w = static_cast<std::size_t>(width);
+      for (std::size_t k = 0; k < keys.size(); ++k) {
+        track.cubic.insert(track.cubic.end(), tangents.begin() + static_cast<std::ptrdiff_t>(2 * k * w),
+                           tangents.begin() + static_cast<std::ptrdiff_t>((2 * k + 1) * w));
+        track.cubic.insert(track.cubic.end(), track.values.begin() + static_cast<std::ptrdiff_t>(k * w),
+                           track.values.begin() + static_cast<std::ptrdiff_t>((k + 1) * w));
+        track.cubic.insert(track.cubic.end(), tangents.begin() + static_cast<std::ptrdiff_t>((2 * k + 1) * w),
+                           tangents.begin() + static_cast<std::ptrdiff_t>((2 * k + 2) * w));
+      }
+    }
     if (!track.quantized.empty()) keep_keys(track.quantized, keys, width);
     if (!track.encoded.empty()) keep_keys(track.encoded, keys, width);
     add_channel(node, target, track, type, it->second, keys.size());

@@ -32,6 +32,8 @@ struct Track {
   // words in `encoded`); null: none.
   const char* filter = nullptr;
   std::vector<std::uint32_t> encoded;
+  // A reduced CUBICSPLINE track's output: per key its in-tangent, value and out-tangent.
+  std::vector<float> cubic;
 };
 
 struct NodeTracks {

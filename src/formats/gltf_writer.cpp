@@ -49,7 +49,7 @@ void write_gltf(const std::string& path, const Skeleton& skeleton, std::span<con
     track_clip(clips[a], joints, tree, undriven, options, workers, tracks[a]);
     if (options.optimize) {
       const ReductionOptions reduction{*options.optimize, options.shell_radius.value_or(default_shell_radius(tree)),
-                                       options.rotation_bits, options.meshopt, workers};
+                                       options.rotation_bits, options.meshopt, options.cubic, workers};
       const ReducedClip reduced = reduce_clip(tree, tracks[a], reduction);
       animations.push_back(animation_json(clips[a], tree, tracks[a], data, &reduced));
     } else {

@@ -52,6 +52,16 @@ TEST_F(Cli, OptimizeKeepsEveryJointWithinTheTolerance) {
   EXPECT_EQ(coarse.status, 2);
   EXPECT_NE(coarse.err.find("--quantize-rotations 8: the quantised rotations alone put joint"), std::string::npos) << coarse.err;
   EXPECT_FALSE(fs::exists(dir_ / "c.glb"));
+  // CUBICSPLINE keys: on this smooth wave, fewer bytes at the same bound.
+  for (const char* tol : {"0.1mm", "1mm"}) {
+    ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "l.glb", "--optimize", tol}).status, 0);
+    ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "c.glb", "--optimize", tol, "--cubic"}).status, 0);
+    EXPECT_LT(fs::file_size(dir_ / "c.glb"), fs::file_size(dir_ / "l.glb")) << tol;
+    EXPECT_NE(slurp(dir_ / "c.glb").find("\"interpolation\":\"CUBICSPLINE\""), std::string::npos) << tol;
+    const std::string metres = tol == std::string("0.1mm") ? "0.0001" : "0.001";
+    const Result d = posec({"diff", "ref.csv", "c.glb", "--units-a", "m", "--pos-tol", metres});
+    EXPECT_EQ(d.status, 0) << tol << ": " << d.out << d.err;
+  }
   ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "a.glb", "--optimize", "1cm"}).status, 0);
   EXPECT_LT(fs::file_size(dir_ / "a.glb"), fs::file_size(dir_ / "full.glb") / 2);
   // Long enough (5000 frames) for the verification to run in blocks on several threads: the same
@@ -111,6 +121,8 @@ TEST_F(Cli, OptimizeErrors) {
        "--quantize-rotations: Value 3 not in range 4 to 16"},
       {{"-o", "x.glb", "--optimize", "1mm", "--quantize-rotations", "17", "--compress", "meshopt"},
        "--quantize-rotations: Value 17 not in range 4 to 16"},
+      {{"-o", "x.glb", "--cubic"}, "--cubic fits --optimize's keys: give --optimize TOL too"},
+      {{"-o", "x.bvh", "--optimize", "1mm", "--cubic"}, "applies to glTF output (.glb, .gltf) only, not bvh output"},
       {{"-o", "x.bvh", "--compress", "meshopt"}, "--compress applies to glTF output (.glb, .gltf) only, not bvh output"},
       {{"-o", "x.glb", "--compress", "zip"}, "--compress: zip not in {meshopt}"},
   };

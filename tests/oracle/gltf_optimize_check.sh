@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # oracle.gltf_optimize: proves `--optimize TOL` with tools no one in this project wrote. For every
-# BVH of ${POSEC_TEST_DATA:-SOURCE_DIR/../shared/data/bvh} and TOL = 0.1 mm, 1 mm and 1 cm, and 1 mm
-# with --quantize-rotations 16, with and without --compress meshopt (three.js decoding with its
-# MeshoptDecoder):
+# BVH of ${POSEC_TEST_DATA:-SOURCE_DIR/../shared/data/bvh} and TOL = 0.1 mm, 1 mm and 1 cm, 1 mm
+# with --cubic (CUBICSPLINE keys where they take fewer bytes), and 1 mm with --quantize-rotations
+# 16, with and without --compress meshopt (meshopt's QUATERNION and EXPONENTIAL filters; three.js
+# decoding with its MeshoptDecoder), and with --quantize-rotations 12 --compress meshopt:
 #
 #   ref     posec convert IN --csv positions --length-unit m: every joint's world position at every
 #           source frame, from the source itself (not from a glTF)
-#   write   posec convert IN -o TOL.glb --optimize TOL [--quantize-rotations 16 [--compress meshopt]]
+#   write   posec convert IN -o TOL.glb --optimize TOL [--cubic | --quantize-rotations B [--compress meshopt]]
 #   valid   the Khronos glTF-Validator (validate_gltf.mjs): 0 errors and 0 warnings
 #   three   three.js's GLTFLoader + AnimationMixer (three_gltf_positions.mjs) sampling the file at
 #           every source frame time (THREE_SAMPLE_AT), compared with ref by compare_positions.mjs:
@@ -58,10 +59,12 @@ for bvh in "$data"/*.bvh; do
   fi
   read -r spf frames < <("$posec" info "$bvh" "${trust[@]}" --json |
     "$node" -e 'let s="";process.stdin.on("data",d=>s+=d).on("end",()=>{const c=JSON.parse(s).clip;console.log(c.frame_time, c.frames)})')
-  for run in 0.0001 0.001 0.01 0.001-q16 0.001-q16-meshopt; do
+  for run in 0.0001 0.001 0.01 0.001-cubic 0.001-q16 0.001-q16-meshopt 0.001-q12-meshopt; do
     tol=${run%%-*}
     extra=()
+    case $run in *-cubic) extra+=(--cubic) ;; esac
     case $run in *-q16*) extra+=(--quantize-rotations 16) ;; esac
+    case $run in *-q12*) extra+=(--quantize-rotations 12) ;; esac
     case $run in *-meshopt) extra+=(--compress meshopt) ;; esac
     out="$dir/$run.glb"
     why=""

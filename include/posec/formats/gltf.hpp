@@ -45,6 +45,9 @@ struct GltfWriteOptions {
   // go through its EXPONENTIAL filter, rounded within a sixteenth of the tolerance, and quantised
   // rotations through its QUATERNION filter; both verified with the rest.
   bool meshopt = false;
+  // With optimize: a track stored as floats may take CUBICSPLINE keys (tangents fitted by least
+  // squares, verified with the rest) where they take fewer bytes than LINEAR ones.
+  bool cubic = false;
 };
 
 struct GltfClip {
