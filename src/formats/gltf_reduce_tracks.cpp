@@ -370,11 +370,17 @@ void quantize(const float* q, int bits, std::int16_t* out, float* decoded) {
   }
 }
 
+// The quantised values alone put a joint too far: with every frame kept, nothing else is left.
+class QuantisationTooCoarse : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 [[noreturn]] void quantisation_too_coarse(const NodeTree& tree, const std::vector<std::uint32_t>& violated, double error,
                                          const ReductionOptions& options) {
   const auto joint = static_cast<std::size_t>(
       std::find_if(violated.begin(), violated.end(), [](std::uint32_t v) { return v != 0; }) - violated.begin());
-  throw InputError(in_options(option_ref("quantize_rotations") + " " + std::to_string(options.rotation_bits) +
+  throw QuantisationTooCoarse(in_options(option_ref("quantize_rotations") + " " + std::to_string(options.rotation_bits) +
                               ": the quantised rotations alone put joint \"" + tree.names[joint] + "\" up to " +
                               format_number(error, 3) + " m from the animation, more than " + option_ref("optimize") +
                               " " + format_number(options.tolerance, 6) + " m allows; " +
@@ -682,7 +688,37 @@ class Reducer {
 // Quantised tracks: the values written, and the floats a player decodes from them, every frame.
 // Translations through meshopt's EXPONENTIAL filter are rounded to a multiple of a power of two
 // that moves the points below by at most a sixteenth of the tolerance.
-void quantize_tracks(ClipTracks& tracks, const ReductionOptions& options, const Reducer& levers, StoredTracks& stored) {
+// A rotation track through meshopt's QUATERNION filter at `bits`; with `fewest`, at the fewest bits
+// from 4 to `bits` (a binary search: the error grows as the bits fall) whose rounding alone stays
+// within half the track's share, since fewer bits change less from key to key and compress
+// smaller. Over ../shared/data/bvh at 1 mm, --quantize-rotations 16: 1.36 MB at 16 bits
+// throughout, 1.24 MB so, 1.19 MB within the whole share (not taken: then the key choice has
+// nothing left, and the quantisation alone may pass the tolerance where errors add up).
+void filter_rotation(std::size_t node, Track& rotation, int bits, bool fewest, const Reducer& levers,
+                     std::vector<float>& decoded) {
+  rotation.filter = "QUATERNION";
+  const std::size_t frames = rotation.values.size() / 4;
+  quaternion_filter(rotation.values.data(), frames, bits, rotation.quantized.data(), decoded.data());
+  const double limit = 0.5 * levers.first_share(node);
+  if (!fewest || levers.rotation_error(node, decoded) > limit) return;
+  std::vector<std::int16_t> encoded(rotation.quantized.size());
+  std::vector<float> played(decoded.size());
+  int lo = 4, hi = bits;  // hi holds
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    quaternion_filter(rotation.values.data(), frames, mid, encoded.data(), played.data());
+    if (levers.rotation_error(node, played) <= limit) {
+      hi = mid;
+      rotation.quantized.swap(encoded);
+      decoded.swap(played);
+    } else {
+      lo = mid + 1;
+    }
+  }
+}
+
+void quantize_tracks(ClipTracks& tracks, const ReductionOptions& options, const Reducer& levers, bool fewest_bits,
+                     StoredTracks& stored) {
   const std::size_t frames = tracks.times.size();
   for (std::size_t node = 0; node < tracks.nodes.size(); ++node) {
     Track& rotation = tracks.nodes[node].rotation;
@@ -691,10 +727,7 @@ void quantize_tracks(ClipTracks& tracks, const ReductionOptions& options, const 
       rotation.bits = options.rotation_bits;
       rotation.quantized.resize(rotation.values.size());
       decoded.resize(rotation.values.size());
-      if (options.meshopt_filters) {
-        rotation.filter = "QUATERNION";
-        quaternion_filter(rotation.values.data(), frames, options.rotation_bits, rotation.quantized.data(), decoded.data());
-      }
+      if (options.meshopt_filters) filter_rotation(node, rotation, options.rotation_bits, fewest_bits, levers, decoded);
       // The filter's rotations are a little off unit length, which players show as a scale: where
       // its rounding alone takes the track's whole share, normalised shorts of the nearest unit
       // length instead (at a quarter of the share, more tracks fell back, and the shared files
@@ -751,10 +784,19 @@ ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const Reductio
   }
   StoredTracks stored(nodes);
   Reducer reducer(tree, tracks, options, stored);
-  quantize_tracks(tracks, options, reducer, stored);
   // Larger shares tried again where the verification found the tolerance unspent saved 0.4 % of
   // the bytes over ../shared/data/bvh at 1 mm, for two to four times the time: not done.
-  ReducedClip out = reducer.attempt(1.0);
+  ReducedClip out;
+  try {
+    quantize_tracks(tracks, options, reducer, options.meshopt_filters, stored);
+    out = reducer.attempt(1.0);
+  } catch (const QuantisationTooCoarse&) {
+    if (!options.meshopt_filters || options.rotation_bits == 0) throw;
+    // The fewest bits of each track added up past the tolerance somewhere: every track at the bits
+    // asked for, which may hold (or fails with the same error).
+    quantize_tracks(tracks, options, reducer, false, stored);
+    out = reducer.attempt(1.0);
+  }
   if (key_bytes(tracks, options.rotation_bits, out, false) >= key_bytes(tracks, options.rotation_bits, out, true)) {
     for (std::size_t node = 0; node < nodes; ++node) {
       for (int path = 0; path < 3; ++path) {
