@@ -42,6 +42,8 @@ void add_convert_command(CLI::App& app, const GlobalOptions& global, Runner& run
   posec convert mocap/*.bvh --out-dir baked --to glb --depfile          # batch, with depfiles
   posec convert walk.bvh run.bvh -o moves.glb                          # one animation each, one GLB
   posec convert take.bvh -o cut.glb --time 2:6.5 --strip-prefix mixamorig:   # 4.5 s, plain names
+  posec convert take.bvh -o small.glb --optimize 1mm                   # fewer keys, joints within 1 mm
+  posec convert take.bvh -o tiny.glb --optimize 1mm --quantize-rotations 16 --compress meshopt
 
 --fps relabels the input's frames (any input); --resample resamples them (slerp for rotations).
 A BVH is written in --bvh-units (cm by default), converted from the source's unit.

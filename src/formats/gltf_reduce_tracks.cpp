@@ -256,7 +256,8 @@ std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<flo
 }
 
 // A CUBICSPLINE segment between frames a and b for the key choice: its tangents fitted to the
-// frames between, the frames evaluated as players do.
+// frames between, the frames evaluated as players do. It blends quaternion components, which the
+// sampled rotations allow: each is on the side of the one before (track_clip).
 class CubicSegment {
  public:
   CubicSegment(const TrackView& v, const std::vector<float>& times, std::size_t a, std::size_t b)
@@ -770,18 +771,6 @@ double default_shell_radius(const NodeTree& tree) {
 ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const ReductionOptions& options) {
   const std::size_t nodes = tree.size();
   const std::size_t frames = tracks.times.size();
-  if (options.cubic) {
-    // A cubic segment blends quaternion components: each rotation on the side of the one before.
-    for (NodeTracks& t : tracks.nodes) {
-      if (!t.rotation.varying) continue;
-      float* q = t.rotation.values.data();
-      for (std::size_t f = 1; f < frames; ++f, q += 4) {
-        if (q[0] * q[4] + q[1] * q[5] + q[2] * q[6] + q[3] * q[7] < 0.0F) {
-          for (int k = 4; k < 8; ++k) q[k] = -q[k];
-        }
-      }
-    }
-  }
   StoredTracks stored(nodes);
   Reducer reducer(tree, tracks, options, stored);
   // Larger shares tried again where the verification found the tolerance unspent saved 0.4 % of
