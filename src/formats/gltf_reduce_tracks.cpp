@@ -218,16 +218,21 @@ double budget_measure(const TrackView& v, double budget) {
 
 // The frames kept of one track: the first and the last, and each segment split at its worst frame
 // until no frame of it is more than `budget` off.
+// Empty once more than `most` keys would be needed: keys that cost more than the track's other
+// choice are not worth finding (noisy tracks that keep most frames stop a good way short).
 template <typename SegmentOf>
-std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<float>& times, double budget) {
+std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<float>& times, double budget,
+                                       std::size_t most) {
   const auto n = static_cast<std::uint32_t>(times.size());
   std::vector<std::uint8_t> keep(n, 0);
   keep[0] = 1;
   keep[n - 1] = 1;
+  std::size_t kept = 2;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
   const double limit = budget_measure(v, budget);
   for (std::uint32_t a = 0; a + 1 < n; a += kLongestSegment) {
     const std::uint32_t b = std::min(n - 1, a + kLongestSegment);
+    kept += keep[b] == 0 ? 1 : 0;
     keep[b] = 1;
     segments.emplace_back(a, b);
   }
@@ -244,6 +249,7 @@ std::vector<std::uint32_t> choose_keys(const TrackView& v, const std::vector<flo
       if (e > worst_error) worst_error = e, worst = f;
     }
     if (worst == 0) continue;
+    if (++kept > most) return {};
     keep[worst] = 1;
     segments.emplace_back(a, worst);
     segments.emplace_back(worst, b);
@@ -641,20 +647,21 @@ class Reducer {
       for (std::size_t f = 0; f < frames_; ++f) keys.push_back(static_cast<std::uint32_t>(f));
       return;
     }
-    keys = choose_keys<Segment>(view, tracks_.times, share);
     // Keys with an input of their own cost more than every frame on the clip's shared input once
-    // they are more than v / (v + 4) of the frames (v bytes a value, 4 a time); a CUBICSPLINE key
-    // holds three values.
+    // they are v / (v + 4) of the frames (v bytes a value, 4 a time); a CUBICSPLINE key holds
+    // three values.
     const std::size_t value = static_cast<std::size_t>(kWidth[path]) * value_bytes(path, options_.rotation_bits);
-    const std::size_t bytes = std::min(keys.size() * (value + 4), frames_ * value);
-    if (options_.cubic && view.stored == nullptr && keys.size() > 2) {
-      std::vector<std::uint32_t> cubic = choose_keys<CubicSegment>(view, tracks_.times, share);
-      if (cubic.size() * (3 * value + 4) < bytes) {
+    const std::size_t every_frame = frames_ * value;
+    keys = choose_keys<Segment>(view, tracks_.times, share, (every_frame - 1) / (value + 4));
+    const std::size_t bytes = keys.empty() ? every_frame : keys.size() * (value + 4);
+    if (options_.cubic && view.stored == nullptr && bytes > 2 * (3 * value + 4)) {
+      std::vector<std::uint32_t> cubic = choose_keys<CubicSegment>(view, tracks_.times, share, (bytes - 1) / (3 * value + 4));
+      if (!cubic.empty()) {
         keys = std::move(cubic);
         tangents = cubic_tangents(view, tracks_.times, keys);
       }
     }
-    if (tangents.empty() && keys.size() * (value + 4) >= frames_ * value) {
+    if (keys.empty()) {
       keys.resize(frames_);
       for (std::size_t f = 0; f < frames_; ++f) keys[f] = static_cast<std::uint32_t>(f);
     }
