@@ -557,6 +557,22 @@ class Reducer {
     paths_ = tracks_on_paths(tree, tracks);
   }
 
+  [[nodiscard]] double parent_scale(std::size_t node) const { return parent_scale_[node]; }
+  // A track's share of the tolerance before any tightening.
+  [[nodiscard]] double first_share(std::size_t node) const {
+    return options_.tolerance / std::sqrt(static_cast<double>(std::max<std::size_t>(paths_[node], 1)));
+  }
+  // The farthest the points below the rotation track move when it plays `decoded` at every frame.
+  [[nodiscard]] double rotation_error(std::size_t node, const std::vector<float>& decoded) const {
+    const TrackView view{tracks_.nodes[node].rotation.values.data(), 1, lever_[node], nullptr};
+    double worst = 0.0;
+    for (std::size_t f = 0; f < frames_; ++f) {
+      const double got[4] = {decoded[4 * f], decoded[4 * f + 1], decoded[4 * f + 2], decoded[4 * f + 3]};
+      worst = std::max(worst, track_error(view, f, got));
+    }
+    return worst;
+  }
+
   // Every track starts with its share of the tolerance (see the header) times `scale`; the shares
   // above any joint the verification finds off by too much are halved and their keys chosen again
   // (every frame after the last round, which then holds exactly, quantisation aside).
@@ -675,31 +691,12 @@ class Reducer {
   std::vector<double> lever_, parent_scale_;
   std::vector<std::size_t> paths_;
 
- public:
-  [[nodiscard]] double parent_scale(std::size_t node) const { return parent_scale_[node]; }
-  // A track's share of the tolerance before any tightening.
-  [[nodiscard]] double first_share(std::size_t node) const {
-    return options_.tolerance / std::sqrt(static_cast<double>(std::max<std::size_t>(paths_[node], 1)));
-  }
-  // The farthest the points below the rotation track move when it plays `decoded` at every frame.
-  [[nodiscard]] double rotation_error(std::size_t node, const std::vector<float>& decoded) const {
-    const TrackView view{tracks_.nodes[node].rotation.values.data(), 1, lever_[node], nullptr};
-    double worst = 0.0;
-    for (std::size_t f = 0; f < frames_; ++f) {
-      const double got[4] = {decoded[4 * f], decoded[4 * f + 1], decoded[4 * f + 2], decoded[4 * f + 3]};
-      worst = std::max(worst, track_error(view, f, got));
-    }
-    return worst;
-  }
 };
 
-// Quantised tracks: the values written, and the floats a player decodes from them, every frame.
-// Translations through meshopt's EXPONENTIAL filter are rounded to a multiple of a power of two
-// that moves the points below by at most a sixteenth of the tolerance.
 // A rotation track through meshopt's QUATERNION filter at `bits`; with `fewest`, at the fewest bits
 // from 4 to `bits` (a binary search: the error grows as the bits fall) whose rounding alone stays
 // within half the track's share, since fewer bits change less from key to key and compress
-// smaller. Over ../shared/data/bvh at 1 mm, --quantize-rotations 16: 1.36 MB at 16 bits
+// smaller. Over ../shared/data/bvh at 1 mm, --quantize-rotations 16, one run: 1.36 MB at 16 bits
 // throughout, 1.24 MB so, 1.19 MB within the whole share (not taken: then the key choice has
 // nothing left, and the quantisation alone may pass the tolerance where errors add up).
 void filter_rotation(std::size_t node, Track& rotation, int bits, bool fewest, const Reducer& levers,
@@ -725,6 +722,9 @@ void filter_rotation(std::size_t node, Track& rotation, int bits, bool fewest, c
   }
 }
 
+// Quantised tracks: the values written, and the floats a player decodes from them, every frame.
+// Translations through meshopt's EXPONENTIAL filter are rounded to a multiple of a power of two
+// that moves the points below by at most a sixteenth of the tolerance.
 void quantize_tracks(ClipTracks& tracks, const ReductionOptions& options, const Reducer& levers, bool fewest_bits,
                      StoredTracks& stored) {
   const std::size_t frames = tracks.times.size();
