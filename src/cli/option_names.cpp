@@ -7,7 +7,7 @@
 namespace posec::cli {
 
 std::string cli_option(std::string_view library_name) {
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 28> kNames = {{
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 29> kNames = {{
       {"trust_frame_data", "--trust-frame-data"},
       {"out_dir", "--out-dir DIR"},
       {"output_format", "--to"},
@@ -36,6 +36,7 @@ std::string cli_option(std::string_view library_name) {
       {"trails", "--trail"},
       {"quantize_rotations", "--quantize-rotations"},
       {"optimize", "--optimize"},
+      {"compress", "--compress"},
   }};
   for (const auto& [library, cli] : kNames) {
     if (library == library_name) return std::string(cli);

@@ -387,11 +387,20 @@ class QuantisationTooCoarse : public InputError {
                                          const ReductionOptions& options) {
   const auto joint = static_cast<std::size_t>(
       std::find_if(violated.begin(), violated.end(), [](std::uint32_t v) { return v != 0; }) - violated.begin());
-  throw QuantisationTooCoarse(in_options(option_ref("quantize_rotations") + " " + std::to_string(options.rotation_bits) +
-                              ": the quantised rotations alone put joint \"" + tree.names[joint] + "\" up to " +
-                              format_number(error, 3) + " m from the animation, more than " + option_ref("optimize") +
-                              " " + format_number(options.tolerance, 6) + " m allows; " +
-                              (options.rotation_bits < 16 ? "quantise to 16 bits" : "store rotations as floats") + " or allow more"));
+  // What was quantised: rotations as asked, and with meshopt's filters the translations too.
+  const bool rotations = options.rotation_bits != 0;
+  const std::string what = rotations && options.meshopt_filters ? "rotations and translations"
+                           : rotations                          ? "rotations"
+                                                                : "translations";
+  const std::string option = rotations ? option_ref("quantize_rotations") + " " + std::to_string(options.rotation_bits)
+                                       : option_ref("compress") + " meshopt";
+  const std::string remedy = !rotations                    ? "compress without " + option_ref("optimize")
+                             : options.rotation_bits < 16 ? "quantise to 16 bits"
+                                                          : "store rotations as floats";
+  throw QuantisationTooCoarse(in_options(option + ": the quantised " + what + " alone put joint \"" + tree.names[joint] +
+                                         "\" up to " + format_number(error, 3) + " m from the animation, more than " +
+                                         option_ref("optimize") + " " + format_number(options.tolerance, 6) +
+                                         " m allows; " + remedy + " or allow more"));
 }
 
 // The bytes of a value's component: a quantised rotation's are bytes at 8 bits, else shorts (the

@@ -69,7 +69,7 @@ for bvh in "$data"/*.bvh; do
     out="$dir/$run.glb"
     why=""
     if ! "$posec" convert "$bvh" "${trust[@]}" -o "$out" --optimize "$tol" "${extra[@]}" 2> "$dir/$tol.err"; then
-      if grep -q "the quantised rotations alone put joint" "$dir/$tol.err" && [ ! -e "$out" ]; then
+      if grep -q "the quantised rotations\( and translations\)\? alone put joint" "$dir/$tol.err" && [ ! -e "$out" ]; then
         # The bound cannot be met with quantised rotations: refusing, with nothing written, is right.
         echo "ok   $name at $tol m ${extra[*]}: refused, as it must be: $(sed 's/^posec: error: //' "$dir/$tol.err")"
         passed=$((passed + 1))
