@@ -94,8 +94,10 @@ const std::string* large_bvh_text(std::string* error) {
   return &*loaded.text;
 }
 
-BvhDocument parse_bvh(const std::string& text, const std::string& source) {
-  return read_bvh(text, source, BvhReadOptions{}, Warnings{});
+BvhDocument parse_bvh(const std::string& text, const std::string& source, unsigned threads) {
+  BvhReadOptions options;
+  options.threads = threads;
+  return read_bvh(text, source, options, Warnings{});
 }
 
 const BvhDocument* large_bvh_document(std::string* error) {

@@ -29,7 +29,8 @@ namespace posec::bench {
 [[nodiscard]] const BvhDocument* large_bvh_document(std::string* error);
 
 // read_bvh with default options and no warning sink.
-[[nodiscard]] BvhDocument parse_bvh(const std::string& text, const std::string& source);
+// The motion on `threads` threads (BvhReadOptions::threads).
+[[nodiscard]] BvhDocument parse_bvh(const std::string& text, const std::string& source, unsigned threads = 1);
 
 // Wall time of a benchmark's whole timed loop, for counters in plain nanoseconds per unit (per
 // joint-frame, per value): Google Benchmark's inverted rate counters print seconds ("112s" for

@@ -2,7 +2,8 @@
 //
 //   *_Small: a BVH generated in memory (8 joints, 300 frames); always available (ctest bench.smoke).
 //   *_File:  the file named by POSEC_BENCH_BVH (bench/make_large_bvh.sh makes a ≥ 100 MB one from a
-//            real clip); skipped with an error when the variable is unset.
+//            real clip); skipped with an error when the variable is unset. ReadBvh_File/threads:N
+//            parses its motion on N threads.
 //
 // The file is read into memory once, outside the timed loops; ReadBvh times only the parse of the
 // in-memory text (including the allocation of the frames × channels array), which is what
@@ -26,14 +27,15 @@ using posec::bench::LoopClock;
 // the clip).
 constexpr std::size_t kFkChunkFrames = 2048;
 
-void read_bvh_benchmark(benchmark::State& state, const std::string& text, const std::string& source) {
+void read_bvh_benchmark(benchmark::State& state, const std::string& text, const std::string& source,
+                        unsigned threads = 1) {
   std::size_t frames = 0;
   std::size_t channels = 0;
   std::size_t joints = 0;
   const LoopClock clock;
   try {
     for (auto _ : state) {
-      posec::BvhDocument document = posec::bench::parse_bvh(text, source);
+      posec::BvhDocument document = posec::bench::parse_bvh(text, source, threads);
       benchmark::DoNotOptimize(document.clip.values.data());
       benchmark::ClobberMemory();
       frames = document.clip.frame_count();
@@ -64,7 +66,7 @@ void BM_ReadBvh_File(benchmark::State& state) {
     state.SkipWithError(error.c_str());
     return;
   }
-  read_bvh_benchmark(state, *text, posec::bench::large_bvh_path());
+  read_bvh_benchmark(state, *text, posec::bench::large_bvh_path(), static_cast<unsigned>(state.range(0)));
 }
 
 // The ceiling for the reader's motion pass: fast_float over every number after the "Frame Time:"
@@ -164,7 +166,8 @@ void BM_EvaluateClip_File(benchmark::State& state) {
 // Wall time throughout: the reader is set beside `cat`'s wall time, and the ns counters above are
 // wall time too.
 BENCHMARK(BM_ReadBvh_Small)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK(BM_ReadBvh_File)->Unit(benchmark::kMillisecond)->UseRealTime();
+// The argument: the threads that parse the motion (BvhReadOptions::threads).
+BENCHMARK(BM_ReadBvh_File)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FastFloatOnly_Small)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_FastFloatOnly_File)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_EvaluateClip_Small)->Unit(benchmark::kMicrosecond)->UseRealTime();

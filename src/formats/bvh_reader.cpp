@@ -2,6 +2,7 @@
 // depth), MOTION in one pass over the buffer straight into the frames × channels array (plain
 // decimals by the reader itself, any other number by fast_float).
 #include <algorithm>
+#include <cstring>
 #include <bit>
 #include <cmath>
 #include <numbers>
@@ -15,6 +16,7 @@
 #include "formats/bvh_frame_sink.hpp"
 #include "formats/shown_text.hpp"
 #include "formats/text_window.hpp"
+#include "posec/base/parallel.hpp"
 #include "posec/formats/bvh.hpp"
 #include "posec/base/number_format.hpp"
 
@@ -438,7 +440,29 @@ class MotionParser {
   void restart_values() { used_ = 0; }
 
   [[nodiscard]] std::size_t rows() const { return rows_; }
-  [[nodiscard]] std::size_t last_row_line() const { return last_row_line_; }
+  [[nodiscard]] bool has_channels() const { return !column_to_dof_.empty(); }
+
+  // A parser for a piece of the motion parsed on its own (parse_motion): from line 0, with no
+  // Frames: count and no list to keep going with, so that it stops at its first error.
+  [[nodiscard]] MotionParser piece() const { return MotionParser(0, column_to_dof_, INFINITY, source_, nullptr); }
+
+  // Takes the rows a piece parser read from the whole lines that follow this parser's, as if it
+  // had read them itself: values appended, rows and lines counted. False, taking nothing, where
+  // the piece's rows are the first to pass the Frames: count: which line that is, only parsing
+  // the piece in place can tell.
+  // With `values` null, the rows are counted but their values left to the caller (for a sink).
+  bool absorb(const MotionParser& piece, const std::vector<double>& piece_values, std::vector<double>* values) {
+    if (first_extra_line_ == 0 && static_cast<double>(rows_ + piece.rows_) > declared_frames_) return false;
+    if (values != nullptr) {
+      if (used_ + piece.used_ > values->size()) values->resize(used_ + piece.used_);
+      std::copy_n(piece_values.data(), piece.used_, values->data() + used_);
+      used_ += piece.used_;
+    }
+    if (piece.rows_ > 0) last_row_line_ = line_ + piece.last_row_line_;
+    rows_ += piece.rows_;
+    line_ += piece.line_;
+    return true;
+  }
   [[nodiscard]] std::size_t first_extra_line() const { return first_extra_line_; }
   // Without channels every motion line is empty, so only the lines left can prove a frame count.
   [[nodiscard]] std::size_t lines_left() const { return newlines_ + (text_after_newline_ ? 1 : 0); }
@@ -643,6 +667,82 @@ class MotionParser {
   bool text_after_newline_ = false;
 };
 
+// Parses [p, end) as parser.parse does, on up to `threads` threads: the whole lines a step at a
+// time, each step split at line feeds into a piece of about kPieceBytes a thread, each piece
+// parsed on its own, then taken in order. A piece whose parse fails, or whose rows are the first
+// to pass the Frames: count, is parsed again in place, so that errors (and the problems a
+// keep-going read lists) carry the lines, and come in the order, that the serial reader gives:
+// the values and the errors are the same for any number of threads. Text after the last line
+// feed waits for more (or, at the end, goes to the last piece); text without line feeds (CR line
+// breaks only, or one long line) is parsed serially.
+constexpr std::size_t kPieceBytes = std::size_t{1} << 20;
+constexpr std::size_t kSmallestPiece = std::size_t{1} << 16;
+
+struct PieceSizes {
+  std::size_t smallest = kSmallestPiece, largest = kPieceBytes;
+};
+
+// The rows parsed into `values` so far, to the sink (if any), which may keep the vector.
+void deliver(MotionParser& parser, std::vector<double>& values, BvhFrameSink* sink, std::size_t channels) {
+  if (sink == nullptr || parser.parsed_values() == 0) return;
+  sink->take_frames(values, parser.parsed_values(), parser.parsed_values() / channels);
+  parser.restart_values();
+}
+
+const char* parse_motion(MotionParser& parser, const char* p, const char* end, bool final, std::vector<double>& values,
+                         unsigned threads, PieceSizes sizes, BvhFrameSink* sink, std::size_t channels) {
+  const auto size = static_cast<std::size_t>(end - p);
+  const void* last_feed = size == 0 ? nullptr : memrchr(p, '\n', size);
+  if (threads <= 1 || !parser.has_channels() || size < 2 * sizes.smallest || last_feed == nullptr) {
+    const char* rest = parser.parse(p, end, final, values);
+    deliver(parser, values, sink, channels);
+    return rest;
+  }
+  const char* const limit = final ? end : static_cast<const char*>(last_feed) + 1;
+  std::vector<std::pair<const char*, const char*>> pieces;
+  std::vector<MotionParser> parsers;
+  std::vector<std::vector<double>> piece_values(threads);
+  std::vector<std::uint8_t> failed(threads);
+  while (p < limit) {
+    pieces.clear();
+    const auto left = static_cast<std::size_t>(limit - p);
+    const std::size_t piece = std::clamp<std::size_t>(left / threads + 1, sizes.smallest, sizes.largest);
+    for (const char* q = p; q < limit && pieces.size() < threads;) {
+      const char* e = q + std::min(piece, static_cast<std::size_t>(limit - q));
+      if (e < limit) {
+        const void* feed = std::memchr(e, '\n', static_cast<std::size_t>(limit - e));
+        e = feed == nullptr ? limit : static_cast<const char*>(feed) + 1;
+      }
+      pieces.emplace_back(q, e);
+      q = e;
+    }
+    // Only the piece that ends the text may end without a line break.
+    const auto last = [&](std::size_t i) { return final && pieces[i].second == end; };
+    parsers.clear();
+    for (std::size_t i = 0; i < pieces.size(); ++i) parsers.push_back(parser.piece());
+    parallel_for(pieces.size(), threads, [&](std::size_t i) {
+      failed[i] = 0;
+      piece_values[i].clear();
+      try {
+        (void)parsers[i].parse(pieces[i].first, pieces[i].second, last(i), piece_values[i]);
+      } catch (const InputError&) {
+        failed[i] = 1;
+      }
+    });
+    // A sink takes each piece's own vector, which saves copying it.
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      if (failed[i] != 0 || !parser.absorb(parsers[i], piece_values[i], sink != nullptr ? nullptr : &values)) {
+        (void)parser.parse(pieces[i].first, pieces[i].second, last(i), values);
+        deliver(parser, values, sink, channels);
+      } else if (sink != nullptr && parsers[i].parsed_values() > 0) {
+        sink->take_frames(piece_values[i], parsers[i].parsed_values(), parsers[i].rows());
+      }
+    }
+    p = pieces.back().second;
+  }
+  return limit;
+}
+
 std::string unique_end_name(const std::string& parent, std::set<std::string>& taken) {
   std::string name = parent + "_end";
   for (int n = 2; taken.contains(name); ++n) name = parent + "_end" + std::to_string(n);
@@ -820,6 +920,8 @@ BvhDocument read_bvh_text(TextWindow& text, const std::string& source, const Bvh
   if (sink != nullptr) sink->begin(document);
 
   MotionParser parser(header.motion_line, column_to_dof, header.motion.declared_frames, source, options.keep_going);
+  const unsigned threads = resolve_threads(options.threads);
+  const PieceSizes pieces = options.piece_bytes == 0 ? PieceSizes{} : PieceSizes{options.piece_bytes, options.piece_bytes};
   text.consume(header.motion_start);
   if (sink == nullptr && channel_count > 0) {
     // Reserve what the data can hold at most (two bytes per number), never what the header claims.
@@ -832,14 +934,11 @@ BvhDocument read_bvh_text(TextWindow& text, const std::string& source, const Bvh
   }
   while (true) {
     const std::string_view view = text.view();
-    const char* rest = parser.parse(view.data(), view.data() + view.size(), text.complete(), clip.values);
-    if (sink != nullptr && parser.parsed_values() > 0) {
-      sink->take_frames(clip.values, parser.parsed_values(), parser.parsed_values() / channel_count);
-      parser.restart_values();
-    }
+    const char* rest = parse_motion(parser, view.data(), view.data() + view.size(), text.complete(), clip.values,
+                                    threads, pieces, sink, channel_count);
     if (text.complete()) break;
     text.consume(static_cast<std::size_t>(rest - view.data()));
-    text.read_more();
+    text.read_more(threads * pieces.largest);
   }
 
   const std::size_t rows =

@@ -24,10 +24,11 @@ class TextWindow {
   }
   // True once view() reaches the end of the text.
   [[nodiscard]] bool complete() const { return stream_ == nullptr || ended_; }
-  // Reads at least as much again as is held, so re-parsing a growing prefix stays linear.
-  void read_more() {
+  // Reads at least as much again as is held (and at least `at_least` bytes), so re-parsing a
+  // growing prefix stays linear.
+  void read_more(std::size_t at_least = kChunk) {
     if (complete()) return;
-    if (!stream_->read_more(buffer_, std::max<std::size_t>(kChunk, buffer_.size()))) ended_ = true;
+    if (!stream_->read_more(buffer_, std::max({kChunk, at_least, buffer_.size()}))) ended_ = true;
   }
   // Drops the first `bytes` of view(), which have been parsed.
   void consume(std::size_t bytes) {

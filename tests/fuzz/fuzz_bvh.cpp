@@ -1,7 +1,10 @@
-// libFuzzer target: posec::read_bvh, with the default options and with every option flipped.
+// libFuzzer target: posec::read_bvh, with the default options and with every option flipped, and
+// its motion parsed in pieces on several threads against one.
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "fuzz_common.hpp"
 #include "posec/formats/bvh.hpp"
@@ -24,5 +27,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       posec_fuzz::check_clip(document.skeleton, document.clip);
     });
   }
+  // The motion parsed in pieces of a few lines on three threads: the same values and frames, or
+  // the same error, as on one.
+  posec::BvhReadOptions pieces = defaults;
+  pieces.threads = 3;
+  pieces.piece_bytes = 64;
+  const auto outcome = [&](const posec::BvhReadOptions& options) {
+    std::pair<std::string, std::vector<double>> result;
+    try {
+      result.second = posec::read_bvh(text, "fuzz.bvh", options, counter.warnings()).clip.values;
+    } catch (const posec::InputError& error) {
+      for (const posec::Diagnostic& d : error.diagnostics()) result.first += d.to_string() + "\n";
+    }
+    return result;
+  };
+  POSEC_FUZZ_CHECK("bvh-parallel-differs", outcome(defaults) == outcome(pieces));
   return 0;
 }

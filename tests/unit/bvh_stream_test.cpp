@@ -128,25 +128,45 @@ TEST_F(BvhStream, SplitsNoCrlfInTwo) {
   EXPECT_GT(crlfs_tried, 10u);
 }
 
+// A sink that keeps every frame it is given.
+struct CollectedFrames final : BvhFrameSink {
+  std::size_t dofs = 0;
+  Clip clip;
+  void begin(const BvhDocument& document) override { dofs = document.clip.dof_count; }
+  void frames(std::span<const double> values, std::size_t count) override {
+    ASSERT_EQ(values.size(), count * dofs);
+    clip.values.insert(clip.values.end(), values.begin(), values.end());
+    clip.frames += count;
+  }
+};
+
 TEST_F(BvhStream, GivesTheSinkEveryFrameAndHoldsNone) {
   const std::string text = long_bvh_text(30000);
   write(text);
   const BvhDocument whole = read_bvh(text, path_.string(), {}, {});
-  struct Collect final : BvhFrameSink {
-    std::size_t dofs = 0;
-    Clip clip;
-    void begin(const BvhDocument& document) override { dofs = document.clip.dof_count; }
-    void frames(std::span<const double> values, std::size_t count) override {
-      ASSERT_EQ(values.size(), count * dofs);
-      clip.values.insert(clip.values.end(), values.begin(), values.end());
-      clip.frames += count;
-    }
-  } sink;
+  CollectedFrames sink;
   InputStream input(path_.string());
   const BvhDocument streamed = read_bvh(input, {}, {}, {}, &sink);
   EXPECT_EQ(streamed.clip.frames, 0u);
   EXPECT_TRUE(streamed.clip.values.empty());
   expect_same_clip(sink.clip, whole.clip);
+}
+
+TEST_F(BvhStream, GivesTheSinkTheSameFramesFromPiecesParsedOnSeveralThreads) {
+  // The sink takes each piece's own vector, in order; pieces of a few kilobytes, so that every
+  // window read is split.
+  const std::string text = long_bvh_text(30000);
+  write(text);
+  const BvhDocument whole = read_bvh(text, path_.string(), {}, {});
+  for (const unsigned threads : {2U, 3U}) {
+    CollectedFrames sink;
+    BvhReadOptions options;
+    options.threads = threads;
+    options.piece_bytes = 3000;
+    InputStream input(path_.string());
+    (void)read_bvh(input, {}, options, {}, &sink);
+    expect_same_clip(sink.clip, whole.clip);
+  }
 }
 
 TEST_F(BvhStream, FindsAFrameCountThatLiesAfterTheLastPiece) {

@@ -5,6 +5,7 @@
 // the joint's local translation, applied before the rotations.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <span>
 #include <string>
@@ -31,6 +32,12 @@ struct BvhReadOptions {
   // When set (validate), a motion line's error, and a Frames: count that disagrees, go here and the
   // reading goes on; errors in the hierarchy still end it.
   ProblemList* keep_going = nullptr;
+  // Threads that parse the motion lines (0: one per core): the same values and errors for any.
+  // Each takes a piece of whole lines of about `piece_bytes` (0: from 64 KiB to 1 MiB, by the text
+  // at hand); a text shorter than two pieces is parsed on the calling thread. Tests make pieces
+  // small, so that short texts are split too.
+  unsigned threads = 1;
+  std::size_t piece_bytes = 0;
 };
 
 struct BvhDocument {
