@@ -2,9 +2,9 @@
 // depth), MOTION in one pass over the buffer straight into the frames × channels array (plain
 // decimals by the reader itself, any other number by fast_float).
 #include <algorithm>
-#include <cstring>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <optional>
 #include <set>
@@ -449,8 +449,8 @@ class MotionParser {
   // Takes the rows a piece parser read from the whole lines that follow this parser's, as if it
   // had read them itself: values appended, rows and lines counted. False, taking nothing, where
   // the piece's rows are the first to pass the Frames: count: which line that is, only parsing
-  // the piece in place can tell.
-  // With `values` null, the rows are counted but their values left to the caller (for a sink).
+  // the piece in place can tell. With `values` null, the rows are counted and their values left
+  // to the caller (a sink takes the piece's vector).
   bool absorb(const MotionParser& piece, const std::vector<double>& piece_values, std::vector<double>* values) {
     if (first_extra_line_ == 0 && static_cast<double>(rows_ + piece.rows_) > declared_frames_) return false;
     if (values != nullptr) {
@@ -667,14 +667,8 @@ class MotionParser {
   bool text_after_newline_ = false;
 };
 
-// Parses [p, end) as parser.parse does, on up to `threads` threads: the whole lines a step at a
-// time, each step split at line feeds into a piece of about kPieceBytes a thread, each piece
-// parsed on its own, then taken in order. A piece whose parse fails, or whose rows are the first
-// to pass the Frames: count, is parsed again in place, so that errors (and the problems a
-// keep-going read lists) carry the lines, and come in the order, that the serial reader gives:
-// the values and the errors are the same for any number of threads. Text after the last line
-// feed waits for more (or, at the end, goes to the last piece); text without line feeds (CR line
-// breaks only, or one long line) is parsed serially.
+// The pieces of the motion that threads parse: about the text at hand over the threads, within
+// these bounds.
 constexpr std::size_t kPieceBytes = std::size_t{1} << 20;
 constexpr std::size_t kSmallestPiece = std::size_t{1} << 16;
 
@@ -689,6 +683,14 @@ void deliver(MotionParser& parser, std::vector<double>& values, BvhFrameSink* si
   parser.restart_values();
 }
 
+// Parses [p, end) as parser.parse does, on up to `threads` threads: the whole lines a step at a
+// time, each step split at line feeds into a piece a thread (of `sizes`), each piece
+// parsed on its own, then taken in order. A piece whose parse fails, or whose rows are the first
+// to pass the Frames: count, is parsed again in place, so that errors (and the problems a
+// keep-going read lists) carry the lines, and come in the order, that the serial reader gives:
+// the values and the errors are the same for any number of threads. Text after the last line
+// feed waits for more (or, at the end, goes to the last piece); text without line feeds (CR line
+// breaks only, or one long line) is parsed serially.
 const char* parse_motion(MotionParser& parser, const char* p, const char* end, bool final, std::vector<double>& values,
                          unsigned threads, PieceSizes sizes, BvhFrameSink* sink, std::size_t channels) {
   const auto size = static_cast<std::size_t>(end - p);
