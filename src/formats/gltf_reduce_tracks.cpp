@@ -163,45 +163,35 @@ class Segment {
   bool spherical_ = false;
 };
 
+// For the key choice, where only comparisons with a budget count: a measure of the error that
+// orders errors as track_error does without its arc sine and square root (|Δq|² of a rotation, the
+// nearer of ±want; |Δ|² of a translation; a scale's own error), and the measure of a budget.
+double error_measure(const TrackView& v, std::size_t f, const double got[4]);
+
 // How far (metres, at most) the points under the track move when it plays `got` instead of frame
 // f's own value.
 double track_error(const TrackView& v, std::size_t f, const double got[4]) {
-  const float* want = v.values + f * static_cast<std::size_t>(kWidth[v.path]);
-  if (v.path == 1) {
-    const double dot = got[0] * want[0] + got[1] * want[1] + got[2] * want[2] + got[3] * want[3];
-    const double sign = dot < 0.0 ? -1.0 : 1.0;
-    double d2 = 0.0;
-    for (int k = 0; k < 4; ++k) d2 += (got[k] - sign * want[k]) * (got[k] - sign * want[k]);
-    // The rotation between them turns by 4·asin(|Δq| / 2), and a point at the lever moves at most
-    // that angle times the lever.
-    return 4.0 * std::asin(std::min(1.0, 0.5 * std::sqrt(d2))) * v.lever;
+  if (v.path == 2) {
+    const float* want = v.values + f * 3;
+    double e = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      e = std::max(e, std::abs(got[k] - want[k]) / std::max(std::abs(static_cast<double>(want[k])), 1e-12));
+    }
+    return e * v.lever;
   }
-  double e = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    const double d = std::abs(got[k] - want[k]);
-    e = v.path == 0 ? e + d * d : std::max(e, d / std::max(std::abs(static_cast<double>(want[k])), 1e-12));
-  }
-  return (v.path == 0 ? std::sqrt(e) : e) * v.lever;
+  const double d2 = error_measure(v, f, got);
+  // The rotation between them turns by 4·asin(|Δq| / 2), and a point at the lever moves at most
+  // that angle times the lever.
+  return (v.path == 1 ? 4.0 * std::asin(std::min(1.0, 0.5 * std::sqrt(d2))) : std::sqrt(d2)) * v.lever;
 }
 
-// For the key choice, where only comparisons with a budget count: a measure of the error that
-// orders errors as track_error does without its arc sine and square root (|Δq|² of a rotation,
-// |Δ|² of a translation), and the measure of a budget.
 double error_measure(const TrackView& v, std::size_t f, const double got[4]) {
+  if (v.path == 2) return track_error(v, f, got);
   const float* want = v.values + f * static_cast<std::size_t>(kWidth[v.path]);
-  if (v.path == 1) {
-    const double dot = got[0] * want[0] + got[1] * want[1] + got[2] * want[2] + got[3] * want[3];
-    const double sign = dot < 0.0 ? -1.0 : 1.0;
-    double d2 = 0.0;
-    for (int k = 0; k < 4; ++k) d2 += (got[k] - sign * want[k]) * (got[k] - sign * want[k]);
-    return d2;
-  }
-  if (v.path == 0) {
-    double d2 = 0.0;
-    for (int k = 0; k < 3; ++k) d2 += (got[k] - want[k]) * (got[k] - want[k]);
-    return d2;
-  }
-  return track_error(v, f, got);
+  const double sign = v.path == 1 && got[0] * want[0] + got[1] * want[1] + got[2] * want[2] + got[3] * want[3] < 0.0 ? -1.0 : 1.0;
+  double d2 = 0.0;
+  for (int k = 0; k < kWidth[v.path]; ++k) d2 += (got[k] - sign * want[k]) * (got[k] - sign * want[k]);
+  return d2;
 }
 
 double budget_measure(const TrackView& v, double budget) {
