@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,25 @@ class Cli : public ::testing::Test {
     fs::remove(dir_ / "stdout.txt");
     fs::remove(dir_ / "stderr.txt");
     return run;
+  }
+
+  // A bad command line and the message its error must hold.
+  struct ErrorCase {
+    std::vector<std::string> args;
+    const char* message;
+  };
+  // Runs `command` followed by each case's args: exit status 2, the message on standard error, and
+  // none of `outputs` (names in the scratch folder) written.
+  void expect_errors(const std::vector<std::string>& command, std::initializer_list<ErrorCase> cases,
+                     std::initializer_list<const char*> outputs) {
+    for (const ErrorCase& c : cases) {
+      std::vector<std::string> args = command;
+      args.insert(args.end(), c.args.begin(), c.args.end());
+      const Result r = posec(args);
+      EXPECT_EQ(r.status, 2) << c.message;
+      EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+      for (const char* output : outputs) EXPECT_FALSE(fs::exists(dir_ / output)) << c.message;
+    }
   }
 
   // Files the scratch folder holds (temporaries included), for "nothing left behind" checks.

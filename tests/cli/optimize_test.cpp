@@ -101,11 +101,7 @@ TEST_F(Cli, OptimizeFiltersTranslationsWithinTheTolerance) {
 TEST_F(Cli, OptimizeErrors) {
   const std::string skeleton = sample("humanoid/humanoid.skeleton.json");
   const std::string walk = sample("humanoid/walk.pose.csv");
-  struct Case {
-    std::vector<std::string> args;
-    const char* message;
-  };
-  const Case cases[] = {
+  expect_errors({"compile", skeleton, walk}, {
       {{"-o", "x.glb", "--optimize", "0"}, "--optimize \"0\": expected a length above 0"},
       {{"-o", "x.glb", "--optimize", "-1mm"}, "--optimize \"-1mm\": expected a length above 0"},
       {{"-o", "x.glb", "--optimize", "nan"}, "--optimize \"nan\": expected a length above 0"},
@@ -125,17 +121,7 @@ TEST_F(Cli, OptimizeErrors) {
       {{"-o", "x.bvh", "--optimize", "1mm", "--cubic"}, "applies to glTF output (.glb, .gltf) only, not bvh output"},
       {{"-o", "x.bvh", "--compress", "meshopt"}, "--compress applies to glTF output (.glb, .gltf) only, not bvh output"},
       {{"-o", "x.glb", "--compress", "zip"}, "--compress: zip not in {meshopt}"},
-  };
-  for (const Case& c : cases) {
-    std::vector<std::string> args = {"compile", skeleton, walk};
-    args.insert(args.end(), c.args.begin(), c.args.end());
-    const Result r = posec(args);
-    EXPECT_EQ(r.status, 2) << c.message;
-    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(dir_ / "x.glb"));
-    EXPECT_FALSE(fs::exists(dir_ / "x.bvh"));
-    EXPECT_FALSE(fs::exists(dir_ / "x.csv"));
-  }
+  }, {"x.glb", "x.bvh", "x.csv"});
 }
 
 }  // namespace

@@ -210,11 +210,7 @@ TEST_F(Render, AMissingFontIsSaidOnce) {
 TEST_F(Render, Errors) {
   const std::string skeleton = sample("humanoid/humanoid.skeleton.json");
   const std::string walk = sample("humanoid/walk.pose.csv");
-  struct Case {
-    std::vector<std::string> args;
-    const char* message;
-  };
-  const Case cases[] = {
+  expect_errors({"render", skeleton, walk, "-o", "out.png"}, {
       {{"--size", "0x10"}, "--size \"0x10\": expected WxH, two whole numbers from 1 to 16384"},
       {{"--size", "20000x10"}, "--size \"20000x10\": expected WxH"},
       {{"--frame", "16"}, "--frame 16: the clip has 16 frames (0 to 15)"},
@@ -222,15 +218,8 @@ TEST_F(Render, Errors) {
       {{"--trail", "foot_x"}, "--trail \"foot_x\": no such joint in the skeleton (did you mean \"foot_l\"?)"},
       {{"--background", "red"}, "--background \"red\": expected #rrggbb or none"},
       {{"--mesh", "cubes"}, "--mesh: cubes not in {auto,boxes,none}"},
-  };
-  for (const Case& c : cases) {
-    std::vector<std::string> args = {"render", skeleton, walk, "-o", "out.png"};
-    args.insert(args.end(), c.args.begin(), c.args.end());
-    const Result r = posec(args);
-    EXPECT_EQ(r.status, 2) << c.message;
-    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(dir_ / "out.png")) << c.message;
-  }
+  }, {"out.png"});
+
   write_file(dir_ / "bare.skeleton.json", R"({"format": "posec-skeleton", "version": 1, "name": "bare",
     "units": {"length": "m", "angle": "deg"}, "joints": [{"name": "root", "type": "fixed", "offset": [0, 0, 0]}]})");
   const Result boxes = posec({"render", "bare.skeleton.json", "-o", "out.png", "--mesh", "boxes"});
