@@ -24,12 +24,24 @@ std::string attribute_at(std::size_t mesh, std::size_t primitive, const std::str
   return item("meshes", mesh) + "/primitives/" + std::to_string(primitive) + "/attributes/" + name;
 }
 
+// What an accessor's elements stand for: numbers, or indices (of vertices or joints), which glTF
+// stores only as unsigned integers, not normalized.
+enum class Values { Numbers, Indices };
+
 // The accessor's elements after checking that it has `components` each and `count` of them (when
 // given).
 std::vector<double> elements(const Model& model, int accessor, int components, std::optional<std::size_t> count,
-                             const std::string& path, const std::string& what, const std::string& reference) {
+                             const std::string& path, const std::string& what, const std::string& reference,
+                             Values values = Values::Numbers) {
   const auto& a = model.accessors[static_cast<std::size_t>(accessor)];
   const std::string at = item("accessors", static_cast<std::size_t>(accessor));
+  const bool unsigned_integer = a.component_type == gltf_input::kUnsignedByte ||
+                                a.component_type == gltf_input::kUnsignedShort || a.component_type == gltf_input::kUnsignedInt;
+  if (values == Values::Indices && (!unsigned_integer || a.normalized)) {
+    fail_at(path, at + (unsigned_integer ? "/normalized" : "/componentType"),
+            what + ": accessor " + std::to_string(accessor) +
+                " holds indices, which must be unsigned bytes, shorts or ints, not normalized");
+  }
   if (a.components != components) {
     fail_at(path, at + "/type", what + ": accessor " + std::to_string(accessor) + " has " + std::to_string(a.components) +
                                     " components per element, not " + std::to_string(components));
@@ -87,7 +99,7 @@ struct MeshReader {
     for (std::size_t set = 0; p.attribute("JOINTS_" + std::to_string(set)) >= 0; ++set) {
       const std::string jn = "JOINTS_" + std::to_string(set), wn = "WEIGHTS_" + std::to_string(set);
       if (p.attribute(wn) < 0) fail_at(path, attribute_at(mesh, k, jn), jn + " has no " + wn + " beside it");
-      const std::vector<double> j = elements(model, p.attribute(jn), 4, count, path, jn, attribute_at(mesh, k, jn));
+      const std::vector<double> j = elements(model, p.attribute(jn), 4, count, path, jn, attribute_at(mesh, k, jn), Values::Indices);
       const std::vector<double> w = elements(model, p.attribute(wn), 4, count, path, wn, attribute_at(mesh, k, wn));
       for (std::size_t v = 0; v < count; ++v) {
         joints.insert(joints.end(), j.begin() + 4 * v, j.begin() + 4 * v + 4);
@@ -157,7 +169,7 @@ struct MeshReader {
       for (std::size_t v = 0; v < count - count % 3; ++v) corners.push_back(static_cast<std::uint32_t>(v));
     } else {
       const std::string at = item("meshes", mesh) + "/primitives/" + std::to_string(k) + "/indices";
-      const std::vector<double> indices = elements(model, p.indices, 1, std::nullopt, path, "indices", at);
+      const std::vector<double> indices = elements(model, p.indices, 1, std::nullopt, path, "indices", at, Values::Indices);
       for (std::size_t i = 0; i < indices.size() - indices.size() % 3; ++i) {
         if (indices[i] >= static_cast<double>(count)) {
           fail_at(path, at, "index " + std::to_string(i) + " is " + std::to_string(static_cast<std::uint64_t>(indices[i])) +

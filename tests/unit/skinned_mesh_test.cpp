@@ -178,5 +178,36 @@ TEST(SkinnedMesh, AJointOutsideTheSkinIsAnErrorAtItsPointer) {
   }
 }
 
+// Indices stored as floats could name any vertex, or none (7e22 was one the fuzzer found).
+TEST(SkinnedMesh, IndicesOrJointsNotStoredAsUnsignedIntegersAreAnErrorAtTheirAccessor) {
+  GltfReadOptions read;
+  read.read_mesh = true;
+  const std::string good = two_joint_gltf({0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0}, {1, 0, 0, 0, 0.5f, 0.5f, 0, 0, 1, 0, 0, 0});
+  const auto replaced = [](std::string gltf, const std::string& from, const std::string& to) {
+    EXPECT_NE(gltf.find(from), std::string::npos) << from;
+    if (gltf.find(from) != std::string::npos) gltf.replace(gltf.find(from), from.size(), to);
+    return gltf;
+  };
+  const std::string float_indices =
+      replaced(replaced(good, R"("WEIGHTS_0": 2}})", R"("WEIGHTS_0": 2}, "indices": 3})"), R"("VEC4"}]})",
+               R"("VEC4"}, {"bufferView": 0, "componentType": 5126, "count": 3, "type": "SCALAR"}]})");
+  const std::string normalized_joints = replaced(good, R"("componentType": 5123, "count": 3, "type": "VEC4")",
+                                                 R"("componentType": 5123, "normalized": true, "count": 3, "type": "VEC4")");
+  const std::pair<std::string, std::string> cases[] = {
+      {float_indices, "/accessors/3/componentType"},
+      {normalized_joints, "/accessors/1/normalized"},
+  };
+  for (const auto& [gltf, pointer] : cases) {
+    try {
+      (void)read_gltf(gltf, "t.gltf", read, {});
+      ADD_FAILURE() << "no error for " << pointer;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(pointer), std::string::npos) << what;
+      EXPECT_NE(what.find("holds indices, which must be unsigned bytes, shorts or ints, not normalized"), std::string::npos) << what;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace posec
