@@ -142,6 +142,7 @@ add_library(posec
   src/formats/gltf_check_scene.cpp
   src/formats/gltf_check_unread.cpp
   src/formats/gltf_uri.cpp
+  src/formats/gltf_used_parts.cpp
   src/formats/gltf_model_build.cpp
   src/formats/gltf_files.cpp
   src/formats/bvh_reader.cpp

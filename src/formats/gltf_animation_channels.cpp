@@ -40,7 +40,7 @@ const gltf_input::Animation* find_animation(const gltf_input::Model& model, cons
 // A channel's sampler, its keyframes read and checked.
 Sampler read_sampler(const gltf_input::Model& model, const gltf_input::Animation& animation,
                      const gltf_input::AnimationChannel& channel, const std::string& animation_at,
-                     const std::string& channel_at, const std::string& path) {
+                     const std::string& channel_at, const std::string& path, const Warnings& warnings) {
   const auto& s = animation.samplers[static_cast<std::size_t>(channel.sampler)];
   const std::string sampler_at = animation_at + "/samplers/" + std::to_string(channel.sampler);
   if (!s.interpolation.empty() && s.interpolation != "LINEAR" && s.interpolation != "STEP" &&
@@ -64,13 +64,22 @@ Sampler read_sampler(const gltf_input::Model& model, const gltf_input::Animation
                 " need " + std::to_string(sampler.times.size() * per_key) + " numbers, accessor " +
                 std::to_string(s.output) + " has " + std::to_string(sampler.values.size()));
   }
+  std::size_t repeated = 0;  // keyframes at the time of the one before
   for (std::size_t t = 1; t < sampler.times.size(); ++t) {
-    if (!(sampler.times[t] > sampler.times[t - 1])) {
+    if (!(sampler.times[t] >= sampler.times[t - 1])) {
       fail_at(path, sampler_at + "/input",
               "animation times must increase: keyframe " + std::to_string(t) + " of accessor " + std::to_string(s.input) +
                   " is at " + format_number(sampler.times[t]) + " s, keyframe " + std::to_string(t - 1) + " at " +
                   format_number(sampler.times[t - 1]) + " s");
     }
+    repeated += sampler.times[t] == sampler.times[t - 1] ? 1 : 0;
+  }
+  // glTF asks for increasing times, but an accessor without a buffer view (zeros) cannot give
+  // them, and players such as three.js read a repeated time as a jump at that instant: so does posec.
+  if (repeated > 0) {
+    warnings(path + ": " + sampler_at + "/input: " + std::to_string(repeated) +
+             (repeated == 1 ? " keyframe is" : " keyframes are") + " at the same time as the one before (glTF asks for "
+             "increasing times); read as a jump at that time");
   }
   return sampler;
 }
@@ -129,7 +138,7 @@ const gltf_input::Animation* choose_animation(const gltf_input::Model& model, co
 }
 
 AnimationChannels read_channels(const gltf_input::Model& model, const gltf_input::Animation* animation,
-                                const std::string& path) {
+                                const std::vector<bool>& read_node, const std::string& path, const Warnings& warnings) {
   AnimationChannels out;
   if (animation == nullptr) return out;
   const auto a = static_cast<std::size_t>(animation - model.animations.data());
@@ -147,8 +156,9 @@ AnimationChannels read_channels(const gltf_input::Model& model, const gltf_input
       fail_at(path, channel_at + "/target/node",
               "an animation channel targets node " + std::to_string(channel.target_node) + ", which does not exist");
     }
+    if (!read_node[static_cast<std::size_t>(channel.target_node)]) continue;  // moves no joint
     out.samplers[{channel.target_node, channel.target_path}] =
-        read_sampler(model, *animation, channel, out.pointer, channel_at, path);
+        read_sampler(model, *animation, channel, out.pointer, channel_at, path, warnings);
   }
   return out;
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "formats/gltf_model.hpp"
+#include "posec/base/error.hpp"
 
 namespace posec::gltf_read {
 
@@ -39,9 +40,12 @@ struct AnimationChannels {
 [[nodiscard]] const gltf_input::Animation* choose_animation(const gltf_input::Model& model, const std::string& wanted,
                                                             const std::string& path);
 
-// The T, R and S channels of `animation` (none when null), their keyframes checked: input and
-// output of matching length, times increasing. Throws InputError.
+// The T, R and S channels of `animation` (none when null) that target a node `read_node` marks
+// (the others move no joint and are not read), their keyframes checked: input and output of
+// matching length, times not decreasing (a repeated time is a jump there, with a warning). Throws
+// InputError.
 [[nodiscard]] AnimationChannels read_channels(const gltf_input::Model& model, const gltf_input::Animation* animation,
-                                              const std::string& path);
+                                              const std::vector<bool>& read_node, const std::string& path,
+                                              const Warnings& warnings);
 
 }  // namespace posec::gltf_read

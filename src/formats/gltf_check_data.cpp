@@ -148,7 +148,8 @@ std::vector<BufferSource> check_buffers(const Json& doc, const Counts& counts, b
     std::string why;
     const auto name = external_name(*uri, why);
     if (!name) {
-      c.add(at + "/uri", why);
+      // Refused even where nothing uses the buffer: posec does not read files that point outside.
+      c.add_always(at + "/uri", why);
       continue;
     }
     sources[i].kind = BufferSource::Kind::File;

@@ -3,6 +3,7 @@
 // arrays, arrays of numbers.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -51,11 +52,15 @@ class Checker {
   bool object(const Json& value, const std::string& pointer) { return p_.expect_object(value, pointer); }
 
   std::optional<std::uint64_t> whole_value(const Json& v, const std::string& pointer, std::uint64_t min) {
-    if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0)) {
+    // JSON has one kind of number: 4.0 is the whole number 4 (as glTF's validator reads it). Up to
+    // 2^53, where doubles stop holding every whole number.
+    const bool whole_float = v.is_number_float() && v.get<double>() >= 0 && v.get<double>() <= 0x1p53 &&
+                             v.get<double>() == std::floor(v.get<double>());
+    if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0) && !whole_float) {
       p_.add(pointer, "expected a whole number of at least " + std::to_string(min) + ", got " + describe(v));
       return std::nullopt;
     }
-    const auto x = v.get<std::uint64_t>();
+    const auto x = whole_float ? static_cast<std::uint64_t>(v.get<double>()) : v.get<std::uint64_t>();
     if (x < min) {
       p_.add(pointer, "must be at least " + std::to_string(min) + ", got " + std::to_string(x));
       return std::nullopt;
@@ -131,6 +136,7 @@ class Checker {
     if (v != nullptr && !v->is_boolean()) p_.add(child(pointer, key), "expected true or false, got " + describe(*v));
   }
   void add(const std::string& pointer, std::string message) { p_.add(pointer, std::move(message)); }
+  void add_always(const std::string& pointer, std::string message) { p_.add_always(pointer, std::move(message)); }
 
   // A number member (the message of json::Problems::number_at).
   void number(const Json& object, const std::string& pointer, std::string_view key, bool required) {

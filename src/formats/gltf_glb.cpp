@@ -41,19 +41,27 @@ std::size_t offset_of(std::string_view text, std::size_t line, std::size_t colum
 }  // namespace
 
 // Stricter than tinygltf 2.7 was where it read past the chunk it was told of.
-Glb read_glb(std::string_view bytes, const std::string& path) {
+Glb read_glb(std::string_view bytes, const std::string& path, const Warnings& warnings) {
   auto fail = [&](std::size_t at, const std::string& message) {
     throw InputError(in_file(path, "GLB byte " + std::to_string(at) + ": " + message));
   };
-  const std::size_t size = bytes.size();
+  const std::size_t file_size = bytes.size();
+  std::size_t size = file_size;
   if (size < 12) fail(0, "the file has " + std::to_string(size) + " bytes, fewer than the 12 of a GLB header");
   if (bytes.substr(0, 4) != "glTF") fail(0, "a GLB starts with the magic \"glTF\", this one with \"" + shown(bytes.substr(0, 4)) + "\"");
   const std::uint32_t version = u32(bytes, 4);
   if (version != 2) fail(4, "GLB version " + std::to_string(version) + "; glTF 2.0 files say 2");
   const std::uint32_t length = u32(bytes, 8);
-  if (length != size) {
+  if (length > size || length < 12) {
     fail(8, "the header gives the file's length as " + std::to_string(length) + " bytes, but it has " +
                 std::to_string(size));
+  }
+  // Bytes after the GLB the header describes belong to no chunk (glTF's validator warns of them).
+  if (length < size) {
+    warnings(path + ": GLB byte " + std::to_string(length) + ": " + std::to_string(size - length) +
+             (size - length == 1 ? " byte" : " bytes") + " after the length the header gives (" + std::to_string(length) + "), not read");
+    size = length;
+    bytes = bytes.substr(0, length);
   }
   if (size < 20) fail(12, "the file ends inside the header of the JSON chunk (bytes 12 to 19)");
   const std::uint32_t json_length = u32(bytes, 12);
@@ -62,10 +70,13 @@ Glb read_glb(std::string_view bytes, const std::string& path) {
     fail(16, "the first chunk must be of type JSON (" + hex32(kChunkJson) + "), got " + hex32(json_type));
   }
   if (json_length == 0) fail(12, "the JSON chunk is empty");
+  const std::string end_of = size < file_size ? "past the end of the GLB (" + std::to_string(size) +
+                                                    " bytes, the length its header gives; the file has " +
+                                                    std::to_string(file_size) + ")"
+                                              : "past the end of the file (" + std::to_string(size) + " bytes)";
   if (json_length > size - 20) {
     fail(12, "the JSON chunk's length " + std::to_string(json_length) + " reaches byte " +
-                 std::to_string(20 + static_cast<std::uint64_t>(json_length)) + ", past the end of the file (" +
-                 std::to_string(size) + " bytes)");
+                 std::to_string(20 + static_cast<std::uint64_t>(json_length)) + ", " + end_of);
   }
   Glb glb;
   glb.json = bytes.substr(20, json_length);
@@ -79,8 +90,7 @@ Glb read_glb(std::string_view bytes, const std::string& path) {
   }
   if (bin_length > size - at - 8) {
     fail(at, "the BIN chunk's length " + std::to_string(bin_length) + " reaches byte " +
-                 std::to_string(at + 8 + static_cast<std::uint64_t>(bin_length)) + ", past the end of the file (" +
-                 std::to_string(size) + " bytes)");
+                 std::to_string(at + 8 + static_cast<std::uint64_t>(bin_length)) + ", " + end_of);
   }
   if (bin_length < 4 || bin_length % 4 != 0) {
     fail(at, "the BIN chunk's length " + std::to_string(bin_length) + " is not a positive multiple of 4");

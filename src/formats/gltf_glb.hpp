@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "formats/json_document.hpp"
+#include "posec/base/error.hpp"
 
 namespace posec::gltf_input {
 
@@ -16,8 +17,9 @@ struct Glb {
   std::size_t bin_size = 0;  // 0: no BIN chunk
 };
 
-// The GLB header and chunks (glTF 2.0, section 4.4). Throws InputError.
-[[nodiscard]] Glb read_glb(std::string_view bytes, const std::string& path);
+// The GLB header and chunks (glTF 2.0, section 4.4); bytes after the length the header gives are
+// left unread, with a warning. Throws InputError.
+[[nodiscard]] Glb read_glb(std::string_view bytes, const std::string& path, const Warnings& warnings);
 
 // The JSON document (json::parse_document: duplicate keys refused at their pointer). `binary`: the
 // text is a GLB's JSON chunk, and a syntax error is named by the file's byte. Throws InputError.

@@ -10,12 +10,14 @@
 #include <vector>
 
 #include "formats/gltf_model.hpp"
+#include "posec/base/error.hpp"
 
 namespace posec::gltf_input {
 
 // Checks and reads as above. The model may borrow from `bytes` (a GLB's BIN chunk), which must
-// outlive it. Throws InputError.
-[[nodiscard]] Model load(std::string_view bytes, const std::string& path);
+// outlive it. Faults in parts posec does not use (gltf_used_parts.hpp) are one warning, and those
+// parts are left empty in the model; meshes are used only with `read_meshes`. Throws InputError.
+[[nodiscard]] Model load(std::string_view bytes, const std::string& path, bool read_meshes, const Warnings& warnings);
 
 // Reads `length` bytes of the external buffer file `name` (a relative path, %-decoded, that does
 // not climb out lexically) in `folder`. Returns why not, or nothing when `out` holds the bytes.

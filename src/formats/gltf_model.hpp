@@ -74,14 +74,26 @@ struct Animation {
   std::vector<AnimationSampler> samplers;
 };
 
+// glTF's sparse storage: `count` elements replaced, their indices (increasing) and values each in a
+// buffer view.
+struct SparsePart {
+  std::size_t count = 0;
+  int indices_view = -1;
+  std::size_t indices_offset = 0;
+  int indices_type = 0;  // kUnsignedByte, kUnsignedShort or kUnsignedInt
+  int values_view = -1;
+  std::size_t values_offset = 0;
+};
+
 struct Accessor {
-  int buffer_view = -1;  // -1: none
+  int buffer_view = -1;  // -1: none (zeros, before any sparse replacement)
   std::size_t byte_offset = 0;
   int component_type = 0;
   int components = 0;  // per element: 1 for SCALAR … 16 for MAT4
   std::size_t count = 0;
   bool normalized = false;
   bool sparse = false;
+  SparsePart sparse_part;  // when sparse
 };
 
 // A buffer view's EXT_meshopt_compression: where its compressed bytes are and how to decode them.
@@ -117,6 +129,8 @@ struct Buffer {
 
 struct Model {
   std::vector<Node> nodes;
+  int scene = -1;                // the default scene ("scene", else the first); -1: the file has none
+  std::vector<int> scene_nodes;  // its root nodes
   std::vector<Skin> skins;
   std::vector<Mesh> meshes;
   std::vector<Animation> animations;

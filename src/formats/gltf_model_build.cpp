@@ -96,10 +96,11 @@ Mesh mesh_of(const Json& m) {
 // Every EXT_meshopt_compression view decoded into its fallback buffer, which is first given its
 // byteLength in zeros. That length is bounded by the compressed bytes (256 times them: far more
 // than meshoptimizer's codecs reach), so that a small file cannot make posec allocate gigabytes.
-void decode_meshopt_views(const std::vector<BufferSource>& sources, const std::string& path, Model& model) {
+void decode_meshopt_views(const std::vector<BufferSource>& sources, const UsedParts& used, const std::string& path,
+                          Model& model) {
   std::uint64_t compressed = 0, fallback = 0;
   for (std::size_t i = 0; i < sources.size(); ++i) {
-    (sources[i].kind == BufferSource::Kind::Fallback ? fallback : compressed) += sources[i].length;
+    if (used.buffers[i]) (sources[i].kind == BufferSource::Kind::Fallback ? fallback : compressed) += sources[i].length;
   }
   if (fallback == 0) return;
   if (fallback > 256 * compressed + (std::uint64_t{1} << 20)) {
@@ -108,12 +109,12 @@ void decode_meshopt_views(const std::vector<BufferSource>& sources, const std::s
                                                       " bytes of data: more than compression can hold"));
   }
   for (std::size_t i = 0; i < sources.size(); ++i) {
-    if (sources[i].kind == BufferSource::Kind::Fallback) model.buffers[i].owned.assign(sources[i].length, 0);
+    if (used.buffers[i] && sources[i].kind == BufferSource::Kind::Fallback) model.buffers[i].owned.assign(sources[i].length, 0);
   }
   for (std::size_t v = 0; v < model.buffer_views.size(); ++v) {
     const BufferView& view = model.buffer_views[v];
     const MeshoptSource& m = view.meshopt;
-    if (m.buffer < 0) continue;
+    if (!used.views[v] || m.buffer < 0) continue;
     const std::string at = "/bufferViews/" + std::to_string(v) + "/extensions/EXT_meshopt_compression";
     const std::span<const unsigned char> from = model.buffers[static_cast<std::size_t>(m.buffer)].bytes().subspan(m.byte_offset, m.byte_length);
     Buffer& into = model.buffers[static_cast<std::size_t>(view.buffer)];
@@ -136,45 +137,68 @@ void decode_meshopt_views(const std::vector<BufferSource>& sources, const std::s
   }
 }
 
+Accessor accessor_of(const Json& a) {
+  const Json* normalized = member(a, "normalized");
+  Accessor accessor{index_at(a, "bufferView"), whole_at(a, "byteOffset"), index_at(a, "componentType", 0),
+                    components_of(string_at(a, "type")), whole_at(a, "count"),
+                    normalized != nullptr && normalized->get<bool>(), member(a, "sparse") != nullptr, {}};
+  if (accessor.sparse) {
+    const Json& sparse = *member(a, "sparse");
+    const Json& indices = *member(sparse, "indices");
+    const Json& values = *member(sparse, "values");
+    accessor.sparse_part = {whole_at(sparse, "count"),       index_at(indices, "bufferView"), whole_at(indices, "byteOffset"),
+                            index_at(indices, "componentType", 0), index_at(values, "bufferView"), whole_at(values, "byteOffset")};
+  }
+  return accessor;
+}
+
+BufferView view_of(const Json& v) {
+  BufferView view{index_at(v, "buffer"), whole_at(v, "byteOffset"), whole_at(v, "byteLength"), whole_at(v, "byteStride"), {}};
+  const Json* extensions = member(v, "extensions");
+  const Json* ext = extensions != nullptr && extensions->is_object() ? member(*extensions, "EXT_meshopt_compression") : nullptr;
+  if (ext != nullptr) {
+    view.meshopt = {index_at(*ext, "buffer"), whole_at(*ext, "byteOffset"), whole_at(*ext, "byteLength"),
+                    whole_at(*ext, "byteStride"), whole_at(*ext, "count"), string_at(*ext, "mode"),
+                    string_at(*ext, "filter", "NONE")};
+  }
+  return view;
+}
+
 }  // namespace
 
-Model build_model(const Json& doc) {
+Model build_model(const Json& doc, const UsedParts& used) {
   Model model;
   for (const Json& n : array_of(doc, "nodes")) {
     model.nodes.push_back({string_at(n, "name"), indices_at(n, "children"), numbers_at(n, "matrix"),
                            numbers_at(n, "translation"), numbers_at(n, "rotation"), numbers_at(n, "scale"),
                            index_at(n, "mesh"), index_at(n, "skin")});
   }
+  const Json& scenes = array_of(doc, "scenes");
+  if (!scenes.empty()) {
+    model.scene = index_at(doc, "scene", 0);
+    model.scene_nodes = indices_at(scenes[static_cast<std::size_t>(model.scene)], "nodes");
+  }
   for (const Json& s : array_of(doc, "skins")) {
     model.skins.push_back({indices_at(s, "joints"), index_at(s, "inverseBindMatrices")});
   }
-  for (const Json& m : array_of(doc, "meshes")) model.meshes.push_back(mesh_of(m));
+  const Json& meshes = array_of(doc, "meshes");
+  for (std::size_t i = 0; i < meshes.size(); ++i) model.meshes.push_back(used.meshes[i] ? mesh_of(meshes[i]) : Mesh{});
   for (const Json& a : array_of(doc, "animations")) model.animations.push_back(animation_of(a));
-  for (const Json& a : array_of(doc, "accessors")) {
-    const Json* normalized = member(a, "normalized");
-    model.accessors.push_back({index_at(a, "bufferView"), whole_at(a, "byteOffset"), index_at(a, "componentType", 0),
-                               components_of(string_at(a, "type")), whole_at(a, "count"),
-                               normalized != nullptr && normalized->get<bool>(), member(a, "sparse") != nullptr});
+  const Json& accessors = array_of(doc, "accessors");
+  for (std::size_t i = 0; i < accessors.size(); ++i) {
+    model.accessors.push_back(used.accessors[i] ? accessor_of(accessors[i]) : Accessor{});
   }
-  for (const Json& v : array_of(doc, "bufferViews")) {
-    model.buffer_views.push_back(
-        {index_at(v, "buffer"), whole_at(v, "byteOffset"), whole_at(v, "byteLength"), whole_at(v, "byteStride"), {}});
-    const Json* extensions = member(v, "extensions");
-    const Json* ext = extensions != nullptr && extensions->is_object() ? member(*extensions, "EXT_meshopt_compression") : nullptr;
-    if (ext != nullptr) {
-      model.buffer_views.back().meshopt = {index_at(*ext, "buffer"), whole_at(*ext, "byteOffset"), whole_at(*ext, "byteLength"),
-                                           whole_at(*ext, "byteStride"), whole_at(*ext, "count"), string_at(*ext, "mode"),
-                                           string_at(*ext, "filter", "NONE")};
-    }
-  }
+  const Json& views = array_of(doc, "bufferViews");
+  for (std::size_t i = 0; i < views.size(); ++i) model.buffer_views.push_back(used.views[i] ? view_of(views[i]) : BufferView{});
   return model;
 }
 
 void read_buffers(std::string_view bytes, const Glb& glb, const std::vector<BufferSource>& sources,
-                  const std::string& path, const std::string& base_dir, Model& model) {
+                  const UsedParts& used, const std::string& path, const std::string& base_dir, Model& model) {
   const BufferFileReader reader = buffer_file_reader();
   model.buffers.resize(sources.size());
   for (std::size_t i = 0; i < sources.size(); ++i) {
+    if (!used.buffers[i]) continue;  // not read: its file need not be there
     const BufferSource& source = sources[i];
     Buffer& buffer = model.buffers[i];
     const auto length = static_cast<std::size_t>(source.length);
@@ -193,7 +217,7 @@ void read_buffers(std::string_view bytes, const Glb& glb, const std::vector<Buff
       case BufferSource::Kind::Fallback: break;  // decoded below
     }
   }
-  decode_meshopt_views(sources, path, model);
+  decode_meshopt_views(sources, used, path, model);
 }
 
 }  // namespace posec::gltf_input

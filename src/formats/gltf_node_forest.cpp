@@ -3,6 +3,8 @@
 #include "formats/gltf_node_forest.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <string_view>
 
 #include "formats/gltf_read_fault.hpp"
 
@@ -53,6 +55,25 @@ std::vector<int> parents(const gltf_input::Model& model, const std::string& path
               ", is also its ancestor");
 }
 
+// The node `wanted` names: the last node of that name, else by index as "3", "node3" (the name posec
+// gives a node without one) or the JSON pointer "/nodes/3".
+std::size_t find_node(const gltf_input::Model& model, const std::string& wanted, const std::string& path) {
+  const std::size_t node_count = model.nodes.size();
+  for (std::size_t i = node_count; i-- > 0;) {
+    if (model.nodes[i].name == wanted) return i;
+  }
+  std::string_view digits(wanted);
+  for (const std::string_view prefix : {"/nodes/", "node"}) {
+    if (digits.starts_with(prefix)) digits.remove_prefix(prefix.size());
+  }
+  std::size_t index = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+  const bool plain = !digits.empty() && (digits.size() == 1 || digits.front() != '0');
+  if (error == std::errc() && end == digits.data() + digits.size() && plain && index < node_count) return index;
+  fail(path, "no node named \"" + wanted + "\" (nor a node index, node<i> or /nodes/<i> below " +
+                 std::to_string(node_count) + ")");
+}
+
 }  // namespace
 
 NodeForest read_node_forest(const gltf_input::Model& model, const std::string& path) {
@@ -77,24 +98,31 @@ NodeForest read_node_forest(const gltf_input::Model& model, const std::string& p
 std::vector<bool> choose_joints(const gltf_input::Model& model, const NodeForest& forest, const std::string& root,
                                 const std::string& path) {
   const std::size_t node_count = model.nodes.size();
+  if (node_count == 0) fail_at(path, "/nodes", "the file has no nodes: nothing to convert");
   std::vector<bool> is_joint(node_count, false);
-  if (!root.empty()) {
-    int root_node = -1;
-    for (std::size_t i = 0; i < node_count; ++i) {
-      if (model.nodes[i].name == root) root_node = static_cast<int>(i);
-    }
-    if (root_node < 0) fail(path, "no node named \"" + root + "\"");
+  // The trees under `tops`, in the forest's order (a parent before its children).
+  const auto trees_under = [&](const std::vector<bool>& tops) {
     for (int n : forest.order) {
-      for (int a = n; a >= 0; a = forest.parent[static_cast<std::size_t>(a)]) {
-        if (a == root_node) {
-          is_joint[static_cast<std::size_t>(n)] = true;
-          break;
-        }
-      }
+      const auto i = static_cast<std::size_t>(n);
+      is_joint[i] = tops[i] || (forest.parent[i] >= 0 && is_joint[static_cast<std::size_t>(forest.parent[i])]);
     }
     return is_joint;
+  };
+  std::vector<bool> tops(node_count, false);
+  if (!root.empty()) {
+    tops[find_node(model, root, path)] = true;
+    return trees_under(tops);
   }
-  if (model.skins.empty()) fail(path, "no skin to read; name the node tree to read with " + option_ref("root") + " NODE");
+  if (model.skins.empty()) {
+    // Plain nodes: the default scene's node forest, every node a joint.
+    if (model.scene < 0) return std::vector<bool>(node_count, true);
+    if (model.scene_nodes.empty()) {
+      fail_at(path, item("scenes", static_cast<std::size_t>(model.scene)),
+              "the default scene " + std::to_string(model.scene) + " has no nodes: nothing to convert");
+    }
+    for (const int n : model.scene_nodes) tops[static_cast<std::size_t>(n)] = true;
+    return trees_under(tops);
+  }
   const auto& joints = model.skins.front().joints;
   for (std::size_t k = 0; k < joints.size(); ++k) {
     const int j = joints[k];

@@ -1,6 +1,6 @@
 // The glTF reader's node forest: each node's one parent (children checked: in range, not itself,
 // one parent each, no cycle), the nodes in depth-first order, and which nodes become joints (the
-// first skin's, or the tree under --root).
+// first skin's, the default scene's node forest, or the tree under --root).
 #pragma once
 
 #include <string>
@@ -18,8 +18,10 @@ struct NodeForest {
 // Throws InputError at the child link at fault.
 [[nodiscard]] NodeForest read_node_forest(const gltf_input::Model& model, const std::string& path);
 
-// Per node, whether it is a joint: in the tree of the node named `root` (the last of that name), or
-// when `root` is empty, in the first skin. Throws InputError when there is no such node or skin.
+// Per node, whether it is a joint: the tree under the node `root` names (the last node of that
+// name, else an index as "3", "node3" or "/nodes/3"); when `root` is empty, the first skin's joints,
+// or in a file without skins, every node of the default scene's forest (of the file, when it has no
+// scene). Throws InputError for a file without nodes, and when there is no such node.
 [[nodiscard]] std::vector<bool> choose_joints(const gltf_input::Model& model, const NodeForest& forest,
                                               const std::string& root, const std::string& path);
 

@@ -29,12 +29,19 @@ GltfDocument read_gltf(std::string_view bytes, const std::string& path, const Gl
                        const Warnings& warnings) {
   using namespace gltf_read;
   // Container, JSON syntax and every value checked at its location, external buffers read safely.
-  const gltf_input::Model model = gltf_input::load(bytes, path);
+  const gltf_input::Model model = gltf_input::load(bytes, path, options.read_mesh, warnings);
   GltfDocument document;
   document.external_files = model.external_files;
   const NodeForest forest = read_node_forest(model, path);
   const std::vector<bool> is_joint = choose_joints(model, forest, options.root, path);
-  const AnimationChannels channels = read_channels(model, choose_animation(model, options.animation, path), path);
+  // The nodes whose transforms reach a joint: the joints and every node above one.
+  std::vector<bool> above_a_joint = is_joint;
+  for (auto n = forest.order.rbegin(); n != forest.order.rend(); ++n) {
+    const int parent = forest.parent[static_cast<std::size_t>(*n)];
+    if (above_a_joint[static_cast<std::size_t>(*n)] && parent >= 0) above_a_joint[static_cast<std::size_t>(parent)] = true;
+  }
+  const AnimationChannels channels =
+      read_channels(model, choose_animation(model, options.animation, path), above_a_joint, path, warnings);
   const JointChains joints = build_joint_chains(model, forest, is_joint, channels, path);
 
   // Degrees for files written from it: its joints have no angle DoFs, nor constant rotations other

@@ -238,9 +238,20 @@ std::string type_name(const Json& value) {
   }
 }
 
+namespace {
+// A file wrong everywhere would otherwise print a line per value.
+constexpr std::size_t kMaxProblems = 100;
+}  // namespace
+
 void Problems::add(const std::string& pointer, std::string message) {
-  // A file wrong everywhere would otherwise print a line per value.
-  constexpr std::size_t kMaxProblems = 100;
+  if (aside_ && aside_(pointer)) {
+    if (aside_problems_.size() < kMaxProblems) aside_problems_.push_back(at_pointer(source_, pointer, std::move(message)));
+    return;
+  }
+  add_always(pointer, std::move(message));
+}
+
+void Problems::add_always(const std::string& pointer, std::string message) {
   if (diagnostics_.size() < kMaxProblems) {
     diagnostics_.push_back(at_pointer(source_, pointer, std::move(message)));
   } else if (diagnostics_.size() == kMaxProblems) {

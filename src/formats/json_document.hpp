@@ -2,6 +2,7 @@
 // detection, JSON pointers, and typed field access that records problems instead of stopping.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -42,6 +43,13 @@ class Problems {
   void throw_if_any() const;
   [[nodiscard]] const std::string& source() const { return source_; }
 
+  // Problems at the pointers `aside` picks are kept apart, not thrown: faults in parts of a document
+  // its reader does not use (aside_problems() lists them, to warn of).
+  void set_aside(std::function<bool(const std::string& pointer)> aside) { aside_ = std::move(aside); }
+  // A problem that is never set aside.
+  void add_always(const std::string& pointer, std::string message);
+  [[nodiscard]] const std::vector<Diagnostic>& aside_problems() const { return aside_problems_; }
+
   // Field access: each returns nothing (and records why) when the value is missing or mistyped.
   bool expect_object(const Json& value, const std::string& pointer);
   // Records every key of `object` that is not in `allowed`, with a suggestion.
@@ -61,6 +69,8 @@ class Problems {
  private:
   std::string source_;
   std::vector<Diagnostic> diagnostics_;
+  std::function<bool(const std::string&)> aside_;
+  std::vector<Diagnostic> aside_problems_;
 };
 
 }  // namespace posec::json

@@ -115,9 +115,15 @@ awk 'BEGIN {
 # glTF buffers whose uri posec must not follow (each error is at /buffers/0/uri): a path climbing
 # out of the folder, absolute paths (a file, a device), a URL, a FIFO (reading it would block for
 # ever), a directory, symlinks to a file and a device outside the folder, a file shorter than the
-# buffer's byteLength of 8.
+# buffer's byteLength of 16. The buffer holds the keyframes of an animation of the joint: its bytes
+# are needed.
 uri_case() {
-  printf '{"asset": {"version": "2.0"}, "nodes": [{"name": "a"}], "skins": [{"joints": [0]}],\n"buffers": [{"byteLength": 8, "uri": "%s"}]}\n' "$2" > "$dir/$1"
+  printf '{"asset": {"version": "2.0"}, "nodes": [{"name": "a"}], "skins": [{"joints": [0]}],
+"animations": [{"samplers": [{"input": 0, "output": 1}], "channels": [{"sampler": 0, "target": {"node": 0, "path": "translation"}}]}],
+"accessors": [{"bufferView": 0, "componentType": 5126, "count": 1, "type": "SCALAR", "min": [0], "max": [0]},
+              {"bufferView": 1, "componentType": 5126, "count": 1, "type": "VEC3"}],
+"bufferViews": [{"buffer": 0, "byteLength": 4}, {"buffer": 0, "byteOffset": 4, "byteLength": 12}],
+"buffers": [{"byteLength": 16, "uri": "%s"}]}\n' "$2" > "$dir/$1"
 }
 uri_case gltf-uri-escape.gltf '../gltf-uri-escape.bin'
 uri_case gltf-uri-absolute.gltf '/etc/passwd'
