@@ -26,6 +26,7 @@ add_executable(posec_unit_tests
   unit/ik_test.cpp
   unit/skin_test.cpp
   unit/skinned_mesh_test.cpp
+  unit/gltf_plain_nodes_test.cpp
   unit/plot_data_test.cpp
   unit/camera_test.cpp
   unit/cubic_fit_test.cpp

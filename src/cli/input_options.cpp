@@ -24,7 +24,8 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_flag("--no-end-sites", o.no_end_sites, "BVH input: drop End Sites (kept by default as <parent>_end)");
   cmd->add_flag("--trust-frame-data", o.trust_frame_data,
                 "BVH input: take the motion lines as they are when Frames: disagrees (a warning)");
-  cmd->add_option("--root", o.root, "glTF input: read the node tree under NODE instead of the first skin");
+  cmd->add_option("--root", o.root, "glTF input: read the node tree under NODE (a name, an index, node<i> or /nodes/<i>) instead of the "
+                  "first skin (or, without skins, the default scene's nodes)");
   cmd->add_option("--animation", o.animation, "glTF input: the animation to read, by name or index (default the first)");
 }
 

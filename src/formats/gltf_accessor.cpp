@@ -86,7 +86,6 @@ ElementLayout checked_layout(const gltf_input::Model& model, const gltf_input::A
   const int size = component_size(accessor.component_type);
   if (components <= 0) fail_at(path, at + "/type", where + " has an unknown type");
   if (size <= 0) fail_at(path, at + "/componentType", where + " has an unknown component type");
-  if (accessor.sparse) fail_at(path, at + "/sparse", where + " is sparse, and posec reads no sparse accessor");
   if (accessor.buffer_view < 0 || static_cast<std::size_t>(accessor.buffer_view) >= model.buffer_views.size()) {
     fail_at(path, at, where + " names a buffer view the file does not have");
   }
@@ -125,17 +124,10 @@ ElementLayout checked_layout(const gltf_input::Model& model, const gltf_input::A
   return {data.data() + view.byte_offset + accessor.byte_offset, stride, components, size};
 }
 
-}  // namespace
-
-std::vector<double> read_accessor(const gltf_input::Model& model, int index, const std::string& path,
-                                  const std::string& what, const std::string& reference) {
-  if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
-    fail_at(path, reference, what + ": accessor " + std::to_string(index) + " does not exist");
-  }
-  const std::string at = item("accessors", static_cast<std::size_t>(index));
-  const std::string where = "accessor " + std::to_string(index) + " (" + what + ")";
-  const gltf_input::Accessor& accessor = model.accessors[static_cast<std::size_t>(index)];
-  if (accessor.buffer_view < 0 && !accessor.sparse && accessor.components > 0 && component_size(accessor.component_type) > 0) {
+// A non-sparse accessor's elements from its buffer view (zeros without one), each finite.
+std::vector<double> stored_elements(const gltf_input::Model& model, const gltf_input::Accessor& accessor,
+                                    const std::string& path, const std::string& at, const std::string& where) {
+  if (accessor.buffer_view < 0 && accessor.components > 0 && component_size(accessor.component_type) > 0) {
     // glTF: an accessor without a buffer view holds zeros. Bounded, as its count is the file's say.
     if (accessor.count > kMostZeros / static_cast<std::size_t>(accessor.components)) {
       fail_at(path, at + "/count", where + ": " + std::to_string(accessor.count) + " elements of zeros (it has no buffer view) are more than posec holds");
@@ -154,6 +146,61 @@ std::vector<double> read_accessor(const gltf_input::Model& model, int index, con
       out.push_back(*v);
     }
   }
+  return out;
+}
+
+// glTF's sparse storage applied to `out`: the elements its indices name (increasing, below the
+// accessor's count) replaced by its values, which are stored as the accessor's own are.
+void apply_sparse(const gltf_input::Model& model, const gltf_input::Accessor& accessor, const std::string& path,
+                  const std::string& at, const std::string& where, std::vector<double>& out) {
+  const gltf_input::SparsePart& sparse = accessor.sparse_part;
+  const std::string sparse_at = at + "/sparse";
+  if (sparse.count > accessor.count) {
+    fail_at(path, sparse_at + "/count", where + ": " + std::to_string(sparse.count) + " sparse elements, more than its " +
+                                            std::to_string(accessor.count));
+  }
+  const int type = sparse.indices_type;
+  if (type != gltf_input::kUnsignedByte && type != gltf_input::kUnsignedShort && type != gltf_input::kUnsignedInt) {
+    fail_at(path, sparse_at + "/indices/componentType", where + ": sparse indices must be unsigned bytes, shorts or ints");
+  }
+  gltf_input::Accessor indices_of;
+  indices_of.buffer_view = sparse.indices_view;
+  indices_of.byte_offset = sparse.indices_offset;
+  indices_of.component_type = type;
+  indices_of.components = 1;
+  indices_of.count = sparse.count;
+  gltf_input::Accessor values_of = accessor;
+  values_of.sparse = false;
+  values_of.buffer_view = sparse.values_view;
+  values_of.byte_offset = sparse.values_offset;
+  values_of.count = sparse.count;
+  const std::vector<double> indices = stored_elements(model, indices_of, path, sparse_at + "/indices", where + "'s sparse indices");
+  const std::vector<double> values = stored_elements(model, values_of, path, sparse_at + "/values", where + "'s sparse values");
+  const auto width = static_cast<std::size_t>(accessor.components);
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    if (indices[k] >= static_cast<double>(accessor.count) || (k > 0 && !(indices[k] > indices[k - 1]))) {
+      fail_at(path, sparse_at + "/indices",
+              where + ": sparse index " + std::to_string(k) + " is " + std::to_string(static_cast<std::uint64_t>(indices[k])) +
+                  (indices[k] >= static_cast<double>(accessor.count) ? ", past its " + std::to_string(accessor.count) + " elements"
+                                                                    : ", not above the one before it"));
+    }
+    std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(k * width), width,
+                out.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(indices[k]) * width));
+  }
+}
+
+}  // namespace
+
+std::vector<double> read_accessor(const gltf_input::Model& model, int index, const std::string& path,
+                                  const std::string& what, const std::string& reference) {
+  if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
+    fail_at(path, reference, what + ": accessor " + std::to_string(index) + " does not exist");
+  }
+  const std::string at = item("accessors", static_cast<std::size_t>(index));
+  const std::string where = "accessor " + std::to_string(index) + " (" + what + ")";
+  const gltf_input::Accessor& accessor = model.accessors[static_cast<std::size_t>(index)];
+  std::vector<double> out = stored_elements(model, accessor, path, at, where);
+  if (accessor.sparse) apply_sparse(model, accessor, path, at, where, out);
   return out;
 }
 

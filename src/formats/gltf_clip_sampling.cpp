@@ -48,6 +48,10 @@ void choose_rate(FrameGrid& grid) {
   }
   const auto& t = *grid.reference;
   const double spacing = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  if (!(spacing > 0)) {  // every key at one time (repeated times): no rate to take from them
+    grid.uniform = false;
+    return;
+  }
   // Keyframe times are float32: allow their rounding (a few steps of 2^-24 of the time) as well.
   auto fits = [&](const FrameRate& r, double slack) {
     for (std::size_t k = 0; k < t.size(); ++k) {

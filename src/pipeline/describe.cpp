@@ -161,6 +161,9 @@ std::string facts_text(const InputFacts& facts) {
     for (const GltfSkinFacts& skin : gltf.skins) {
       out += "  skin " + std::to_string(skin.index) + " \"" + skin.name + "\": " + plural(skin.joints, "joint") + "\n";
     }
+    if (gltf.skins.empty() && gltf.nodes > 0) {
+      out += "  no skin: every node of the default scene is a joint (--root NODE reads one node's tree)\n";
+    }
     for (const GltfAnimationFacts& animation : gltf.animations) {
       out += "  animation " + std::to_string(animation.index) + " \"" + animation.name + "\": " +
              format_number(animation.duration, 9) + " s, " + plural(animation.channels, "channel") + "\n";
@@ -191,7 +194,10 @@ void add_facts(nlohmann::ordered_json& doc, const InputFacts& facts) {
                             {"duration", animation.duration},
                             {"channels", animation.channels}});
     }
-    doc["gltf"] = {{"nodes", facts.gltf->nodes}, {"skins", std::move(skins)}, {"animations", std::move(animations)}};
+    // Where the joints come from without --root: the first skin, or the default scene's nodes.
+    const char* joints = facts.gltf->skins.empty() ? "scene nodes" : "skin 0";
+    doc["gltf"] = {{"nodes", facts.gltf->nodes}, {"skins", std::move(skins)}, {"animations", std::move(animations)},
+                   {"joints_from", joints}};
   }
 }
 }  // namespace
