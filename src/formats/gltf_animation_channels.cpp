@@ -14,6 +14,9 @@ namespace posec::gltf_read {
 
 namespace {
 
+// How far from 1 the length of a unit quaternion may be (glTF-Validator's tolerance).
+constexpr double kUnitSlack = 0.00769;
+
 // The animation a name or index picks. A name two animations share is refused, as is one no
 // animation has; both messages list what the file holds.
 const gltf_input::Animation* find_animation(const gltf_input::Model& model, const std::string& wanted, const std::string& path) {
@@ -37,6 +40,42 @@ const gltf_input::Animation* find_animation(const gltf_input::Model& model, cons
   fail(path, "no animation \"" + wanted + "\"" + holds);
 }
 
+// glTF's accessor formats for animation samplers: float times, and float values of the target's
+// width (rotations may also be normalized integers).
+void check_formats(const gltf_input::Model& model, const gltf_input::AnimationSampler& s, const Sampler& sampler,
+                   const std::string& sampler_at, const std::string& target_path, const std::string& path) {
+  const auto& input = model.accessors[static_cast<std::size_t>(s.input)];
+  if (input.components != 1 || input.component_type != gltf_input::kFloat || input.normalized) {
+    fail_at(path, sampler_at + "/input", "accessor " + std::to_string(s.input) + ": animation times must be float SCALARs");
+  }
+  const auto& output = model.accessors[static_cast<std::size_t>(s.output)];
+  const int type = output.component_type;
+  const bool normalized_rotation = sampler.rotation && output.normalized &&
+                                   (type == gltf_input::kByte || type == gltf_input::kUnsignedByte ||
+                                    type == gltf_input::kShort || type == gltf_input::kUnsignedShort);
+  if (output.components != sampler.width || !((type == gltf_input::kFloat && !output.normalized) || normalized_rotation)) {
+    fail_at(path, sampler_at + "/output",
+            "accessor " + std::to_string(s.output) + ": " + target_path + " keys must be float " +
+                (sampler.rotation ? "VEC4s (or normalized byte or short VEC4s)" : "VEC3s"));
+  }
+}
+
+// Float rotation keys of unit length (the validator's tolerance), which players would otherwise
+// each normalise their own way.
+void check_unit_rotations(const gltf_input::Model& model, const gltf_input::AnimationSampler& s, const Sampler& sampler,
+                          const std::string& sampler_at, const std::string& path) {
+  if (!sampler.rotation || model.accessors[static_cast<std::size_t>(s.output)].component_type != gltf_input::kFloat) return;
+  const bool cubic = sampler.interpolation == "CUBICSPLINE";
+  for (std::size_t k = 0; k < sampler.times.size(); ++k) {
+    const double* q = sampler.values.data() + 4 * (cubic ? 3 * k + 1 : k);
+    const double length = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (std::abs(length - 1.0) > kUnitSlack) {
+      fail_at(path, sampler_at + "/output", "accessor " + std::to_string(s.output) + ": rotation key " + std::to_string(k) +
+                                                " has length " + format_number(length) + ", not 1");
+    }
+  }
+}
+
 // A channel's sampler, its keyframes read and checked.
 Sampler read_sampler(const gltf_input::Model& model, const gltf_input::Animation& animation,
                      const gltf_input::AnimationChannel& channel, const std::string& animation_at,
@@ -56,6 +95,7 @@ Sampler read_sampler(const gltf_input::Model& model, const gltf_input::Animation
   sampler.interpolation = s.interpolation.empty() ? "LINEAR" : s.interpolation;
   sampler.times = read_accessor(model, s.input, path, "animation input", sampler_at + "/input");
   sampler.values = read_accessor(model, s.output, path, "animation output", sampler_at + "/output");
+  check_formats(model, s, sampler, sampler_at, channel.target_path, path);
   const std::size_t per_key = static_cast<std::size_t>(sampler.width) * (sampler.interpolation == "CUBICSPLINE" ? 3 : 1);
   if (sampler.times.empty() || sampler.values.size() != sampler.times.size() * per_key) {
     fail_at(path, sampler_at + "/output",
@@ -64,22 +104,28 @@ Sampler read_sampler(const gltf_input::Model& model, const gltf_input::Animation
                 " need " + std::to_string(sampler.times.size() * per_key) + " numbers, accessor " +
                 std::to_string(s.output) + " has " + std::to_string(sampler.values.size()));
   }
-  std::size_t repeated = 0;  // keyframes at the time of the one before
+  check_unit_rotations(model, s, sampler, sampler_at, path);
+  // glTF asks for increasing times from 0 on. An accessor without a buffer view (zeros) cannot give
+  // them, and glTF's validator passes it: its repeated times are read as players such as three.js
+  // read them, as a jump at that instant, with a warning.
+  const auto& input = model.accessors[static_cast<std::size_t>(s.input)];
+  const bool zeros = input.buffer_view < 0 && !input.sparse;
+  if (sampler.times.front() < 0) {
+    fail_at(path, sampler_at + "/input", "animation times must not be negative: keyframe 0 of accessor " +
+                                             std::to_string(s.input) + " is at " + format_number(sampler.times.front()) + " s");
+  }
   for (std::size_t t = 1; t < sampler.times.size(); ++t) {
-    if (!(sampler.times[t] >= sampler.times[t - 1])) {
+    if (!(sampler.times[t] > sampler.times[t - 1]) && !(zeros && sampler.times[t] == sampler.times[t - 1])) {
       fail_at(path, sampler_at + "/input",
               "animation times must increase: keyframe " + std::to_string(t) + " of accessor " + std::to_string(s.input) +
                   " is at " + format_number(sampler.times[t]) + " s, keyframe " + std::to_string(t - 1) + " at " +
                   format_number(sampler.times[t - 1]) + " s");
     }
-    repeated += sampler.times[t] == sampler.times[t - 1] ? 1 : 0;
   }
-  // glTF asks for increasing times, but an accessor without a buffer view (zeros) cannot give
-  // them, and players such as three.js read a repeated time as a jump at that instant: so does posec.
-  if (repeated > 0) {
-    warnings(path + ": " + sampler_at + "/input: " + std::to_string(repeated) +
-             (repeated == 1 ? " keyframe is" : " keyframes are") + " at the same time as the one before (glTF asks for "
-             "increasing times); read as a jump at that time");
+  if (zeros && sampler.times.size() > 1) {
+    warnings(path + ": " + sampler_at + "/input: accessor " + std::to_string(s.input) +
+             " has no buffer view, so its keyframes are all at 0 s (glTF asks for increasing times); read as a jump "
+             "at that time");
   }
   return sampler;
 }
@@ -157,6 +203,10 @@ AnimationChannels read_channels(const gltf_input::Model& model, const gltf_input
               "an animation channel targets node " + std::to_string(channel.target_node) + ", which does not exist");
     }
     if (!read_node[static_cast<std::size_t>(channel.target_node)]) continue;  // moves no joint
+    if (const auto it = out.samplers.find({channel.target_node, channel.target_path}); it != out.samplers.end()) {
+      fail_at(path, channel_at + "/target", "node " + std::to_string(channel.target_node) + "'s " + channel.target_path +
+                                                " is animated twice in one animation: also by " + it->second.channel_pointer);
+    }
     out.samplers[{channel.target_node, channel.target_path}] =
         read_sampler(model, *animation, channel, out.pointer, channel_at, path, warnings);
   }

@@ -1,6 +1,10 @@
 // The glTF reader's checks of the scene (gltf_checks.hpp): meshes' indices, nodes, scenes, skins and
 // animations, each index in range of the array it names.
+#include <cmath>
+#include <optional>
+
 #include "formats/gltf_checks.hpp"
+#include "posec/base/number_format.hpp"
 
 namespace posec::gltf_input {
 
@@ -34,6 +38,52 @@ void check_meshes(const Json& doc, const Counts& counts, const std::vector<bool>
   }
 }
 
+namespace {
+
+// How far from 1 the length of a unit quaternion may be (glTF-Validator's tolerance), and how far
+// from orthogonal a TRS matrix's columns (float32 rounding of R·S).
+constexpr double kUnitSlack = 0.00769;
+constexpr double kOrthogonalSlack = 1e-4;
+
+// An array of `count` finite numbers, or nothing (its check reports it).
+std::optional<std::vector<double>> numbers_of(const Json& object, std::string_view key, std::size_t count) {
+  const Json* v = Checker::member(object, key);
+  if (v == nullptr || !v->is_array() || v->size() != count) return std::nullopt;
+  std::vector<double> out;
+  for (const Json& x : *v) {
+    if (!x.is_number() || !std::isfinite(x.get<double>())) return std::nullopt;
+    out.push_back(x.get<double>());
+  }
+  return out;
+}
+
+// glTF: a node's rotation is a unit quaternion, and its matrix a translation, rotation and scale:
+// players decompose it so, and would each lose a shear or projection their own way.
+void check_node_transform(const Json& n, const std::string& at, Checker& c) {
+  if (const auto q = numbers_of(n, "rotation", 4)) {
+    const double length = std::sqrt((*q)[0] * (*q)[0] + (*q)[1] * (*q)[1] + (*q)[2] * (*q)[2] + (*q)[3] * (*q)[3]);
+    if (std::abs(length - 1.0) > kUnitSlack) {
+      c.add(at + "/rotation", "the rotation has length " + format_number(length) + ", not 1 (glTF asks for a unit quaternion)");
+    }
+  }
+  const auto m = numbers_of(n, "matrix", 16);  // column-major
+  if (!m) return;
+  const auto dot = [&](int a, int b) {
+    return (*m)[4 * a] * (*m)[4 * b] + (*m)[4 * a + 1] * (*m)[4 * b + 1] + (*m)[4 * a + 2] * (*m)[4 * b + 2];
+  };
+  bool trs = (*m)[3] == 0 && (*m)[7] == 0 && (*m)[11] == 0 && (*m)[15] == 1;
+  for (int a = 0; a < 3; ++a) {
+    trs = trs && dot(a, a) > 0;
+    for (int b = a + 1; b < 3; ++b) trs = trs && std::abs(dot(a, b)) <= kOrthogonalSlack * std::sqrt(dot(a, a) * dot(b, b));
+  }
+  if (!trs) {
+    c.add(at + "/matrix", "the matrix is not a translation, rotation and scale, which glTF asks a node's matrix to be "
+                          "(it shears, projects or flattens)");
+  }
+}
+
+}  // namespace
+
 void check_nodes(const Json& doc, const Counts& counts, Checker& c) {
   const Json* nodes = c.array(doc, "", "nodes", false);
   if (nodes == nullptr) return;
@@ -48,6 +98,7 @@ void check_nodes(const Json& doc, const Counts& counts, Checker& c) {
     c.numbers(n, at, "rotation", 4);
     c.numbers(n, at, "scale", 3);
     c.numbers(n, at, "weights", 0);
+    check_node_transform(n, at, c);
     (void)c.index(n, at, "mesh", false, counts.meshes, "mesh");
     (void)c.index(n, at, "skin", false, counts.skins, "skin");
     (void)c.index(n, at, "camera", false, counts.cameras, "camera");

@@ -24,6 +24,10 @@ Model load(std::string_view bytes, const std::string& path, bool read_meshes, co
     problems.add("", "a glTF document is a JSON object, not " + json::type_name(doc));
     problems.throw_if_any();
   }
+  // Nothing to convert: said first, whatever else the file holds or lacks.
+  if (const Json* nodes = Checker::member(doc, "nodes"); nodes == nullptr || (nodes->is_array() && nodes->empty())) {
+    throw InputError(at_pointer(path, "/nodes", "the file has no nodes: nothing to convert"));
+  }
   const UsedParts used = find_used_parts(doc, read_meshes);
   problems.set_aside([&used](const std::string& pointer) { return used.unread(pointer); });
   check_asset(doc, c);

@@ -16,7 +16,8 @@ namespace posec::gltf_input {
 
 // Checks and reads as above. The model may borrow from `bytes` (a GLB's BIN chunk), which must
 // outlive it. Faults in parts posec does not use (gltf_used_parts.hpp) are one warning, and those
-// parts are left empty in the model; meshes are used only with `read_meshes`. Throws InputError.
+// parts are left empty in the model; meshes are used only with `read_meshes`. Throws InputError,
+// first of all for a file without nodes.
 [[nodiscard]] Model load(std::string_view bytes, const std::string& path, bool read_meshes, const Warnings& warnings);
 
 // Reads `length` bytes of the external buffer file `name` (a relative path, %-decoded, that does

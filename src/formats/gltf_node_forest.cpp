@@ -98,7 +98,6 @@ NodeForest read_node_forest(const gltf_input::Model& model, const std::string& p
 std::vector<bool> choose_joints(const gltf_input::Model& model, const NodeForest& forest, const std::string& root,
                                 const std::string& path) {
   const std::size_t node_count = model.nodes.size();
-  if (node_count == 0) fail_at(path, "/nodes", "the file has no nodes: nothing to convert");
   std::vector<bool> is_joint(node_count, false);
   // The trees under `tops`, in the forest's order (a parent before its children).
   const auto trees_under = [&](const std::vector<bool>& tops) {
@@ -120,7 +119,15 @@ std::vector<bool> choose_joints(const gltf_input::Model& model, const NodeForest
       fail_at(path, item("scenes", static_cast<std::size_t>(model.scene)),
               "the default scene " + std::to_string(model.scene) + " has no nodes: nothing to convert");
     }
-    for (const int n : model.scene_nodes) tops[static_cast<std::size_t>(n)] = true;
+    for (std::size_t k = 0; k < model.scene_nodes.size(); ++k) {
+      const auto n = static_cast<std::size_t>(model.scene_nodes[k]);
+      if (forest.parent[n] >= 0) {
+        fail_at(path, item("scenes", static_cast<std::size_t>(model.scene)) + "/nodes/" + std::to_string(k),
+                "node " + std::to_string(n) + " is not a root (it is a child of node " + std::to_string(forest.parent[n]) +
+                    "); a scene lists root nodes");
+      }
+      tops[n] = true;
+    }
     return trees_under(tops);
   }
   const auto& joints = model.skins.front().joints;

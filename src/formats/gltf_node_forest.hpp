@@ -21,7 +21,7 @@ struct NodeForest {
 // Per node, whether it is a joint: the tree under the node `root` names (the last node of that
 // name, else an index as "3", "node3" or "/nodes/3"); when `root` is empty, the first skin's joints,
 // or in a file without skins, every node of the default scene's forest (of the file, when it has no
-// scene). Throws InputError for a file without nodes, and when there is no such node.
+// scene). Throws InputError when there is no such node.
 [[nodiscard]] std::vector<bool> choose_joints(const gltf_input::Model& model, const NodeForest& forest,
                                               const std::string& root, const std::string& path);
 

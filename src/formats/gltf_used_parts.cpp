@@ -56,7 +56,10 @@ UsedParts find_used_parts(const Json& doc, bool read_meshes) {
   for (const Json& node : array_at(doc, "nodes")) {
     if (read_meshes && node.is_object() && node.contains("skin")) mark(node, "mesh", u.meshes);
   }
-  for (const Json& skin : array_at(doc, "skins")) mark(skin, "inverseBindMatrices", u.accessors);
+  // Inverse bind matrices place a mesh's vertices: read with the mesh only.
+  if (read_meshes) {
+    for (const Json& skin : array_at(doc, "skins")) mark(skin, "inverseBindMatrices", u.accessors);
+  }
   for (const Json& animation : array_at(doc, "animations")) {
     for (const Json& sampler : array_at(animation, "samplers")) {
       mark(sampler, "input", u.accessors);

@@ -23,7 +23,8 @@ struct UsedParts {
 };
 
 // What the document's references reach, before any check: a reference that is not a valid index
-// reaches nothing (its own check reports it). Meshes only with `read_meshes`.
+// reaches nothing (its own check reports it). Meshes and inverse bind matrices only with
+// `read_meshes`.
 [[nodiscard]] UsedParts find_used_parts(const json::Json& doc, bool read_meshes);
 
 }  // namespace posec::gltf_input

@@ -61,3 +61,14 @@ set_tests_properties(oracle.kinematics PROPERTIES SKIP_RETURN_CODE 77 LABELS ora
 add_test(NAME oracle.ik_closed_form
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/oracle/ik_closed_form_check.sh $<TARGET_FILE:posec_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(oracle.ik_closed_form PROPERTIES SKIP_RETURN_CODE 77 LABELS oracle TIMEOUT 120)
+
+# corpus.gltf_validator: posec over the Khronos glTF-Validator's own test corpus in
+# ../shared/data/gltf-validator (or $POSEC_TEST_DATA/../gltf-validator): each file's validator
+# verdict beside posec's; every valid file with nodes read, every valid file without nodes refused
+# as such, every invalid file read listed with why, every refusal naming its JSON pointer, GLB byte
+# or LINE:COL, nothing left behind, no crash or hang (the sanitize build runs it too); and the world
+# positions of every valid file read against three.js's GLTFLoader + AnimationMixer when
+# tests/oracle/node_modules is there (gltf_validator_corpus.py). Skipped (77) without the corpus.
+add_test(NAME corpus.gltf_validator
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/oracle/gltf_validator_corpus.sh $<TARGET_FILE:posec_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(corpus.gltf_validator PROPERTIES SKIP_RETURN_CODE 77 LABELS corpus TIMEOUT 900)

@@ -25,7 +25,8 @@
 //
 // THREE_SAMPLE_AT=SPF:N samples at N frame times f · SPF from the animation's start instead (a
 // reduced animation's keys are not its frames: it is sampled at the source's frame times), the
-// time column then f · SPF.
+// time column then f · SPF. THREE_JOINTS=scene writes every node of the default scene, not the
+// skins' joints (a file without skins, as posec reads it).
 //
 // Anything three logs through console.error/console.warn while loading or playing (GLTFLoader
 // and PropertyBinding log and go on, e.g. for an animation channel whose node they cannot bind) is
@@ -94,6 +95,8 @@ globalThis.fetch = async (input, init) => {
   }
   return realFetch(input, init);
 };
+// Image loading names the browser's global object.
+if (typeof globalThis.self === "undefined") globalThis.self = globalThis;
 // FileLoader reports progress with a DOM ProgressEvent, which Node lacks.
 if (typeof globalThis.ProgressEvent === "undefined") {
   globalThis.ProgressEvent = class ProgressEvent extends Event {
@@ -136,7 +139,17 @@ try {
   fail(e && e.message ? `${e.name}: ${e.message}` : String(e));
 }
 const parser = gltf.parser;
-const scene = gltf.scene;
+// A file without scenes (glTF allows it) gives three no scene: its root nodes, loaded one by one,
+// make one here.
+let scene = gltf.scene;
+if (!scene) {
+  scene = new THREE.Group();
+  const nodes = json.nodes ?? [];
+  const isChild = new Set(nodes.flatMap((n) => n.children ?? []));
+  for (const i of nodes.keys()) {
+    if (!isChild.has(i)) scene.add(await parser.getDependency("node", i));
+  }
+}
 
 // glTF node index -> three object, from the loader's associations.
 const nodeObject = new Map();
@@ -148,15 +161,50 @@ scene.traverse((obj) => {
 // Joints: every skin's joints, in order, each node once.
 const joints = [];
 const seen = new Set();
-for (const [s, skin] of (json.skins ?? []).entries()) {
+for (const [s, skin] of (process.env.THREE_JOINTS === "scene" ? [] : json.skins ?? []).entries()) {
   for (const j of skin.joints ?? []) {
     if (seen.has(j)) continue;
     seen.add(j);
     const obj = nodeObject.get(j);
     if (!obj) fail(`skin ${s} joint node ${j} is not in three's scene`);
-    const name = json.nodes?.[j]?.name;
-    if (typeof name !== "string" || name === "") fail(`skin ${s} joint node ${j} has no name`);
+    const own = json.nodes?.[j]?.name;
+    // posec's name for a node without one.
+    const name = typeof own === "string" && own !== "" ? own : `node${j}`;
     joints.push({ node: j, obj, name });
+  }
+}
+// THREE_JOINTS=scene: every node of the default scene instead (a file without skins), named as
+// posec names them: the node's name, "node<i>" without one, "_2", "_3", … after a name taken
+// before in depth-first order (roots by index, children in the order listed).
+if (process.env.THREE_JOINTS === "scene") {
+  const nodes = json.nodes ?? [];
+  const sceneIndex = json.scene ?? 0;
+  const inScene = new Set();
+  // Without scenes, every node.
+  const stack = json.scenes ? [...(json.scenes[sceneIndex]?.nodes ?? [])] : [...nodes.keys()];
+  while (stack.length) {
+    const n = stack.pop();
+    inScene.add(n);
+    stack.push(...(nodes[n].children ?? []));
+  }
+  const isChild = new Set(nodes.flatMap((n) => n.children ?? []));
+  const order = [];
+  const walk = [...nodes.keys()].filter((i) => !isChild.has(i)).reverse();
+  while (walk.length) {
+    const n = walk.pop();
+    order.push(n);
+    walk.push(...[...(nodes[n].children ?? [])].reverse());
+  }
+  const taken = new Set();
+  for (const n of order) {
+    if (!inScene.has(n)) continue;
+    const obj = nodeObject.get(n);
+    if (!obj) fail(`scene node ${n} is not in three's scene`);
+    const own = typeof nodes[n].name === "string" && nodes[n].name !== "" ? nodes[n].name : `node${n}`;
+    let name = own;
+    for (let k = 2; taken.has(name); k++) name = `${own}_${k}`;
+    taken.add(name);
+    joints.push({ node: n, obj, name });
   }
 }
 if (joints.length === 0) fail("the file has no skin (no joints to write)");
