@@ -37,10 +37,15 @@ std::optional<std::string> read_nothing(const std::string& /*folder*/, const std
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   posec::gltf_input::set_buffer_file_reader(&read_nothing);
-  // A .gltf whose only buffer is external and names a file that exists wherever the fuzzer runs
-  // ("." is always there): with the default reader it would be opened; here it must not be.
+  // A .gltf whose only buffer is external, holds the keys of its animation (so that it is read)
+  // and names a file: with the default reader it would be opened; here it must not be.
   static const char probe[] =
-      R"({"asset":{"version":"2.0"},"buffers":[{"uri":"fuzz_gltf_probe_that_must_not_be_read.bin","byteLength":4}]})";
+      R"({"asset":{"version":"2.0"},"nodes":[{"name":"a"}],
+          "animations":[{"samplers":[{"input":0,"output":1}],"channels":[{"sampler":0,"target":{"node":0,"path":"translation"}}]}],
+          "accessors":[{"bufferView":0,"componentType":5126,"count":1,"type":"SCALAR"},
+                       {"bufferView":1,"componentType":5126,"count":1,"type":"VEC3"}],
+          "bufferViews":[{"buffer":0,"byteLength":4},{"buffer":0,"byteOffset":4,"byteLength":12}],
+          "buffers":[{"uri":"fuzz_gltf_probe_that_must_not_be_read.bin","byteLength":16}]})";
   try {
     (void)posec::read_gltf(probe, "fuzz.gltf", {}, {});
   } catch (const posec::InputError&) {

@@ -8,7 +8,8 @@
 # no target claims, such as binary garbage, goes to every target); gltf also gets GLB and .gltf files
 # written by POSEC_BINARY from the samples; bvh also gets the real files of BVH_DATA_DIR, trimmed to
 # their first 64 KB at a line boundary, with `Frames:` rewritten to the motion lines kept (so that a
-# trimmed file still reads).
+# trimmed file still reads); gltf also gets the glTF-Validator's test files (POSEC_GLTF_CORPUS,
+# default SOURCE_DIR/../shared/data/gltf-validator) when they are there.
 
 posec_fuzz_seed_max_bytes=65536
 
@@ -108,5 +109,14 @@ posec_fuzz_seeds() {
       cp -- "$file" "$out/posec__$(basename -- "$file")"
     done
     rm -rf -- "$tmp"
+  fi
+
+  # The Khronos glTF-Validator's test files (a fault of every kind the specification names), where
+  # the corpus is at hand.
+  local corpus=${POSEC_GLTF_CORPUS:-$source_dir/../shared/data/gltf-validator}
+  if [[ $target == gltf && -d $corpus ]]; then
+    while IFS= read -r -d '' file; do
+      cp -- "$file" "$out/validator__$(basename -- "$(dirname -- "$file")")__$(basename -- "$file")"
+    done < <(find "$corpus" -type f \( -name '*.gltf' -o -name '*.glb' \) -size -65k -print0 | sort -z)
   fi
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """posec over the Khronos glTF-Validator's own test corpus (base specification).
 
-usage: gltf_validator_corpus.py POSEC CORPUS_DIR [--three ORACLE_DIR] [--table FILE.md]
+usage: gltf_validator_corpus.py POSEC CORPUS_DIR [--three ORACLE_DIR] [--table FILE.md] [--extra DIR]
 
 For every .gltf/.glb of CORPUS_DIR (each with the validator's expected report, FILE.report.json,
 beside it) this runs `posec convert FILE -o OUT.csv --csv positions` and prints the validator's
@@ -17,7 +17,8 @@ when:
 With --three (the folder of three_gltf_positions.mjs, its node_modules installed), the world
 positions posec reads of every valid file with nodes are compared with three.js's GLTFLoader and
 AnimationMixer at posec's frame times (compare_positions.mjs, within 1e-5 of the skeleton's size,
-or 1e-9 m for a skeleton of no size). Exit 0 when everything holds, 1 otherwise, 77 when the
+a skeleton of no size passing only at 0), as are those of every glTF in DIR (--extra: files with
+real motion, which the corpus lacks). Exit 0 when everything holds, 1 otherwise, 77 when the
 corpus is absent.
 """
 
@@ -133,6 +134,11 @@ def main():
         i = args.index("--table")
         table_path = args[i + 1]
         del args[i:i + 2]
+    extra = None
+    if "--extra" in args:
+        i = args.index("--extra")
+        extra = args[i + 1]
+        del args[i:i + 2]
     if len(args) != 2:
         sys.exit(__doc__)
     posec, corpus = args
@@ -181,6 +187,22 @@ def main():
                 compared += 1
                 if problem:
                     failures.append("%s: %s" % (name, problem))
+        # Files of posec's own (samples/gltf): read, and where three.js is at hand, the same positions.
+        for name in sorted(os.listdir(extra)) if extra else []:
+            if not name.endswith((".gltf", ".glb")):
+                continue
+            path = os.path.join(extra, name)
+            out_csv = os.path.join(scratch, "out.csv")
+            # At the file's frames, and between its keys (30 fps: slerp and CUBICSPLINE at work).
+            for options in ([], ["--resample", "30"]):
+                code, _, err = run([posec, "convert", path, "-o", out_csv, "--csv", "positions"] + options)
+                if code != 0:
+                    failures.append("%s %s: not read: %s" % (path, " ".join(options), err.strip()))
+                elif three_dir is not None:
+                    problem = compare_with_three(posec, three_dir, path, document(path), out_csv, scratch)
+                    compared += 1
+                    if problem:
+                        failures.append("%s %s: %s" % (path, " ".join(options), problem))
     width = max(len(r[0]) for r in rows)
     for name, validator, verdict in rows:
         print("%-*s  validator: %-40s  posec: %s" % (width, name, validator[:40], verdict))

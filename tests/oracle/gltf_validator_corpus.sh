@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # usage: gltf_validator_corpus.sh POSEC SOURCE_DIR
 # Runs gltf_validator_corpus.py over ${POSEC_GLTF_CORPUS:-SOURCE_DIR/../shared/data/gltf-validator},
-# with the three.js comparison when node and tests/oracle/node_modules/three are there. Exit 77
+# and samples/gltf, with the three.js comparison when node and tests/oracle/node_modules/three are
+# there. Exit 77
 # (skipped) without the corpus or python3.
 set -euo pipefail
 posec=$1
@@ -21,4 +22,4 @@ if command -v node >/dev/null && [[ -d $src/tests/oracle/node_modules/three ]]; 
 else
   echo "node or tests/oracle/node_modules/three missing: positions not compared with three.js"
 fi
-exec python3 "$src/tests/oracle/gltf_validator_corpus.py" "$posec" "$corpus" "${three[@]}"
+exec python3 "$src/tests/oracle/gltf_validator_corpus.py" "$posec" "$corpus" --extra "$src/samples/gltf" "${three[@]}"
