@@ -37,6 +37,32 @@ TEST_F(Cli, GltfIsReadAsGltfWhateverItsName) {
   EXPECT_EQ(run.err.find("unknown key"), std::string::npos) << run.err;
 }
 
+// A glTF without skins: its scene's nodes are the joints, info says so, and --root takes a node by
+// name, index, posec's name for it or JSON pointer. (The positions are checked against three.js by
+// corpus.gltf_validator.)
+TEST_F(Cli, AGltfWithoutSkinsIsReadAsItsSceneNodes) {
+  const std::string crane = sample("gltf/crane.gltf");
+  Result run = posec({"info", crane});
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("6 joints"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("  no skin: every node of the default scene is a joint (--root NODE reads one node's tree)\n"),
+            std::string::npos)
+      << run.out;
+  for (const char* root : {"jib", "2", "node2", "/nodes/2"}) {
+    run = posec({"convert", crane, "-o", "-", "--to", "csv", "--csv", "positions", "--root", root});
+    EXPECT_EQ(run.status, 0) << root << ": " << run.err;
+    EXPECT_EQ(run.out.substr(0, run.out.find('\n', run.out.find('\n') + 1)), "frame,time,joint,x,y,z\n0,0,jib,0,4,0")
+        << root;
+    EXPECT_EQ(run.out.find(",base,"), std::string::npos) << root;
+    EXPECT_NE(run.out.find(",node4,"), std::string::npos) << root;
+  }
+  run = posec({"convert", crane, "-o", "out.csv", "--root", "/nodes/9"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("no node named \"/nodes/9\" (nor a node index, node<i> or /nodes/<i> below 7)"), std::string::npos)
+      << run.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out.csv"));
+}
+
 TEST_F(Cli, TheWrongKindOfInputIsNamed) {
   write_file(dir_ / "a.bvh", kClip);
   write_file(dir_ / "b.bvh", kClip);
