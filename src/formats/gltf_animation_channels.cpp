@@ -14,9 +14,6 @@ namespace posec::gltf_read {
 
 namespace {
 
-// How far from 1 the length of a unit quaternion may be (glTF-Validator's tolerance).
-constexpr double kUnitSlack = 0.00769;
-
 // The animation a name or index picks. A name two animations share is refused, as is one no
 // animation has; both messages list what the file holds.
 const gltf_input::Animation* find_animation(const gltf_input::Model& model, const std::string& wanted, const std::string& path) {
@@ -69,7 +66,7 @@ void check_unit_rotations(const gltf_input::Model& model, const gltf_input::Anim
   for (std::size_t k = 0; k < sampler.times.size(); ++k) {
     const double* q = sampler.values.data() + 4 * (cubic ? 3 * k + 1 : k);
     const double length = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    if (std::abs(length - 1.0) > kUnitSlack) {
+    if (std::abs(length - 1.0) > gltf_input::kUnitQuaternionSlack) {
       fail_at(path, sampler_at + "/output", "accessor " + std::to_string(s.output) + ": rotation key " + std::to_string(k) +
                                                 " has length " + format_number(length) + ", not 1");
     }

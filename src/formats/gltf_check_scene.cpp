@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "formats/gltf_checks.hpp"
+#include "formats/gltf_model.hpp"
 #include "posec/base/number_format.hpp"
 
 namespace posec::gltf_input {
@@ -40,9 +41,7 @@ void check_meshes(const Json& doc, const Counts& counts, const std::vector<bool>
 
 namespace {
 
-// How far from 1 the length of a unit quaternion may be (glTF-Validator's tolerance), and how far
-// from orthogonal a TRS matrix's columns (float32 rounding of R·S).
-constexpr double kUnitSlack = 0.00769;
+// How far from orthogonal a TRS matrix's columns may be (float32 rounding of R·S).
 constexpr double kOrthogonalSlack = 1e-4;
 
 // An array of `count` finite numbers, or nothing (its check reports it).
@@ -62,7 +61,7 @@ std::optional<std::vector<double>> numbers_of(const Json& object, std::string_vi
 void check_node_transform(const Json& n, const std::string& at, Checker& c) {
   if (const auto q = numbers_of(n, "rotation", 4)) {
     const double length = std::sqrt((*q)[0] * (*q)[0] + (*q)[1] * (*q)[1] + (*q)[2] * (*q)[2] + (*q)[3] * (*q)[3]);
-    if (std::abs(length - 1.0) > kUnitSlack) {
+    if (std::abs(length - 1.0) > kUnitQuaternionSlack) {
       c.add(at + "/rotation", "the rotation has length " + format_number(length) + ", not 1 (glTF asks for a unit quaternion)");
     }
   }

@@ -21,6 +21,9 @@ constexpr int kUnsignedShort = 5123;
 constexpr int kUnsignedInt = 5125;
 constexpr int kFloat = 5126;
 
+// How far from 1 the length of a quaternion glTF asks to be unit may be (glTF-Validator's tolerance).
+constexpr double kUnitQuaternionSlack = 0.00769;
+
 struct Node {
   std::string name;
   std::vector<int> children;

@@ -63,8 +63,10 @@ std::size_t find_node(const gltf_input::Model& model, const std::string& wanted,
     if (model.nodes[i].name == wanted) return i;
   }
   std::string_view digits(wanted);
-  for (const std::string_view prefix : {"/nodes/", "node"}) {
-    if (digits.starts_with(prefix)) digits.remove_prefix(prefix.size());
+  if (digits.starts_with("/nodes/")) {
+    digits.remove_prefix(7);
+  } else if (digits.starts_with("node")) {
+    digits.remove_prefix(4);
   }
   std::size_t index = 0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), index);

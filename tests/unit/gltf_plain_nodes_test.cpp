@@ -85,7 +85,7 @@ TEST(GltfPlainNodes, RootNamesANodeByNameIndexGeneratedNameOrPointer) {
   GltfReadOptions stray;
   stray.root = "stray";
   EXPECT_THROW((void)read_gltf(plain_nodes_gltf(), "plain.gltf", stray, {}), InputError);
-  for (const std::string wrong : {"node9", "9", "/nodes/01", "nodes"}) {
+  for (const std::string wrong : {"node9", "9", "/nodes/01", "nodes", "/nodes/node1"}) {
     GltfReadOptions options;
     options.root = wrong;
     try {
