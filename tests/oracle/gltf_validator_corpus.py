@@ -5,9 +5,9 @@ usage: gltf_validator_corpus.py POSEC CORPUS_DIR [--three ORACLE_DIR] [--table F
 
 For every .gltf/.glb of CORPUS_DIR (each with the validator's expected report, FILE.report.json,
 beside it) this runs `posec convert FILE -o OUT.csv --csv positions` and prints the validator's
-verdict (its error codes, or none) beside posec's (read, or the first line of its error). It fails
-when:
-  - posec crashes, hangs (30 s) or exits with anything but 0 or 2;
+verdict (its error codes, or none) beside posec's (read, or the first line of its error); it also
+runs `posec render FILE`, which reads the skinned meshes too. It fails when:
+  - posec (either command) crashes, hangs (30 s) or exits with anything but 0 or 2;
   - a file the validator finds valid and that has nodes is refused (unless listed in EXCEPTIONS
     with the reason), or one it finds faults in is read (unless listed in INVALID_READ with why);
   - a valid file without nodes is refused with any other message than "has no nodes";
@@ -169,6 +169,14 @@ def main():
             if code not in (0, 2):
                 failures.append("%s: posec %s: %s" % (name, "hung" if code is None else "exit %d" % code, err.strip()[-300:]))
                 continue
+            # render reads the skinned meshes too: it must read or refuse, never crash or hang.
+            png = os.path.join(scratch, "out.png")
+            render_code, _, render_err = run([posec, "render", path, "-o", png])
+            if render_code not in (0, 2):
+                failures.append("%s: posec render %s: %s" % (name, "hung" if render_code is None else "exit %d" % render_code,
+                                                            render_err.strip()[-300:]))
+            if os.path.exists(png):
+                os.remove(png)
             if code == 2:
                 if os.path.exists(out_csv):
                     failures.append("%s: refused, but left %s behind" % (name, out_csv))
