@@ -2,6 +2,7 @@
 // depth), MOTION in one pass over the buffer straight into the frames × channels array (plain
 // decimals by the reader itself, any other number by fast_float).
 #include <algorithm>
+#include <exception>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -454,8 +455,11 @@ class MotionParser {
   bool absorb(const MotionParser& piece, const std::vector<double>& piece_values, std::vector<double>* values) {
     if (first_extra_line_ == 0 && static_cast<double>(rows_ + piece.rows_) > declared_frames_) return false;
     if (values != nullptr) {
-      if (used_ + piece.used_ > values->size()) values->resize(used_ + piece.used_);
-      std::copy_n(piece_values.data(), piece.used_, values->data() + used_);
+      // Into what the array holds past the rows parsed, then appended: no zeros written first.
+      const std::size_t inside = std::min(piece.used_, values->size() - used_);
+      std::copy_n(piece_values.data(), inside, values->data() + used_);
+      values->insert(values->end(), piece_values.begin() + static_cast<std::ptrdiff_t>(inside),
+                     piece_values.begin() + static_cast<std::ptrdiff_t>(piece.used_));
       used_ += piece.used_;
     }
     if (piece.rows_ > 0) last_row_line_ = line_ + piece.last_row_line_;
@@ -722,17 +726,28 @@ const char* parse_motion(MotionParser& parser, const char* p, const char* end, b
     const auto last = [&](std::size_t i) { return final && pieces[i].second == end; };
     parsers.clear();
     for (std::size_t i = 0; i < pieces.size(); ++i) parsers.push_back(parser.piece());
+    // Without a sink, the first piece is parsed in place, by the parser itself, straight into
+    // `values` (its rows come next, whatever the others hold): one copy fewer. Its error, if any,
+    // is the first in the file's order.
+    const std::size_t in_place = sink == nullptr ? 1 : 0;
+    std::exception_ptr first_error;
     parallel_for(pieces.size(), threads, [&](std::size_t i) {
       failed[i] = 0;
       piece_values[i].clear();
       try {
-        (void)parsers[i].parse(pieces[i].first, pieces[i].second, last(i), piece_values[i]);
+        if (i < in_place) {
+          (void)parser.parse(pieces[i].first, pieces[i].second, last(i), values);
+        } else {
+          (void)parsers[i].parse(pieces[i].first, pieces[i].second, last(i), piece_values[i]);
+        }
       } catch (const InputError&) {
+        if (i < in_place) first_error = std::current_exception();
         failed[i] = 1;
       }
     });
+    if (first_error) std::rethrow_exception(first_error);
     // A sink takes each piece's own vector, which saves copying it.
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
+    for (std::size_t i = in_place; i < pieces.size(); ++i) {
       if (failed[i] != 0 || !parser.absorb(parsers[i], piece_values[i], sink != nullptr ? nullptr : &values)) {
         (void)parser.parse(pieces[i].first, pieces[i].second, last(i), values);
         deliver(parser, values, sink, channels);
