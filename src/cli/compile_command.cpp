@@ -39,6 +39,7 @@ void add_convert_command(CLI::App& app, const GlobalOptions& global, Runner& run
   posec convert clip.glb -o clip.bvh --resample 120                    # glTF sampled at 120 fps
   posec convert clip.bvh -o - --to csv --csv positions | head          # BVH → world CSV
   posec convert character.glb -o character.bvh                         # glTF → BVH
+  posec convert crane.gltf -o jib.csv --csv positions --root jib       # a glTF without skins: one node's tree
   posec convert mocap/*.bvh --out-dir baked --to glb --depfile          # batch, with depfiles
   posec convert walk.bvh run.bvh -o moves.glb                          # one animation each, one GLB
   posec convert take.bvh -o cut.glb --time 2:6.5 --strip-prefix mixamorig:   # 4.5 s, plain names
