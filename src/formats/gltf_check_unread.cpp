@@ -1,7 +1,7 @@
 // The glTF reader's checks of the parts posec does not read (gltf_checks.hpp): materials, images,
 // textures, samplers, cameras and punctual lights, only for the faults that make a glTF unreadable
-// to a reader that does read them, so that posec refuses the files such a reader (tinygltf 2.7)
-// refuses.
+// to a reader that does read them (tinygltf 2.7). posec reads past them with a warning that names
+// the first (gltf_used_parts.hpp).
 #include "formats/gltf_checks.hpp"
 #include "formats/gltf_uri.hpp"
 

@@ -1,7 +1,8 @@
 // The glTF reader's check of a parsed document against glTF 2.0, part by part, in the order its
 // faults are listed: every value posec reads, and in the parts it does not read every value that a
 // glTF reader must refuse (as tinygltf 2.7, which posec once read through, refused them). Each part
-// records its faults in the Checker and reads on; gltf_input::load throws them all at once.
+// records its faults in the Checker and reads on; gltf_input::load throws them all at once, but
+// for those in parts posec does not use (gltf_used_parts.hpp), which it warns of.
 #pragma once
 
 #include <cstddef>
