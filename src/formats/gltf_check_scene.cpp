@@ -44,29 +44,17 @@ namespace {
 // How far from orthogonal a TRS matrix's columns may be (float32 rounding of R·S).
 constexpr double kOrthogonalSlack = 1e-4;
 
-// An array of `count` finite numbers, or nothing (its check reports it).
-std::optional<std::vector<double>> numbers_of(const Json& object, std::string_view key, std::size_t count) {
-  const Json* v = Checker::member(object, key);
-  if (v == nullptr || !v->is_array() || v->size() != count) return std::nullopt;
-  std::vector<double> out;
-  for (const Json& x : *v) {
-    if (!x.is_number() || !std::isfinite(x.get<double>())) return std::nullopt;
-    out.push_back(x.get<double>());
-  }
-  return out;
-}
-
-// glTF: a node's rotation is a unit quaternion, and its matrix a translation, rotation and scale:
-// players decompose it so, and would each lose a shear or projection their own way.
-void check_node_transform(const Json& n, const std::string& at, Checker& c) {
-  if (const auto q = numbers_of(n, "rotation", 4)) {
+// glTF: a node's rotation `q` is a unit quaternion, and its matrix `m` a translation, rotation and
+// scale: players decompose it so, and would each lose a shear or projection their own way.
+void check_node_transform(const std::optional<std::vector<double>>& q, const std::optional<std::vector<double>>& m,
+                          const std::string& at, Checker& c) {
+  if (q) {
     const double length = std::sqrt((*q)[0] * (*q)[0] + (*q)[1] * (*q)[1] + (*q)[2] * (*q)[2] + (*q)[3] * (*q)[3]);
     if (std::abs(length - 1.0) > kUnitQuaternionSlack) {
       c.add(at + "/rotation", "the rotation has length " + format_number(length) + ", not 1 (glTF asks for a unit quaternion)");
     }
   }
-  const auto m = numbers_of(n, "matrix", 16);  // column-major
-  if (!m) return;
+  if (!m) return;  // column-major
   const auto dot = [&](int a, int b) {
     return (*m)[4 * a] * (*m)[4 * b] + (*m)[4 * a + 1] * (*m)[4 * b + 1] + (*m)[4 * a + 2] * (*m)[4 * b + 2];
   };
@@ -92,12 +80,12 @@ void check_nodes(const Json& doc, const Counts& counts, Checker& c) {
     if (!c.object(n, at)) continue;
     (void)c.string(n, at, "name", false);
     c.indices(n, at, "children", false, counts.nodes, "node");
-    c.numbers(n, at, "matrix", 16);
-    c.numbers(n, at, "translation", 3);
-    c.numbers(n, at, "rotation", 4);
-    c.numbers(n, at, "scale", 3);
-    c.numbers(n, at, "weights", 0);
-    check_node_transform(n, at, c);
+    const auto matrix = c.numbers(n, at, "matrix", 16);
+    (void)c.numbers(n, at, "translation", 3);
+    const auto rotation = c.numbers(n, at, "rotation", 4);
+    (void)c.numbers(n, at, "scale", 3);
+    (void)c.numbers(n, at, "weights", 0);
+    check_node_transform(rotation, matrix, at, c);
     (void)c.index(n, at, "mesh", false, counts.meshes, "mesh");
     (void)c.index(n, at, "skin", false, counts.skins, "skin");
     (void)c.index(n, at, "camera", false, counts.cameras, "camera");

@@ -81,7 +81,7 @@ void check_unread_parts(const Json& doc, const Counts& counts, const std::vector
   if (const Json* materials = c.array(doc, "", "materials", false)) {
     for (std::size_t i = 0; i < materials->size(); ++i) {
       const std::string at = child("/materials", i);
-      if (c.object((*materials)[i], at)) c.numbers((*materials)[i], at, "emissiveFactor", 3);
+      if (c.object((*materials)[i], at)) (void)c.numbers((*materials)[i], at, "emissiveFactor", 3);
     }
   }
   if (const Json* images = c.array(doc, "", "images", false)) {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "formats/json_document.hpp"
 #include "formats/shown_text.hpp"
@@ -115,20 +116,20 @@ class Checker {
     return p_.string_at(object, pointer, key, required);
   }
 
-  // An array of numbers, of `count` (0: any number of them).
-  void numbers(const Json& object, const std::string& pointer, std::string_view key, std::size_t count) {
+  // An array of numbers, of `count` (0: any number of them). Returns them when `count` is given and
+  // they are good (absent: nothing, and no fault).
+  std::optional<std::vector<double>> numbers(const Json& object, const std::string& pointer, std::string_view key,
+                                             std::size_t count) {
     const Json* v = member(object, key);
-    if (v == nullptr) return;
+    if (v == nullptr) return std::nullopt;
     const std::string at = child(pointer, key);
-    if (count > 0) {
-      (void)p_.numbers(*v, at, count);
-      return;
-    }
+    if (count > 0) return p_.numbers(*v, at, count);
     if (!v->is_array()) {
       p_.add(at, "expected an array of numbers, got " + describe(*v));
-      return;
+      return std::nullopt;
     }
     for (std::size_t i = 0; i < v->size(); ++i) (void)p_.number((*v)[i], child(at, i));
+    return std::nullopt;
   }
 
   void boolean(const Json& object, const std::string& pointer, std::string_view key) {
