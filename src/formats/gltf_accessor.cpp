@@ -160,7 +160,7 @@ void apply_sparse(const gltf_input::Model& model, const gltf_input::Accessor& ac
                                             std::to_string(accessor.count));
   }
   const int type = sparse.indices_type;
-  if (type != gltf_input::kUnsignedByte && type != gltf_input::kUnsignedShort && type != gltf_input::kUnsignedInt) {
+  if (!gltf_input::is_unsigned_integer(type)) {
     fail_at(path, sparse_at + "/indices/componentType", where + ": sparse indices must be unsigned bytes, shorts or ints");
   }
   gltf_input::Accessor indices_of;

@@ -21,6 +21,11 @@ constexpr int kUnsignedShort = 5123;
 constexpr int kUnsignedInt = 5125;
 constexpr int kFloat = 5126;
 
+// The component types of indices (of vertices, joints, sparse elements).
+constexpr bool is_unsigned_integer(int component_type) {
+  return component_type == kUnsignedByte || component_type == kUnsignedShort || component_type == kUnsignedInt;
+}
+
 // How far from 1 the length of a quaternion glTF asks to be unit may be (glTF-Validator's tolerance).
 constexpr double kUnitQuaternionSlack = 0.00769;
 

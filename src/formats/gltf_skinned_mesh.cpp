@@ -35,8 +35,7 @@ std::vector<double> elements(const Model& model, int accessor, int components, s
                              Values values = Values::Numbers) {
   const auto& a = model.accessors[static_cast<std::size_t>(accessor)];
   const std::string at = item("accessors", static_cast<std::size_t>(accessor));
-  const bool unsigned_integer = a.component_type == gltf_input::kUnsignedByte ||
-                                a.component_type == gltf_input::kUnsignedShort || a.component_type == gltf_input::kUnsignedInt;
+  const bool unsigned_integer = gltf_input::is_unsigned_integer(a.component_type);
   if (values == Values::Indices && (!unsigned_integer || a.normalized)) {
     fail_at(path, at + (unsigned_integer ? "/normalized" : "/componentType"),
             what + ": accessor " + std::to_string(accessor) +
