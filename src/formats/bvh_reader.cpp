@@ -2,10 +2,10 @@
 // depth), MOTION in one pass over the buffer straight into the frames × channels array (plain
 // decimals by the reader itself, any other number by fast_float).
 #include <algorithm>
-#include <exception>
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <numbers>
 #include <optional>
 #include <set>
@@ -751,8 +751,8 @@ const char* parse_motion(MotionParser& parser, const char* p, const char* end, b
       if (failed[i] != 0 || !parser.absorb(parsers[i], piece_values[i], sink != nullptr ? nullptr : &values)) {
         (void)parser.parse(pieces[i].first, pieces[i].second, last(i), values);
         deliver(parser, values, sink, channels);
-      } else if (sink != nullptr && parsers[i].parsed_values() > 0) {
-        sink->take_frames(piece_values[i], parsers[i].parsed_values(), parsers[i].rows());
+      } else {
+        deliver(parsers[i], piece_values[i], sink, channels);
       }
     }
     p = pieces.back().second;
