@@ -25,6 +25,16 @@ inline std::string describe(const Json& value) {
   return json::type_name(value);
 }
 
+// A value as a whole number of at least 0, or nothing. JSON has one kind of number: 4.0 is the whole
+// number 4 (as glTF's validator reads it), up to 2^53, where doubles stop holding every one.
+inline std::optional<std::uint64_t> as_whole(const Json& v) {
+  if (v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0)) return v.get<std::uint64_t>();
+  if (v.is_number_float() && v.get<double>() >= 0 && v.get<double>() <= 0x1p53 && v.get<double>() == std::floor(v.get<double>())) {
+    return static_cast<std::uint64_t>(v.get<double>());
+  }
+  return std::nullopt;
+}
+
 // Typed checks of members at a JSON pointer; each returns nothing (and records why) when the value is
 // missing where required, mistyped or out of range.
 class Checker {
@@ -53,15 +63,12 @@ class Checker {
   bool object(const Json& value, const std::string& pointer) { return p_.expect_object(value, pointer); }
 
   std::optional<std::uint64_t> whole_value(const Json& v, const std::string& pointer, std::uint64_t min) {
-    // JSON has one kind of number: 4.0 is the whole number 4 (as glTF's validator reads it). Up to
-    // 2^53, where doubles stop holding every whole number.
-    const bool whole_float = v.is_number_float() && v.get<double>() >= 0 && v.get<double>() <= 0x1p53 &&
-                             v.get<double>() == std::floor(v.get<double>());
-    if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0) && !whole_float) {
+    const auto whole = as_whole(v);
+    if (!whole) {
       p_.add(pointer, "expected a whole number of at least " + std::to_string(min) + ", got " + describe(v));
       return std::nullopt;
     }
-    const auto x = whole_float ? static_cast<std::uint64_t>(v.get<double>()) : v.get<std::uint64_t>();
+    const std::uint64_t x = *whole;
     if (x < min) {
       p_.add(pointer, "must be at least " + std::to_string(min) + ", got " + std::to_string(x));
       return std::nullopt;

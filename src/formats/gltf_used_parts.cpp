@@ -2,16 +2,15 @@
 #include "formats/gltf_used_parts.hpp"
 
 #include <charconv>
-#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string_view>
 
+#include "formats/gltf_checker.hpp"
+
 namespace posec::gltf_input {
 
 namespace {
-
-using json::Json;
 
 const Json& array_at(const Json& object, std::string_view key) {
   static const Json kEmpty = Json::array();
@@ -26,15 +25,10 @@ const Json* object_at(const Json& object, std::string_view key) {
   return it != object.end() && it->is_object() ? &*it : nullptr;
 }
 
-// A member that is an index below `count` (a whole number, 4.0 included), else nothing.
+// A value that is an index below `count` (a whole number, 4.0 included), else nothing.
 std::optional<std::size_t> index_in(const Json& value, std::size_t count) {
-  if (value.is_number_unsigned()) {
-    const auto x = value.get<std::uint64_t>();
-    if (x < count) return static_cast<std::size_t>(x);
-  } else if (value.is_number_float()) {
-    const double x = value.get<double>();
-    if (x >= 0 && x == std::floor(x) && x < static_cast<double>(count)) return static_cast<std::size_t>(x);
-  }
+  const auto x = as_whole(value);
+  if (x && *x < count) return static_cast<std::size_t>(*x);
   return std::nullopt;
 }
 
