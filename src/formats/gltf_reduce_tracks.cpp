@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <thread>
 #include <tuple>
 
 #include "formats/gltf_cubic_fit.hpp"
@@ -12,6 +11,7 @@
 #include "model/trs.hpp"
 #include "posec/base/error.hpp"
 #include "posec/base/number_format.hpp"
+#include "posec/base/parallel.hpp"
 
 namespace posec::gltf_write {
 
@@ -525,15 +525,9 @@ double verify(const NodeTree& tree, const ClipTracks& tracks, const StoredTracks
   const std::size_t frames = tracks.times.size();
   const std::size_t blocks = std::max<std::size_t>(1, std::min<std::size_t>(threads, frames / 1024));
   std::vector<VerifiedBlock> results(blocks);
-  {
-    std::vector<std::jthread> pool;
-    for (std::size_t k = 1; k < blocks; ++k) {
-      pool.emplace_back([&, k] {
-        verify_block(tree, tracks, stored, reduced, tolerance, shell, frames * k / blocks, frames * (k + 1) / blocks, results[k]);
-      });
-    }
-    verify_block(tree, tracks, stored, reduced, tolerance, shell, 0, frames / blocks, results[0]);
-  }
+  parallel_for(blocks, static_cast<unsigned>(blocks), [&](std::size_t k) {
+    verify_block(tree, tracks, stored, reduced, tolerance, shell, frames * k / blocks, frames * (k + 1) / blocks, results[k]);
+  });
   violated.assign(tree.size(), 0);
   double worst = 0.0;
   std::vector<double> worst_at(tree.size(), tolerance);
@@ -587,14 +581,11 @@ class Reducer {
     // Tracks are independent: the threads take nodes in turn.
     {
       const unsigned workers = std::max(1u, std::min<unsigned>(options_.threads, static_cast<unsigned>(nodes)));
-      const auto work = [&](unsigned w) {
+      parallel_for(workers, workers, [&](std::size_t w) {
         for (std::size_t node = w; node < nodes; node += workers) {
           for (int path = 0; path < 3; ++path) choose(out, node, path, share[node][static_cast<std::size_t>(path)]);
         }
-      };
-      std::vector<std::jthread> pool;
-      for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
-      work(0);
+      });
     }
     std::vector<std::uint32_t> violated;
     while (true) {

@@ -3,16 +3,13 @@
 // the channels that are written, and nothing else.
 #include "formats/gltf_write_tracks.hpp"
 
+#include <algorithm>
+#include <functional>
 #include <map>
 #include <string>
 
 #include "formats/gltf_reduce_tracks.hpp"
-
-#include <algorithm>
-#include <barrier>
-#include <exception>
-#include <functional>
-#include <thread>
+#include "posec/base/parallel.hpp"
 
 namespace posec::gltf_write {
 
@@ -32,53 +29,14 @@ void keep_keys(std::vector<T>& values, const std::vector<std::uint32_t>& keys, i
   values.resize(keys.size() * w);
 }
 
-// Runs work(w) for each worker w on every block next_block() makes, all workers on one block at a
-// time (worker 0 on this thread), then after_block(). Workers wait at the barrier for each block;
-// `finished` tells them there is none left. An exception anywhere ends the loop only after every
-// worker is out of it, and is then rethrown.
+// Runs work(w) for each worker w in [0, workers) on every block next_block() makes, the workers of
+// the shared pool on one block at a time, then after_block(). The first exception stops the loop
+// once the block's workers are done, and is rethrown.
 template <typename NextBlock, typename Work, typename AfterBlock>
 void run_blocks(unsigned workers, NextBlock&& next_block, Work&& work, AfterBlock&& after_block) {
-  bool finished = false;
-  std::vector<std::exception_ptr> errors(workers);
-  std::barrier sync(static_cast<std::ptrdiff_t>(workers));
-  auto guarded_block = [&](unsigned w) {
-    try {
-      work(w);
-    } catch (...) {
-      errors[w] = std::current_exception();
-    }
-  };
-  {
-    std::vector<std::jthread> pool;
-    for (unsigned w = 1; w < workers; ++w) {
-      pool.emplace_back([&, w] {
-        while (true) {
-          sync.arrive_and_wait();
-          if (finished) return;
-          guarded_block(w);
-          sync.arrive_and_wait();
-        }
-      });
-    }
-    while (true) {
-      bool more = false;
-      try {
-        more = next_block();
-      } catch (...) {
-        errors[0] = std::current_exception();
-      }
-      if (!more) break;
-      sync.arrive_and_wait();
-      guarded_block(0);
-      sync.arrive_and_wait();
-      if (std::any_of(errors.begin(), errors.end(), [](const auto& e) { return e != nullptr; })) break;
-      after_block();
-    }
-    finished = true;
-    sync.arrive_and_wait();
-  }
-  for (const auto& error : errors) {
-    if (error) std::rethrow_exception(error);
+  while (next_block()) {
+    parallel_for(workers, workers, [&](std::size_t w) { work(static_cast<unsigned>(w)); });
+    after_block();
   }
 }
 
@@ -255,7 +213,9 @@ class ClipSampler {
   const double* block_values_ = nullptr;
   std::size_t block_first_ = 0;
   std::size_t block_count_ = 0;
-  std::vector<double> fed_;  // a feed's block
+  std::vector<double> fed_;  // a feed's piece: fed_count_ frames, the first fed_used_ of them sampled
+  std::size_t fed_count_ = 0;
+  std::size_t fed_used_ = 0;
   // Per worker, the block's TRS of the joint in hand, for joints that get it from their channels.
   std::vector<std::vector<double>> block_trs_;
 };
@@ -281,7 +241,7 @@ UndrivenTracks undriven_tracks(const Skeleton& skeleton, bool keep_constant) {
 }
 
 unsigned track_workers(unsigned threads, std::size_t joints) {
-  const unsigned workers = threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : threads;
+  const unsigned workers = resolve_threads(threads);
   return static_cast<unsigned>(std::min<std::size_t>(workers, joints));
 }
 
