@@ -1,4 +1,7 @@
-// Input from a path or standard input, whole or in pieces.
+// Input from a path or standard input, whole or in pieces. Reads go straight to the descriptor, in
+// the sizes the readers ask for: no stdio buffer between the file and the text, and a regular file
+// is read with sequential read-ahead advised.
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -15,14 +18,16 @@ namespace posec {
 InputStream::InputStream(std::string path) : path_(std::move(path)) {
   const bool from_stdin = path_ == "-";
   display_name_ = from_stdin ? "<stdin>" : path_;
-  file_ = from_stdin ? stdin : std::fopen(path_.c_str(), "rb");
-  if (file_ == nullptr) {
+  fd_ = from_stdin ? STDIN_FILENO : ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd_ < 0) {
     throw InputError(in_file(path_, std::string("cannot open: ") + std::strerror(errno)));
   }
   owned_ = !from_stdin;
   struct stat info {};
-  if (owned_ && ::fstat(fileno(file_), &info) == 0 && S_ISREG(info.st_mode)) {
+  if (owned_ && ::fstat(fd_, &info) == 0 && S_ISREG(info.st_mode)) {
     size_ = static_cast<std::uint64_t>(info.st_size);
+    // Only advice: the kernel reads further ahead, which a reader going front to back wants.
+    (void)::posix_fadvise(fd_, 0, 0, POSIX_FADV_SEQUENTIAL);
   }
 }
 
@@ -31,30 +36,41 @@ std::string InputStream::tail(std::size_t bytes) const {
   const std::uint64_t count = std::min<std::uint64_t>(bytes, *size_);
   std::string text(static_cast<std::size_t>(count), '\0');
   // pread leaves the stream's position alone.
-  const ssize_t got = ::pread(fileno(file_), text.data(), text.size(), static_cast<off_t>(*size_ - count));
+  const ssize_t got = ::pread(fd_, text.data(), text.size(), static_cast<off_t>(*size_ - count));
   if (got < 0) return {};
   text.resize(static_cast<std::size_t>(got));
   return text;
 }
 
 InputStream::~InputStream() {
-  if (owned_) std::fclose(file_);
+  if (owned_) ::close(fd_);
+}
+
+std::size_t InputStream::read_into(char* out, std::size_t max) {
+  std::size_t got = 0;
+  // Until max or the end, from a pipe as from a file, as fread reads.
+  while (!ended_ && got < max) {
+    const ssize_t n = ::read(fd_, out + got, max - got);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw InputError(in_file(display_name_, std::string("cannot read: ") + std::strerror(errno)));
+    }
+    if (n == 0) {
+      ended_ = true;
+      break;
+    }
+    got += static_cast<std::size_t>(n);
+  }
+  return got;
 }
 
 bool InputStream::read_more(std::string& buffer, std::size_t max) {
   if (ended_ || max == 0) return !ended_;
   const std::size_t before = buffer.size();
   buffer.resize(before + max);
-  const std::size_t got = std::fread(buffer.data() + before, 1, max, file_);
+  const std::size_t got = read_into(buffer.data() + before, max);
   buffer.resize(before + got);
-  if (got == 0) {
-    if (std::ferror(file_) != 0) {
-      throw InputError(in_file(display_name_, std::string("cannot read: ") + std::strerror(errno)));
-    }
-    ended_ = true;
-    return false;
-  }
-  return true;
+  return got > 0;
 }
 
 void InputStream::read_rest(std::string& buffer) {

@@ -3,7 +3,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -31,6 +30,9 @@ class InputStream {
   // Appends up to `max` more bytes to `buffer`; returns false, appending nothing, at the end of the
   // input. Throws InputError when reading fails.
   bool read_more(std::string& buffer, std::size_t max);
+  // Reads `max` bytes into `out`, which need not be initialised, or fewer at the end of the input;
+  // returns how many. Throws InputError when reading fails.
+  std::size_t read_into(char* out, std::size_t max);
   // Appends everything left.
   void read_rest(std::string& buffer);
 
@@ -45,7 +47,7 @@ class InputStream {
  private:
   std::string path_;
   std::string display_name_;
-  std::FILE* file_ = nullptr;
+  int fd_ = -1;
   bool owned_ = false;
   bool ended_ = false;
   std::optional<std::uint64_t> size_;
