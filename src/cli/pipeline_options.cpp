@@ -109,8 +109,8 @@ void add_pipeline_options(CLI::App* cmd, const std::shared_ptr<PipelineState>& s
   add_input_options(cmd, s.input);
   add_clip_edit_options(cmd, s.edits);
   cmd->add_option("-j,--threads", s.options.write.threads,
-                  "Workers for a batch, threads for forward kinematics otherwise (default 0: one per core); "
-                  "the output is the same for any number")
+                  "Workers for a batch, threads for reading, forward kinematics and writing otherwise (default 0: one per "
+                  "core); the output is the same for any number")
       ->check(whole_number_in(0, 4096));
 
   cmd->callback([cmd, state, &global, &run, shared_skeleton] {

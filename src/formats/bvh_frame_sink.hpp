@@ -25,6 +25,10 @@ class BvhFrameSink {
   virtual void take_frames(std::vector<double>& values, std::size_t value_count, std::size_t count) {
     frames({values.data(), value_count}, count);
   }
+  // How many of the reader's `most` threads to parse the next piece of text on: one when the sink
+  // has frames waiting for its consumer (parsing faster would only compete with it for the
+  // cores), all of them when the consumer waits for the reader. By default, all.
+  virtual unsigned parse_threads(unsigned most) { return most; }
 };
 
 }  // namespace posec

@@ -687,16 +687,25 @@ void deliver(MotionParser& parser, std::vector<double>& values, BvhFrameSink* si
   parser.restart_values();
 }
 
-// Parses [p, end) as parser.parse does, on up to `threads` threads: the whole lines a step at a
-// time, each step split at line feeds into a piece a thread (of `sizes`), each piece
-// parsed on its own, then taken in order. A piece whose parse fails, or whose rows are the first
-// to pass the Frames: count, is parsed again in place, so that errors (and the problems a
-// keep-going read lists) carry the lines, and come in the order, that the serial reader gives:
-// the values and the errors are the same for any number of threads. Text after the last line
-// feed waits for more (or, at the end, goes to the last piece); text without line feeds (CR line
-// breaks only, or one long line) is parsed serially.
+// What parse_motion keeps from one call to the next: the pieces' vectors keep their capacity, so
+// a long text's pieces are parsed into memory faulted in once.
+struct PieceWork {
+  std::vector<std::pair<const char*, const char*>> pieces;
+  std::vector<MotionParser> parsers;
+  std::vector<std::vector<double>> values;
+  std::vector<std::uint8_t> failed;
+};
+
+// Parses [p, end) as parser.parse does, on up to `threads` threads (a sink may ask for fewer, step
+// by step): the whole lines a step at a time, each step split at line feeds into a piece a thread
+// (of `sizes`), each piece parsed on its own, then taken in order. A piece whose parse fails, or
+// whose rows are the first to pass the Frames: count, is parsed again in place, so that errors
+// (and the problems a keep-going read lists) carry the lines, and come in the order, that the
+// serial reader gives: the values and the errors are the same for any number of threads. Text
+// after the last line feed waits for more (or, at the end, goes to the last piece); text without
+// line feeds (CR line breaks only, or one long line) is parsed serially.
 const char* parse_motion(MotionParser& parser, const char* p, const char* end, bool final, std::vector<double>& values,
-                         unsigned threads, PieceSizes sizes, BvhFrameSink* sink, std::size_t channels) {
+                         unsigned threads, PieceSizes sizes, BvhFrameSink* sink, std::size_t channels, PieceWork& work) {
   const auto size = static_cast<std::size_t>(end - p);
   const void* last_feed = size == 0 ? nullptr : memrchr(p, '\n', size);
   if (threads <= 1 || !parser.has_channels() || size < 2 * sizes.smallest || last_feed == nullptr) {
@@ -705,15 +714,18 @@ const char* parse_motion(MotionParser& parser, const char* p, const char* end, b
     return rest;
   }
   const char* const limit = final ? end : static_cast<const char*>(last_feed) + 1;
-  std::vector<std::pair<const char*, const char*>> pieces;
-  std::vector<MotionParser> parsers;
-  std::vector<std::vector<double>> piece_values(threads);
-  std::vector<std::uint8_t> failed(threads);
+  auto& pieces = work.pieces;
+  auto& parsers = work.parsers;
+  auto& piece_values = work.values;
+  auto& failed = work.failed;
+  piece_values.resize(threads);
+  failed.resize(threads);
   while (p < limit) {
     pieces.clear();
+    const unsigned now = sink != nullptr ? std::clamp(sink->parse_threads(threads), 1u, threads) : threads;
     const auto left = static_cast<std::size_t>(limit - p);
-    const std::size_t piece = std::clamp<std::size_t>(left / threads + 1, sizes.smallest, sizes.largest);
-    for (const char* q = p; q < limit && pieces.size() < threads;) {
+    const std::size_t piece = std::clamp<std::size_t>(left / now + 1, sizes.smallest, sizes.largest);
+    for (const char* q = p; q < limit && pieces.size() < now;) {
       const char* e = q + std::min(piece, static_cast<std::size_t>(limit - q));
       if (e < limit) {
         const void* feed = std::memchr(e, '\n', static_cast<std::size_t>(limit - e));
@@ -724,6 +736,12 @@ const char* parse_motion(MotionParser& parser, const char* p, const char* end, b
     }
     // Only the piece that ends the text may end without a line break.
     const auto last = [&](std::size_t i) { return final && pieces[i].second == end; };
+    if (pieces.size() == 1) {
+      (void)parser.parse(pieces[0].first, pieces[0].second, last(0), values);
+      deliver(parser, values, sink, channels);
+      p = pieces[0].second;
+      continue;
+    }
     parsers.clear();
     for (std::size_t i = 0; i < pieces.size(); ++i) parsers.push_back(parser.piece());
     // Without a sink, the first piece is parsed in place, by the parser itself, straight into
@@ -939,6 +957,7 @@ BvhDocument read_bvh_text(TextWindow& text, const std::string& source, const Bvh
   MotionParser parser(header.motion_line, column_to_dof, header.motion.declared_frames, source, options.keep_going);
   const unsigned threads = resolve_threads(options.threads);
   const PieceSizes pieces = options.piece_bytes == 0 ? PieceSizes{} : PieceSizes{options.piece_bytes, options.piece_bytes};
+  PieceWork work;
   text.consume(header.motion_start);
   if (sink == nullptr && channel_count > 0) {
     // Reserve what the data can hold at most (two bytes per number), never what the header claims.
@@ -952,10 +971,12 @@ BvhDocument read_bvh_text(TextWindow& text, const std::string& source, const Bvh
   while (true) {
     const std::string_view view = text.view();
     const char* rest = parse_motion(parser, view.data(), view.data() + view.size(), text.complete(), clip.values,
-                                    threads, pieces, sink, channel_count);
+                                    threads, pieces, sink, channel_count, work);
     if (text.complete()) break;
     text.consume(static_cast<std::size_t>(rest - view.data()));
-    text.read_more(threads * pieces.largest);
+    // A sink is given the motion a window of the largest piece at a time, split over the threads,
+    // so that parsing on more threads holds no more text and no more rows than on one.
+    text.read_more(sink != nullptr ? pieces.largest : threads * pieces.largest);
   }
 
   const std::size_t rows =

@@ -23,10 +23,14 @@ namespace {
 
 class BvhReadAhead final : public FrameSource, public BvhFrameSink {
  public:
-  BvhReadAhead(InputStream& input, std::string head, const ReadOptions& options) : input_size_(input.size()) {
+  BvhReadAhead(InputStream& input, std::string head, const ReadOptions& options)
+      : input_size_(input.size()), bvh_(options.bvh) {
+    // The motion is parsed on the run's threads while the consumer waits for it (parse_threads),
+    // which the shared pool divides between this reader and the consumer.
+    bvh_.threads = options.threads;
     reader_ = std::jthread([this, &input, head = std::move(head), &options]() mutable {
       try {
-        (void)read_bvh(input, std::move(head), options.bvh, options.warnings, this);
+        (void)read_bvh(input, std::move(head), bvh_, options.warnings, this);
       } catch (const Cancelled&) {
       } catch (...) {
         std::lock_guard lock(mutex_);
@@ -109,12 +113,17 @@ class BvhReadAhead final : public FrameSource, public BvhFrameSink {
     }
     changed_.notify_all();
   }
+  unsigned parse_threads(unsigned most) override {
+    std::lock_guard lock(mutex_);
+    return pieces_.empty() ? most : 1;
+  }
   [[noreturn]] void rethrow_or_fail() {
     if (error_) std::rethrow_exception(error_);
     throw InputError(in_file("<bvh>", "the BVH reader ended without a header"));
   }
 
   std::optional<std::uint64_t> input_size_;
+  BvhReadOptions bvh_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::optional<BvhDocument> document_;
@@ -142,7 +151,6 @@ OpenedInput open_bvh_input(InputStream& input, std::string head, const ReadOptio
       (size >= kReadAheadAlways || (options.threads != 1 && size >= options.read_ahead_from_bytes))) {
     auto ahead = std::make_unique<BvhReadAhead>(input, std::move(head), options);
     opened.euler_order = ahead->document().euler_order;
-    opened.reads_ahead = true;
     opened.frames = std::move(ahead);
     return opened;
   }

@@ -44,9 +44,6 @@ class GltfOutput final : public ClipWriter {
     return options_.gltf.bind_frame.has_value() || !gltf_streamable(skeleton);
   }
   [[nodiscard]] std::size_t max_clips() const override { return SIZE_MAX; }
-  // Writer workers on every core would take turns with the reader (measured: 0.37 s with one worker
-  // beside it, 0.44 s with two, on 2 cores).
-  [[nodiscard]] bool yields_a_core_to_a_reader() const override { return true; }
   void set_threads(unsigned threads) override { threads_ = threads; }
 
   void write(const Skeleton& skeleton, std::span<const WriterClip> clips) override {

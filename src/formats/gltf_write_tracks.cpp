@@ -191,8 +191,15 @@ class ClipSampler {
       block_count_ = std::min(kBlockFrames, clip_.clip->frame_count() - block_first_);
       block_values_ = clip_.clip->values.data() + block_first_ * dofs_;
     } else {
-      block_count_ = clip_.feed->next(fed_);
-      block_values_ = fed_.data();
+      // A feed's piece is taken a cache-sized block at a time too: a reader's piece of a megabyte
+      // of text holds more Φ rows than a core's cache, which every joint would read again.
+      if (fed_used_ == fed_count_) {
+        fed_count_ = clip_.feed->next(fed_);
+        fed_used_ = 0;
+      }
+      block_count_ = std::min(kBlockFrames, fed_count_ - fed_used_);
+      block_values_ = fed_.data() + fed_used_ * dofs_;
+      fed_used_ += block_count_;
     }
     for (auto& buffer : block_trs_) buffer.resize(std::max(buffer.size(), kTrsComponents * block_count_));
     return block_count_ > 0;

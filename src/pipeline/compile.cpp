@@ -163,12 +163,9 @@ void write_clips(OpenedClips& run, ClipWriter& writer, const WriteOptions& optio
     }
     clips.push_back(clip);
   }
-  // A reader parsing ahead on a thread of its own takes a core from a writer that says it should.
-  const unsigned threads = resolve_threads(options.threads);
-  const bool reading_ahead = std::any_of(run.inputs.begin(), run.inputs.end(),
-                                         [](const OpenedInput& input) { return input.reads_ahead; });
-  const bool yield = reading_ahead && !held.front() && writer.yields_a_core_to_a_reader();
-  writer.set_threads(yield ? std::max(2u, threads) - 1 : threads);
+  // A reader parsing ahead shares the run's threads with the writer through the one pool, so the
+  // writer takes them all.
+  writer.set_threads(resolve_threads(options.threads));
   writer.write(clips.front().frames->skeleton(), clips);
 }
 

@@ -63,9 +63,6 @@ class ClipWriter {
   [[nodiscard]] virtual bool reads_frames() const { return true; }
   // The unit the format writes lengths in when none is asked for; empty: the skeleton's own.
   [[nodiscard]] virtual std::optional<LengthUnit> default_length_unit() const { return std::nullopt; }
-  // Whether a reader parsing ahead on a thread of its own should take one of the writer's threads
-  // (it competes with them for the cores: measured so for glTF, not for world CSV).
-  [[nodiscard]] virtual bool yields_a_core_to_a_reader() const { return false; }
   // How many threads its own parallel work may use (FK, formatting); the pipeline sets it.
   virtual void set_threads(unsigned threads) = 0;
   // Writes everything, or nothing (outputs go to temporary files renamed at the end).

@@ -26,7 +26,6 @@ struct OpenedInput {
   std::vector<std::string> files_read;  // the input and any file it refers to (a .gltf's .bin)
   bool rest_pose = false;   // the clip is the rest pose (the input has no motion of its own)
   bool resampled = false;   // already at ReadOptions::gltf.resample's rate (a glTF's own samplers)
-  bool reads_ahead = false; // parsed on a thread of its own as its frames are pulled
   // The input's skinned mesh, when its reader was asked for it (a glTF's, GltfReadOptions::read_mesh).
   std::shared_ptr<const SkinnedMesh> mesh;
 };
