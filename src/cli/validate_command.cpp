@@ -3,6 +3,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/input_options.hpp"
+#include "cli/option_checks.hpp"
 #include "posec/pipeline/validate.hpp"
 
 namespace posec::cli {
@@ -14,6 +15,7 @@ void add_validate_command(CLI::App& app, const GlobalOptions& global, Runner& ru
     std::vector<std::string> files;
     std::string skeleton;
     InputOptions input;
+    unsigned threads = 0;
   };
   auto state = std::make_shared<State>();
   cmd->add_option("files", state->files,
@@ -24,10 +26,15 @@ void add_validate_command(CLI::App& app, const GlobalOptions& global, Runner& ru
                   "Skeleton (posec JSON, BVH or glTF) to check pose files against (without it, only their "
                   "structure is checked)");
   add_input_options(cmd, state->input);
+  cmd->add_option("-j,--threads", state->threads,
+                  "Threads that parse a BVH's motion or a pose CSV's rows (default 0: one per core); the errors are the "
+                  "same for any number")
+      ->check(whole_number_in(0, 4096));
   cmd->footer(R"(Examples:
   posec validate samples/arm/arm.skeleton.json
   posec validate --skeleton arm.skeleton.json wave.pose.json wave.pose.csv
   posec validate mocap/*.bvh character.glb
+  posec validate -j 1 big.bvh
 
 Exit status: 0 every file is valid, 2 otherwise.)");
   cmd->callback([state, &global, &run] {
@@ -38,6 +45,7 @@ Exit status: 0 every file is valid, 2 otherwise.)");
       ReadOptions read;
       state->input.apply(read);
       options.bvh = read.bvh;
+      options.threads = state->threads;
       options.gltf = read.gltf;
       options.warnings = stderr_warnings(global);
       const ValidateReport report = validate_files(options);

@@ -1,5 +1,6 @@
 // Reads pose CSV: a header of DoF names (optionally led by `time` or `frame`), one row per frame.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "formats/shown_text.hpp"
 #include "formats/text_window.hpp"
 #include "posec/base/number_format.hpp"
+#include "posec/base/parallel.hpp"
 #include "posec/formats/pose_reader.hpp"
 
 namespace posec {
@@ -136,8 +138,13 @@ double parse_number(const Field& field, const Line& line, const std::string& sou
 class PoseCsvReader {
  public:
   PoseCsvReader(TextWindow text, std::string source, const Skeleton* skeleton, std::vector<double> rest,
-                ProblemList* keep_going)
-      : text_(std::move(text)), source_(std::move(source)), rest_(std::move(rest)), keep_going_(keep_going) {
+                ProblemList* keep_going, unsigned threads, std::size_t chunk_bytes)
+      : text_(std::move(text)),
+        source_(std::move(source)),
+        rest_(std::move(rest)),
+        keep_going_(keep_going),
+        threads_(resolve_threads(threads)),
+        chunk_bytes_(chunk_bytes) {
     Line line;
     bool have_header = false;
     while (next_line(line)) {
@@ -195,6 +202,9 @@ class PoseCsvReader {
   // Replaces `values` with up to kPieceFrames more rows and returns their count; 0 at the end, once
   // the file has been found to hold at least one row.
   std::size_t next(std::vector<double>& values) {
+    if (threads_ > 1) {
+      if (const auto count = next_in_parallel(values)) return *count;
+    }
     const std::size_t n = rest_.size();
     values.resize(kPieceFrames * n);
     std::size_t count = 0;
@@ -209,7 +219,6 @@ class PoseCsvReader {
         } catch (const InputError& error) {
           // The row is left out, and the reading goes on.
           for (const Diagnostic& d : error.diagnostics()) keep_going_->add(d);
-          if (parsed_.index_values.size() > parsed_.row_lines.size()) parsed_.index_values.pop_back();
           rows_left_out_ = true;
           continue;
         }
@@ -232,30 +241,136 @@ class PoseCsvReader {
 
  private:
   static constexpr std::size_t kPieceFrames = 1024;
+  // A thread's chunk of text when rows are parsed on several: about a serial piece's rows of
+  // mocap; none shorter than kSmallestChunk.
+  static constexpr std::size_t kChunkBytes = std::size_t{256} << 10;
+  static constexpr std::size_t kSmallestChunk = std::size_t{16} << 10;
 
   // One row into `frame` (n values): its index, if any, into parsed_.index_values.
   void read_row(const Line& line, double* const frame) {
     saw_rows_ = true;
-    split(line, source_, fields_);
-    if (fields_.size() != columns_in_row_) {
+    double index = 0.0;
+    parse_row(line, frame, fields_, index);
+    if (parsed_.index != IndexColumn::None) parsed_.index_values.push_back(index);
+  }
+
+  // One row into `frame` (n values), and its index column's value, if any, into `index`; `fields`
+  // is scratch. Reads nothing of the reader's state but the header's.
+  void parse_row(const Line& line, double* const frame, std::vector<Field>& fields, double& index) const {
+    split(line, source_, fields);
+    if (fields.size() != columns_in_row_) {
       throw InputError(at_position(source_, line.number, 1,
                                    "expected " + std::to_string(columns_in_row_) +
-                                       " fields as in the header, got " + std::to_string(fields_.size())));
+                                       " fields as in the header, got " + std::to_string(fields.size())));
     }
     std::copy(rest_.begin(), rest_.end(), frame);
     if (parsed_.index != IndexColumn::None) {
-      if (fields_[0].value().empty()) {
-        throw InputError(at_position(source_, line.number, fields_[0].column,
+      if (fields[0].value().empty()) {
+        throw InputError(at_position(source_, line.number, fields[0].column,
                                      std::string("missing ") + (parsed_.index == IndexColumn::Time ? "time" : "frame")));
       }
-      parsed_.index_values.push_back(parse_number(fields_[0], line, source_));
+      index = parse_number(fields[0], line, source_);
     }
-    for (std::size_t c = first_; c < fields_.size(); ++c) {
-      if (fields_[c].value().empty()) continue;  // the DoF's rest value
-      const double value = parse_number(fields_[c], line, source_);
+    for (std::size_t c = first_; c < fields.size(); ++c) {
+      if (fields[c].value().empty()) continue;  // the DoF's rest value
+      const double value = parse_number(fields[c], line, source_);
       const std::int64_t dof = parsed_.columns[c - first_];
       if (dof >= 0) frame[static_cast<std::size_t>(dof)] = value;
     }
+  }
+
+  // The rows of the next stretch of whole lines, split at line feeds into a chunk a thread, each
+  // parsed on its own and then taken in order. Nothing (and nothing changed) where the stretch is
+  // too short to split, a line is longer than a stretch, or any chunk fails: the serial reader
+  // then takes the text from here, so that errors, their lines and the rows a keep-going read
+  // leaves out are exactly its own, for any number of threads.
+  std::optional<std::size_t> next_in_parallel(std::vector<double>& values) {
+    const std::size_t step = threads_ * (chunk_bytes_ != 0 ? chunk_bytes_ : kChunkBytes);
+    std::string_view rest = text_.view().substr(position_);
+    while (rest.size() < step && !text_.complete()) {
+      text_.consume(position_);
+      position_ = 0;
+      text_.read_more(step);
+      rest = text_.view();
+    }
+    std::size_t cut = std::min(step, rest.size());
+    if (cut < rest.size()) {
+      const std::size_t feed = rest.find('\n', cut);
+      if (feed == std::string_view::npos && !text_.complete()) return std::nullopt;
+      cut = feed == std::string_view::npos ? rest.size() : feed + 1;
+    }
+    if (cut < (chunk_bytes_ != 0 ? 1 : 2 * kSmallestChunk)) return std::nullopt;
+    chunks_.resize(threads_);
+    std::size_t count = 0;
+    for (std::size_t begin = 0; begin < cut && count < threads_; ++count) {
+      std::size_t end = std::min(cut, begin + cut / threads_ + 1);
+      if (end < cut) {
+        const std::size_t feed = rest.find('\n', end);
+        end = feed == std::string_view::npos || feed >= cut ? cut : feed + 1;
+      }
+      chunks_[count].text = rest.substr(begin, end - begin);
+      begin = end;
+    }
+    std::atomic<bool> failed{false};
+    parallel_for(count, threads_, [&](std::size_t c) {
+      if (!parse_chunk(chunks_[c])) failed = true;
+    });
+    if (failed) return std::nullopt;
+    const std::size_t n = rest_.size();
+    values.clear();
+    for (std::size_t c = 0; c < count; ++c) {
+      const CsvChunk& chunk = chunks_[c];
+      values.insert(values.end(), chunk.values.begin(), chunk.values.end());
+      parsed_.index_values.insert(parsed_.index_values.end(), chunk.index_values.begin(), chunk.index_values.end());
+      for (const std::size_t line : chunk.row_lines) parsed_.row_lines.push_back(line_number_ + line);
+      line_number_ += chunk.lines;
+    }
+    position_ += cut;
+    const std::size_t rows = n == 0 ? 0 : values.size() / n;
+    saw_rows_ = saw_rows_ || rows > 0;
+    if (rows == 0) return std::nullopt;  // blank lines only: the serial reader says what follows
+    return rows;
+  }
+
+  // A stretch of whole lines parsed on its own: its rows, their index values and their lines
+  // (counted from the chunk's first, 1), the lines it holds.
+  struct CsvChunk {
+    std::string_view text;
+    std::vector<double> values;
+    std::vector<double> index_values;
+    std::vector<std::size_t> row_lines;
+    std::size_t lines = 0;
+    std::vector<Field> fields;
+  };
+
+  // Parses one chunk's rows; false at the first row that is not right (the serial reader will say
+  // what is wrong).
+  bool parse_chunk(CsvChunk& chunk) const {
+    chunk.values.clear();
+    chunk.index_values.clear();
+    chunk.row_lines.clear();
+    chunk.lines = 0;
+    const std::size_t n = rest_.size();
+    const std::string_view text = chunk.text;
+    for (std::size_t begin = 0; begin < text.size();) {
+      const std::size_t feed = text.find('\n', begin);
+      const std::size_t end = feed == std::string_view::npos ? text.size() : feed;
+      std::string_view raw = text.substr(begin, end - begin);
+      begin = feed == std::string_view::npos ? text.size() : feed + 1;
+      if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
+      ++chunk.lines;
+      if (is_blank(raw)) continue;
+      chunk.values.resize(chunk.values.size() + n);
+      double index = 0.0;
+      try {
+        parse_row({raw, 0}, chunk.values.data() + chunk.values.size() - n, chunk.fields, index);
+      } catch (const InputError&) {
+        return false;
+      }
+      if (parsed_.index != IndexColumn::None) chunk.index_values.push_back(index);
+      chunk.row_lines.push_back(chunk.lines);
+    }
+    return true;
   }
 
   // The next line (LF or CRLF) of the text, read in as needed; its view lasts until the next call.
@@ -290,6 +405,9 @@ class PoseCsvReader {
   ProblemList* keep_going_;
   bool saw_rows_ = false;  // a row was read, even one left out for its errors
   bool rows_left_out_ = false;
+  unsigned threads_;
+  std::size_t chunk_bytes_;  // 0: kChunkBytes
+  std::vector<CsvChunk> chunks_;  // kept for their vectors' capacity
 };
 
 // The rate of evenly spaced times from 0 that are exactly what a writer makes of it, frame / fps
@@ -365,7 +483,8 @@ class PoseCsvStream final : public PoseStream {
  public:
   PoseCsvStream(TextWindow text, std::string source, const Skeleton& skeleton, const PoseReadOptions& options,
                 const Warnings& warnings)
-      : reader_(std::move(text), source, &skeleton, skeleton.rest_pose(), options.keep_going),
+      : reader_(std::move(text), source, &skeleton, skeleton.rest_pose(), options.keep_going, options.threads,
+                options.chunk_bytes),
         finisher_(skeleton, std::move(source), warnings),
         options_(options) {}
 
@@ -424,8 +543,8 @@ Clip read_pose_csv(std::string_view text, const std::string& source, const Skele
 }
 
 namespace {
-void check_structure(TextWindow window, const std::string& source, ProblemList* keep_going) {
-  PoseCsvReader reader(std::move(window), source, nullptr, {}, keep_going);
+void check_structure(TextWindow window, const std::string& source, ProblemList* keep_going, unsigned threads) {
+  PoseCsvReader reader(std::move(window), source, nullptr, {}, keep_going, threads, 0);
   std::vector<double> values;
   while (reader.next(values) != 0) {
   }
@@ -434,11 +553,11 @@ void check_structure(TextWindow window, const std::string& source, ProblemList* 
 }  // namespace
 
 void check_pose_csv_structure(std::string_view text, const std::string& source) {
-  check_structure(TextWindow(text), source, nullptr);
+  check_structure(TextWindow(text), source, nullptr, 1);
 }
 
-void check_pose_csv_structure(InputStream& input, std::string head, ProblemList* keep_going) {
-  check_structure(TextWindow(input, std::move(head)), input.display_name(), keep_going);
+void check_pose_csv_structure(InputStream& input, std::string head, ProblemList* keep_going, unsigned threads) {
+  check_structure(TextWindow(input, std::move(head)), input.display_name(), keep_going, threads);
 }
 
 }  // namespace posec

@@ -49,5 +49,5 @@ namespace posec {
 void check_pose_json_structure(std::string_view text, const std::string& source);
 void check_pose_csv_structure(std::string_view text, const std::string& source);
 // The same read as it arrives; with `keep_going`, past the rows it can skip.
-void check_pose_csv_structure(InputStream& input, std::string head, ProblemList* keep_going);
+void check_pose_csv_structure(InputStream& input, std::string head, ProblemList* keep_going, unsigned threads);
 }  // namespace posec

@@ -9,12 +9,19 @@ namespace posec {
 
 namespace {
 
+// A pose CSV's rows are parsed on the run's threads.
+PoseReadOptions with_threads(const ReadOptions& options) {
+  PoseReadOptions pose = options.pose;
+  pose.threads = options.threads;
+  return pose;
+}
+
 class PoseSource final : public FrameSource {
  public:
   PoseSource(InputStream& input, std::string head, const Skeleton& skeleton, const ReadOptions& options)
       : input_(input),
         skeleton_(skeleton),
-        stream_(open_pose_stream(input, std::move(head), skeleton, options.pose, options.warnings)) {}
+        stream_(open_pose_stream(input, std::move(head), skeleton, with_threads(options), options.warnings)) {}
 
   [[nodiscard]] const Skeleton& skeleton() override { return skeleton_; }
   [[nodiscard]] FrameRate rate() override { return stream_->rate(); }
@@ -85,11 +92,12 @@ namespace posec {
 // A pose CSV is read as it is parsed, so a long clip is checked in little memory.
 void check_pose_csv_file(InputStream& input, std::string head, const CheckOptions& options) {
   if (options.skeleton == nullptr) {
-    check_pose_csv_structure(input, std::move(head), options.problems);
+    check_pose_csv_structure(input, std::move(head), options.problems, options.read.pose.threads);
     return;
   }
   PoseReadOptions pose;
   pose.keep_going = options.problems;
+  pose.threads = options.read.pose.threads;
   const auto poses = open_pose_stream(input, std::move(head), *options.skeleton, pose, options.read.warnings);
   std::vector<double> frames;
   while (poses->next(frames) != 0) {

@@ -24,6 +24,12 @@ struct PoseReadOptions {
   // When set (validate), a pose CSV's bad rows and unknown columns go here and the reading goes on
   // (the rows left out); other errors still end it.
   ProblemList* keep_going = nullptr;
+  // Threads that parse a pose CSV's rows (0: one per core), each a stretch of whole lines of about
+  // `chunk_bytes` (0: 256 KiB; a text shorter than two of 16 KiB is parsed on the calling thread):
+  // the same values and errors for any number. Tests make chunks small, so that short texts are
+  // split too.
+  unsigned threads = 1;
+  std::size_t chunk_bytes = 0;
 };
 
 // Picks the format from the file name (.json / .csv), else from the first non-blank character.
