@@ -19,6 +19,7 @@ class TextWindow {
  public:
   explicit TextWindow(std::string_view whole) : whole_(whole) {}
   TextWindow(InputStream& stream, std::string head) : stream_(&stream) {
+    if (head.empty()) return;
     reserve(head.size());
     std::memcpy(buffer_.get(), head.data(), head.size());
     end_ = head.size();
