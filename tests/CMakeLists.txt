@@ -33,6 +33,7 @@ add_executable(posec_unit_tests
   unit/bvh_parallel_test.cpp
   unit/parallel_test.cpp
   unit/pose_csv_parallel_test.cpp
+  unit/world_csv_parallel_test.cpp
 )
 # hwy: fk_batch_test checks posec's choice of instruction set against libhwy's detection.
 target_link_libraries(posec_unit_tests PRIVATE posec nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main

@@ -38,7 +38,7 @@ Side read_side(const DiffInput& input) {
     // A CSV side is a world CSV, whose reader says what is wrong with one that is not.
     if (!input.pose_path.empty()) throw InputError(in_file(input.pose_path, "a world CSV takes no pose file"));
     stream.read_rest(head);
-    side.csv = read_world_csv(head, side.name);
+    side.csv = read_world_csv(head, side.name, input.read.threads);
     side.csv->length_unit = input.unit;
     return side;
   }

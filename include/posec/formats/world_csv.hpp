@@ -60,6 +60,6 @@ struct WorldSeries {
 };
 
 // Reads a world-matrix (or positions) CSV as posec writes it.
-[[nodiscard]] WorldSeries read_world_csv(std::string_view text, const std::string& source);
+[[nodiscard]] WorldSeries read_world_csv(std::string_view text, const std::string& source, unsigned threads = 1);
 
 }  // namespace posec
