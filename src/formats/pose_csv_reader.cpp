@@ -280,10 +280,11 @@ class PoseCsvReader {
   }
 
   // The rows of the next stretch of whole lines, split at line feeds into a chunk a thread, each
-  // parsed on its own and then taken in order. Nothing (and nothing changed) where the stretch is
+  // parsed on its own and then taken in order. Nothing, and nothing taken, where the stretch is
   // too short to split, a line is longer than a stretch, or any chunk fails: the serial reader
   // then takes the text from here, so that errors, their lines and the rows a keep-going read
-  // leaves out are exactly its own, for any number of threads.
+  // leaves out are exactly its own, for any number of threads. (A stretch of blank lines only is
+  // taken, and gives nothing either.)
   std::optional<std::size_t> next_in_parallel(std::vector<double>& values) {
     const std::size_t step = threads_ * (chunk_bytes_ != 0 ? chunk_bytes_ : kChunkBytes);
     std::string_view rest = text_.view().substr(position_);
