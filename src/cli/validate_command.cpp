@@ -27,8 +27,8 @@ void add_validate_command(CLI::App& app, const GlobalOptions& global, Runner& ru
                   "structure is checked)");
   add_input_options(cmd, state->input);
   cmd->add_option("-j,--threads", state->threads,
-                  "Threads that parse a BVH's motion or a pose CSV's rows (default 0: one per core); the errors are the "
-                  "same for any number")
+                  "Threads that parse a BVH's motion and a pose or world CSV's rows (default 0: one per core); the "
+                  "errors are the same for any number")
       ->check(whole_number_in(0, 4096));
   cmd->footer(R"(Examples:
   posec validate samples/arm/arm.skeleton.json

@@ -222,6 +222,33 @@ TEST_F(Cli, ValidateReportsEveryFile) {
   EXPECT_EQ(run.status, 0) << run.err;
 }
 
+// validate -j N parses a long BVH's motion, a pose CSV's and a world CSV's rows on N threads: the
+// same errors, in the same order, as on one.
+TEST_F(Cli, ValidateGivesTheSameErrorsOnAnyNumberOfThreads) {
+  {
+    std::ofstream bvh(dir_ / "long.bvh");
+    bvh << "HIERARCHY\nROOT hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n"
+           "  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: 30000\nFrame Time: 0.01\n";
+    for (int f = 0; f < 30000; ++f) bvh << (f % 4999 == 7 ? "0.5 x 1.25\n" : "0.5 -0.75 1.25\n");
+    std::ofstream pose(dir_ / "long.pose.csv");
+    pose << "time,a.rx,b.ry\n";
+    for (int f = 0; f < 60000; ++f) pose << f << "," << (f % 7001 == 3 ? "1.2.3" : "0.25") << ",-0.5\n";
+    std::ofstream world(dir_ / "long.csv");
+    world << "frame,time,joint,x,y,z\n";
+    for (int f = 0; f < 90000; ++f) world << f << ",0.5,hips," << (f == 61234 ? "y" : "0.125") << ",1.5,-2.25\n";
+  }
+  const Result one = posec({"validate", "-j", "1", "long.bvh", "long.pose.csv", "long.csv"});
+  EXPECT_EQ(one.status, 2);
+  EXPECT_NE(one.err.find("long.bvh:21:5:"), std::string::npos) << one.err;
+  EXPECT_NE(one.err.find("long.pose.csv:5:3:"), std::string::npos) << one.err;
+  EXPECT_NE(one.err.find("long.csv:61236:"), std::string::npos) << one.err;
+  for (const char* threads : {"2", "3"}) {
+    const Result many = posec({"validate", "-j", threads, "long.bvh", "long.pose.csv", "long.csv"});
+    EXPECT_EQ(many.status, 2);
+    EXPECT_EQ(many.err, one.err) << threads << " threads";
+  }
+}
+
 // validate tells a pose JSON from a skeleton by its top-level "format" alone, wherever it stands;
 // errors after it are the pose reader's, at the same places a whole-document parse gives.
 TEST_F(Cli, ValidateFindsAPoseFileByItsTopLevelFormat) {

@@ -16,8 +16,8 @@ struct ValidateOptions {
   BvhReadOptions bvh;         // how BVH files are read
   GltfReadOptions gltf;       // and glTF files
   std::size_t max_errors_per_file = 50;  // the rest are counted
-  // Threads that parse a long BVH's motion or pose CSV's rows (0: one per core); the errors are
-  // the same for any number.
+  // Threads that parse a long BVH's motion and a pose or world CSV's rows (0: one per core); the
+  // errors are the same for any number.
   unsigned threads = 1;
   Warnings warnings;
 };
