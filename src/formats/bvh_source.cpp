@@ -176,6 +176,7 @@ class DiscardedFrames final : public BvhFrameSink {
 void check_bvh_file(InputStream& input, std::string head, const CheckOptions& options) {
   BvhReadOptions bvh = options.read.bvh;
   bvh.keep_going = options.problems;
+  bvh.threads = options.read.threads;
   DiscardedFrames discarded;
   (void)read_bvh(input, std::move(head), bvh, options.read.warnings, &discarded);
 }

@@ -92,12 +92,11 @@ namespace posec {
 // A pose CSV is read as it is parsed, so a long clip is checked in little memory.
 void check_pose_csv_file(InputStream& input, std::string head, const CheckOptions& options) {
   if (options.skeleton == nullptr) {
-    check_pose_csv_structure(input, std::move(head), options.problems, options.read.pose.threads);
+    check_pose_csv_structure(input, std::move(head), options.problems, options.read.threads);
     return;
   }
-  PoseReadOptions pose;
+  PoseReadOptions pose = with_threads(options.read);
   pose.keep_going = options.problems;
-  pose.threads = options.read.pose.threads;
   const auto poses = open_pose_stream(input, std::move(head), *options.skeleton, pose, options.read.warnings);
   std::vector<double> frames;
   while (poses->next(frames) != 0) {

@@ -38,8 +38,6 @@ void validate_file(const std::string& path, const ValidateOptions& options, cons
   check.read.gltf = options.gltf;
   check.read.warnings = options.warnings;
   check.read.threads = options.threads;
-  check.read.bvh.threads = options.threads;
-  check.read.pose.threads = options.threads;
   check.problems = &problems;
   entry.check(stream, std::move(head), check);
 }

@@ -18,7 +18,7 @@ struct ReadOptions {
   Warnings warnings;
   // The threads a run's reading may use (0: one per core): a long BVH is parsed on a thread of its
   // own, a few blocks ahead of its consumer, and on more while the consumer waits for it; a pose
-  // CSV's rows are parsed on them all. Warnings may then come from another thread.
+  // CSV's or a world CSV's rows are parsed on them all. Warnings may then come from another thread.
   unsigned threads = 0;
   // A BVH at least this long is parsed ahead when more than one thread may run (one of 64 MiB or
   // more always is, so that its motion is never held whole).
