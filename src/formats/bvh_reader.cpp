@@ -15,6 +15,7 @@
 #include "base/huge_pages.hpp"
 #include "base/suggest.hpp"
 #include "formats/bvh_frame_sink.hpp"
+#include "formats/line_pieces.hpp"
 #include "formats/shown_text.hpp"
 #include "formats/text_window.hpp"
 #include "posec/base/parallel.hpp"
@@ -690,7 +691,7 @@ void deliver(MotionParser& parser, std::vector<double>& values, BvhFrameSink* si
 // What parse_motion keeps from one call to the next: the pieces' vectors keep their capacity, so
 // a long text's pieces are parsed into memory faulted in once.
 struct PieceWork {
-  std::vector<std::pair<const char*, const char*>> pieces;
+  std::vector<std::string_view> pieces;
   std::vector<MotionParser> parsers;
   std::vector<std::vector<double>> values;
   std::vector<std::uint8_t> failed;
@@ -721,25 +722,17 @@ const char* parse_motion(MotionParser& parser, const char* p, const char* end, b
   piece_values.resize(threads);
   failed.resize(threads);
   while (p < limit) {
-    pieces.clear();
     const unsigned now = sink != nullptr ? std::clamp(sink->parse_threads(threads), 1u, threads) : threads;
     const auto left = static_cast<std::size_t>(limit - p);
     const std::size_t piece = std::clamp<std::size_t>(left / now + 1, sizes.smallest, sizes.largest);
-    for (const char* q = p; q < limit && pieces.size() < now;) {
-      const char* e = q + std::min(piece, static_cast<std::size_t>(limit - q));
-      if (e < limit) {
-        const void* feed = std::memchr(e, '\n', static_cast<std::size_t>(limit - e));
-        e = feed == nullptr ? limit : static_cast<const char*>(feed) + 1;
-      }
-      pieces.emplace_back(q, e);
-      q = e;
-    }
+    cut_at_line_feeds({p, left}, piece, now, pieces);
     // Only the piece that ends the text may end without a line break.
-    const auto last = [&](std::size_t i) { return final && pieces[i].second == end; };
+    const auto end_of = [&](std::size_t i) { return pieces[i].data() + pieces[i].size(); };
+    const auto last = [&](std::size_t i) { return final && end_of(i) == end; };
     if (pieces.size() == 1) {
-      (void)parser.parse(pieces[0].first, pieces[0].second, last(0), values);
+      (void)parser.parse(pieces[0].data(), end_of(0), last(0), values);
       deliver(parser, values, sink, channels);
-      p = pieces[0].second;
+      p = end_of(0);
       continue;
     }
     parsers.clear();
@@ -754,9 +747,9 @@ const char* parse_motion(MotionParser& parser, const char* p, const char* end, b
       piece_values[i].clear();
       try {
         if (i < in_place) {
-          (void)parser.parse(pieces[i].first, pieces[i].second, last(i), values);
+          (void)parser.parse(pieces[i].data(), end_of(i), last(i), values);
         } else {
-          (void)parsers[i].parse(pieces[i].first, pieces[i].second, last(i), piece_values[i]);
+          (void)parsers[i].parse(pieces[i].data(), end_of(i), last(i), piece_values[i]);
         }
       } catch (const InputError&) {
         if (i < in_place) first_error = std::current_exception();
@@ -767,13 +760,13 @@ const char* parse_motion(MotionParser& parser, const char* p, const char* end, b
     // A sink takes each piece's own vector, which saves copying it.
     for (std::size_t i = in_place; i < pieces.size(); ++i) {
       if (failed[i] != 0 || !parser.absorb(parsers[i], piece_values[i], sink != nullptr ? nullptr : &values)) {
-        (void)parser.parse(pieces[i].first, pieces[i].second, last(i), values);
+        (void)parser.parse(pieces[i].data(), end_of(i), last(i), values);
         deliver(parser, values, sink, channels);
       } else {
         deliver(parsers[i], piece_values[i], sink, channels);
       }
     }
-    p = pieces.back().second;
+    p = end_of(pieces.size() - 1);
   }
   return limit;
 }

@@ -8,6 +8,7 @@
 #include <fast_float/fast_float.h>
 
 #include "base/suggest.hpp"
+#include "formats/line_pieces.hpp"
 #include "formats/pose_finish.hpp"
 #include "formats/shown_text.hpp"
 #include "formats/text_window.hpp"
@@ -301,17 +302,10 @@ class PoseCsvReader {
       cut = feed == std::string_view::npos ? rest.size() : feed + 1;
     }
     if (cut < (chunk_bytes_ != 0 ? 1 : 2 * kSmallestChunk)) return std::nullopt;
-    chunks_.resize(threads_);
-    std::size_t count = 0;
-    for (std::size_t begin = 0; begin < cut && count < threads_; ++count) {
-      std::size_t end = std::min(cut, begin + cut / threads_ + 1);
-      if (end < cut) {
-        const std::size_t feed = rest.find('\n', end);
-        end = feed == std::string_view::npos || feed >= cut ? cut : feed + 1;
-      }
-      chunks_[count].text = rest.substr(begin, end - begin);
-      begin = end;
-    }
+    cut_at_line_feeds(rest.substr(0, cut), cut / threads_ + 1, threads_, pieces_);
+    const std::size_t count = pieces_.size();
+    chunks_.resize(std::max(chunks_.size(), count));
+    for (std::size_t c = 0; c < count; ++c) chunks_[c].text = pieces_[c];
     std::atomic<bool> failed{false};
     parallel_for(count, threads_, [&](std::size_t c) {
       if (!parse_chunk(chunks_[c])) failed = true;
@@ -350,16 +344,10 @@ class PoseCsvReader {
     chunk.values.clear();
     chunk.index_values.clear();
     chunk.row_lines.clear();
-    chunk.lines = 0;
     const std::size_t n = rest_.size();
-    const std::string_view text = chunk.text;
-    for (std::size_t begin = 0; begin < text.size();) {
-      const std::size_t feed = text.find('\n', begin);
-      const std::size_t end = feed == std::string_view::npos ? text.size() : feed;
-      std::string_view raw = text.substr(begin, end - begin);
-      begin = feed == std::string_view::npos ? text.size() : feed + 1;
-      if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
-      ++chunk.lines;
+    LineCursor cursor{chunk.text};
+    std::string_view raw;
+    while (cursor.next(raw)) {
       if (is_blank(raw)) continue;
       chunk.values.resize(chunk.values.size() + n);
       double index = 0.0;
@@ -369,8 +357,9 @@ class PoseCsvReader {
         return false;
       }
       if (parsed_.index != IndexColumn::None) chunk.index_values.push_back(index);
-      chunk.row_lines.push_back(chunk.lines);
+      chunk.row_lines.push_back(cursor.line_number);
     }
+    chunk.lines = cursor.line_number;
     return true;
   }
 
@@ -408,6 +397,7 @@ class PoseCsvReader {
   bool rows_left_out_ = false;
   unsigned threads_;
   std::size_t chunk_bytes_;  // 0: kChunkBytes
+  std::vector<std::string_view> pieces_;
   std::vector<CsvChunk> chunks_;  // kept for their vectors' capacity
 };
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "formats/line_pieces.hpp"
 #include "formats/shown_text.hpp"
 #include "posec/base/error.hpp"
 #include "posec/formats/world_csv.hpp"
@@ -108,7 +109,7 @@ class RowAssembler {
   }
 
   void finish() {
-    WorldSeries& series = series_;
+    WorldSeries& series = series_;  // filled here
     if (rows_.empty()) throw InputError(in_file(source_, "no rows after the header"));
     series.frames = max_frame_ + 1;
     if (series.frames > rows_.size()) {
@@ -147,21 +148,11 @@ class RowAssembler {
   std::size_t max_frame_ = 0;
 };
 
-// The lines of `text` from `pos` on, CRLF or LF, counted from `line_number`.
-struct LineCursor {
-  std::string_view text;
-  std::size_t pos = 0;
-  std::size_t line_number = 0;
-  bool next(std::string_view& line) {
-    if (pos >= text.size()) return false;
-    const auto end = text.find('\n', pos);
-    line = text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
-    pos = end == std::string_view::npos ? text.size() : end + 1;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    ++line_number;
-    return true;
-  }
-};
+// A field as a finite number, all of it.
+bool parse_finite(std::string_view field, double& value) {
+  const auto r = fast_float::from_chars(field.data(), field.data() + field.size(), value);
+  return r.ec == std::errc() && r.ptr == field.data() + field.size() && std::isfinite(value);
+}
 
 // The data lines one at a time, each checked as it comes: the error is the first line's that fails.
 void read_rows(LineCursor cursor, std::size_t numbers, const std::string& source, RowAssembler& rows) {
@@ -182,8 +173,7 @@ void read_rows(LineCursor cursor, std::size_t numbers, const std::string& source
         continue;
       }
       const std::string& f = fields[k];
-      const auto r = fast_float::from_chars(f.data(), f.data() + f.size(), values[k]);
-      if (r.ec != std::errc() || r.ptr != f.data() + f.size() || !std::isfinite(values[k])) {
+      if (!parse_finite(f, values[k])) {
         throw InputError(at_position(source, cursor.line_number, column, "expected a finite number, got \"" + shown(f) + "\""));
       }
       column += f.size() + 1;
@@ -222,11 +212,7 @@ bool parse_chunk(ParsedChunk& chunk, std::size_t numbers) {
     if (count + 1 != 3 + numbers) return false;
     for (std::size_t k = 0; k < 3 + numbers; ++k) {
       double value = 0.0;
-      if (k != 2) {
-        const std::string_view f = fields[k];
-        const auto r = fast_float::from_chars(f.data(), f.data() + f.size(), value);
-        if (r.ec != std::errc() || r.ptr != f.data() + f.size() || !std::isfinite(value)) return false;
-      }
+      if (k != 2 && !parse_finite(fields[k], value)) return false;
       chunk.values.push_back(value);
     }
     chunk.texts.insert(chunk.texts.end(), {fields[0], fields[1], fields[2]});
@@ -241,15 +227,10 @@ bool parse_chunk(ParsedChunk& chunk, std::size_t numbers) {
 bool read_rows_in_parallel(LineCursor cursor, std::size_t numbers, unsigned threads, RowAssembler& rows) {
   constexpr std::size_t kChunkBytes = std::size_t{1} << 20;
   const std::string_view body = cursor.text.substr(cursor.pos);
-  std::vector<ParsedChunk> chunks;
-  for (std::size_t begin = 0; begin < body.size();) {
-    std::size_t end = std::min(body.size(), begin + kChunkBytes);
-    const std::size_t feed = end < body.size() ? body.find('\n', end) : std::string_view::npos;
-    end = feed == std::string_view::npos ? body.size() : feed + 1;
-    ParsedChunk& chunk = chunks.emplace_back();
-    chunk.text = body.substr(begin, end - begin);
-    begin = end;
-  }
+  std::vector<std::string_view> pieces;
+  cut_at_line_feeds(body, kChunkBytes, SIZE_MAX, pieces);
+  std::vector<ParsedChunk> chunks(pieces.size());
+  for (std::size_t c = 0; c < pieces.size(); ++c) chunks[c].text = pieces[c];
   std::atomic<bool> failed{false};
   parallel_for(chunks.size(), threads, [&](std::size_t c) {
     if (!failed && !parse_chunk(chunks[c], numbers)) failed = true;
