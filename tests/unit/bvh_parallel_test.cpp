@@ -4,7 +4,6 @@
 // made small (BvhReadOptions::piece_bytes) so that short texts are split too.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -56,14 +55,7 @@ void expect_same(const ReadResult& serial, const ReadResult& parallel, const std
   EXPECT_EQ(parallel.problems, serial.problems) << what;
   EXPECT_EQ(parallel.warnings, serial.warnings) << what;
   EXPECT_EQ(parallel.frames, serial.frames) << what;
-  ASSERT_EQ(parallel.values.size(), serial.values.size()) << what;
-  for (std::size_t i = 0; i < serial.values.size(); ++i) {
-    // Bit for bit (NaN cannot occur: the reader refuses it).
-    if (parallel.values[i] != serial.values[i] || std::signbit(parallel.values[i]) != std::signbit(serial.values[i])) {
-      ADD_FAILURE() << what << ": value " << i << " is " << parallel.values[i] << ", serially " << serial.values[i];
-      return;
-    }
-  }
+  test::expect_same_bits(parallel.values, serial.values, what);  // NaN cannot occur: the reader refuses it
 }
 
 // Serial against 2, 3 and 7 threads, with pieces of a few lines and of a few hundred bytes.

@@ -4,7 +4,6 @@
 // Chunks are made small (PoseReadOptions::chunk_bytes) so that short texts are split too.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -58,13 +57,7 @@ void expect_same(const ReadResult& serial, const ReadResult& parallel, const std
   EXPECT_EQ(parallel.problems, serial.problems) << what;
   EXPECT_EQ(parallel.frames, serial.frames) << what;
   EXPECT_EQ(parallel.fps, serial.fps) << what;
-  ASSERT_EQ(parallel.values.size(), serial.values.size()) << what;
-  for (std::size_t i = 0; i < serial.values.size(); ++i) {
-    if (parallel.values[i] != serial.values[i] || std::signbit(parallel.values[i]) != std::signbit(serial.values[i])) {
-      ADD_FAILURE() << what << ": value " << i << " is " << parallel.values[i] << ", serially " << serial.values[i];
-      return;
-    }
-  }
+  test::expect_same_bits(parallel.values, serial.values, what);
 }
 
 // Serial against 2, 3 and 7 threads, with chunks of a few lines and of a few hundred bytes, failing

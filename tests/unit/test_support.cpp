@@ -1,6 +1,7 @@
 #include "unit/test_support.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -120,5 +121,15 @@ std::vector<double> random_pose(const posec::Skeleton& skeleton, std::mt19937_64
   return phi;
 }
 
+
+void expect_same_bits(const std::vector<double>& got, const std::vector<double>& want, const std::string& what) {
+  ASSERT_EQ(got.size(), want.size()) << what;
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    if (got[i] != want[i] || std::signbit(got[i]) != std::signbit(want[i])) {
+      ADD_FAILURE() << what << ": value " << i << " is " << got[i] << ", serially " << want[i];
+      return;
+    }
+  }
+}
 
 }  // namespace posec::test

@@ -27,6 +27,10 @@ namespace posec::test {
 [[nodiscard]] std::filesystem::path bvh_data_dir();
 [[nodiscard]] std::vector<std::filesystem::path> bvh_data_files();
 
+// Adds a failure, naming `what` and the first value that differs, unless `got` is `want` bit for
+// bit (a zero's sign included; NaN is not expected).
+void expect_same_bits(const std::vector<double>& got, const std::vector<double>& want, const std::string& what);
+
 // A folder of the running test's own (prefix, process id, test name), removed with it.
 class ScratchDir {
  public:
