@@ -22,7 +22,7 @@ class BvhFrameSink {
   // The same, as the vector the reader parsed them into: its first value_count values (it may be
   // longer). A sink that keeps the frames may take the vector and leave another in its place (of
   // any size) for the reader to parse into next, instead of copying. By default, frames().
-  virtual void take_frames(std::vector<double>& values, std::size_t value_count, std::size_t count) {
+  virtual void take_frames(FrameValues& values, std::size_t value_count, std::size_t count) {
     frames({values.data(), value_count}, count);
   }
   // How many of the reader's `most` threads to parse the next piece of text on: one when the sink

@@ -78,6 +78,9 @@ std::size_t invalid_utf8_at(std::string_view text) {
 
 // Thrown when the hierarchy runs past the text read so far: read more and parse again.
 struct NeedMoreText {};
+// Thrown when a piece's rows need more room than its stretch of the frame array: more lines than
+// line feeds (lone CRs). The piece is parsed again in place.
+struct StretchFull {};
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v'; }
@@ -428,12 +431,15 @@ class MotionParser {
 
   // Parses the whole lines of [p, end), or all of it when `final`, appending one row of values per
   // motion line; returns where the unparsed rest begins.
-  const char* parse(const char* p, const char* end, bool final, std::vector<double>& values) {
+  const char* parse(const char* p, const char* end, bool final, FrameValues& values) {
     if (column_to_dof_.empty()) return count_lines(p, end);
-    const char* const limit = final ? end : after_last_line_break(p, end);
-    fenced_ = limit > p && (limit[-1] == '\n' || limit[-1] == '\r');
-    while (p < limit) p = parse_line(p, limit, values);
-    return limit;
+    return parse_rows(p, end, final, GrowingRows{values});
+  }
+
+  // The same into the `size` values from `data` on, a stretch of the frame array that another
+  // thread's piece does not touch; throws StretchFull where the rows need more.
+  const char* parse_into(const char* p, const char* end, bool final, double* data, std::size_t size) {
+    return parse_rows(p, end, final, FixedRows{data, size});
   }
 
   // The values parsed so far fill values[0, parsed_values()); the rest is room for more.
@@ -449,23 +455,22 @@ class MotionParser {
   [[nodiscard]] MotionParser piece() const { return MotionParser(0, column_to_dof_, INFINITY, source_, nullptr); }
 
   // Takes the rows a piece parser read from the whole lines that follow this parser's, as if it
-  // had read them itself: values appended, rows and lines counted. False, taking nothing, where
-  // the piece's rows are the first to pass the Frames: count: which line that is, only parsing
-  // the piece in place can tell. With `values` null, the rows are counted and their values left
-  // to the caller (a sink takes the piece's vector).
-  bool absorb(const MotionParser& piece, const std::vector<double>& piece_values, std::vector<double>* values) {
+  // had read them itself: rows and lines counted, their values left to the caller (a sink takes
+  // the piece's vector). False, taking nothing, where the piece's rows are the first to pass the
+  // Frames: count: which line that is, only parsing the piece in place can tell.
+  bool absorb(const MotionParser& piece) {
     if (first_extra_line_ == 0 && static_cast<double>(rows_ + piece.rows_) > declared_frames_) return false;
-    if (values != nullptr) {
-      // Into what the array holds past the rows parsed, then appended: no zeros written first.
-      const std::size_t inside = std::min(piece.used_, values->size() - used_);
-      std::copy_n(piece_values.data(), inside, values->data() + used_);
-      values->insert(values->end(), piece_values.begin() + static_cast<std::ptrdiff_t>(inside),
-                     piece_values.begin() + static_cast<std::ptrdiff_t>(piece.used_));
-      used_ += piece.used_;
-    }
     if (piece.rows_ > 0) last_row_line_ = line_ + piece.last_row_line_;
     rows_ += piece.rows_;
     line_ += piece.line_;
+    return true;
+  }
+  // The same for a piece parsed into values[offset, ...) (parse_into): its rows are moved down to
+  // follow this parser's, where blank lines left the stretches before it room to spare.
+  bool absorb_at(const MotionParser& piece, FrameValues& values, std::size_t offset) {
+    if (!absorb(piece)) return false;
+    if (offset != used_) std::memmove(values.data() + used_, values.data() + offset, piece.used_ * sizeof(double));
+    used_ += piece.used_;
     return true;
   }
   [[nodiscard]] std::size_t first_extra_line() const { return first_extra_line_; }
@@ -473,6 +478,40 @@ class MotionParser {
   [[nodiscard]] std::size_t lines_left() const { return newlines_ + (text_after_newline_ ? 1 : 0); }
 
  private:
+  struct GrowingRows {
+    FrameValues& values;
+  };
+  struct FixedRows {
+    double* data;
+    std::size_t size;
+  };
+
+  template <class Rows>
+  const char* parse_rows(const char* p, const char* end, bool final, Rows rows) {
+    const char* const limit = final ? end : after_last_line_break(p, end);
+    fenced_ = limit > p && (limit[-1] == '\n' || limit[-1] == '\r');
+    while (p < limit) p = parse_line(p, limit, rows);
+    return limit;
+  }
+
+  // Room for the next row. The array grows a block of rows at a time (up to what was reserved,
+  // when that is more), not a row at a time, and shrinks to the rows parsed when the motion ends.
+  // A block is at most about a megabyte, however many channels a line has.
+  double* room(GrowingRows rows, std::size_t channels) const {
+    FrameValues& values = rows.values;
+    if (used_ + channels > values.size()) {
+      const std::size_t count = std::clamp<std::size_t>(kBlockValues / channels, 1, kRowsPerBlock);
+      std::size_t size = used_ + channels * count;
+      if (values.capacity() >= used_ + channels) size = std::min(size, values.capacity());
+      values.resize(size);
+    }
+    return values.data() + used_;
+  }
+  double* room(FixedRows rows, std::size_t channels) const {
+    if (used_ + channels > rows.size) throw StretchFull{};
+    return rows.data + used_;
+  }
+
   // A CR at the very end may be the first half of a CRLF, so its line is not whole yet.
   static const char* after_last_line_break(const char* p, const char* end) {
     for (const char* q = end; q > p; --q) {
@@ -492,7 +531,8 @@ class MotionParser {
                                  std::move(message)));
   }
 
-  const char* parse_line(const char* p, const char* end, std::vector<double>& values) {
+  template <class Rows>
+  const char* parse_line(const char* p, const char* end, Rows rows) {
     const std::size_t channels = column_to_dof_.size();
     const char* const line_start = p;
     while (p < end && is_blank(*p)) ++p;
@@ -503,16 +543,7 @@ class MotionParser {
       }
       return p;
     }
-    // The array grows a block of rows at a time (up to what was reserved, when that is more), not
-    // a row at a time, and shrinks to the rows parsed when the motion ends. A block is at most
-    // about a megabyte, however many channels a line has.
-    if (used_ + channels > values.size()) {
-      const std::size_t rows = std::clamp<std::size_t>(kBlockValues / channels, 1, kRowsPerBlock);
-      std::size_t size = used_ + channels * rows;
-      if (values.capacity() >= used_ + channels) size = std::min(size, values.capacity());
-      values.resize(size);
-    }
-    double* row = values.data() + used_;
+    double* row = room(rows, channels);
     used_ += channels;
     if (const char* line_end = fenced_ ? parse_plain_line<true>(p, end, row) : parse_plain_line<false>(p, end, row)) {
       p = line_end;
@@ -522,8 +553,10 @@ class MotionParser {
       try {
         p = parse_general_line(line_start, end, row);
       } catch (const InputError& error) {
-        // The line counts as a frame (for the Frames: check) and the reading goes on after it.
+        // The line counts as a frame (for the Frames: check) and the reading goes on after it,
+        // its row zeros, not the numbers it had before the fault (the array is not zeroed).
         for (const Diagnostic& d : error.diagnostics()) keep_going_->add(d);
+        std::fill_n(row, channels, 0.0);
         while (p < end && *p != '\n' && *p != '\r') ++p;
       }
     }
@@ -677,12 +710,17 @@ class MotionParser {
 constexpr std::size_t kPieceBytes = std::size_t{1} << 20;
 constexpr std::size_t kSmallestPiece = std::size_t{1} << 16;
 
+// Without a sink, a step holds several pieces a thread, which the threads take as each finishes
+// one: a thread that the machine slows down then parses fewer, rather than the others waiting for
+// it at every step.
+constexpr std::size_t kPiecesPerThread = 4;
+
 struct PieceSizes {
   std::size_t smallest = kSmallestPiece, largest = kPieceBytes;
 };
 
 // The rows parsed into `values` so far, to the sink (if any), which may keep the vector.
-void deliver(MotionParser& parser, std::vector<double>& values, BvhFrameSink* sink, std::size_t channels) {
+void deliver(MotionParser& parser, FrameValues& values, BvhFrameSink* sink, std::size_t channels) {
   if (sink == nullptr || parser.parsed_values() == 0) return;
   sink->take_frames(values, parser.parsed_values(), parser.parsed_values() / channels);
   parser.restart_values();
@@ -693,9 +731,82 @@ void deliver(MotionParser& parser, std::vector<double>& values, BvhFrameSink* si
 struct PieceWork {
   std::vector<std::string_view> pieces;
   std::vector<MotionParser> parsers;
-  std::vector<std::vector<double>> values;
+  std::vector<FrameValues> values;
+  std::vector<std::size_t> offsets;
   std::vector<std::uint8_t> failed;
+  const char* end = nullptr;  // of the text
+  bool final = false;         // the text is the whole rest of the file
+
+  [[nodiscard]] const char* end_of(std::size_t i) const { return pieces[i].data() + pieces[i].size(); }
+  // Only the piece that ends the text may end without a line break.
+  [[nodiscard]] bool last(std::size_t i) const { return final && end_of(i) == end; }
+  void start(const MotionParser& parser) {
+    parsers.clear();
+    for (std::size_t i = 0; i < pieces.size(); ++i) parsers.push_back(parser.piece());
+    failed.assign(pieces.size(), 0);
+  }
 };
+
+// A step without a sink: the pieces parsed straight into their stretches of the frame array, one
+// row a line feed, so that no thread copies another's rows. A piece that fails, or whose rows are
+// the first to pass the Frames: count, is parsed again in place and ends the step (it may take
+// room the pieces after it used). Returns where the step ends.
+const char* parse_pieces_in_place(MotionParser& parser, FrameValues& values, unsigned threads,
+                                  std::size_t channels, PieceWork& work) {
+  const std::size_t count = work.pieces.size();
+  auto& offsets = work.offsets;
+  offsets.resize(count + 1);
+  parallel_for(count, threads, [&](std::size_t i) {
+    const std::string_view piece = work.pieces[i];
+    offsets[i + 1] = (count_line_feeds(piece) + (piece.back() != '\n' ? 1 : 0)) * channels;
+  });
+  offsets[0] = parser.parsed_values();
+  for (std::size_t i = 0; i < count; ++i) offsets[i + 1] += offsets[i];
+  if (values.size() < offsets[count]) values.resize(offsets[count]);
+  work.start(parser);
+  parallel_for(count, threads, [&](std::size_t i) {
+    try {
+      (void)work.parsers[i].parse_into(work.pieces[i].data(), work.end_of(i), work.last(i), values.data() + offsets[i],
+                                       offsets[i + 1] - offsets[i]);
+    } catch (const InputError&) {
+      work.failed[i] = 1;
+    } catch (const StretchFull&) {
+      work.failed[i] = 1;
+    }
+  });
+  for (std::size_t i = 0; i < count; ++i) {
+    if (work.failed[i] != 0 || !parser.absorb_at(work.parsers[i], values, offsets[i])) {
+      (void)parser.parse(work.pieces[i].data(), work.end_of(i), work.last(i), values);
+      return work.end_of(i);
+    }
+  }
+  return work.end_of(count - 1);
+}
+
+// A step with a sink: each piece parsed into a vector of its own, which the sink takes.
+const char* parse_pieces_for_sink(MotionParser& parser, FrameValues& values, unsigned threads,
+                                  BvhFrameSink* sink, std::size_t channels, PieceWork& work) {
+  const std::size_t count = work.pieces.size();
+  work.values.resize(std::max(work.values.size(), count));
+  work.start(parser);
+  parallel_for(count, threads, [&](std::size_t i) {
+    work.values[i].clear();
+    try {
+      (void)work.parsers[i].parse(work.pieces[i].data(), work.end_of(i), work.last(i), work.values[i]);
+    } catch (const InputError&) {
+      work.failed[i] = 1;
+    }
+  });
+  for (std::size_t i = 0; i < count; ++i) {
+    if (work.failed[i] != 0 || !parser.absorb(work.parsers[i])) {
+      (void)parser.parse(work.pieces[i].data(), work.end_of(i), work.last(i), values);
+      deliver(parser, values, sink, channels);
+    } else {
+      deliver(work.parsers[i], work.values[i], sink, channels);
+    }
+  }
+  return work.end_of(count - 1);
+}
 
 // Parses [p, end) as parser.parse does, on up to `threads` threads (a sink may ask for fewer, step
 // by step): the whole lines a step at a time, each step split at line feeds into a piece a thread
@@ -705,7 +816,7 @@ struct PieceWork {
 // serial reader gives: the values and the errors are the same for any number of threads. Text
 // after the last line feed waits for more (or, at the end, goes to the last piece); text without
 // line feeds (CR line breaks only, or one long line) is parsed serially.
-const char* parse_motion(MotionParser& parser, const char* p, const char* end, bool final, std::vector<double>& values,
+const char* parse_motion(MotionParser& parser, const char* p, const char* end, bool final, FrameValues& values,
                          unsigned threads, PieceSizes sizes, BvhFrameSink* sink, std::size_t channels, PieceWork& work) {
   const auto size = static_cast<std::size_t>(end - p);
   const void* last_feed = size == 0 ? nullptr : memrchr(p, '\n', size);
@@ -715,58 +826,23 @@ const char* parse_motion(MotionParser& parser, const char* p, const char* end, b
     return rest;
   }
   const char* const limit = final ? end : static_cast<const char*>(last_feed) + 1;
-  auto& pieces = work.pieces;
-  auto& parsers = work.parsers;
-  auto& piece_values = work.values;
-  auto& failed = work.failed;
-  piece_values.resize(threads);
-  failed.resize(threads);
+  work.end = end;
+  work.final = final;
   while (p < limit) {
     const unsigned now = sink != nullptr ? std::clamp(sink->parse_threads(threads), 1u, threads) : threads;
+    const std::size_t most = sink != nullptr ? now : now * kPiecesPerThread;
     const auto left = static_cast<std::size_t>(limit - p);
-    const std::size_t piece = std::clamp<std::size_t>(left / now + 1, sizes.smallest, sizes.largest);
-    cut_at_line_feeds({p, left}, piece, now, pieces);
-    // Only the piece that ends the text may end without a line break.
-    const auto end_of = [&](std::size_t i) { return pieces[i].data() + pieces[i].size(); };
-    const auto last = [&](std::size_t i) { return final && end_of(i) == end; };
-    if (pieces.size() == 1) {
-      (void)parser.parse(pieces[0].data(), end_of(0), last(0), values);
+    const std::size_t piece = std::clamp<std::size_t>(left / most + 1, sizes.smallest, sizes.largest);
+    cut_at_line_feeds({p, left}, piece, most, work.pieces);
+    if (work.pieces.size() == 1) {
+      (void)parser.parse(p, work.end_of(0), work.last(0), values);
       deliver(parser, values, sink, channels);
-      p = end_of(0);
-      continue;
+      p = work.end_of(0);
+    } else if (sink == nullptr) {
+      p = parse_pieces_in_place(parser, values, threads, channels, work);
+    } else {
+      p = parse_pieces_for_sink(parser, values, threads, sink, channels, work);
     }
-    parsers.clear();
-    for (std::size_t i = 0; i < pieces.size(); ++i) parsers.push_back(parser.piece());
-    // Without a sink, the first piece is parsed in place, by the parser itself, straight into
-    // `values` (its rows come next, whatever the others hold): one copy fewer. Its error, if any,
-    // is the first in the file's order.
-    const std::size_t in_place = sink == nullptr ? 1 : 0;
-    std::exception_ptr first_error;
-    parallel_for(pieces.size(), threads, [&](std::size_t i) {
-      failed[i] = 0;
-      piece_values[i].clear();
-      try {
-        if (i < in_place) {
-          (void)parser.parse(pieces[i].data(), end_of(i), last(i), values);
-        } else {
-          (void)parsers[i].parse(pieces[i].data(), end_of(i), last(i), piece_values[i]);
-        }
-      } catch (const InputError&) {
-        if (i < in_place) first_error = std::current_exception();
-        failed[i] = 1;
-      }
-    });
-    if (first_error) std::rethrow_exception(first_error);
-    // A sink takes each piece's own vector, which saves copying it.
-    for (std::size_t i = in_place; i < pieces.size(); ++i) {
-      if (failed[i] != 0 || !parser.absorb(parsers[i], piece_values[i], sink != nullptr ? nullptr : &values)) {
-        (void)parser.parse(pieces[i].data(), end_of(i), last(i), values);
-        deliver(parser, values, sink, channels);
-      } else {
-        deliver(parsers[i], piece_values[i], sink, channels);
-      }
-    }
-    p = end_of(pieces.size() - 1);
   }
   return limit;
 }

@@ -70,7 +70,7 @@ class BvhReadAhead final : public FrameSource, public BvhFrameSink {
     return static_cast<std::size_t>(std::min(document().declared_frames, provable));
   }
 
-  std::size_t next(std::vector<double>& values) override {
+  std::size_t next(FrameValues& values) override {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return !pieces_.empty() || ended_; });
     if (pieces_.empty()) {
@@ -96,12 +96,12 @@ class BvhReadAhead final : public FrameSource, public BvhFrameSink {
     changed_.notify_all();
   }
   void frames(std::span<const double> values, std::size_t count) override {
-    std::vector<double> piece(values.begin(), values.end());
+    FrameValues piece(values.begin(), values.end());
     take_frames(piece, piece.size(), count);
   }
   // The parsed vector itself becomes the piece, and a spent one goes back to the reader: no copy,
   // and no fresh memory to fault in.
-  void take_frames(std::vector<double>& values, std::size_t /*value_count*/, std::size_t count) override {
+  void take_frames(FrameValues& values, std::size_t /*value_count*/, std::size_t count) override {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return pieces_.size() < kPiecesAhead || cancelled_; });
     if (cancelled_) throw Cancelled{};
@@ -127,8 +127,8 @@ class BvhReadAhead final : public FrameSource, public BvhFrameSink {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::optional<BvhDocument> document_;
-  std::deque<std::pair<std::vector<double>, std::size_t>> pieces_;
-  std::vector<std::vector<double>> spare_;  // pieces handed back, to be refilled
+  std::deque<std::pair<FrameValues, std::size_t>> pieces_;
+  std::vector<FrameValues> spare_;  // pieces handed back, to be refilled
   std::exception_ptr error_;
   bool ended_ = false;
   bool cancelled_ = false;

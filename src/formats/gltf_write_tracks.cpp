@@ -220,7 +220,7 @@ class ClipSampler {
   const double* block_values_ = nullptr;
   std::size_t block_first_ = 0;
   std::size_t block_count_ = 0;
-  std::vector<double> fed_;  // a feed's piece: fed_count_ frames, the first fed_used_ of them sampled
+  FrameValues fed_;  // a feed's piece: fed_count_ frames, the first fed_used_ of them sampled
   std::size_t fed_count_ = 0;
   std::size_t fed_used_ = 0;
   // Per worker, the block's TRS of the joint in hand, for joints that get it from their channels.

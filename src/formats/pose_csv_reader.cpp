@@ -202,7 +202,7 @@ class PoseCsvReader {
 
   // Replaces `values` with up to kPieceFrames more rows and returns their count; 0 at the end, once
   // the file has been found to hold at least one row.
-  std::size_t next(std::vector<double>& values) {
+  std::size_t next(FrameValues& values) {
     if (threads_ > 1) {
       if (const auto count = next_in_parallel(values)) return *count;
     }
@@ -286,7 +286,7 @@ class PoseCsvReader {
   // then takes the text from here, so that errors, their lines and the rows a keep-going read
   // leaves out are exactly its own, for any number of threads. (A stretch of blank lines only is
   // taken, and gives nothing either.)
-  std::optional<std::size_t> next_in_parallel(std::vector<double>& values) {
+  std::optional<std::size_t> next_in_parallel(FrameValues& values) {
     const std::size_t step = threads_ * (chunk_bytes_ != 0 ? chunk_bytes_ : kChunkBytes);
     std::string_view rest = text_.view().substr(position_);
     while (rest.size() < step && !text_.complete()) {
@@ -480,7 +480,7 @@ class PoseCsvStream final : public PoseStream {
         options_(options) {}
 
   [[nodiscard]] const std::string& source() const override { return reader_.source(); }
-  std::size_t next(std::vector<double>& values) override {
+  std::size_t next(FrameValues& values) override {
     const std::size_t count = reader_.next(values);
     if (count == 0) {
       ended_ = true;
@@ -536,7 +536,7 @@ Clip read_pose_csv(std::string_view text, const std::string& source, const Skele
 namespace {
 void check_structure(TextWindow window, const std::string& source, ProblemList* keep_going, unsigned threads) {
   PoseCsvReader reader(std::move(window), source, nullptr, {}, keep_going, threads, 0);
-  std::vector<double> values;
+  FrameValues values;
   while (reader.next(values) != 0) {
   }
   (void)checked_index(reader, FrameRate::per_second(30.0));

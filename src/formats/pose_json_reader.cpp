@@ -337,7 +337,7 @@ class PoseJsonStream final : public PoseStream {
   }
 
   [[nodiscard]] const std::string& source() const override { return source_; }
-  std::size_t next(std::vector<double>& values) override {
+  std::size_t next(FrameValues& values) override {
     while (out_count_ == 0 && !ended_) advance();
     const std::size_t count = out_count_;
     out_count_ = 0;
@@ -657,8 +657,8 @@ class PoseJsonStream final : public PoseStream {
 
   std::size_t frames_ = 0;       // rows read
   std::size_t piece_count_ = 0;  // of them, in values_
-  std::vector<double> values_;
-  std::vector<double> out_;
+  FrameValues values_;
+  FrameValues out_;
   std::size_t out_count_ = 0;
   bool failed_ = false;  // an error will be reported: hand out no more frames
   std::optional<InputError> finisher_error_;
@@ -686,7 +686,7 @@ Clip read_pose_json(std::string_view text, const std::string& source, const Skel
 
 void check_pose_json_structure(std::string_view text, const std::string& source) {
   PoseJsonStream stream(TextWindow(text), source, nullptr, PoseReadOptions{}, Warnings{});
-  std::vector<double> values;
+  FrameValues values;
   while (stream.next(values) > 0) {
   }
 }

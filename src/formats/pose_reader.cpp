@@ -75,7 +75,7 @@ void FrameFinisher::finish(std::span<double> values, std::size_t first_frame, co
 Clip read_all(PoseStream& stream, std::size_t dof_count) {
   Clip clip;
   clip.dof_count = dof_count;
-  std::vector<double> piece;
+  FrameValues piece;
   while (const std::size_t count = stream.next(piece)) clip.append_piece(piece, count);
   clip.rate = stream.rate();
   return clip;

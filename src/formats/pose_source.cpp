@@ -41,7 +41,7 @@ class PoseSource final : public FrameSource {
     return static_cast<std::size_t>(std::ceil(estimate * 1.02));
   }
 
-  std::size_t next(std::vector<double>& values) override {
+  std::size_t next(FrameValues& values) override {
     if (primed_ready_) {
       primed_ready_ = false;
       values = std::move(primed_);
@@ -60,7 +60,7 @@ class PoseSource final : public FrameSource {
     primed_count_ = pull(primed_);
     primed_ready_ = true;
   }
-  std::size_t pull(std::vector<double>& values) {
+  std::size_t pull(FrameValues& values) {
     pulled_ = true;
     if (ended_) return 0;
     const std::size_t count = stream_->next(values);
@@ -71,7 +71,7 @@ class PoseSource final : public FrameSource {
   InputStream& input_;
   const Skeleton& skeleton_;
   std::unique_ptr<PoseStream> stream_;
-  std::vector<double> primed_;  // the first piece, read to estimate the rest
+  FrameValues primed_;  // the first piece, read to estimate the rest
   std::size_t primed_count_ = 0;
   bool primed_ready_ = false;
   bool pulled_ = false;
@@ -98,7 +98,7 @@ void check_pose_csv_file(InputStream& input, std::string head, const CheckOption
   PoseReadOptions pose = with_threads(options.read);
   pose.keep_going = options.problems;
   const auto poses = open_pose_stream(input, std::move(head), *options.skeleton, pose, options.read.warnings);
-  std::vector<double> frames;
+  FrameValues frames;
   while (poses->next(frames) != 0) {
   }
 }

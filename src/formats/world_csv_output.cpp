@@ -143,7 +143,7 @@ class WorldCsvOutput final : public ClipWriter {
 
   const WriteOptions& options_;
   unsigned threads_ = 0;
-  std::vector<double> carried_;
+  FrameValues carried_;
   std::size_t carried_count_ = 0;
   std::size_t carried_offset_ = 0;
   bool ended_ = false;

@@ -8,7 +8,7 @@ Diagnostic FrameSource::locate(std::size_t /*frame*/, std::string message) const
   return in_options(std::move(message));
 }
 
-std::size_t ClipSource::next(std::vector<double>& values) {
+std::size_t ClipSource::next(FrameValues& values) {
   const std::size_t count = std::min(block_frames_, clip_.frame_count() - next_frame_);
   if (count == 0) return 0;
   const std::size_t dofs = clip_.dof_count;
@@ -30,7 +30,7 @@ Clip read_whole(FrameSource& source) {
   clip.dof_count = source.skeleton().dof_count();
   // Sized once from the source's estimate, so that a long clip is not copied as its array grows.
   clip.values.reserve(source.expected_frames() * clip.dof_count);
-  std::vector<double> piece;
+  FrameValues piece;
   while (const std::size_t count = source.next(piece)) {
     if (clip.dof_count == 0) {
       clip.frames += count;

@@ -358,7 +358,7 @@ EditedSkeleton edit_joints(const Skeleton& skeleton, const JointEdits& edits) {
 }
 
 void edited_frames(const EditedSkeleton& edited, std::span<const double> original, std::size_t count,
-                   std::vector<double>& out) {
+                   FrameValues& out) {
   const std::size_t from = edited.source_dof_count;
   const std::size_t to = edited.dof_source.size();
   if (original.size() < count * from) {

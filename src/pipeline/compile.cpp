@@ -35,7 +35,7 @@ class PoseFileSource final : public FrameSource {
   [[nodiscard]] FrameRate rate() override { return opened().rate(); }
   [[nodiscard]] bool rate_final() override { return opened().rate_final(); }
   [[nodiscard]] std::size_t expected_frames() override { return opened().expected_frames(); }
-  std::size_t next(std::vector<double>& values) override { return opened().next(values); }
+  std::size_t next(FrameValues& values) override { return opened().next(values); }
   [[nodiscard]] Diagnostic locate(std::size_t frame, std::string message) const override {
     return source_ ? source_->locate(frame, std::move(message)) : in_file(display_name(), std::move(message));
   }

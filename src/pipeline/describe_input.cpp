@@ -12,7 +12,7 @@ InputDescription describe_input(const CompileOptions& options) {
     FrameSource& clip = *run.clips.front();
     ClipFacts facts;
     facts.name = run.names.front();
-    std::vector<double> values;
+    FrameValues values;
     while (const std::size_t count = clip.next(values)) facts.frames += count;
     facts.rate = clip.rate();
     description.facts.clip = facts;

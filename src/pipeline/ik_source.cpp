@@ -66,7 +66,7 @@ IkSource::IkSource(std::unique_ptr<FrameSource> start, std::unique_ptr<IkTargetS
 IkSource::~IkSource() = default;
 
 // The next `count` start frames from the start clip into values.
-void IkSource::take_starts(std::size_t count, std::vector<double>& values) {
+void IkSource::take_starts(std::size_t count, FrameValues& values) {
   const std::size_t dofs = problem_->skeleton.dof_count();
   std::size_t taken = 0;
   while (taken < count) {
@@ -147,7 +147,7 @@ void IkSource::solve_frame(Solvers& solvers, std::size_t frame, std::span<const 
   outcome.effectors = solvers.measure.measure(solvers.all_goals, phi).effectors;
 }
 
-std::size_t IkSource::next(std::vector<double>& values) {
+std::size_t IkSource::next(FrameValues& values) {
   const IkProblem& problem = *problem_;
   const std::size_t count = targets_->next(kBlockFrames, block_goals_, block_lines_);
   if (count == 0) {

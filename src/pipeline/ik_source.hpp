@@ -46,13 +46,13 @@ class IkSource final : public FrameSource {
   [[nodiscard]] FrameRate rate() override { return rate_; }
   [[nodiscard]] std::size_t expected_frames() override { return targets_->frame_count().value_or(0); }
   [[nodiscard]] bool count_known() const override { return targets_->frame_count().has_value(); }
-  std::size_t next(std::vector<double>& values) override;
+  std::size_t next(FrameValues& values) override;
   // Where a frame's targets are, while its block is the one being solved.
   [[nodiscard]] Diagnostic locate(std::size_t frame, std::string message) const override;
 
  private:
   struct Solvers;
-  void take_starts(std::size_t count, std::vector<double>& values);
+  void take_starts(std::size_t count, FrameValues& values);
   void check_start_ended();
   void solve_frame(Solvers& solvers, std::size_t frame, std::span<const IkGoal> goals, std::span<double> phi,
                    IkFrameOutcome& outcome) const;
@@ -66,7 +66,7 @@ class IkSource final : public FrameSource {
   IkOutcomeSink& sink_;
   std::vector<double> previous_;                   // the last frame's solution
   std::vector<std::unique_ptr<Solvers>> solvers_;  // one set per thread
-  std::vector<double> pending_;                    // start frames pulled and not yet used
+  FrameValues pending_;                    // start frames pulled and not yet used
   std::size_t pending_first_ = 0;                  // frames of pending_ already used
   std::size_t pending_count_ = 0;
   std::size_t next_frame_ = 0;

@@ -36,7 +36,7 @@ class JacobianOutput final : public ClipWriter {
     JacobianCsvWriter writer(out, columns.names, options_.precision);
     JacobianWorkspace workspace;
     std::vector<double> jacobian(6 * columns.names.size());
-    std::vector<double> piece;
+    FrameValues piece;
     const FrameRate rate = frames.rate();
     const std::size_t dofs = skeleton.dof_count();
     std::size_t frame = 0;

@@ -41,7 +41,7 @@ ReadResult read(const std::string& text, unsigned threads, std::size_t piece_byt
   warnings.sink = [](void* context, const std::string& w) { static_cast<std::vector<std::string>*>(context)->push_back(w); };
   try {
     const BvhDocument document = read_bvh(text, "take.bvh", options, warnings);
-    result.values = document.clip.values;
+    result.values.assign(document.clip.values.begin(), document.clip.values.end());
     result.frames = document.clip.frame_count();
   } catch (const InputError& e) {
     for (const Diagnostic& d : e.diagnostics()) result.error += d.to_string() + "\n";
@@ -157,6 +157,15 @@ TEST(BvhParallel, LineBreaksAndFrameCountsAtThePiecesEdges) {
                                 }),
                                 name + ", blank lines");
   }
+  // Lone CRs among LF line breaks: pieces hold more lines than line feeds, so more rows than the
+  // room counted for them.
+  expect_same_for_any_threads(made_bvh(50, 50, "\n", [](std::vector<std::string>& lines) {
+                                for (std::size_t i = 3; i + 1 < lines.size(); i += 5) {
+                                  lines[i] += "\r" + lines[i + 1];
+                                  lines.erase(lines.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+                                }
+                              }),
+                              "LF with lone CRs");
   // More lines than declared: the first extra line, wherever its piece; fewer: the Frames: line.
   for (const std::size_t declared : {std::size_t{1}, std::size_t{17}, std::size_t{49}, std::size_t{51}, std::size_t{80}}) {
     expect_same_for_any_threads(made_bvh(50, declared), "Frames: " + std::to_string(declared));

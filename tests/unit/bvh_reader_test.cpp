@@ -120,10 +120,10 @@ TEST(BvhReader, LastMotionLineReadsTheSameWithOrWithoutALineBreak) {
                                "10 20 30 0 0 0 90 0 0\r1 2 3 4 5 6 7 8 9.75",
                                "10 20 30 0 0 0 90 0 0\n+1 2e1 3 4 5 6 7 8 -0"};
   for (const std::string& motion : lines) {
-    const std::vector<double> expected = read(head + motion + "\n").clip.values;
+    const FrameValues expected = read(head + motion + "\n").clip.values;
     for (const char* ending : endings) {
       SCOPED_TRACE(motion + "|" + ending);
-      const std::vector<double> values = read(head + motion + ending).clip.values;
+      const FrameValues values = read(head + motion + ending).clip.values;
       ASSERT_EQ(values.size(), expected.size());
       for (std::size_t i = 0; i < values.size(); ++i) {
         EXPECT_EQ(std::bit_cast<std::uint64_t>(values[i]), std::bit_cast<std::uint64_t>(expected[i])) << i;

@@ -54,12 +54,12 @@ double matrix_scale(const Affine& m) {
 // Every joint of the edited skeleton has the world matrix its namesake has in the original, for
 // each pose (rows of the original's Φ), through the scalar and the batched FK.
 void expect_same_world(const Skeleton& original, const JointEdits& edits, const EditedSkeleton& edited,
-                       const std::vector<double>& poses, std::size_t count) {
+                       std::span<const double> poses, std::size_t count) {
   std::map<std::string, std::size_t> original_of;
   for (std::size_t j = 0; j < original.joint_count(); ++j) {
     original_of[edited_name(original.joints()[j].name, edits)] = j;
   }
-  std::vector<double> edited_poses;
+  FrameValues edited_poses;
   edited_frames(edited, poses, count, edited_poses);
   const Skeleton& after = edited.skeleton;
   std::vector<Affine> batched(count * after.joint_count());
@@ -398,12 +398,12 @@ TEST(JointEdits, EditedFramesIsAGatherBlockByBlock) {
     const std::vector<double> pose = test::random_pose(humanoid, rng);
     clip.insert(clip.end(), pose.begin(), pose.end());
   }
-  std::vector<double> whole;
+  FrameValues whole;
   edited_frames(edited, clip, kFrames, whole);
   ASSERT_EQ(whole.size(), kFrames * edited.skeleton.dof_count());
   // Blocks of 5 (the last short) give the same rows as the whole clip at once.
-  std::vector<double> pieces;
-  std::vector<double> block;
+  FrameValues pieces;
+  FrameValues block;
   for (std::size_t first = 0; first < kFrames; first += 5) {
     const std::size_t count = std::min<std::size_t>(5, kFrames - first);
     edited_frames(edited, std::span(clip).subspan(first * humanoid.dof_count()), count, block);
@@ -415,7 +415,7 @@ TEST(JointEdits, EditedFramesIsAGatherBlockByBlock) {
     EXPECT_EQ(whole[d], clip[edited.dof_source[d]]) << edited.skeleton.dofs()[d].full_name;
   }
   expect_same_world(humanoid, edits, edited, clip, kFrames);
-  std::vector<double> out;
+  FrameValues out;
   EXPECT_THROW(edited_frames(edited, std::span(clip).first(10), 1, out), std::invalid_argument);
 }
 

@@ -42,7 +42,7 @@ ReadResult read(const test::ScratchDir& dir, const Skeleton& skeleton, const std
     (void)input.read_more(head, 64);
     const auto stream = open_pose_csv_stream(input, std::move(head), skeleton, options, Warnings{});
     const Clip clip = read_all(*stream, skeleton.dof_count());
-    result.values = clip.values;
+    result.values.assign(clip.values.begin(), clip.values.end());
     result.frames = clip.frame_count();
     result.fps = clip.rate.fps();
   } catch (const InputError& e) {

@@ -113,7 +113,7 @@ class PoseJsonStreamTest : public ::testing::Test {
     const auto stream = open_pose_stream(input, std::move(head), skeleton_, {}, {});
     Clip clip;
     clip.dof_count = skeleton_.dof_count();
-    std::vector<double> piece;
+    FrameValues piece;
     while (const std::size_t count = stream->next(piece)) {
       if (first_piece_at != nullptr && clip.frames == 0) *first_piece_at = stream->bytes_read();
       clip.append_piece(piece, count);

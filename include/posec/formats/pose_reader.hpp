@@ -56,7 +56,7 @@ class PoseStream {
   [[nodiscard]] virtual const std::string& source() const = 0;
   // Replaces `values` with the next frames (count × DoFs) and returns the count; 0 at the end.
   // Throws InputError for bad input.
-  virtual std::size_t next(std::vector<double>& values) = 0;
+  virtual std::size_t next(FrameValues& values) = 0;
   // The clip's frame rate. A CSV with a time column tells it only at its end: ask after next()
   // has returned 0.
   [[nodiscard]] virtual FrameRate rate() const = 0;

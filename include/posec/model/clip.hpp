@@ -5,6 +5,7 @@
 #include <span>
 #include <utility>
 #include <string>
+#include <memory>
 #include <vector>
 
 namespace posec {
@@ -41,12 +42,39 @@ class FrameRate {
   bool per_second_ = true;
 };
 
+// An allocator whose vectors leave the elements a resize adds unwritten (default-initialised)
+// rather than zeroed. A clip's values are each written before they are read, and a reader that
+// fills the array on several threads should have each thread fault in the pages it writes,
+// rather than one thread zero them all first.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+  using value_type = T;
+  UninitializedAllocator() = default;
+  template <class U>
+  explicit UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+// A clip's frames × DoFs values.
+using FrameValues = std::vector<double, UninitializedAllocator<double>>;
+
 struct Clip {
   std::string name;
   FrameRate rate = FrameRate::per_second(30.0);
   std::size_t dof_count = 0;
   std::size_t frames = 0;
-  std::vector<double> values;  // frames × dof_count, in the skeleton's units
+  FrameValues values;  // frames × dof_count, in the skeleton's units
 
   [[nodiscard]] std::size_t frame_count() const { return frames; }
   // Appends one frame and returns it.
@@ -57,7 +85,7 @@ struct Clip {
   }
   // Appends the first `count` frames of `piece`, taking its storage when the clip has none yet
   // (nor room reserved for more).
-  void append_piece(std::vector<double>& piece, std::size_t count) {
+  void append_piece(FrameValues& piece, std::size_t count) {
     const std::size_t size = count * dof_count;
     if (values.empty() && values.capacity() < size) {
       piece.resize(size);

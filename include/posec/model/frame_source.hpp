@@ -37,7 +37,7 @@ class FrameSource {
   // Replaces `values` with the next frames (their first count × dof_count values; it may be longer)
   // and returns the count; 0 at the end. Throws InputError when the input turns out broken. The
   // vector handed in may be reused for the next block, so a source can avoid fresh allocations.
-  virtual std::size_t next(std::vector<double>& values) = 0;
+  virtual std::size_t next(FrameValues& values) = 0;
 
   // An error about frame `frame` (counted from 0 in this source's frames), where its input holds
   // it: a line of a text file, a JSON pointer. By default the message alone.
@@ -55,7 +55,7 @@ class ClipSource final : public FrameSource {
   [[nodiscard]] FrameRate rate() override { return clip_.rate; }
   [[nodiscard]] std::size_t expected_frames() override { return clip_.frame_count(); }
   [[nodiscard]] bool count_known() const override { return true; }
-  std::size_t next(std::vector<double>& values) override;
+  std::size_t next(FrameValues& values) override;
   [[nodiscard]] Diagnostic locate(std::size_t frame, std::string message) const override;
   [[nodiscard]] const Clip& clip() const { return clip_; }
 
@@ -77,7 +77,7 @@ class HeldClip final : public FrameSource {
   [[nodiscard]] FrameRate rate() override { return clip_.rate; }
   [[nodiscard]] std::size_t expected_frames() override { return clip_.frame_count(); }
   [[nodiscard]] bool count_known() const override { return true; }
-  std::size_t next(std::vector<double>& values) override { return frames_.next(values); }
+  std::size_t next(FrameValues& values) override { return frames_.next(values); }
   [[nodiscard]] Diagnostic locate(std::size_t frame, std::string message) const override {
     return frames_.locate(frame, std::move(message));
   }

@@ -44,6 +44,7 @@
 #include <utility>
 #include <vector>
 
+#include "posec/model/clip.hpp"
 #include "posec/model/skeleton.hpp"
 
 namespace posec {
@@ -79,6 +80,6 @@ struct EditedSkeleton {
 // frame by frame, so that a stream can apply it one block of frames at a time. Throws
 // std::invalid_argument when `original` holds fewer values than count frames need.
 void edited_frames(const EditedSkeleton& edited, std::span<const double> original, std::size_t count,
-                   std::vector<double>& out);
+                   FrameValues& out);
 
 }  // namespace posec

@@ -23,7 +23,7 @@ class FrameAdapter : public FrameSource {
   [[nodiscard]] bool rate_final() override { return inner_->rate_final(); }
   [[nodiscard]] std::size_t expected_frames() override { return inner_->expected_frames(); }
   [[nodiscard]] bool count_known() const override { return inner_->count_known(); }
-  std::size_t next(std::vector<double>& values) override { return inner_->next(values); }
+  std::size_t next(FrameValues& values) override { return inner_->next(values); }
   [[nodiscard]] Diagnostic locate(std::size_t frame, std::string message) const override {
     return inner_->locate(frame, std::move(message));
   }

@@ -19,7 +19,7 @@ class SelectedFrames final : public FrameAdapter {
     return expected == 0 ? 0 : std::min(expected, end_) - std::min(expected, first_);
   }
 
-  std::size_t next(std::vector<double>& values) override {
+  std::size_t next(FrameValues& values) override {
     const std::size_t dofs = inner_->skeleton().dof_count();
     while (position_ < end_) {
       const std::size_t count = inner_->next(values);

@@ -11,7 +11,7 @@ class EditedJoints final : public FrameAdapter {
 
   [[nodiscard]] const Skeleton& skeleton() override { return edited_.skeleton; }
 
-  std::size_t next(std::vector<double>& values) override {
+  std::size_t next(FrameValues& values) override {
     const std::size_t count = inner_->next(original_);
     if (count == 0) return 0;
     edited_frames(edited_, original_, count, values);
@@ -20,7 +20,7 @@ class EditedJoints final : public FrameAdapter {
 
  private:
   EditedSkeleton edited_;
-  std::vector<double> original_;
+  FrameValues original_;
 };
 }  // namespace
 

@@ -14,7 +14,7 @@ class LengthConverted final : public FrameAdapter {
     return *converted_;
   }
 
-  std::size_t next(std::vector<double>& values) override {
+  std::size_t next(FrameValues& values) override {
     const Skeleton& source = inner_->skeleton();
     piece_.dof_count = source.dof_count();
     piece_.values = std::move(values);

@@ -12,7 +12,7 @@ class LimitedFrames final : public FrameAdapter {
   LimitedFrames(std::unique_ptr<FrameSource> inner, LimitPolicy policy, std::string name, Warnings warnings)
       : FrameAdapter(std::move(inner)), enforcer_(inner_->skeleton(), policy, std::move(name), std::move(warnings)) {}
 
-  std::size_t next(std::vector<double>& values) override {
+  std::size_t next(FrameValues& values) override {
     const std::size_t count = inner_->next(values);
     if (count == 0) {
       if (!finished_) enforcer_.finish(frames_);
