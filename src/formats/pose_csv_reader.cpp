@@ -280,13 +280,32 @@ class PoseCsvReader {
     }
   }
 
-  // The rows of the next stretch of whole lines, split at line feeds into a chunk a thread, each
-  // parsed on its own and then taken in order. Nothing, and nothing taken, where the stretch is
-  // too short to split, a line is longer than a stretch, or any chunk fails: the serial reader
-  // then takes the text from here, so that errors, their lines and the rows a keep-going read
-  // leaves out are exactly its own, for any number of threads. (A stretch of blank lines only is
-  // taken, and gives nothing either.)
+  // The rows of the next chunk of whole lines: a stretch of text is split at line feeds into a
+  // chunk a thread, each parsed on its own, and the chunks are then handed out in order, each
+  // chunk's vector itself (no copy: the caller's goes back to be refilled). Nothing, and nothing
+  // taken, where the stretch is too short to split, a line is longer than a stretch, or any chunk
+  // fails: the serial reader then takes the text from here, so that errors, their lines and the
+  // rows a keep-going read leaves out are exactly its own, for any number of threads. (Chunks of
+  // blank lines only are taken, and give nothing either.)
   std::optional<std::size_t> next_in_parallel(FrameValues& values) {
+    if (handed_ == parsed_chunks_ && !parse_stretch()) return std::nullopt;
+    const std::size_t n = rest_.size();
+    while (handed_ < parsed_chunks_) {
+      CsvChunk& chunk = chunks_[handed_++];
+      parsed_.index_values.insert(parsed_.index_values.end(), chunk.index_values.begin(), chunk.index_values.end());
+      for (const std::size_t line : chunk.row_lines) parsed_.row_lines.push_back(line_number_ + line);
+      line_number_ += chunk.lines;
+      const std::size_t rows = n == 0 ? 0 : chunk.values.size() / n;
+      if (rows == 0) continue;
+      saw_rows_ = true;
+      values.swap(chunk.values);
+      return rows;
+    }
+    return std::nullopt;  // blank lines only: the serial reader says what follows
+  }
+
+  // Parses the next stretch's chunks, all or none (false).
+  bool parse_stretch() {
     const std::size_t step = threads_ * (chunk_bytes_ != 0 ? chunk_bytes_ : kChunkBytes);
     std::string_view rest = text_.view().substr(position_);
     while (rest.size() < step && !text_.complete()) {
@@ -298,10 +317,10 @@ class PoseCsvReader {
     std::size_t cut = std::min(step, rest.size());
     if (cut < rest.size()) {
       const std::size_t feed = rest.find('\n', cut);
-      if (feed == std::string_view::npos && !text_.complete()) return std::nullopt;
+      if (feed == std::string_view::npos && !text_.complete()) return false;
       cut = feed == std::string_view::npos ? rest.size() : feed + 1;
     }
-    if (cut < (chunk_bytes_ != 0 ? 1 : 2 * kSmallestChunk)) return std::nullopt;
+    if (cut < (chunk_bytes_ != 0 ? 1 : 2 * kSmallestChunk)) return false;
     cut_at_line_feeds(rest.substr(0, cut), cut / threads_ + 1, threads_, pieces_);
     const std::size_t count = pieces_.size();
     chunks_.resize(std::max(chunks_.size(), count));
@@ -310,28 +329,18 @@ class PoseCsvReader {
     parallel_for(count, threads_, [&](std::size_t c) {
       if (!parse_chunk(chunks_[c])) failed = true;
     });
-    if (failed) return std::nullopt;
-    const std::size_t n = rest_.size();
-    values.clear();
-    for (std::size_t c = 0; c < count; ++c) {
-      const CsvChunk& chunk = chunks_[c];
-      values.insert(values.end(), chunk.values.begin(), chunk.values.end());
-      parsed_.index_values.insert(parsed_.index_values.end(), chunk.index_values.begin(), chunk.index_values.end());
-      for (const std::size_t line : chunk.row_lines) parsed_.row_lines.push_back(line_number_ + line);
-      line_number_ += chunk.lines;
-    }
+    if (failed) return false;
     position_ += cut;
-    const std::size_t rows = n == 0 ? 0 : values.size() / n;
-    saw_rows_ = saw_rows_ || rows > 0;
-    if (rows == 0) return std::nullopt;  // blank lines only: the serial reader says what follows
-    return rows;
+    parsed_chunks_ = count;
+    handed_ = 0;
+    return true;
   }
 
   // A stretch of whole lines parsed on its own: its rows, their index values and their lines
   // (counted from the chunk's first, 1), the lines it holds.
   struct CsvChunk {
     std::string_view text;
-    std::vector<double> values;
+    FrameValues values;
     std::vector<double> index_values;
     std::vector<std::size_t> row_lines;
     std::size_t lines = 0;
@@ -399,6 +408,8 @@ class PoseCsvReader {
   std::size_t chunk_bytes_;  // 0: kChunkBytes
   std::vector<std::string_view> pieces_;
   std::vector<CsvChunk> chunks_;  // kept for their vectors' capacity
+  std::size_t parsed_chunks_ = 0;  // of chunks_, parsed from the last stretch
+  std::size_t handed_ = 0;         // of them, handed out
 };
 
 // The rate of evenly spaced times from 0 that are exactly what a writer makes of it, frame / fps
