@@ -1012,7 +1012,7 @@ BvhDocument read_bvh_text(TextWindow& text, const std::string& source, const Bvh
       header = read_header(text.view(), text.complete(), source);
       break;
     } catch (const NeedMoreText&) {
-      text.read_more();
+      text.read_arrived();
     }
   }
   BvhDocument document;
@@ -1044,8 +1044,9 @@ BvhDocument read_bvh_text(TextWindow& text, const std::string& source, const Bvh
     if (text.complete()) break;
     text.consume(static_cast<std::size_t>(rest - view.data()));
     // A sink is given the motion a window of the largest piece at a time, split over the threads,
-    // so that parsing on more threads holds no more text and no more rows than on one.
-    text.read_more(sink != nullptr ? pieces.largest : threads * pieces.largest);
+    // so that parsing on more threads holds no more text and no more rows than on one; from a pipe,
+    // what has arrived of it.
+    text.read_arrived(sink != nullptr ? pieces.largest : threads * pieces.largest);
   }
 
   const std::size_t rows =

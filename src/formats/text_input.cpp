@@ -2,6 +2,7 @@
 // the sizes the readers ask for: no stdio buffer between the file and the text, and a regular file
 // is read with sequential read-ahead advised.
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -46,10 +47,19 @@ InputStream::~InputStream() {
   if (owned_) ::close(fd_);
 }
 
-std::size_t InputStream::read_into(char* out, std::size_t max) {
+std::size_t InputStream::read_into(char* out, std::size_t max) { return read_some(out, max, false); }
+
+std::size_t InputStream::read_arrived(char* out, std::size_t max) { return read_some(out, max, !size_); }
+
+std::size_t InputStream::read_some(char* out, std::size_t max, bool only_arrived) {
   std::size_t got = 0;
-  // Until max or the end, from a pipe as from a file, as fread reads.
+  // Until max or the end, from a pipe as from a file, as fread reads; or, only_arrived, until
+  // nothing more is there now.
   while (!ended_ && got < max) {
+    if (only_arrived && got > 0) {
+      pollfd ready{fd_, POLLIN, 0};
+      if (::poll(&ready, 1, 0) <= 0 || (ready.revents & (POLLIN | POLLHUP)) == 0) break;
+    }
     const ssize_t n = ::read(fd_, out + got, max - got);
     if (n < 0) {
       if (errno == EINTR) continue;

@@ -43,6 +43,16 @@ class TextWindow {
     end_ += got;
     if (got < want) ended_ = true;
   }
+  // The same, but what a pipe holds now may be less (never nothing before the end): for a reader
+  // that parses whatever whole lines it has, so that a stream's frames go on as they arrive.
+  void read_arrived(std::size_t at_most = kChunk) {
+    if (complete()) return;
+    // A whole window held and not parsed is a line longer than it: as much again, as read_more.
+    if (end_ - start_ >= at_most) return read_more(at_most);
+    reserve(at_most);
+    end_ += stream_->read_arrived(buffer_.get() + end_, at_most);
+    ended_ = stream_->ended();
+  }
   // Drops the first `bytes` of view(), which have been parsed.
   void consume(std::size_t bytes) {
     consumed_ += bytes;

@@ -6,11 +6,15 @@
 #include <unistd.h>
 
 #include <bit>
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include "formats/bvh_frame_sink.hpp"
 #include "posec/formats/bvh.hpp"
@@ -166,6 +170,60 @@ TEST_F(BvhStream, GivesTheSinkTheSameFramesFromPiecesParsedOnSeveralThreads) {
     InputStream input(path_.string());
     (void)read_bvh(input, {}, options, {}, &sink);
     expect_same_clip(sink.clip, whole.clip);
+  }
+}
+
+// A sink that says when its first frames came.
+struct FirstFrames final : BvhFrameSink {
+  CollectedFrames collected;
+  std::mutex mutex;
+  std::condition_variable came;
+  void begin(const BvhDocument& document) override { collected.begin(document); }
+  void frames(std::span<const double> values, std::size_t count) override {
+    const std::lock_guard lock(mutex);
+    collected.frames(values, count);
+    came.notify_all();
+  }
+};
+
+TEST(BvhPipe, ParsesTheMotionAsItArrives) {
+  // The writer sends the header and a few hundred lines, waits for the sink to have frames, sends
+  // as many lines again and waits for more frames, then sends the rest: a reader that waited for
+  // a whole window (a megabyte) would have none until the writer gave up waiting.
+  const std::string text = long_bvh_text(20000);
+  const std::size_t motion = text.find("Frame Time:");
+  const std::size_t stages[] = {text.find('\n', motion + 20000) + 1, text.find('\n', motion + 40000) + 1, text.size()};
+  for (const unsigned threads : {1U, 2U}) {
+    int ends[2];
+    ASSERT_EQ(::pipe(ends), 0);
+    InputStream input("/dev/fd/" + std::to_string(ends[0]));
+    ::close(ends[0]);
+    FirstFrames sink;
+    int stages_in_time = 0;
+    std::thread writer([&] {
+      std::size_t done = 0;
+      std::size_t had = 0;
+      for (const std::size_t stage : stages) {
+        for (; done < stage;) {
+          const ssize_t n = ::write(ends[1], text.data() + done, stage - done);
+          if (n <= 0) break;
+          done += static_cast<std::size_t>(n);
+        }
+        if (stage == text.size()) break;
+        std::unique_lock lock(sink.mutex);
+        if (sink.came.wait_for(lock, std::chrono::seconds(20), [&] { return sink.collected.clip.frames > had; })) {
+          ++stages_in_time;
+        }
+        had = sink.collected.clip.frames;
+      }
+      ::close(ends[1]);
+    });
+    BvhReadOptions options;
+    options.threads = threads;
+    (void)read_bvh(input, {}, options, {}, &sink);
+    writer.join();
+    EXPECT_EQ(stages_in_time, 2) << threads << " threads";
+    expect_same_clip(sink.collected.clip, read_bvh(text, "take.bvh", {}, {}).clip);
   }
 }
 

@@ -33,6 +33,12 @@ class InputStream {
   // Reads `max` bytes into `out`, which need not be initialised, or fewer at the end of the input;
   // returns how many. Throws InputError when reading fails.
   std::size_t read_into(char* out, std::size_t max);
+  // Reads what has arrived, up to `max` bytes, into `out`: waits for the first bytes (or the end),
+  // then takes what else a pipe or terminal already holds without waiting for more. From a file,
+  // the same as read_into. Throws InputError when reading fails.
+  std::size_t read_arrived(char* out, std::size_t max);
+  // True once a read has met the end of the input.
+  [[nodiscard]] bool ended() const { return ended_; }
   // Appends everything left.
   void read_rest(std::string& buffer);
 
@@ -45,6 +51,8 @@ class InputStream {
   [[nodiscard]] std::optional<std::uint64_t> size() const { return size_; }
 
  private:
+  std::size_t read_some(char* out, std::size_t max, bool only_arrived);
+
   std::string path_;
   std::string display_name_;
   int fd_ = -1;
