@@ -33,7 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   pieces.threads = 3;
   pieces.piece_bytes = 64;
   const auto outcome = [&](const posec::BvhReadOptions& options) {
-    std::pair<std::string, std::vector<double>> result;
+    std::pair<std::string, posec::FrameValues> result;
     try {
       result.second = posec::read_bvh(text, "fuzz.bvh", options, counter.warnings()).clip.values;
     } catch (const posec::InputError& error) {

@@ -24,7 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     posec::PoseReadOptions options;
     options.threads = threads;
     options.chunk_bytes = threads > 1 ? 48 : 0;
-    std::pair<std::string, std::vector<double>> result;
+    std::pair<std::string, posec::FrameValues> result;
     try {
       const posec::Clip clip = posec::read_pose_csv(text, "fuzz.pose.csv", skeleton, options, counter.warnings());
       result.second = clip.values;
