@@ -809,8 +809,9 @@ const char* parse_pieces_for_sink(MotionParser& parser, FrameValues& values, uns
 }
 
 // Parses [p, end) as parser.parse does, on up to `threads` threads (a sink may ask for fewer, step
-// by step): the whole lines a step at a time, each step split at line feeds into a piece a thread
-// (of `sizes`), each piece parsed on its own, then taken in order. A piece whose parse fails, or
+// by step): the whole lines a step at a time, each step split at line feeds into pieces (of
+// `sizes`: one a thread with a sink, kPiecesPerThread without), each piece parsed on its own,
+// then taken in order. A piece whose parse fails, or
 // whose rows are the first to pass the Frames: count, is parsed again in place, so that errors
 // (and the problems a keep-going read lists) carry the lines, and come in the order, that the
 // serial reader gives: the values and the errors are the same for any number of threads. Text

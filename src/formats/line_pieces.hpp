@@ -30,9 +30,10 @@ inline void cut_at_line_feeds(std::string_view text, std::size_t bytes, std::siz
 inline std::size_t count_line_feeds(std::string_view text) {
   std::size_t count = 0;
   const char* const end = text.data() + text.size();
-  for (const char* p = text.data(); p < end; ++count, ++p) {
+  for (const char* p = text.data(); p < end; ++p) {
     p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
     if (p == nullptr) break;
+    ++count;
   }
   return count;
 }
