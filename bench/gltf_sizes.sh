@@ -67,10 +67,8 @@ for bvh in "$bench_data"/*.bvh; do
   "$posec" convert "$bvh" "${trust[@]}" -o "$work/full.glb"
   "$posec" convert "$bvh" "${trust[@]}" -o "$work/opt.glb" --optimize 1mm
   "$posec" convert "$bvh" "${trust[@]}" -o "$work/optc.glb" --optimize 1mm --cubic
-  # Where 16-bit rotations cannot hold the tolerance (refused): float rotations, compressed.
   compressed() {
-    "$posec" convert "$bvh" "${trust[@]}" -o "$1" --optimize "$2" --quantize-rotations 16 --compress meshopt 2>/dev/null ||
-      "$posec" convert "$bvh" "${trust[@]}" -o "$1" --optimize "$2" --compress meshopt
+    "$posec" convert "$bvh" "${trust[@]}" -o "$1" --optimize "$2" --quantize-rotations 16 --compress meshopt
   }
   compressed "$work/optqc.glb" 1mm
   gltfpack -i "$work/full.glb" -o "$work/gp.glb" >/dev/null 2>&1

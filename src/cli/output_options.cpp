@@ -113,7 +113,8 @@ void OutputOptions::add(CLI::App* cmd, WriteOptions& write) {
   cmd->add_option("--quantize-rotations", rotation_bits,
                   "glTF, with --optimize: rotations as normalised 16-bit shorts or 8-bit bytes, their error spent "
                   "from --optimize's tolerance; with --compress meshopt, at most 4 to 16 bits a component "
-                  "(meshopt's QUATERNION filter; each track at the fewest its share of the tolerance allows)")
+                  "(meshopt's QUATERNION filter; each track at the fewest its share of the tolerance allows). "
+                  "A track these cannot hold within the tolerance is stored finer (shorts, else floats)")
       ->check(CLI::Range(4, 16));
   cmd->add_flag("--cubic", cubic,
                 "glTF, with --optimize: tracks stored as floats may take CUBICSPLINE keys (fitted tangents) where "

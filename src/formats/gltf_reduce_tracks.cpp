@@ -28,6 +28,13 @@ constexpr std::size_t kLeverFrames = 20000;
 
 const Track& track_of(const NodeTracks& t, int path) { return path == 0 ? t.translation : path == 1 ? t.rotation : t.scale; }
 
+// The node's rest value of a path, what a player shows where no channel drives it.
+void rest_value(const NodeTree& tree, std::size_t node, int path, double out[4]) {
+  const Trs& rest = tree.rest[node];
+  const double* v = path == 0 ? rest.translation.data() : path == 1 ? rest.rotation.data() : rest.scale.data();
+  for (int k = 0; k < kWidth[path]; ++k) out[k] = v[k];
+}
+
 // One track's values and how its error becomes a world distance.
 struct TrackView {
   const float* values = nullptr;  // the sampled values, what the keys must reproduce
@@ -320,6 +327,7 @@ class Playback {
           interpolate(view, tracks_.times, f, f, f, v);
         } else {
           const std::vector<std::uint32_t>& k = keys->keys[node][static_cast<std::size_t>(path)];
+          if (k.empty()) continue;  // dropped: the rest value
           std::size_t& s = (*cursor)[node][static_cast<std::size_t>(path)];
           while (s + 2 < k.size() && k[s + 1] < f) ++s;
           play_keys(view, tracks_.times, k, keys->tangents[node][static_cast<std::size_t>(path)], s, f, v);
@@ -368,6 +376,8 @@ void quantize(const float* q, int bits, std::int16_t* out, float* decoded) {
 }
 
 // The quantised values alone put a joint too far: with every frame kept, nothing else is left.
+// Thrown for each level of quantisation reduce_clip tries; past the last one (rotations as floats),
+// only meshopt's rounding of the translations is left to blame.
 class QuantisationTooCoarse : public InputError {
  public:
   using InputError::InputError;
@@ -377,45 +387,38 @@ class QuantisationTooCoarse : public InputError {
                                          const ReductionOptions& options) {
   const auto joint = static_cast<std::size_t>(
       std::find_if(violated.begin(), violated.end(), [](std::uint32_t v) { return v != 0; }) - violated.begin());
-  // What was quantised: rotations as asked, and with meshopt's filters the translations too.
-  const bool rotations = options.rotation_bits != 0;
-  const std::string what = rotations && options.meshopt_filters ? "rotations and translations"
-                           : rotations                          ? "rotations"
-                                                                : "translations";
-  const std::string option = rotations ? option_ref("quantize_rotations") + " " + std::to_string(options.rotation_bits)
-                                       : option_ref("compress") + " meshopt";
-  const std::string remedy = !rotations                    ? "compress without " + option_ref("optimize")
-                             : options.rotation_bits < 16 ? "quantise to 16 bits"
-                                                          : "store rotations as floats";
-  throw QuantisationTooCoarse(in_options(option + ": the quantised " + what + " alone put joint \"" + tree.names[joint] +
-                                         "\" up to " + format_number(error, 3) + " m from the animation, more than " +
-                                         option_ref("optimize") + " " + format_number(options.tolerance, 6) +
-                                         " m allows; " + remedy + " or allow more"));
+  throw QuantisationTooCoarse(in_options(option_ref("compress") + " meshopt: the rounded translations alone put joint \"" +
+                                         tree.names[joint] + "\" up to " + format_number(error, 3) +
+                                         " m from the animation, more than " + option_ref("optimize") + " " +
+                                         format_number(options.tolerance, 6) + " m allows; compress without " +
+                                         option_ref("optimize") + " or allow more"));
 }
 
 // The bytes of a value's component: a quantised rotation's are bytes at 8 bits, else shorts (the
 // QUATERNION filter's too); all else floats.
-std::size_t value_bytes(int path, int rotation_bits) {
-  return path == 1 && rotation_bits == 8 ? 1 : path == 1 && rotation_bits != 0 ? 2 : 4;
+std::size_t value_bytes(const Track& track) {
+  return track.bits == 8 && track.filter == nullptr ? 1 : track.bits != 0 ? 2 : 4;
 }
 
 // The bytes the keys take: values (4 a float, 2 or 1 a quantised rotation component) and inputs (4
 // a time, and the JSON of an accessor and its buffer view for each input but the first). `all`:
 // as if every track kept every frame.
-std::size_t key_bytes(const ClipTracks& tracks, int rotation_bits, const ReducedClip& reduced, bool all) {
+std::size_t key_bytes(const ClipTracks& tracks, const ReducedClip& reduced, bool all) {
   constexpr std::size_t kInputJsonBytes = 160;
   const std::size_t frames = tracks.times.size();
   std::map<std::vector<std::uint32_t>, bool> inputs;
   std::size_t bytes = all ? 4 * frames : 0;
   for (std::size_t node = 0; node < tracks.nodes.size(); ++node) {
     for (int path = 0; path < 3; ++path) {
-      if (!track_of(tracks.nodes[node], path).varying) continue;
-      const std::size_t value = static_cast<std::size_t>(kWidth[path]) * value_bytes(path, rotation_bits);
+      const Track& track = track_of(tracks.nodes[node], path);
+      if (!track.varying) continue;
+      const std::size_t value = static_cast<std::size_t>(kWidth[path]) * value_bytes(track);
       if (all) {
         bytes += frames * value;
         continue;
       }
       const auto& keys = reduced.keys[node][static_cast<std::size_t>(path)];
+      if (keys.empty()) continue;  // dropped
       bytes += keys.size() * value * (reduced.tangents[node][static_cast<std::size_t>(path)].empty() ? 1 : 3);
       if (inputs.emplace(keys, true).second) bytes += 4 * keys.size() + (inputs.size() > 1 ? kInputJsonBytes : 0);
     }
@@ -551,6 +554,8 @@ class Reducer {
   }
 
   [[nodiscard]] double parent_scale(std::size_t node) const { return parent_scale_[node]; }
+  // The farthest a joint point below the node gets from it (its shell included).
+  [[nodiscard]] double lever(std::size_t node) const { return lever_[node]; }
   // A track's share of the tolerance before any tightening.
   [[nodiscard]] double first_share(std::size_t node) const {
     return options_.tolerance / std::sqrt(static_cast<double>(std::max<std::size_t>(paths_[node], 1)));
@@ -633,15 +638,36 @@ class Reducer {
   [[nodiscard]] double error_at(const ReducedClip& out, std::size_t node, int path, std::size_t f) const {
     if (!track_of(tracks_.nodes[node], path).varying) return 0.0;
     const auto& keys = out.keys[node][static_cast<std::size_t>(path)];
+    double got[4];
+    const TrackView view = view_of(node, path);
+    if (keys.empty()) {
+      rest_value(tree_, node, path, got);
+      return track_error(view, f, got);
+    }
     // The segment holding f: from the last key at or before it.
     const auto after = std::upper_bound(keys.begin(), keys.end(), static_cast<std::uint32_t>(f));
     const std::size_t s = after == keys.begin() ? 0 : static_cast<std::size_t>(after - keys.begin()) - 1;
-    double got[4];
-    const TrackView view = view_of(node, path);
     play_keys(view, tracks_.times, keys, out.tangents[node][static_cast<std::size_t>(path)], s, f, got);
     return track_error(view, f, got);
   }
 
+  // The track's rest value is within `share` of every frame (noise about a joint's offset, as a
+  // BVH with six channels a joint has): no channel at all, where one of two keys costs its
+  // sampler, accessors and their JSON.
+  [[nodiscard]] bool rest_holds(const TrackView& view, std::size_t node, double share) const {
+    double rest[4];
+    rest_value(tree_, node, view.path, rest);
+    // A track held at a constant offset from its rest value would be off by just that at every
+    // frame: short of the share, so that a player's float rounding cannot take it past.
+    const double limit = budget_measure(view, 0.99 * share);
+    for (std::size_t f = 0; f < frames_; ++f) {
+      if (error_measure(view, f, rest) > limit) return false;
+    }
+    return true;
+  }
+
+  // A track's keys within `share`: none (rest_holds), the fewest that split its frames at their
+  // worst (cubic where they take fewer bytes), or every frame where those would cost more.
   void choose(ReducedClip& out, std::size_t node, int path, double share) const {
     auto& keys = out.keys[node][static_cast<std::size_t>(path)];
     auto& tangents = out.tangents[node][static_cast<std::size_t>(path)];
@@ -649,6 +675,7 @@ class Reducer {
     tangents.clear();
     if (!track_of(tracks_.nodes[node], path).varying) return;
     const TrackView view = view_of(node, path);
+    if (out.rounds < kRounds && rest_holds(view, node, share)) return;
     if (out.rounds >= kRounds || frames_ <= 2) {
       for (std::size_t f = 0; f < frames_; ++f) keys.push_back(static_cast<std::uint32_t>(f));
       return;
@@ -656,7 +683,7 @@ class Reducer {
     // Keys with an input of their own cost more than every frame on the clip's shared input once
     // they are v / (v + 4) of the frames (v bytes a value, 4 a time); a CUBICSPLINE key holds
     // three values.
-    const std::size_t value = static_cast<std::size_t>(kWidth[path]) * value_bytes(path, options_.rotation_bits);
+    const std::size_t value = static_cast<std::size_t>(kWidth[path]) * value_bytes(track_of(tracks_.nodes[node], path));
     const std::size_t every_frame = frames_ * value;
     keys = choose_keys<Segment>(view, tracks_.times, share, (every_frame - 1) / (value + 4));
     const std::size_t bytes = keys.empty() ? every_frame : keys.size() * (value + 4);
@@ -685,16 +712,18 @@ class Reducer {
 
 // A rotation track through meshopt's QUATERNION filter at `bits`; with `fewest`, at the fewest bits
 // from 4 to `bits` (a binary search: the error grows as the bits fall) whose rounding alone stays
-// within half the track's share, since fewer bits change less from key to key and compress
-// smaller. Over ../shared/data/bvh at 1 mm, --quantize-rotations 16, one run: 1.36 MB at 16 bits
-// throughout, 1.24 MB so, 1.19 MB within the whole share (not taken: then the key choice has
-// nothing left, and the quantisation alone may pass the tolerance where errors add up).
+// within the track's share, since fewer bits change less from key to key and compress smaller.
+// The keys are then chosen within the same share around the rounded values, and where the two
+// add up past the tolerance the verification tightens the share (or reduce_clip quantises finer).
+// Over ../shared/data/bvh at 1 mm, --quantize-rotations 16 --compress meshopt, one run: 1.070 MB
+// within half the share, 1.026 MB within three quarters, 1.008 MB within all of it, 1.219 MB
+// within 1.5 times it (more tracks fall back to finer forms).
 void filter_rotation(std::size_t node, Track& rotation, int bits, bool fewest, const Reducer& levers,
                      std::vector<float>& decoded) {
   rotation.filter = "QUATERNION";
   const std::size_t frames = rotation.values.size() / 4;
   quaternion_filter(rotation.values.data(), frames, bits, rotation.quantized.data(), decoded.data());
-  const double limit = 0.5 * levers.first_share(node);
+  const double limit = levers.first_share(node);
   if (!fewest || levers.rotation_error(node, decoded) > limit) return;
   std::vector<std::int16_t> encoded(rotation.quantized.size());
   std::vector<float> played(decoded.size());
@@ -712,33 +741,78 @@ void filter_rotation(std::size_t node, Track& rotation, int bits, bool fewest, c
   }
 }
 
+// A rotation track as floats rounded by meshopt's EXPONENTIAL filter: to the coarsest power of two
+// (from the one whose rounding turns the rotation by `allowed` at the track's lever, halved) whose
+// rounding alone moves the points below by at most `allowed`; as sampled where none above a float's
+// own precision does.
+void exponential_rotation(std::size_t node, Track& rotation, double allowed, const Reducer& levers,
+                          std::vector<float>& decoded) {
+  const std::size_t frames = rotation.values.size() / 4;
+  rotation.encoded.resize(rotation.values.size());
+  // Four components off by half a quantum each turn the rotation by at most 2 quanta (4·asin(|Δq|/2)).
+  for (double quantum = allowed / (2.0 * levers.lever(node)); quantum >= 0x1p-22; quantum *= 0.5) {
+    exponential_filter(rotation.values.data(), frames, 4, quantum, rotation.encoded.data(), decoded.data());
+    if (levers.rotation_error(node, decoded) <= allowed) {
+      rotation.filter = "EXPONENTIAL";
+      return;
+    }
+  }
+  rotation.encoded.clear();
+  decoded.clear();
+}
+
+// A rotation track quantised (--quantize-rotations): each form taken where the one before it moves
+// the points below farther than `allowed` on its own: meshopt's QUATERNION filter (with
+// --compress meshopt), normalised integers of the nearest unit length (without meshopt the bits
+// asked for, then 16), floats (with meshopt, rounded by its EXPONENTIAL filter within
+// half of `allowed`; `allowed` 0: as sampled). Fills `quantized` (or `encoded`) and what a player
+// decodes of it, every frame; `decoded` empty for floats as sampled.
+void quantize_rotation(std::size_t node, Track& rotation, const ReductionOptions& options, bool fewest_bits,
+                       double allowed, const Reducer& levers, std::vector<float>& decoded) {
+  const std::size_t frames = rotation.values.size() / 4;
+  rotation.bits = options.rotation_bits;
+  rotation.filter = nullptr;
+  rotation.encoded.clear();
+  rotation.quantized.resize(rotation.values.size());
+  decoded.resize(rotation.values.size());
+  if (options.meshopt_filters) {
+    filter_rotation(node, rotation, options.rotation_bits, fewest_bits, levers, decoded);
+    if (levers.rotation_error(node, decoded) <= allowed) return;
+    // The filter's rotations are a little off unit length, which players show as a scale:
+    // normalised shorts of the nearest unit length instead (where its rounding took only a quarter
+    // of the share, more tracks fell back, and the shared files took 1.3 % more bytes at 1 mm:
+    // plain shorts compress worse).
+    rotation.filter = nullptr;
+    rotation.bits = 16;
+  }
+  for (const int bits : {rotation.bits, 16}) {
+    if (bits < rotation.bits) continue;
+    rotation.bits = bits;
+    for (std::size_t f = 0; f < frames; ++f) {
+      quantize(&rotation.values[4 * f], bits, &rotation.quantized[4 * f], &decoded[4 * f]);
+    }
+    if (levers.rotation_error(node, decoded) <= allowed) return;
+  }
+  rotation.bits = 0;
+  rotation.quantized.clear();
+  if (options.meshopt_filters && allowed > 0.0) {
+    exponential_rotation(node, rotation, 0.5 * allowed, levers, decoded);
+  } else {
+    decoded.clear();
+  }
+}
+
 // Quantised tracks: the values written, and the floats a player decodes from them, every frame.
-// Translations through meshopt's EXPONENTIAL filter are rounded to a multiple of a power of two
-// that moves the points below by at most a sixteenth of the tolerance.
+// Rotations as quantize_rotation stores them, each allowed `fraction` of its share of the tolerance
+// on its own. Translations through meshopt's EXPONENTIAL filter are rounded to a multiple of a
+// power of two that moves the points below by at most a sixteenth of the tolerance.
 void quantize_tracks(ClipTracks& tracks, const ReductionOptions& options, const Reducer& levers, bool fewest_bits,
-                     StoredTracks& stored) {
+                     double fraction, StoredTracks& stored) {
   const std::size_t frames = tracks.times.size();
   for (std::size_t node = 0; node < tracks.nodes.size(); ++node) {
     Track& rotation = tracks.nodes[node].rotation;
-    std::vector<float>& decoded = stored[node][1];
     if (rotation.varying && options.rotation_bits != 0) {
-      rotation.bits = options.rotation_bits;
-      rotation.quantized.resize(rotation.values.size());
-      decoded.resize(rotation.values.size());
-      if (options.meshopt_filters) filter_rotation(node, rotation, options.rotation_bits, fewest_bits, levers, decoded);
-      // The filter's rotations are a little off unit length, which players show as a scale: where
-      // its rounding alone takes the track's whole share, normalised shorts of the nearest unit
-      // length instead (at a quarter of the share, more tracks fell back, and the shared files
-      // took 1.3 % more bytes: plain shorts compress worse).
-      if (rotation.filter != nullptr && levers.rotation_error(node, decoded) > levers.first_share(node)) {
-        rotation.filter = nullptr;
-        rotation.bits = 16;
-      }
-      if (rotation.filter == nullptr) {
-        for (std::size_t f = 0; f < frames; ++f) {
-          quantize(&rotation.values[4 * f], rotation.bits, &rotation.quantized[4 * f], &decoded[4 * f]);
-        }
-      }
+      quantize_rotation(node, rotation, options, fewest_bits, fraction * levers.first_share(node), levers, stored[node][1]);
     }
     Track& translation = tracks.nodes[node].translation;
     if (translation.varying && options.meshopt_filters) {
@@ -772,18 +846,32 @@ ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const Reductio
   Reducer reducer(tree, tracks, options, stored);
   // Larger shares tried again where the verification found the tolerance unspent saved 0.4 % of
   // the bytes over ../shared/data/bvh at 1 mm, for two to four times the time: not done.
-  ReducedClip out;
-  try {
-    quantize_tracks(tracks, options, reducer, options.meshopt_filters, stored);
-    out = reducer.attempt(1.0);
-  } catch (const QuantisationTooCoarse&) {
-    if (!options.meshopt_filters || options.rotation_bits == 0) throw;
-    // The fewest bits of each track added up past the tolerance somewhere: every track at the bits
-    // asked for, which may hold (or fails with the same error).
-    quantize_tracks(tracks, options, reducer, false, stored);
-    out = reducer.attempt(1.0);
+  // Where the quantised values add up past the tolerance, finer ones: with meshopt, every track at
+  // the bits asked for rather than the fewest that hold; then rotations as floats wherever their
+  // quantisation alone takes more than a quarter of their share; then wherever it takes any, which
+  // leaves only the translations' rounding (with meshopt), a sixteenth of the tolerance each.
+  struct Level {
+    bool fewest_bits;
+    double fraction;
+  };
+  std::vector<Level> levels;
+  if (options.meshopt_filters && options.rotation_bits != 0) levels.push_back({true, 1.0});
+  levels.push_back({false, 1.0});
+  if (options.rotation_bits != 0) {
+    levels.push_back({false, 0.25});
+    levels.push_back({false, 0.0});
   }
-  if (key_bytes(tracks, options.rotation_bits, out, false) >= key_bytes(tracks, options.rotation_bits, out, true)) {
+  ReducedClip out;
+  for (std::size_t level = 0;; ++level) {
+    try {
+      quantize_tracks(tracks, options, reducer, levels[level].fewest_bits, levels[level].fraction, stored);
+      out = reducer.attempt(1.0);
+      break;
+    } catch (const QuantisationTooCoarse&) {
+      if (level + 1 == levels.size()) throw;
+    }
+  }
+  if (key_bytes(tracks, out, false) >= key_bytes(tracks, out, true)) {
     for (std::size_t node = 0; node < nodes; ++node) {
       for (int path = 0; path < 3; ++path) {
         if (!track_of(tracks.nodes[node], path).varying) continue;

@@ -47,7 +47,8 @@ struct ReductionOptions {
 };
 
 // Per node, per path (translation, rotation, scale): the frames kept as keys, in order, the first
-// and the last always; empty for a track that does not vary.
+// and the last always; empty for a track that does not vary, or that is left at its node's rest
+// value (within its share of the tolerance at every frame) and gets no channel.
 struct ReducedClip {
   std::vector<std::array<std::vector<std::uint32_t>, 3>> keys;
   // Per node, per path: a CUBICSPLINE track's tangents, per key its in-tangent then its out-tangent

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <string_view>
 
 #include "formats/gltf_reduce_tracks.hpp"
 #include "posec/base/parallel.hpp"
@@ -301,13 +302,19 @@ ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTrac
     } else {
       output = add(track.values.data(), track.values.size() * 4, {kFloat, type}, count, nullptr);
     }
-    samplers.push_back({{"input", times}, {"interpolation", interpolation}, {"output", output}});
+    // A reduced clip leaves out LINEAR, glTF's default, as its other bytes are spared too; a clip
+    // of every frame keeps the bytes it always had.
+    ordered_json sampler = {{"input", times}};
+    if (reduced == nullptr || interpolation != std::string_view("LINEAR")) sampler["interpolation"] = interpolation;
+    sampler["output"] = output;
+    samplers.push_back(std::move(sampler));
     channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", target}}}});
   };
   // A reduced track's keys, and one input per distinct set of keys.
   std::map<std::vector<std::uint32_t>, int> inputs;
   auto add_reduced = [&](std::size_t node, int path, Track& track, const char* target, const char* type, int width) {
     const std::vector<std::uint32_t>& keys = reduced->keys[node][static_cast<std::size_t>(path)];
+    if (keys.empty()) return;  // its rest value holds: no channel
     if (keys.size() == frames) {
       add_channel(node, target, track, type, input(), frames);
       return;
@@ -353,6 +360,7 @@ ordered_json animation_json(const GltfClip& clip, const NodeTree& tree, ClipTrac
     // A glTF animation needs a channel: keep the first joint's rotation, constant as it is.
     const std::size_t node = static_cast<std::size_t>(tree.joint_node[0]);
     Track& track = tracks.nodes[node].rotation;
+    track = Track{};  // a reduced clip's may have varied a little, and been dropped
     for (std::size_t f = 0; f < frames; ++f) push(track.values, tree.rest[node].rotation.data(), 4);
     add_channel(node, "rotation", track, "VEC4", input(), frames);
   }

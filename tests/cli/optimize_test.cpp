@@ -47,11 +47,15 @@ TEST_F(Cli, OptimizeKeepsEveryJointWithinTheTolerance) {
   ASSERT_EQ(posec({"convert", "full.glb", "-o", "full.csv", "--csv", "positions"}).status, 0);
   ASSERT_EQ(posec({"convert", "fm.glb", "-o", "fm.csv", "--csv", "positions"}).status, 0);
   EXPECT_EQ(slurp(dir_ / "full.csv"), slurp(dir_ / "fm.csv"));
-  // 8-bit rotations cannot hold a tenth of a millimetre on a shell of 0.2 m: refused, nothing written.
+  // 8-bit rotations cannot hold a tenth of a millimetre on a shell of 0.2 m: the tracks they cannot
+  // hold are stored as shorts or floats instead, and the file is within the tolerance.
+  ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "c8.glb", "--optimize", "2cm", "--quantize-rotations", "8"}).status, 0);
+  EXPECT_NE(slurp(dir_ / "c8.glb").find("\"componentType\":5120"), std::string::npos);  // bytes, where they hold
   const Result coarse = posec({"compile", skeleton, walk, "-o", "c.glb", "--optimize", "0.1mm", "--quantize-rotations", "8"});
-  EXPECT_EQ(coarse.status, 2);
-  EXPECT_NE(coarse.err.find("--quantize-rotations 8: the quantised rotations alone put joint"), std::string::npos) << coarse.err;
-  EXPECT_FALSE(fs::exists(dir_ / "c.glb"));
+  ASSERT_EQ(coarse.status, 0) << coarse.err;
+  EXPECT_EQ(slurp(dir_ / "c.glb").find("\"componentType\":5120"), std::string::npos);
+  const Result fine = posec({"diff", "ref.csv", "c.glb", "--units-a", "m", "--pos-tol", "0.0001"});
+  EXPECT_EQ(fine.status, 0) << fine.out << fine.err;
   // CUBICSPLINE keys: on this smooth wave, fewer bytes at the same bound.
   for (const char* tol : {"0.1mm", "1mm"}) {
     ASSERT_EQ(posec({"compile", skeleton, walk, "-o", "l.glb", "--optimize", tol}).status, 0);

@@ -14,8 +14,9 @@
 #           the largest distance must be at most TOL (plus 2e-6 m for float32 keys)
 #   diff    posec diff ref.csv TOL.glb --pos-tol TOL (positions, at the source's frame times) says same
 #
-# Where 16-bit rotations alone cannot stay within TOL (a giant skeleton's), posec must refuse and
-# write nothing, and does.
+# Where quantised rotations alone cannot stay within TOL (a giant skeleton's), posec stores those
+# tracks finer (shorts, floats) and the file must still hold. Only where meshopt's rounding of the
+# translations alone passes TOL may posec refuse, and it must then write nothing.
 # One line per input and tolerance (bytes of the unreduced and the reduced GLB, the largest
 # distance three.js measured), then "N passed, N failed". Exit 0 when none failed, 1 otherwise, 77
 # (skipped) when node, tests/oracle/node_modules or the data folder is missing, 2 on bad usage.
@@ -69,8 +70,8 @@ for bvh in "$data"/*.bvh; do
     out="$dir/$run.glb"
     why=""
     if ! "$posec" convert "$bvh" "${trust[@]}" -o "$out" --optimize "$tol" "${extra[@]}" 2> "$dir/$tol.err"; then
-      if grep -q "the quantised rotations\( and translations\)\? alone put joint" "$dir/$tol.err" && [ ! -e "$out" ]; then
-        # The bound cannot be met with quantised rotations: refusing, with nothing written, is right.
+      if grep -q "the rounded translations alone put joint" "$dir/$tol.err" && [ ! -e "$out" ]; then
+        # The bound cannot be met with rounded translations: refusing, with nothing written, is right.
         echo "ok   $name at $tol m ${extra[*]}: refused, as it must be: $(sed 's/^posec: error: //' "$dir/$tol.err")"
         passed=$((passed + 1))
         continue
