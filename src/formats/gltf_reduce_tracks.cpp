@@ -583,15 +583,8 @@ class Reducer {
     for (std::size_t node = 0; node < nodes; ++node) {
       share[node].fill(scale * first_share(node));
     }
-    // Tracks are independent: the threads take nodes in turn.
-    {
-      const unsigned workers = std::max(1u, std::min<unsigned>(options_.threads, static_cast<unsigned>(nodes)));
-      parallel_for(workers, workers, [&](std::size_t w) {
-        for (std::size_t node = w; node < nodes; node += workers) {
-          for (int path = 0; path < 3; ++path) choose(out, node, path, share[node][static_cast<std::size_t>(path)]);
-        }
-      });
-    }
+    std::vector<std::array<std::uint8_t, 3>> redo(nodes, {1, 1, 1});
+    choose_tracks(out, share, redo);
     std::vector<std::uint32_t> violated;
     while (true) {
       ++out.rounds;
@@ -601,7 +594,7 @@ class Reducer {
       if (out.rounds > kRounds) quantisation_too_coarse(tree_, violated, out.max_error, options_);
       // At each joint off by too much, the tracks above it that move it most at its worst frame
       // (at least half as much as the one that moves it most) get half their share.
-      std::vector<std::array<std::uint8_t, 3>> redo(nodes, {0, 0, 0});
+      redo.assign(nodes, {0, 0, 0});
       for (std::size_t node = 0; node < nodes; ++node) {
         if (violated[node] == 0) continue;
         const std::size_t f = violated[node] - 1;
@@ -619,12 +612,9 @@ class Reducer {
         }
       }
       for (std::size_t node = 0; node < nodes; ++node) {
-        for (int path = 0; path < 3; ++path) {
-          if (redo[node][static_cast<std::size_t>(path)] == 0) continue;
-          share[node][static_cast<std::size_t>(path)] *= 0.5;
-          choose(out, node, path, share[node][static_cast<std::size_t>(path)]);
-        }
+        for (std::size_t path = 0; path < 3; ++path) share[node][path] *= redo[node][path] != 0 ? 0.5 : 1.0;
       }
+      choose_tracks(out, share, redo);
     }
   }
 
@@ -664,6 +654,22 @@ class Reducer {
       if (error_measure(view, f, rest) > limit) return false;
     }
     return true;
+  }
+
+  // choose for every varying track marked in `redo`, at its share: the threads take tracks as they
+  // finish one (they are independent, and a root's may take many times a finger's).
+  void choose_tracks(ReducedClip& out, const std::vector<std::array<double, 3>>& share,
+                     const std::vector<std::array<std::uint8_t, 3>>& redo) const {
+    std::vector<std::pair<std::size_t, int>> jobs;
+    for (std::size_t node = 0; node < tree_.size(); ++node) {
+      for (int path = 0; path < 3; ++path) {
+        if (redo[node][static_cast<std::size_t>(path)] != 0) jobs.emplace_back(node, path);
+      }
+    }
+    parallel_for(jobs.size(), options_.threads, [&](std::size_t k) {
+      const auto [node, path] = jobs[k];
+      choose(out, node, path, share[node][static_cast<std::size_t>(path)]);
+    });
   }
 
   // A track's keys within `share`: none (rest_holds), the fewest that split its frames at their
