@@ -127,6 +127,7 @@ add_library(posec
   src/formats/gltf_skinned_mesh.cpp
   src/formats/gltf_write_tracks.cpp
   src/formats/gltf_reduce_tracks.cpp
+  src/formats/gltf_shared_inputs.cpp
   src/formats/gltf_meshopt.cpp
   src/formats/gltf_cubic_fit.cpp
   src/formats/gltf_write_document.cpp

@@ -30,6 +30,7 @@ add_executable(posec_unit_tests
   unit/plot_data_test.cpp
   unit/camera_test.cpp
   unit/cubic_fit_test.cpp
+  unit/shared_inputs_test.cpp
   unit/bvh_parallel_test.cpp
   unit/parallel_test.cpp
   unit/pose_csv_parallel_test.cpp

@@ -8,6 +8,7 @@
 
 #include "formats/gltf_cubic_fit.hpp"
 #include "formats/gltf_meshopt.hpp"
+#include "formats/gltf_shared_inputs.hpp"
 #include "model/trs.hpp"
 #include "posec/base/error.hpp"
 #include "posec/base/number_format.hpp"
@@ -585,6 +586,7 @@ class Reducer {
     }
     std::vector<std::array<std::uint8_t, 3>> redo(nodes, {1, 1, 1});
     choose_tracks(out, share, redo);
+    share_keys(out);
     std::vector<std::uint32_t> violated;
     while (true) {
       ++out.rounds;
@@ -654,6 +656,28 @@ class Reducer {
       if (error_measure(view, f, rest) > limit) return false;
     }
     return true;
+  }
+
+  // Tracks of much the same keys given their union, to share one input (gltf_shared_inputs), at
+  // the bytes a key takes in the file. With meshopt's codec a time takes about 0.68 of its bytes
+  // on the shared files at 1 mm, and a rotation's shorts 0.35 where they are the track's own keys;
+  // the keys a union adds lie between others and change little from them, so a value is taken at
+  // 0.15 of its bytes (0.1 to 0.5 tried, one run, --quantize-rotations 16 --compress meshopt:
+  // 953 to 979 KB against 1008 KB unshared; 0.15: 954 KB). Once, after the first choice: a track
+  // the verification then finds off gets keys of its own again.
+  void share_keys(ReducedClip& out) const {
+    const double value_factor = options_.meshopt_filters ? 0.15 : 1.0;
+    const KeyCosts costs{options_.meshopt_filters ? 0.68 * 4.0 : 4.0, 160.0};
+    std::vector<KeyedTrack> keyed;
+    for (std::size_t node = 0; node < tree_.size(); ++node) {
+      for (int path = 0; path < 3; ++path) {
+        const Track& track = track_of(tracks_.nodes[node], path);
+        auto& keys = out.keys[node][static_cast<std::size_t>(path)];
+        if (!track.varying || keys.empty() || !out.tangents[node][static_cast<std::size_t>(path)].empty()) continue;
+        keyed.push_back({&keys, value_factor * static_cast<double>(kWidth[path] * value_bytes(track))});
+      }
+    }
+    share_inputs(keyed, frames_, costs);
   }
 
   // choose for every varying track marked in `redo`, at its share: the threads take tracks as they
