@@ -15,7 +15,8 @@
 # MeshoptDecoder) sampling it at every source frame time, against posec's positions of the source
 # (convert --csv positions --length-unit m): the largest distance of a joint, in millimetres.
 # Also the ratio of raw float32 (10 floats per joint per frame) to the bytes of posec 1mm q c, as
-# ACL reports its compression.
+# ACL reports its compression: to the whole files, and to their animations alone
+# (glb_animation_bytes.mjs: the views the samplers read and their JSON, without mesh, skin, nodes).
 #
 #   bash bench/gltf_sizes.sh [--posec build/release/posec]
 #
@@ -81,6 +82,7 @@ for bvh in "$bench_data"/*.bvh; do
   declare -A size=()
   for f in full opt optc optqc gp gpc same; do size[$f]=$(stat -c %s "$work/$f.glb"); total[$f]=$((${total[$f]:-0} + size[$f])); done
   total[raw]=$((${total[raw]:-0} + raw))
+  total[anim]=$((${total[anim]:-0} + $(node "$here/glb_animation_bytes.mjs" "$work/optqc.glb")))
   printf '%-44s %9d %9d %7s %9d %7s %9d %7s %9d %7s %9d %7s %9d %9s %7.1f\n' "$name" "${size[full]}" "${size[opt]}" \
     "$(error_mm "$work/opt.glb" "$work/ref.csv" "$spf" "$frames")" "${size[optc]}" \
     "$(error_mm "$work/optc.glb" "$work/ref.csv" "$spf" "$frames")" "${size[optqc]}" \
@@ -92,5 +94,5 @@ done
 printf '%-44s %9d %9d %7s %9d %7s %9d %7s %9d %7s %9d %7s %9d %9s %7.1f\n' total "${total[full]}" "${total[opt]}" "" "${total[optc]}" "" \
   "${total[optqc]}" "" "${total[gp]}" "" "${total[gpc]}" "" "${total[same]}" "" \
   "$(awk -v r="${total[raw]}" -v o="${total[optqc]}" 'BEGIN { print r / o }')"
-awk -v o="${total[opt]}" -v q="${total[optqc]}" -v g="${total[gp]}" -v c="${total[gpc]}" -v r="${total[raw]}" -v e="${total[same]}" 'BEGIN {
-  printf "posec 1mm / gltfpack: %.2f; posec 1mm q16 meshopt / gltfpack -c: %.2f; at gltfpack -c'"'"'s own error: %.2f; raw float32 : posec 1mm q16 meshopt = %.1f : 1\n", o / g, q / c, e / c, r / q }'
+awk -v o="${total[opt]}" -v q="${total[optqc]}" -v g="${total[gp]}" -v c="${total[gpc]}" -v r="${total[raw]}" -v e="${total[same]}" -v a="${total[anim]}" 'BEGIN {
+  printf "posec 1mm / gltfpack: %.2f; posec 1mm q16 meshopt / gltfpack -c: %.2f; at gltfpack -c'"'"'s own error: %.2f; raw float32 : posec 1mm q16 meshopt = %.1f : 1 (its animations alone, %d bytes: %.1f : 1)\n", o / g, q / c, e / c, r / q, a, r / a }'

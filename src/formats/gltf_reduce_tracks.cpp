@@ -2,6 +2,7 @@
 #include "formats/gltf_reduce_tracks.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -23,6 +24,8 @@ constexpr int kWidth[3] = {3, 4, 3};
 // that choosing keys costs N log N however the track runs.
 constexpr std::uint32_t kLongestSegment = 4096;
 constexpr unsigned kRounds = 8;
+// Verifications that give keys where joints are off, before shares are halved instead.
+constexpr unsigned kInsertRounds = 16;
 // Frames the levers are measured on, at most: they only share the tolerance out; the verification
 // measures every frame.
 constexpr std::size_t kLeverFrames = 20000;
@@ -384,10 +387,8 @@ class QuantisationTooCoarse : public InputError {
   using InputError::InputError;
 };
 
-[[noreturn]] void quantisation_too_coarse(const NodeTree& tree, const std::vector<std::uint32_t>& violated, double error,
+[[noreturn]] void quantisation_too_coarse(const NodeTree& tree, std::size_t joint, double error,
                                          const ReductionOptions& options) {
-  const auto joint = static_cast<std::size_t>(
-      std::find_if(violated.begin(), violated.end(), [](std::uint32_t v) { return v != 0; }) - violated.begin());
   throw QuantisationTooCoarse(in_options(option_ref("compress") + " meshopt: the rounded translations alone put joint \"" +
                                          tree.names[joint] + "\" up to " + format_number(error, 3) +
                                          " m from the animation, more than " + option_ref("optimize") + " " +
@@ -478,27 +479,47 @@ std::vector<std::size_t> tracks_on_paths(const NodeTree& tree, const ClipTracks&
   return most;
 }
 
-// Plays the reduced clip at every frame against the sampled one; returns the largest distance of a
-// joint point, and marks the joints' nodes where it passes the tolerance (with the frame where it
-// does most: violated[node] = frame + 1; 0 where it holds).
-// Frames [first, end) of the verification below: per joint node its largest distance over the
-// tolerance and the first frame of it (frame + 1; 0 where it holds); the largest of all.
-struct VerifiedBlock {
-  std::vector<double> worst_at;
-  std::vector<std::uint32_t> frame;
-  double worst = 0.0;
+// The verification's record, per frame: the largest distance of a joint point from where the
+// track-per-frame animation puts it, and the joint's node.
+struct FrameErrors {
+  std::vector<double> error;
+  std::vector<std::uint32_t> joint;
 };
 
-void verify_block(const NodeTree& tree, const ClipTracks& tracks, const StoredTracks& stored,
-                  const ReducedClip& reduced, double tolerance, double shell, std::size_t first, std::size_t end,
-                  VerifiedBlock& out) {
+// Frames [first, end) of some ranges, in order, apart.
+using FrameRanges = std::vector<std::pair<std::size_t, std::size_t>>;
+
+// A joint off by more than the tolerance: the worst frame of a run of frames where it is the
+// frame's worst joint.
+struct Violation {
+  std::size_t node;
+  std::size_t frame;
+  double error;
+};
+
+// Each varying track's segment holding frame f, for Playback::at from f on.
+void seek(const ReducedClip& reduced, std::size_t f, std::vector<std::array<std::size_t, 3>>& cursor) {
+  for (std::size_t node = 0; node < cursor.size(); ++node) {
+    for (std::size_t path = 0; path < 3; ++path) {
+      const std::vector<std::uint32_t>& k = reduced.keys[node][path];
+      const auto after = std::upper_bound(k.begin(), k.end(), static_cast<std::uint32_t>(f));
+      const std::size_t s = after == k.begin() ? 0 : static_cast<std::size_t>(after - k.begin()) - 1;
+      cursor[node][path] = k.size() < 2 ? 0 : std::min(s, k.size() - 2);
+    }
+  }
+}
+
+// Plays frames [first, end) of the reduced clip against the sampled one into `out`.
+void verify_frames(const NodeTree& tree, const ClipTracks& tracks, const StoredTracks& stored,
+                   const ReducedClip& reduced, double shell, std::size_t first, std::size_t end, FrameErrors& out) {
   Playback sampled(tree, tracks), played(tree, tracks, &stored);
   std::vector<std::array<std::size_t, 3>> cursor(tree.size(), {0, 0, 0});
-  out.worst_at.assign(tree.size(), tolerance);
-  out.frame.assign(tree.size(), 0);
+  seek(reduced, first, cursor);
   for (std::size_t f = first; f < end; ++f) {
     const std::vector<Affine>& want = sampled.at(f, nullptr, nullptr);
     const std::vector<Affine>& got = played.at(f, &reduced, &cursor);
+    double worst = 0.0;
+    std::uint32_t worst_joint = 0;
     for (const int joint : tree.joint_node) {
       const Affine& a = want[static_cast<std::size_t>(joint)];
       const Affine& b = got[static_cast<std::size_t>(joint)];
@@ -512,36 +533,62 @@ void verify_block(const NodeTree& tree, const ClipTracks& tracks, const StoredTr
         }
         e = std::max(e, std::sqrt(d2));
       }
-      out.worst = std::max(out.worst, e);
-      const auto j = static_cast<std::size_t>(joint);
-      if (e > out.worst_at[j]) out.worst_at[j] = e, out.frame[j] = static_cast<std::uint32_t>(f + 1);
+      if (e > worst) worst = e, worst_joint = static_cast<std::uint32_t>(joint);
     }
+    out.error[f] = worst;
+    out.joint[f] = worst_joint;
   }
 }
 
-// Plays the reduced clip at every frame against the sampled one, blocks of frames on `threads`
-// threads; returns the largest distance of a joint point, and marks the joints' nodes where it
-// passes the tolerance with the frame where it does most (violated[node] = frame + 1, the first
-// such frame; 0 where it holds). The same result for any number of threads.
-double verify(const NodeTree& tree, const ClipTracks& tracks, const StoredTracks& stored,
-              const ReducedClip& reduced, double tolerance, double shell, unsigned threads,
-              std::vector<std::uint32_t>& violated) {
-  const std::size_t frames = tracks.times.size();
-  const std::size_t blocks = std::max<std::size_t>(1, std::min<std::size_t>(threads, frames / 1024));
-  std::vector<VerifiedBlock> results(blocks);
-  parallel_for(blocks, static_cast<unsigned>(blocks), [&](std::size_t k) {
-    verify_block(tree, tracks, stored, reduced, tolerance, shell, frames * k / blocks, frames * (k + 1) / blocks, results[k]);
+// Plays the frames of `ranges` of the reduced clip against the sampled one, in blocks on `threads`
+// threads, into `out` (sized to the clip's frames); its other frames keep what they held. The same
+// result for any number of threads.
+void verify(const NodeTree& tree, const ClipTracks& tracks, const StoredTracks& stored, const ReducedClip& reduced,
+            double shell, unsigned threads, const FrameRanges& ranges, FrameErrors& out) {
+  constexpr std::size_t kBlock = 4096;
+  FrameRanges blocks;
+  for (const auto& [first, end] : ranges) {
+    for (std::size_t f = first; f < end; f += kBlock) blocks.emplace_back(f, std::min(end, f + kBlock));
+  }
+  parallel_for(blocks.size(), threads, [&](std::size_t k) {
+    verify_frames(tree, tracks, stored, reduced, shell, blocks[k].first, blocks[k].second, out);
   });
-  violated.assign(tree.size(), 0);
-  double worst = 0.0;
-  std::vector<double> worst_at(tree.size(), tolerance);
-  for (const VerifiedBlock& block : results) {
-    worst = std::max(worst, block.worst);
-    for (std::size_t j = 0; j < tree.size(); ++j) {
-      if (block.frame[j] != 0 && block.worst_at[j] > worst_at[j]) worst_at[j] = block.worst_at[j], violated[j] = block.frame[j];
+}
+
+// The frames beyond the tolerance: per run of frames with one worst joint, its worst frame. A
+// millionth of the tolerance short of it, so that an error of just the tolerance (a track held at
+// that offset from its rest value) cannot pass it in a reader's own arithmetic.
+std::vector<Violation> violations(const FrameErrors& errors, double tolerance) {
+  tolerance *= 1.0 - 1e-6;
+  std::vector<Violation> found;
+  for (std::size_t f = 0; f < errors.error.size(); ++f) {
+    const double e = errors.error[f];
+    if (!(e <= tolerance)) {
+      const std::size_t node = errors.joint[f];
+      const bool same_run = f > 0 && !found.empty() && found.back().node == node && !(errors.error[f - 1] <= tolerance) &&
+                            errors.joint[f - 1] == node;
+      if (!same_run) {
+        found.push_back({node, f, e});
+      } else if (e > found.back().error) {
+        found.back().frame = f, found.back().error = e;
+      }
     }
   }
-  return worst;
+  return found;
+}
+
+// Ranges in order, the overlapping and touching ones joined.
+FrameRanges joined(FrameRanges ranges) {
+  std::sort(ranges.begin(), ranges.end());
+  FrameRanges out;
+  for (const auto& r : ranges) {
+    if (!out.empty() && r.first <= out.back().second) {
+      out.back().second = std::max(out.back().second, r.second);
+    } else {
+      out.push_back(r);
+    }
+  }
+  return out;
 }
 
 // Chooses and verifies keys for one scale of the tracks' shares.
@@ -572,9 +619,11 @@ class Reducer {
     return worst;
   }
 
-  // Every track starts with its share of the tolerance (see the header) times `scale`; the shares
-  // above any joint the verification finds off by too much are halved and their keys chosen again
-  // (every frame after the last round, which then holds exactly, quantisation aside).
+  // Every track starts with its share of the tolerance (see the header) times `scale`. Where the
+  // verification finds a joint off by too much, the tracks above it that move it most at its worst
+  // frames get a key there, and only the frames between their keys around it are played again;
+  // after kInsertRounds of that, the shares of such tracks are halved and their keys chosen again
+  // (every frame after kRounds more, which then holds exactly, quantisation aside).
   ReducedClip attempt(double scale) {
     const std::size_t nodes = tree_.size();
     ReducedClip out;
@@ -584,43 +633,131 @@ class Reducer {
     for (std::size_t node = 0; node < nodes; ++node) {
       share[node].fill(scale * first_share(node));
     }
+    every_frame_ = false;
     std::vector<std::array<std::uint8_t, 3>> redo(nodes, {1, 1, 1});
     choose_tracks(out, share, redo);
     share_keys(out);
-    std::vector<std::uint32_t> violated;
+    FrameErrors errors{std::vector<double>(frames_, 0.0), std::vector<std::uint32_t>(frames_, 0)};
+    FrameRanges dirty = {{0, frames_}};
+    unsigned inserted = 0, halved = 0;
     while (true) {
       ++out.rounds;
-      out.max_error = verify(tree_, tracks_, stored_, out, options_.tolerance, options_.shell_radius, options_.threads, violated);
-      if (std::none_of(violated.begin(), violated.end(), [](std::uint32_t v) { return v != 0; })) return out;
+      verify(tree_, tracks_, stored_, out, options_.shell_radius, options_.threads, dirty, errors);
+      const std::vector<Violation> found = violations(errors, options_.tolerance);
+      out.max_error = frames_ == 0 ? 0.0 : *std::max_element(errors.error.begin(), errors.error.end());
+      if (found.empty()) return out;
+      if (inserted < kInsertRounds) {
+        ++inserted;
+        dirty = insert_keys(out, found);
+        if (!dirty.empty()) continue;
+      }
       // Every frame kept, and still off: the quantised rotations alone are.
-      if (out.rounds > kRounds) quantisation_too_coarse(tree_, violated, out.max_error, options_);
+      if (halved > kRounds) quantisation_too_coarse(tree_, found.front().node, out.max_error, options_);
+      ++halved;
+      every_frame_ = halved >= kRounds;
       // At each joint off by too much, the tracks above it that move it most at its worst frame
       // (at least half as much as the one that moves it most) get half their share.
       redo.assign(nodes, {0, 0, 0});
+      std::vector<std::size_t> worst_frame(nodes, SIZE_MAX);
+      std::vector<double> worst(nodes, 0.0);
+      for (const Violation& v : found) {
+        if (v.error > worst[v.node] || worst_frame[v.node] == SIZE_MAX) worst[v.node] = v.error, worst_frame[v.node] = v.frame;
+      }
       for (std::size_t node = 0; node < nodes; ++node) {
-        if (violated[node] == 0) continue;
-        const std::size_t f = violated[node] - 1;
-        std::vector<std::tuple<double, std::size_t, int>> moves;
-        double most = 0.0;
-        for (int a = static_cast<int>(node); a >= 0; a = tree_.parent[static_cast<std::size_t>(a)]) {
-          for (int path = 0; path < 3; ++path) {
-            const double e = error_at(out, static_cast<std::size_t>(a), path, f);
-            moves.emplace_back(e, static_cast<std::size_t>(a), path);
-            most = std::max(most, e);
-          }
-        }
-        for (const auto& [e, a, path] : moves) {
-          if (e >= 0.5 * most) redo[a][static_cast<std::size_t>(path)] = 1;
+        if (worst_frame[node] == SIZE_MAX) continue;
+        const std::vector<Move> moves = moves_at(out, node, worst_frame[node]);
+        const double most = std::max_element(moves.begin(), moves.end(), by_error)->error;
+        for (const Move& m : moves) {
+          if (m.error >= 0.5 * most) redo[m.node][static_cast<std::size_t>(m.path)] = 1;
         }
       }
       for (std::size_t node = 0; node < nodes; ++node) {
         for (std::size_t path = 0; path < 3; ++path) share[node][path] *= redo[node][path] != 0 ? 0.5 : 1.0;
       }
       choose_tracks(out, share, redo);
+      dirty = {{0, frames_}};
     }
   }
 
  private:
+  // A track on a path down to a joint, and how far it moves the joint's points at some frame.
+  struct Move {
+    double error;
+    std::size_t node;
+    int path;
+  };
+  static bool by_error(const Move& a, const Move& b) { return a.error < b.error; }
+
+  // The varying tracks from a root down to `node`, its own included, each with how far it moves
+  // the points below it at frame f.
+  [[nodiscard]] std::vector<Move> moves_at(const ReducedClip& out, std::size_t node, std::size_t f) const {
+    std::vector<Move> moves;
+    for (int a = static_cast<int>(node); a >= 0; a = tree_.parent[static_cast<std::size_t>(a)]) {
+      for (int path = 0; path < 3; ++path) {
+        if (track_of(tracks_.nodes[static_cast<std::size_t>(a)], path).varying) {
+          moves.push_back({error_at(out, static_cast<std::size_t>(a), path, f), static_cast<std::size_t>(a), path});
+        }
+      }
+    }
+    if (moves.empty()) moves.push_back({0.0, node, 1});
+    return moves;
+  }
+
+  // At each violation, a key at its frame for the tracks above its joint that move it most there
+  // (at least half as much as the one that moves it most) and have none there; where all of those
+  // have one, any that moves it at all and has none. A dropped track comes back with keys at its
+  // first and last frames and there. Returns the frames whose playback changed: of each track
+  // given a key, those between the keys around it; empty where no track could take one (the
+  // quantised values alone are off).
+  FrameRanges insert_keys(ReducedClip& out, const std::vector<Violation>& found) const {
+    std::vector<std::vector<std::uint32_t>> added(tree_.size() * 3);
+    const auto has_key = [&](const Move& m, std::size_t f) {
+      const auto& keys = out.keys[m.node][static_cast<std::size_t>(m.path)];
+      return std::binary_search(keys.begin(), keys.end(), static_cast<std::uint32_t>(f));
+    };
+    for (const Violation& v : found) {
+      const std::vector<Move> moves = moves_at(out, v.node, v.frame);
+      const double most = std::max_element(moves.begin(), moves.end(), by_error)->error;
+      bool any = false;
+      for (const double least : {0.5 * most, 0.0}) {
+        for (const Move& m : moves) {
+          if (m.error > 0.0 && m.error >= least && !has_key(m, v.frame)) {
+            added[m.node * 3 + static_cast<std::size_t>(m.path)].push_back(static_cast<std::uint32_t>(v.frame));
+            any = true;
+          }
+        }
+        if (any) break;
+      }
+    }
+    FrameRanges changed;
+    for (std::size_t t = 0; t < added.size(); ++t) {
+      if (added[t].empty()) continue;
+      const std::size_t node = t / 3;
+      const int path = static_cast<int>(t % 3);
+      auto& keys = out.keys[node][static_cast<std::size_t>(path)];
+      std::vector<std::uint32_t>& more = added[t];
+      if (keys.empty()) {
+        more.push_back(0);
+        more.push_back(static_cast<std::uint32_t>(frames_ - 1));
+        changed.emplace_back(0, frames_);
+      } else {
+        for (const std::uint32_t f : more) {
+          const auto after = std::upper_bound(keys.begin(), keys.end(), f);
+          changed.emplace_back(static_cast<std::size_t>(*(after - 1)) + 1, static_cast<std::size_t>(*after));
+        }
+      }
+      std::sort(more.begin(), more.end());
+      more.erase(std::unique(more.begin(), more.end()), more.end());
+      std::vector<std::uint32_t> merged;
+      merged.reserve(keys.size() + more.size());
+      std::set_union(keys.begin(), keys.end(), more.begin(), more.end(), std::back_inserter(merged));
+      keys = std::move(merged);
+      auto& tangents = out.tangents[node][static_cast<std::size_t>(path)];
+      if (!tangents.empty()) tangents = cubic_tangents(view_of(node, path), tracks_.times, keys);
+    }
+    return joined(std::move(changed));
+  }
+
   [[nodiscard]] TrackView view_of(std::size_t node, int path) const {
     const Track& track = track_of(tracks_.nodes[node], path);
     return {track.values.data(), path, path == 0 ? parent_scale_[node] : lever_[node], stored_of(stored_, node, path)};
@@ -705,8 +842,8 @@ class Reducer {
     tangents.clear();
     if (!track_of(tracks_.nodes[node], path).varying) return;
     const TrackView view = view_of(node, path);
-    if (out.rounds < kRounds && rest_holds(view, node, share)) return;
-    if (out.rounds >= kRounds || frames_ <= 2) {
+    if (!every_frame_ && rest_holds(view, node, share)) return;
+    if (every_frame_ || frames_ <= 2) {
       for (std::size_t f = 0; f < frames_; ++f) keys.push_back(static_cast<std::uint32_t>(f));
       return;
     }
@@ -737,6 +874,7 @@ class Reducer {
   const std::size_t frames_;
   std::vector<double> lever_, parent_scale_;
   std::vector<std::size_t> paths_;
+  bool every_frame_ = false;  // choose keeps every frame: the halving rounds are spent
 
 };
 
@@ -891,11 +1029,18 @@ ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const Reductio
     levels.push_back({false, 0.25});
     levels.push_back({false, 0.0});
   }
+  // The shares start at twice the header's where rotations are floats: the verification gives keys
+  // where errors then line up, which costs less than the shares' margin everywhere. At 1 mm over
+  // ../shared/data/bvh, one run: 3.43 MB at the header's shares, 3.16 MB at twice them, 3.13 MB
+  // at three times; the 100 MB clip 26.3, 16.9 and 15.8 MB, in 1.6, 1.75 and 2.2 s. With
+  // quantised rotations, whose rounding is given the whole share already, at 1.5 times: 932 KB
+  // against 935 KB, but the 100 MB clip took 4.56 MB against 4.49 MB: not done.
+  const double first_scale = options.rotation_bits == 0 ? 2.0 : 1.0;
   ReducedClip out;
   for (std::size_t level = 0;; ++level) {
     try {
       quantize_tracks(tracks, options, reducer, levels[level].fewest_bits, levels[level].fraction, stored);
-      out = reducer.attempt(1.0);
+      out = reducer.attempt(first_scale);
       break;
     } catch (const QuantisationTooCoarse&) {
       if (level + 1 == levels.size()) throw;
@@ -912,11 +1057,13 @@ ReducedClip reduce_clip(const NodeTree& tree, ClipTracks& tracks, const Reductio
       }
     }
     // Every frame: exact, but for quantised values, which are measured again.
-    std::vector<std::uint32_t> violated;
-    out.max_error = options.rotation_bits == 0 && !options.meshopt_filters ? 0.0
-                                               : verify(tree, tracks, stored, out, options.tolerance, options.shell_radius, options.threads, violated);
-    if (std::any_of(violated.begin(), violated.end(), [](std::uint32_t v) { return v != 0; })) {
-      quantisation_too_coarse(tree, violated, out.max_error, options);
+    out.max_error = 0.0;
+    if (options.rotation_bits != 0 || options.meshopt_filters) {
+      FrameErrors errors{std::vector<double>(frames, 0.0), std::vector<std::uint32_t>(frames, 0)};
+      verify(tree, tracks, stored, out, options.shell_radius, options.threads, {{0, frames}}, errors);
+      out.max_error = frames == 0 ? 0.0 : *std::max_element(errors.error.begin(), errors.error.end());
+      const std::vector<Violation> found = violations(errors, options.tolerance);
+      if (!found.empty()) quantisation_too_coarse(tree, found.front().node, out.max_error, options);
     }
   }
   for (std::size_t node = 0; node < nodes; ++node) {

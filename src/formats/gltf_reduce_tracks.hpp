@@ -14,11 +14,18 @@
 // 126.5 KB (more tightening rounds), the tolerance over the count (the linear worst case) 204.5 KB. Each track's keys are chosen by splitting at the worst frame
 // (Douglas–Peucker on the track's own error), every removed frame checked against the segment that
 // replaces it; a track whose keys would take more bytes than every frame keeps every frame, on
-// the clip's shared input. Keys every s-th frame (the longest step that holds, tracks of one step
+// the clip's shared input. A forward greedy choice (from each key the farthest next key that
+// holds, found by galloping and bisection) chose the keys of the 100 MB clip 2.6 times as fast,
+// but took 2.3 % more bytes over ../shared/data/bvh at 1 mm (0.4 % with 16-bit rotations and
+// meshopt): not kept. Keys every s-th frame (the longest step that holds, tracks of one step
 // sharing their times) where they cost fewer bytes were tried: 0.01 % smaller over
 // ../shared/data/bvh at 1 mm, not kept. Then the whole skeleton is played back at every frame and measured in world space;
-// where a point is off by more than the tolerance, the shares of the tracks above it are halved and
-// their keys chosen again (after 8 rounds such tracks keep every frame).
+// where a point is off by more than the tolerance, the tracks above it that move it most get a key
+// at the worst frame of each run of such frames (iterative worst-error insertion, in world space),
+// and only the frames between their keys around it are played again. Where that has not settled
+// after 16 rounds, the shares of the tracks above such points are halved and their keys chosen
+// again (after 8 rounds of that they keep every frame). Tracks of much the same keys share one
+// input (gltf_shared_inputs).
 #pragma once
 
 #include <array>
