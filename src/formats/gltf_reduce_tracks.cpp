@@ -977,7 +977,8 @@ void quantize_rotation(std::size_t node, Track& rotation, const ReductionOptions
 void quantize_tracks(ClipTracks& tracks, const ReductionOptions& options, const Reducer& levers, bool fewest_bits,
                      double fraction, StoredTracks& stored) {
   const std::size_t frames = tracks.times.size();
-  for (std::size_t node = 0; node < tracks.nodes.size(); ++node) {
+  // Nodes are independent: the threads take them as they finish one.
+  parallel_for(tracks.nodes.size(), options.threads, [&](std::size_t node) {
     Track& rotation = tracks.nodes[node].rotation;
     if (rotation.varying && options.rotation_bits != 0) {
       quantize_rotation(node, rotation, options, fewest_bits, fraction * levers.first_share(node), levers, stored[node][1]);
@@ -991,7 +992,7 @@ void quantize_tracks(ClipTracks& tracks, const ReductionOptions& options, const 
       const double quantum = options.tolerance / (16.0 * 0.5 * std::sqrt(3.0) * levers.parent_scale(node));
       exponential_filter(translation.values.data(), frames, 3, quantum, translation.encoded.data(), stored[node][0].data());
     }
-  }
+  });
 }
 
 }  // namespace
