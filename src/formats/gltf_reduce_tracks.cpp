@@ -174,35 +174,38 @@ class Segment {
   bool spherical_ = false;
 };
 
+// How far (metres, at most) a scale track playing `got` instead of frame f's own value moves the
+// points under it: the largest relative change of a component, times the lever.
+inline double scale_error(const TrackView& v, std::size_t f, const double got[4]) {
+  const float* want = v.values + f * 3;
+  double e = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    e = std::max(e, std::abs(got[k] - want[k]) / std::max(std::abs(static_cast<double>(want[k])), 1e-12));
+  }
+  return e * v.lever;
+}
+
 // For the key choice, where only comparisons with a budget count: a measure of the error that
 // orders errors as track_error does without its arc sine and square root (|Δq|² of a rotation, the
 // nearer of ±want; |Δ|² of a translation; a scale's own error), and the measure of a budget.
-double error_measure(const TrackView& v, std::size_t f, const double got[4]);
-
-// How far (metres, at most) the points under the track move when it plays `got` instead of frame
-// f's own value.
-double track_error(const TrackView& v, std::size_t f, const double got[4]) {
-  if (v.path == 2) {
-    const float* want = v.values + f * 3;
-    double e = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      e = std::max(e, std::abs(got[k] - want[k]) / std::max(std::abs(static_cast<double>(want[k])), 1e-12));
-    }
-    return e * v.lever;
-  }
-  const double d2 = error_measure(v, f, got);
-  // The rotation between them turns by 4·asin(|Δq| / 2), and a point at the lever moves at most
-  // that angle times the lever.
-  return (v.path == 1 ? 4.0 * std::asin(std::min(1.0, 0.5 * std::sqrt(d2))) : std::sqrt(d2)) * v.lever;
-}
-
-double error_measure(const TrackView& v, std::size_t f, const double got[4]) {
-  if (v.path == 2) return track_error(v, f, got);
+// Inline: the key choice calls it for every frame of every segment it tries.
+inline double error_measure(const TrackView& v, std::size_t f, const double got[4]) {
+  if (v.path == 2) return scale_error(v, f, got);
   const float* want = v.values + f * static_cast<std::size_t>(kWidth[v.path]);
   const double sign = v.path == 1 && got[0] * want[0] + got[1] * want[1] + got[2] * want[2] + got[3] * want[3] < 0.0 ? -1.0 : 1.0;
   double d2 = 0.0;
   for (int k = 0; k < kWidth[v.path]; ++k) d2 += (got[k] - sign * want[k]) * (got[k] - sign * want[k]);
   return d2;
+}
+
+// How far (metres, at most) the points under the track move when it plays `got` instead of frame
+// f's own value.
+double track_error(const TrackView& v, std::size_t f, const double got[4]) {
+  if (v.path == 2) return scale_error(v, f, got);
+  const double d2 = error_measure(v, f, got);
+  // The rotation between them turns by 4·asin(|Δq| / 2), and a point at the lever moves at most
+  // that angle times the lever.
+  return (v.path == 1 ? 4.0 * std::asin(std::min(1.0, 0.5 * std::sqrt(d2))) : std::sqrt(d2)) * v.lever;
 }
 
 double budget_measure(const TrackView& v, double budget) {
@@ -309,6 +312,32 @@ void play_keys(const TrackView& v, const std::vector<float>& times, const std::v
                      kWidth[v.path], times[a], times[b], times[f], v.path == 1, out);
 }
 
+// parent · T·R·S (parent null: T·R·S) into `out`, as trs_matrix then operator* make it, in the
+// verification's inner loop: there, calling across translation units and returning both matrices
+// cost about 15 % of --optimize's time on the 100 MB clip.
+void compose_trs(const Affine* parent, const Trs& trs, Affine& out) {
+  const auto& [x, y, z, w] = trs.rotation;
+  const double r[9] = {1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * w * z, 2 * x * z + 2 * w * y,
+                       2 * x * y + 2 * w * z, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * w * x,
+                       2 * x * z - 2 * w * y, 2 * y * z + 2 * w * x, 1 - 2 * x * x - 2 * y * y};
+  double local[12];
+  for (int row = 0; row < 3; ++row) {
+    for (int c = 0; c < 3; ++c) local[row * 4 + c] = r[row * 3 + c] * trs.scale[static_cast<std::size_t>(c)];
+    local[row * 4 + 3] = trs.translation[static_cast<std::size_t>(row)];
+  }
+  if (parent == nullptr) {
+    std::copy(local, local + 12, out.m);
+    return;
+  }
+  const double* p = parent->m;
+  for (int row = 0; row < 3; ++row) {
+    for (int c = 0; c < 4; ++c) {
+      out.m[row * 4 + c] = p[row * 4] * local[c] + p[row * 4 + 1] * local[4 + c] + p[row * 4 + 2] * local[8 + c];
+    }
+    out.m[row * 4 + 3] += p[row * 4 + 3];
+  }
+}
+
 // Every node's local matrix at one frame, from the tracks as sampled or as played from their keys.
 class Playback {
  public:
@@ -340,9 +369,8 @@ class Playback {
         if (path == 1) trs.rotation = {v[0], v[1], v[2], v[3]};
         if (path == 2) trs.scale = {v[0], v[1], v[2]};
       }
-      const Affine local = trs_matrix(trs);
       const int parent = tree_.parent[node];
-      world_[node] = parent < 0 ? local : world_[static_cast<std::size_t>(parent)] * local;
+      compose_trs(parent < 0 ? nullptr : &world_[static_cast<std::size_t>(parent)], trs, world_[node]);
     }
     return world_;
   }
