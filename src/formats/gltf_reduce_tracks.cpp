@@ -314,7 +314,7 @@ void play_keys(const TrackView& v, const std::vector<float>& times, const std::v
 
 // parent · T·R·S (parent null: T·R·S) into `out`, as trs_matrix then operator* make it, in the
 // verification's inner loop: there, calling across translation units and returning both matrices
-// cost about 15 % of --optimize's time on the 100 MB clip.
+// cost about a tenth of --optimize's time on the 100 MB clip.
 void compose_trs(const Affine* parent, const Trs& trs, Affine& out) {
   const auto& [x, y, z, w] = trs.rotation;
   const double r[9] = {1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * w * z, 2 * x * z + 2 * w * y,
