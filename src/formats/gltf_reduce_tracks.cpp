@@ -5,6 +5,7 @@
 #include <iterator>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <tuple>
 
 #include "formats/gltf_cubic_fit.hpp"
@@ -129,6 +130,9 @@ class Segment {
     step_cos_ = std::cos(step), step_sin_ = std::sin(step);
     len_cos_ = std::cos(len_), len_sin_ = std::sin(len_);
   }
+
+  [[nodiscard]] std::size_t first() const { return a_; }
+  [[nodiscard]] std::size_t last() const { return b_; }
 
   // Frame f's value; f one after the last asked for steps the angle, any other is worked out.
   void at(std::size_t f, double out[4]) {
@@ -344,26 +348,44 @@ class Playback {
   // `stored`: per node and path, a quantised track's decoded values (or empty), played instead of
   // the sampled ones when keys are given.
   Playback(const NodeTree& tree, const ClipTracks& tracks, const StoredTracks* stored = nullptr)
-      : tree_(tree), tracks_(tracks), stored_(stored), world_(tree.size()) {}
+      : tree_(tree), tracks_(tracks), stored_(stored), world_(tree.size()), views_(3 * tree.size()),
+        segments_(3 * tree.size()) {
+    for (std::size_t node = 0; node < tree.size(); ++node) {
+      for (int path = 0; path < 3; ++path) {
+        TrackView& view = views_[3 * node + static_cast<std::size_t>(path)];
+        view = {track_of(tracks.nodes[node], path).values.data(), path, 0.0, nullptr};
+        if (stored_ != nullptr) view.stored = stored_of(*stored_, node, path);
+      }
+    }
+  }
 
-  // World matrices at frame f; `keys` null: the sampled values.
+  // World matrices at frame f; `keys` null: the sampled values. A LINEAR rotation between two
+  // keys is stepped from frame to frame (Segment) while f goes up one at a time.
   const std::vector<Affine>& at(std::size_t f, const ReducedClip* keys, std::vector<std::array<std::size_t, 3>>* cursor) {
     for (std::size_t node = 0; node < tree_.size(); ++node) {
       Trs trs = tree_.rest[node];
       for (int path = 0; path < 3; ++path) {
-        const Track& track = track_of(tracks_.nodes[node], path);
-        if (!track.varying) continue;
+        const std::size_t t = 3 * node + static_cast<std::size_t>(path);
+        if (!track_of(tracks_.nodes[node], path).varying) continue;
         double v[4];
-        TrackView view{track.values.data(), path, 0.0, nullptr};
-        if (keys != nullptr && stored_ != nullptr) view.stored = stored_of(*stored_, node, path);
         if (keys == nullptr) {
-          interpolate(view, tracks_.times, f, f, f, v);
+          const TrackView sampled{views_[t].values, path, 0.0, nullptr};
+          interpolate(sampled, tracks_.times, f, f, f, v);
         } else {
           const std::vector<std::uint32_t>& k = keys->keys[node][static_cast<std::size_t>(path)];
           if (k.empty()) continue;  // dropped: the rest value
           std::size_t& s = (*cursor)[node][static_cast<std::size_t>(path)];
           while (s + 2 < k.size() && k[s + 1] < f) ++s;
-          play_keys(view, tracks_.times, k, keys->tangents[node][static_cast<std::size_t>(path)], s, f, v);
+          const std::vector<float>& tangents = keys->tangents[node][static_cast<std::size_t>(path)];
+          if (path == 1 && tangents.empty() && k.size() > 1) {
+            std::optional<Segment>& segment = segments_[t];
+            if (!segment || segment->first() != k[s] || segment->last() != k[s + 1]) {
+              segment.emplace(views_[t], tracks_.times, k[s], k[s + 1]);
+            }
+            segment->at(f, v);
+          } else {
+            play_keys(views_[t], tracks_.times, k, tangents, s, f, v);
+          }
         }
         if (path == 0) trs.translation = {v[0], v[1], v[2]};
         if (path == 1) trs.rotation = {v[0], v[1], v[2], v[3]};
@@ -380,6 +402,8 @@ class Playback {
   const ClipTracks& tracks_;
   const StoredTracks* stored_;
   std::vector<Affine> world_;
+  std::vector<TrackView> views_;                // per node and path: what a player reads of it
+  std::vector<std::optional<Segment>> segments_;  // per node and path: the rotation's last segment
 };
 
 // A unit quaternion as normalised integers of `bits` (8 or 16): of the roundings up and down of
