@@ -105,11 +105,11 @@ void interpolate(const TrackView& v, const std::vector<float>& times, std::size_
   for (int k = 0; k < w; ++k) out[k] = p[k] + (static_cast<double>(q[k]) - p[k]) * u;
 }
 
-// interpolate for the frames between two keys in order, for the key choice: what depends only on
-// the keys worked out once, and a rotation's angle stepped from frame to frame by the sine and
-// cosine of one frame's step (the frames evenly spaced, as the source's are), where slerp_as_players
-// takes two sines a frame. Within 1e-12 of it; the verification plays back with slerp_as_players
-// itself.
+// interpolate for the frames between two keys in order, for the key choice and the verification:
+// what depends only on the keys worked out once, and a rotation's angle stepped from frame to
+// frame by the sine and cosine of one frame's step (the frames evenly spaced, as the source's are),
+// where slerp_as_players takes two sines a frame. Within 1e-12 of it, far inside the millionth of
+// the tolerance the verification keeps in hand (violations).
 class Segment {
  public:
   Segment(const TrackView& v, const std::vector<float>& times, std::size_t a, std::size_t b)
