@@ -2,8 +2,8 @@
 #include "formats/gltf_reduce_tracks.hpp"
 
 #include <algorithm>
-#include <iterator>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -314,32 +314,6 @@ void play_keys(const TrackView& v, const std::vector<float>& times, const std::v
   const auto w = static_cast<std::size_t>(kWidth[v.path]);
   hermite_as_players(v.values + a * w, &tangents[(2 * s + 1) * w], &tangents[(2 * s + 2) * w], v.values + b * w,
                      kWidth[v.path], times[a], times[b], times[f], v.path == 1, out);
-}
-
-// parent · T·R·S (parent null: T·R·S) into `out`, as trs_matrix then operator* make it, in the
-// verification's inner loop: there, calling across translation units and returning both matrices
-// cost about a tenth of --optimize's time on the 100 MB clip.
-void compose_trs(const Affine* parent, const Trs& trs, Affine& out) {
-  const auto& [x, y, z, w] = trs.rotation;
-  const double r[9] = {1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * w * z, 2 * x * z + 2 * w * y,
-                       2 * x * y + 2 * w * z, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * w * x,
-                       2 * x * z - 2 * w * y, 2 * y * z + 2 * w * x, 1 - 2 * x * x - 2 * y * y};
-  double local[12];
-  for (int row = 0; row < 3; ++row) {
-    for (int c = 0; c < 3; ++c) local[row * 4 + c] = r[row * 3 + c] * trs.scale[static_cast<std::size_t>(c)];
-    local[row * 4 + 3] = trs.translation[static_cast<std::size_t>(row)];
-  }
-  if (parent == nullptr) {
-    std::copy(local, local + 12, out.m);
-    return;
-  }
-  const double* p = parent->m;
-  for (int row = 0; row < 3; ++row) {
-    for (int c = 0; c < 4; ++c) {
-      out.m[row * 4 + c] = p[row * 4] * local[c] + p[row * 4 + 1] * local[4 + c] + p[row * 4 + 2] * local[8 + c];
-    }
-    out.m[row * 4 + 3] += p[row * 4 + 3];
-  }
 }
 
 // Every node's local matrix at one frame, from the tracks as sampled or as played from their keys.

@@ -286,4 +286,8 @@ Affine trs_matrix(const Trs& trs) {
   return m;
 }
 
+void compose_trs(const Affine* parent, const Trs& trs, Affine& out) {
+  out = parent == nullptr ? trs_matrix(trs) : *parent * trs_matrix(trs);
+}
+
 }  // namespace posec

@@ -98,4 +98,8 @@ void local_trs_batch(const Skeleton& skeleton, std::size_t joint, const double* 
 // The affine matrix of a TRS.
 [[nodiscard]] Affine trs_matrix(const Trs& trs);
 
+// parent · trs_matrix(trs) (parent null: trs_matrix(trs)) into `out`: the glTF reduction's
+// verification composes every node of every frame so.
+void compose_trs(const Affine* parent, const Trs& trs, Affine& out);
+
 }  // namespace posec
