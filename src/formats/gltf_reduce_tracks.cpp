@@ -979,13 +979,13 @@ void quantize_rotation(std::size_t node, Track& rotation, const ReductionOptions
     rotation.filter = nullptr;
     rotation.bits = 16;
   }
-  for (const int bits : {rotation.bits, 16}) {
-    if (bits < rotation.bits) continue;
+  for (int bits = rotation.bits;; bits = 16) {
     rotation.bits = bits;
     for (std::size_t f = 0; f < frames; ++f) {
       quantize(&rotation.values[4 * f], bits, &rotation.quantized[4 * f], &decoded[4 * f]);
     }
     if (levers.rotation_error(node, decoded) <= allowed) return;
+    if (bits == 16) break;
   }
   rotation.bits = 0;
   rotation.quantized.clear();
