@@ -16,6 +16,10 @@
 #   make_input OUT MIN_MB           $POSEC_BENCH_BVH if set (prints it), else a ≥ MIN_MB MiB BVH
 #                                   made by make_large_bvh.sh from $POSEC_BENCH_SRC at OUT (prints OUT)
 #   warm FILE                       read FILE twice, so that runs start from the page cache
+#   large_input GIVEN OUT MIN_MB    GIVEN if not empty (an --input), else a ≥ MIN_MB MiB BVH made
+#                                   by make_large_bvh.sh at OUT; prints which
+#   require_counts VAR…             exit 2 unless each variable holds a positive whole number,
+#                                   naming its option (--VAR, a _mb suffix dropped)
 #   ensure_assimp                   install assimp-utils with apt-get when missing and root; sets
 #                                   assimp_note to why assimp is not there (empty when it is)
 #   machine_line                    "CPU model, N cores, M GiB RAM"
@@ -65,6 +69,15 @@ make_input() {  # OUT MIN_MB
 }
 
 warm() { cat "$1" >/dev/null; cat "$1" >/dev/null; }
+
+large_input() {  # GIVEN OUT MIN_MB
+  if [[ -n $1 ]]; then echo "$1"; else POSEC_BENCH_BVH='' make_input "$2" "$3" >/dev/null; echo "$2"; fi
+}
+
+require_counts() {  # VAR…
+  local v
+  for v in "$@"; do [[ ${!v} =~ ^[1-9][0-9]*$ ]] || die "--${v%_mb} must be a positive whole number"; done
+}
 
 ensure_assimp() {
   assimp_note=

@@ -30,12 +30,12 @@ while (($#)); do
     *) die "unknown option '$1'" ;;
   esac
 done
-for v in rounds size_mb; do [[ ${!v} =~ ^[1-9][0-9]*$ ]] || die "--${v%_mb} must be a positive whole number"; done
+require_counts rounds size_mb
 [[ -x $posec ]] || die "no posec at $posec (--posec BIN)"
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/posec_optimize_time.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-if [[ -n $input ]]; then file=$input; else file=$tmp/big.bvh; make_input "$file" "$size_mb" >/dev/null; fi
+file=$(large_input "$input" "$tmp/big.bvh" "$size_mb")
 warm "$file"
 
 names=(plain 1mm "1mm q c")

@@ -31,14 +31,14 @@ while (($#)); do
     *) die "unknown option '$1'" ;;
   esac
 done
-for v in pairs jobs size_mb; do [[ ${!v} =~ ^[1-9][0-9]*$ ]] || die "--${v%_mb} must be a positive whole number"; done
+require_counts pairs jobs size_mb
 [[ -x $posec ]] || die "no posec at $posec (--posec BIN; cmake --build --preset release)"
 command -v assimp >/dev/null || die "assimp is not installed (sudo apt-get install assimp-utils)"
 [[ -x /usr/bin/time ]] || die "/usr/bin/time is not installed (Debian package: time)"
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/posec_paired.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-if [[ -n $input ]]; then file=$input; else file=$tmp/big.bvh; make_input "$file" "$size_mb" >/dev/null; fi
+file=$(large_input "$input" "$tmp/big.bvh" "$size_mb")
 warm "$file"
 
 run() {  # LABEL CMD… → prints "wall rss_kb"

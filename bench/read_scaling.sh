@@ -27,12 +27,12 @@ while (($#)); do
     *) die "unknown option '$1'" ;;
   esac
 done
-for v in rounds size_mb; do [[ ${!v} =~ ^[1-9][0-9]*$ ]] || die "--${v%_mb} must be a positive whole number"; done
+require_counts rounds size_mb
 [[ -x $bench ]] || die "no posec_bench at $bench (--bench BIN; cmake --build --preset release-tests)"
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/posec_scaling.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-if [[ -n $input ]]; then file=$input; else file=$tmp/big.bvh; make_input "$file" "$size_mb" >/dev/null; fi
+file=$(large_input "$input" "$tmp/big.bvh" "$size_mb")
 warm "$file"
 
 ms() {  # THREADS → the benchmark's real time per read, in ms
