@@ -80,6 +80,7 @@ add_library(posec
   src/formats/pose_csv_reader.cpp
   src/formats/pose_reader.cpp
   src/base/number_format.cpp
+  src/base/shortest_double.cpp
   src/formats/output_file.cpp
   src/formats/world_csv_writer.cpp
   src/formats/jacobian_csv_writer.cpp

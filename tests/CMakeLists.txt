@@ -6,6 +6,7 @@ add_executable(posec_unit_tests
   unit/reader_fixtures_test.cpp
   unit/pose_reader_test.cpp
   unit/output_test.cpp
+  unit/shortest_double_test.cpp
   unit/bvh_reader_test.cpp
   unit/bvh_stream_test.cpp
   unit/pose_stream_test.cpp

@@ -3,11 +3,16 @@
 
 #include <charconv>
 
+#include "base/shortest_double.hpp"
+
 namespace posec {
 
 char* put_number(char* at, double value, int precision) {
   if (value == 0.0) value = 0.0;  // folds -0 into 0
   // The longest: "-1.2345678901234567e-308", 24 characters.
+  if (precision <= 0) {
+    if (char* end = put_shortest_double(at, value)) return end;
+  }
   const auto result = precision > 0
                           ? std::to_chars(at, at + kNumberTextMax, value, std::chars_format::general, precision)
                           : std::to_chars(at, at + kNumberTextMax, value);

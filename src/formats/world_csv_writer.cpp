@@ -2,6 +2,8 @@
 #include "posec/formats/world_csv.hpp"
 
 #include <algorithm>
+#include <cstring>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -11,10 +13,32 @@
 
 namespace posec {
 
+namespace {
+
+// Room past the end of a piece of text that a fixed-size copy of it may write over.
+constexpr std::size_t kCopySlack = 48;
+
+// Copies text (room for kCopySlack more characters at `at`) and returns its end: a copy of fixed
+// size where the text fits in one, which compiles to a few moves where a copy of the text's own
+// length was a library call for each field of each row.
+char* put_field(char* at, std::string_view text, const char* padded) {
+  if (text.size() <= kCopySlack) {
+    std::memcpy(at, padded, kCopySlack);
+    return at + text.size();
+  }
+  return std::copy(text.begin(), text.end(), at);
+}
+
+}  // namespace
+
 WorldCsvWriter::WorldCsvWriter(OutputFile& out, const Skeleton& skeleton, FrameRate rate,
                                WorldCsvOptions options)
     : out_(out), skeleton_(skeleton), rate_(rate), options_(options) {
-  for (const Joint& joint : skeleton.joints()) quoted_names_.push_back(quote_csv(joint.name));
+  for (const Joint& joint : skeleton.joints()) {
+    quoted_names_.push_back(quote_csv(joint.name));
+    padded_names_.push_back(quoted_names_.back());
+    padded_names_.back().resize(quoted_names_.back().size() + kCopySlack);  // room for put_field
+  }
   out_.write(options_.layout == CsvLayout::Matrices
                  ? "frame,time,joint,m00,m01,m02,m03,m10,m11,m12,m13,m20,m21,m22,m23,m30,m31,m32,"
                    "m33\n"
@@ -30,31 +54,33 @@ void WorldCsvWriter::write_frames(std::size_t first_frame, std::size_t frame_cou
   const std::size_t rows = frame_count * std::max<std::size_t>(joints, 1);
   const std::size_t workers = std::min<std::size_t>({threads, frame_count, std::max<std::size_t>(1, rows / 2048)});
   if (texts_.size() < workers) texts_.resize(workers);
+  std::vector<std::size_t> lengths(workers);
   const std::size_t per = workers == 0 ? 0 : (frame_count + workers - 1) / workers;
   auto run = [&](std::size_t w) {
     const std::size_t begin = std::min(frame_count, w * per);
     const std::size_t end = std::min(frame_count, begin + per);
-    // Each worker appends to a string of its own stack, not to texts_[w] in place: the workers'
-    // strings sit side by side in one cache line, which every append would take from the others.
+    // Each worker writes to a string of its own stack, not to texts_[w] in place: the workers'
+    // strings sit side by side in one cache line, which every write would take from the others.
     std::string text = std::move(texts_[w]);
-    text.clear();
-    format_frames(first_frame + begin, end - begin, world.subspan(begin * joints, (end - begin) * joints), text);
+    lengths[w] = format_frames(first_frame + begin, end - begin,
+                               world.subspan(begin * joints, (end - begin) * joints), text);
     texts_[w] = std::move(text);
   };
   parallel_for(workers, static_cast<unsigned>(workers), run);
-  for (std::size_t w = 0; w < workers; ++w) out_.write(texts_[w]);
+  for (std::size_t w = 0; w < workers; ++w) out_.write(std::string_view(texts_[w].data(), lengths[w]));
 }
 
-void WorldCsvWriter::format_frames(std::size_t first_frame, std::size_t frame_count,
-                                   std::span<const Affine> world, std::string& text) const {
+std::size_t WorldCsvWriter::format_frames(std::size_t first_frame, std::size_t frame_count,
+                                          std::span<const Affine> world, std::string& text) const {
   const std::size_t joints = skeleton_.joints().size();
   const int precision = options_.precision;
   const bool matrices = options_.layout == CsvLayout::Matrices;
-  // Rows are written through a pointer into text, grown ahead of each row: appending number by
-  // number made a library copy call of each.
+  // Rows are written through a pointer into text, which keeps its size between calls, grown ahead
+  // of each row: resizing from empty for each block filled it with zeros first.
   const std::size_t numbers = matrices ? 12 : 3;
   std::size_t used = 0;
-  text.resize(frame_count * joints * (matrices ? 220 : 80));
+  const std::size_t first_size = frame_count * joints * (matrices ? 220 : 80);
+  if (text.size() < first_size) text.resize(first_size);
   std::string prefix;
   for (std::size_t f = 0; f < frame_count; ++f) {
     const std::size_t frame = first_frame + f;
@@ -62,13 +88,17 @@ void WorldCsvWriter::format_frames(std::size_t first_frame, std::size_t frame_co
     prefix += ',';
     append_number(prefix, rate_.time(frame), precision);
     prefix += ',';
+    const std::size_t prefix_size = prefix.size();
+    prefix.resize(prefix_size + kCopySlack);
+    const std::string_view prefix_text(prefix.data(), prefix_size);
     for (std::size_t j = 0; j < joints; ++j) {
-      const std::string& name = quoted_names_[j];
-      const std::size_t most = prefix.size() + name.size() + numbers * (kNumberTextMax + 1) + 16;
+      const std::string_view name(quoted_names_[j]);
+      const std::size_t most =
+          2 * kCopySlack + prefix_size + name.size() + numbers * (kNumberTextMax + 1) + 16;
       if (text.size() - used < most) text.resize(std::max(2 * text.size(), used + most));
       char* p = text.data() + used;
-      p = std::copy(prefix.begin(), prefix.end(), p);
-      p = std::copy(name.begin(), name.end(), p);
+      p = put_field(p, prefix_text, prefix.data());
+      p = put_field(p, name, padded_names_[j].data());
       const Affine& w = world[f * joints + j];
       if (matrices) {
         for (int i = 0; i < 12; ++i) {
@@ -87,7 +117,7 @@ void WorldCsvWriter::format_frames(std::size_t first_frame, std::size_t frame_co
       used = static_cast<std::size_t>(p - text.data());
     }
   }
-  text.resize(used);
+  return used;
 }
 
 }  // namespace posec

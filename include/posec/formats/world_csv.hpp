@@ -36,14 +36,16 @@ class WorldCsvWriter {
                     std::span<const Affine> world);
 
  private:
-  void format_frames(std::size_t first_frame, std::size_t frame_count, std::span<const Affine> world,
-                     std::string& text) const;
+  // Writes the frames' rows at the start of text, growing it as needed; returns their length.
+  std::size_t format_frames(std::size_t first_frame, std::size_t frame_count, std::span<const Affine> world,
+                            std::string& text) const;
 
   OutputFile& out_;
   const Skeleton& skeleton_;
   FrameRate rate_;
   WorldCsvOptions options_;
   std::vector<std::string> quoted_names_;
+  std::vector<std::string> padded_names_;  // the same, each followed by room for a fixed-size copy
   std::vector<std::string> texts_;  // one per thread, kept between calls for their capacity
 };
 
