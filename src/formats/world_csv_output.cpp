@@ -58,6 +58,7 @@ class WorldCsvOutput final : public ClipWriter {
       written += count;
       if (options_.progress) options_.progress(written, std::max(written, expected));
     }
+    writer.finish();
     out.commit();
   }
 

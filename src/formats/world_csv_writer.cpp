@@ -48,26 +48,50 @@ WorldCsvWriter::WorldCsvWriter(OutputFile& out, const Skeleton& skeleton, FrameR
 void WorldCsvWriter::write_frames(std::size_t first_frame, std::size_t frame_count,
                                   std::span<const Affine> world) {
   // Number formatting is most of the cost of a CSV, so frames are formatted on several threads,
-  // each into its own text, and written in order: the bytes do not depend on the thread count.
+  // each piece into its own text, and written in order: the bytes do not depend on the thread
+  // count. The texts of the frames before are written meanwhile, as one more task of the same loop,
+  // where the cores used to wait for the kernel's copy of them (a third of the time to a file);
+  // twice as many pieces as threads let the thread that writes take fewer of them.
   const std::size_t joints = skeleton_.joints().size();
   const unsigned threads = resolve_threads(options_.threads);
   const std::size_t rows = frame_count * std::max<std::size_t>(joints, 1);
-  const std::size_t workers = std::min<std::size_t>({threads, frame_count, std::max<std::size_t>(1, rows / 2048)});
-  if (texts_.size() < workers) texts_.resize(workers);
-  std::vector<std::size_t> lengths(workers);
-  const std::size_t per = workers == 0 ? 0 : (frame_count + workers - 1) / workers;
-  auto run = [&](std::size_t w) {
-    const std::size_t begin = std::min(frame_count, w * per);
+  const std::size_t pieces = std::min<std::size_t>(
+      {threads > 1 ? 2 * std::size_t{threads} : 1, frame_count, std::max<std::size_t>(1, rows / 2048)});
+  const int set = pending_ == 0 ? 1 : 0;
+  std::vector<std::string>& texts = texts_[set];
+  std::vector<std::size_t>& lengths = lengths_[set];
+  if (texts.size() < pieces) texts.resize(pieces);
+  lengths.assign(pieces, 0);
+  const std::size_t writes = pending_ >= 0 ? 1 : 0;
+  const std::size_t per = pieces == 0 ? 0 : (frame_count + pieces - 1) / pieces;
+  auto run = [&](std::size_t task) {
+    if (task < writes) {
+      write_pending();
+      return;
+    }
+    const std::size_t piece = task - writes;
+    const std::size_t begin = std::min(frame_count, piece * per);
     const std::size_t end = std::min(frame_count, begin + per);
-    // Each worker writes to a string of its own stack, not to texts_[w] in place: the workers'
+    // Each piece is written to a string of its own stack, not to texts[piece] in place: the
     // strings sit side by side in one cache line, which every write would take from the others.
-    std::string text = std::move(texts_[w]);
-    lengths[w] = format_frames(first_frame + begin, end - begin,
-                               world.subspan(begin * joints, (end - begin) * joints), text);
-    texts_[w] = std::move(text);
+    std::string text = std::move(texts[piece]);
+    lengths[piece] = format_frames(first_frame + begin, end - begin,
+                                   world.subspan(begin * joints, (end - begin) * joints), text);
+    texts[piece] = std::move(text);
   };
-  parallel_for(workers, static_cast<unsigned>(workers), run);
-  for (std::size_t w = 0; w < workers; ++w) out_.write(std::string_view(texts_[w].data(), lengths[w]));
+  parallel_for(pieces + writes, threads, run);
+  pending_ = set;
+}
+
+void WorldCsvWriter::finish() { write_pending(); }
+
+void WorldCsvWriter::write_pending() {
+  if (pending_ < 0) return;
+  const std::vector<std::size_t>& lengths = lengths_[pending_];
+  for (std::size_t piece = 0; piece < lengths.size(); ++piece) {
+    out_.write(std::string_view(texts_[pending_][piece].data(), lengths[piece]));
+  }
+  pending_ = -1;
 }
 
 std::size_t WorldCsvWriter::format_frames(std::size_t first_frame, std::size_t frame_count,

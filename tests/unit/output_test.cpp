@@ -109,6 +109,7 @@ TEST_F(OutputFileTest, CsvQuotesNamesAsRfc4180Says) {
     world[2].m[7] = 2;
     world[2].m[11] = 3;
     writer.write_frames(0, 1, world);
+    writer.finish();
     out.commit();
   }
   EXPECT_EQ(test::read_text(path),

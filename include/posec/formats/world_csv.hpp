@@ -31,9 +31,12 @@ struct WorldCsvOptions {
 class WorldCsvWriter {
  public:
   WorldCsvWriter(OutputFile& out, const Skeleton& skeleton, FrameRate rate, WorldCsvOptions options);
-  // world holds frame_count × joints matrices for frames first_frame, first_frame + 1, …
+  // world holds frame_count × joints matrices for frames first_frame, first_frame + 1, …; their text
+  // goes to the output during the next call, or at finish().
   void write_frames(std::size_t first_frame, std::size_t frame_count,
                     std::span<const Affine> world);
+  // Writes the last frames' text: call it before committing the output.
+  void finish();
 
  private:
   // Writes the frames' rows at the start of text, growing it as needed; returns their length.
@@ -46,7 +49,13 @@ class WorldCsvWriter {
   WorldCsvOptions options_;
   std::vector<std::string> quoted_names_;
   std::vector<std::string> padded_names_;  // the same, each followed by room for a fixed-size copy
-  std::vector<std::string> texts_;  // one per thread, kept between calls for their capacity
+  void write_pending();
+
+  // Two sets of texts, one piece of the frames each, kept between calls for their capacity: one set
+  // is formatted while the other, the frames before, is written.
+  std::vector<std::string> texts_[2];
+  std::vector<std::size_t> lengths_[2];
+  int pending_ = -1;  // the set formatted and not yet written, if any
 };
 
 // A world series as read back: every frame's world matrices, for `diff`.
