@@ -98,6 +98,38 @@ void split(const Line& line, const std::string& source, std::vector<Field>& fiel
   }
 }
 
+// A plain decimal at p ("-12.3456": a sign, at most 19 digits with at least one before and after
+// any point, no exponent) whose digits w fit 2^53: it is w / 10^f with both exact doubles, so one
+// correctly rounded division gives the double nearest it, the bits fast_float gives, at a fraction
+// of the work. Returns the number's end, or null for fast_float to read whatever is there.
+const char* read_plain_decimal(const char* p, const char* end, double& value) {
+  static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8, 1e9,
+                                       1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18};
+  const bool negative = p != end && *p == '-';
+  if (negative) ++p;
+  const auto digit = [end](const char* at) {
+    return at != end ? static_cast<unsigned>(static_cast<unsigned char>(*at)) - unsigned{'0'} : 10u;
+  };
+  std::uint64_t w = 0;
+  const char* const digits = p;
+  for (unsigned d = digit(p); d <= 9; d = digit(++p)) w = w * 10 + d;
+  std::size_t count = static_cast<std::size_t>(p - digits);
+  if (count == 0) return nullptr;
+  std::size_t fraction = 0;
+  if (p != end && *p == '.') {
+    const char* const point = ++p;
+    for (unsigned d = digit(p); d <= 9; d = digit(++p)) w = w * 10 + d;
+    fraction = static_cast<std::size_t>(p - point);
+    if (fraction == 0) return nullptr;
+    count += fraction;
+  }
+  if (count > 19 || w > (std::uint64_t{1} << 53)) return nullptr;
+  if (p != end && (*p == 'e' || *p == 'E')) return nullptr;
+  const double magnitude = static_cast<double>(w) / kPowers[fraction];
+  value = negative ? -magnitude : magnitude;
+  return p;
+}
+
 enum class IndexColumn { None, Time, Frame };
 
 struct ParsedCsv {
@@ -258,6 +290,7 @@ class PoseCsvReader {
   // One row into `frame` (n values), and its index column's value, if any, into `index`; `fields`
   // is scratch. Reads nothing of the reader's state but the header's.
   void parse_row(const Line& line, double* const frame, std::vector<Field>& fields, double& index) const {
+    if (parse_plain_row(line.text, frame, index)) return;
     split(line, source_, fields);
     if (fields.size() != columns_in_row_) {
       throw InputError(at_position(source_, line.number, 1,
@@ -277,6 +310,43 @@ class PoseCsvReader {
       const double value = parse_number(fields[c], line, source_);
       const std::int64_t dof = parsed_.columns[c - first_];
       if (dof >= 0) frame[static_cast<std::size_t>(dof)] = value;
+    }
+  }
+
+  // A row of plain numbers and empty cells read straight from the text, with the same numbers and
+  // rules as split and parse_number: splitting into fields built a string for each. Anything else —
+  // a quote, a field that is not a finite number, a wrong count — returns false, and the general
+  // path reads the row again and says what is wrong.
+  bool parse_plain_row(std::string_view s, double* const frame, double& index) const {
+    std::copy(rest_.begin(), rest_.end(), frame);
+    const char* p = s.data();
+    const char* const end = p + s.size();
+    for (std::size_t c = 0;; ++c) {
+      if (c == columns_in_row_) return false;  // more fields than the header's
+      while (p != end && (*p == ' ' || *p == '\t')) ++p;
+      const bool empty = p == end || *p == ',';
+      if (!empty) {
+        if (*p == '+' && end - p > 1 && p[1] != '-' && p[1] != '+') ++p;
+        double value = 0.0;
+        if (const char* after = read_plain_decimal(p, end, value)) {
+          p = after;
+        } else {
+          const auto result = fast_float::from_chars(p, end, value);
+          if (result.ec != std::errc() || !std::isfinite(value)) return false;
+          p = result.ptr;
+        }
+        while (p != end && (*p == ' ' || *p == '\t')) ++p;
+        if (p != end && *p != ',') return false;
+        if (c < first_) {
+          index = value;
+        } else if (const std::int64_t dof = parsed_.columns[c - first_]; dof >= 0) {
+          frame[static_cast<std::size_t>(dof)] = value;
+        }
+      } else if (c < first_) {
+        return false;  // a missing time or frame
+      }
+      if (p == end) return c + 1 == columns_in_row_;
+      ++p;  // the comma
     }
   }
 

@@ -1,7 +1,14 @@
 // Pose readers: the odd-but-valid forms they accept and the errors they give, with locations.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <fast_float/fast_float.h>
 
 #include "posec/formats/pose_reader.hpp"
 #include "posec/formats/skeleton_json.hpp"
@@ -57,6 +64,38 @@ TEST(PoseCsv, CrlfBlankLinesSpacesAndNumberForms) {
   EXPECT_EQ(clip.frame(0)[4], 10.0);
   EXPECT_EQ(clip.frame(1)[4], 0.5);
   EXPECT_DOUBLE_EQ(clip.frame(1)[5], 2.0);
+}
+
+TEST(PoseCsv, EveryNumberFormReadsAsFastFloatReadsIt) {
+  // Plain decimals of 1 to 22 digits (the reader's own path takes up to 19 that fit 2^53), with
+  // signs, leading zeros, exponents and blanks around them: each value the bits fast_float gives.
+  std::mt19937_64 random(11);
+  std::string text = "elbow.angle,reach.t\n";
+  std::vector<double> expected;
+  for (int row = 0; row < 20000; ++row) {
+    std::string cells[2];
+    for (std::string& cell : cells) {
+      const int digits = 1 + static_cast<int>(random() % 22);
+      std::string number;
+      for (int d = 0; d < digits; ++d) number += static_cast<char>('0' + random() % 10);
+      const auto point = static_cast<int>(random() % static_cast<std::uint64_t>(digits + 1));
+      if (point > 0 && point < digits) number.insert(static_cast<std::size_t>(point), ".");
+      if (random() % 8 == 0) number += "e" + std::to_string(static_cast<int>(random() % 40) - 20);
+      const std::uint64_t sign = random() % 3;
+      double value = 0.0;
+      fast_float::from_chars(number.data(), number.data() + number.size(), value);
+      expected.push_back(sign == 1 ? -value : value);
+      cell = (sign == 1 ? "-" : sign == 2 ? "+" : "") + number;
+      if (random() % 4 == 0) cell = " " + cell + "\t";
+    }
+    text += cells[0] + "," + cells[1] + "\n";
+  }
+  const Clip clip = read_pose_csv(text, "p.csv", arm(), {}, {});
+  ASSERT_EQ(clip.frame_count(), expected.size() / 2);
+  for (std::size_t f = 0; f < clip.frame_count(); ++f) {
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(clip.frame(f)[4]), std::bit_cast<std::uint64_t>(expected[2 * f])) << f;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(clip.frame(f)[5]), std::bit_cast<std::uint64_t>(expected[2 * f + 1])) << f;
+  }
 }
 
 TEST(PoseCsv, QuotedHeaderNames) {
