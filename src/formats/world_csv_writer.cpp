@@ -119,7 +119,13 @@ std::size_t WorldCsvWriter::format_frames(std::size_t first_frame, std::size_t f
       const std::string_view name(quoted_names_[j]);
       const std::size_t most =
           2 * kCopySlack + prefix_size + name.size() + numbers * (kNumberTextMax + 1) + 16;
-      if (text.size() - used < most) text.resize(std::max(2 * text.size(), used + most));
+      if (text.size() - used < most) {
+        // Grown to what the rows left need at the rows' length so far: doubling took twice the
+        // memory a block needs where the first guess fell just short.
+        const std::size_t rows_done = f * joints + j;
+        const std::size_t per_row = rows_done > 0 ? used / rows_done + 1 : most;
+        text.resize(used + most + (frame_count * joints - rows_done) * per_row);
+      }
       char* p = text.data() + used;
       p = put_field(p, prefix_text, prefix.data());
       p = put_field(p, name, padded_names_[j].data());
