@@ -95,7 +95,12 @@ void store_8(char* at, std::uint64_t word) { std::memcpy(at, &word, 8); }
 // v as exactly `length` digits (1 to 24, zeros in front), v < 10^18; returns the end. It may write
 // up to 7 characters past the end.
 char* put_digits(char* at, std::uint64_t v, int length) {
-  if (length <= 8) {
+  static constexpr char kPairs[] =
+      "0001020304050607080910111213141516171819202122232425262728293031323334353637383940414243444546474849"
+      "5051525354555657585960616263646566676869707172737475767778798081828384858687888990919293949596979899";
+  if (length <= 2) {  // most whole parts: one load
+    std::memcpy(at, kPairs + 2 * v + static_cast<std::size_t>(2 - length), 2);
+  } else if (length <= 8) {
     store_8(at, ascii_8_digits(static_cast<std::uint32_t>(v)) >> (8 * (8 - length)));
   } else if (length <= 16) {
     store_8(at, ascii_8_digits(static_cast<std::uint32_t>(v / 100000000)) >> (8 * (16 - length)));
@@ -149,7 +154,19 @@ char* put_coarse(char* at, std::uint64_t bits, std::uint64_t top, std::uint64_t 
                  bool fraction, int exponent) {
   unsigned last = 0;
   bool lower_nonzero = fraction;
-  for (bool first = true; top / 10 > bottom / 10; first = false) {
+  bool first = true;
+  while (top / 10000 > bottom / 10000) {  // four digits at a time while four go
+    const std::uint64_t kept = nearest / 10000;
+    const auto gone = static_cast<unsigned>(nearest - kept * 10000);
+    lower_nonzero = lower_nonzero || (!first && last != 0) || gone % 1000 != 0;
+    last = gone / 1000;
+    nearest = kept;
+    top /= 10000;
+    bottom /= 10000;
+    exponent += 4;
+    first = false;
+  }
+  for (; top / 10 > bottom / 10; first = false) {
     top /= 10;
     bottom /= 10;
     if (!first) lower_nonzero = lower_nonzero || last != 0;
@@ -186,18 +203,18 @@ char* put_shortest_double(char* at, double value) {
   const u128 exact = u128{m} * scale;
   const int exact_shift = -e;
   auto nearest = static_cast<std::uint64_t>(exact >> exact_shift);
-  const u128 rest = exact_shift == 0 ? 0 : exact & ((u128{1} << exact_shift) - 1);
-  const u128 half = exact_shift == 0 ? 1 : u128{1} << (exact_shift - 1);
+  // The fraction's bits moved to the top of 128: compares with a half are compares with 2^127.
+  const u128 rest = exact_shift == 0 ? 0 : exact << (128 - exact_shift);
+  constexpr u128 kHalf = u128{1} << 127;
   // The bounds, (2m ± 1)·10^s / 2^(1-e); scaled to 10^-s units, the integers that read back to
   // value are [low_in, high_in].
   const int shift = exact_shift + 1;
-  const u128 mask = (u128{1} << shift) - 1;
   const u128 high = 2 * exact + scale;
   const u128 low = 2 * exact - scale;
   auto high_in = static_cast<std::uint64_t>(high >> shift);
-  if ((high & mask) == 0 && !even) --high_in;
+  if ((high << (128 - shift)) == 0 && !even) --high_in;  // exactly on the bound
   auto low_in = static_cast<std::uint64_t>(low >> shift);
-  if ((low & mask) != 0 || !even) ++low_in;
+  if ((low << (128 - shift)) != 0 || !even) ++low_in;
 
   // Coarsen while the bounds still hold a multiple of the next power of ten. Most values lose none,
   // one or two digits, which are chosen among without a branch (the count is as good as random, and
@@ -207,18 +224,19 @@ char* put_shortest_double(char* at, double value) {
   const std::uint64_t nearest_2 = nearest / 100;
   const auto digit_0 = static_cast<unsigned>(nearest - 10 * nearest_1);
   const auto digit_1 = static_cast<unsigned>(nearest_1 - 10 * nearest_2);
-  const int dropped = (high_in / 10 > bottom / 10 ? 1 : 0) + (high_in / 100 > bottom / 100 ? 1 : 0);
-  if (dropped == 2 && high_in / 1000 > bottom / 1000) {
+  const std::uint64_t top_1 = high_in / 10, bottom_1 = bottom / 10;
+  const std::uint64_t top_2 = high_in / 100, bottom_2 = bottom / 100;
+  const int dropped = (top_1 > bottom_1 ? 1 : 0) + (top_2 > bottom_2 ? 1 : 0);
+  if (dropped == 2 && top_2 / 10 > bottom_2 / 10) {
     return put_coarse(at, bits, high_in, bottom, nearest, rest != 0, -s);
   }
-  const std::uint64_t divisor = dropped == 0 ? 1 : dropped == 1 ? 10 : 100;
-  const std::uint64_t top = high_in / divisor;
-  const std::uint64_t floor = bottom / divisor;
+  const std::uint64_t top = dropped == 0 ? high_in : dropped == 1 ? top_1 : top_2;
+  const std::uint64_t floor = dropped == 0 ? bottom : dropped == 1 ? bottom_1 : bottom_2;
   const unsigned last = dropped == 1 ? digit_0 : digit_1;
   const bool lower_nonzero = rest != 0 || (dropped == 2 && digit_0 != 0);
-  const bool tie = dropped == 0 ? rest == half : last == 5 && !lower_nonzero;
+  const bool tie = dropped == 0 ? rest == kHalf : last == 5 && !lower_nonzero;
   if (tie) return nullptr;  // left to the library
-  const bool up = dropped == 0 ? rest > half : last > 5 || (last == 5 && lower_nonzero);
+  const bool up = dropped == 0 ? rest > kHalf : last > 5 || (last == 5 && lower_nonzero);
   std::uint64_t t = (dropped == 0 ? nearest : dropped == 1 ? nearest_1 : nearest_2) + (up ? 1 : 0);
   // The nearest multiple may fall just outside the bounds; the nearest inside is then the bound's.
   if (t <= floor) t = floor + 1;
