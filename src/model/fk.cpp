@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "model/affine_product.hpp"
 #include "model/fk_batch.hpp"
 
 namespace posec {
@@ -25,18 +26,9 @@ using Scalar = ops::ScalarNumber;
 
 Affine operator*(const Affine& a, const Affine& b) {
   Affine r;
-  for (int row = 0; row < 3; ++row) {
-    const double a0 = a.m[row * 4 + 0];
-    const double a1 = a.m[row * 4 + 1];
-    const double a2 = a.m[row * 4 + 2];
-    for (int c = 0; c < 4; ++c) {
-      r.m[row * 4 + c] = a0 * b.m[c] + a1 * b.m[4 + c] + a2 * b.m[8 + c];
-    }
-    r.m[row * 4 + 3] += a.m[row * 4 + 3];
-  }
+  multiply_affine(a, b, r);
   return r;
 }
-
 
 Affine local_matrix(const Skeleton& skeleton, std::size_t joint_index,
                     std::span<const double> phi) {

@@ -3,6 +3,8 @@
 // plain doubles).
 #include "model/trs.hpp"
 
+#include "model/affine_product.hpp"
+
 #include "hwy/highway.h"
 #include "model/channel_ops-inl.h"
 #include "model/frame_phi.hpp"
@@ -273,21 +275,39 @@ Trs local_trs(const Skeleton& skeleton, std::size_t joint_index, std::span<const
   return trs;
 }
 
-Affine trs_matrix(const Trs& trs) {
+namespace {
+
+// trs_matrix's entries into m, inline for compose_trs.
+inline void put_trs_matrix(const Trs& trs, Affine& m) {
   const auto& [x, y, z, w] = trs.rotation;
   const double r[9] = {1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * w * z, 2 * x * z + 2 * w * y,
                        2 * x * y + 2 * w * z, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * w * x,
                        2 * x * z - 2 * w * y, 2 * y * z + 2 * w * x, 1 - 2 * x * x - 2 * y * y};
-  Affine m;
   for (int row = 0; row < 3; ++row) {
     for (int c = 0; c < 3; ++c) m(row, c) = r[row * 3 + c] * trs.scale[c];
     m(row, 3) = trs.translation[row];
   }
+}
+
+}  // namespace
+
+Affine trs_matrix(const Trs& trs) {
+  Affine m;
+  put_trs_matrix(trs, m);
   return m;
 }
 
 void compose_trs(const Affine* parent, const Trs& trs, Affine& out) {
-  out = parent == nullptr ? trs_matrix(trs) : *parent * trs_matrix(trs);
+  if (parent == nullptr) {
+    put_trs_matrix(trs, out);
+    return;
+  }
+  // The same operations as *parent * trs_matrix(trs), in one function: the same bits.
+  Affine local;
+  put_trs_matrix(trs, local);
+  Affine product;
+  multiply_affine(*parent, local, product);
+  out = product;
 }
 
 }  // namespace posec
