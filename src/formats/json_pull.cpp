@@ -13,6 +13,8 @@
 
 #include <fast_float/fast_float.h>
 
+#include "formats/plain_decimal.hpp"
+
 namespace posec::json {
 
 namespace {
@@ -305,13 +307,22 @@ PullParser::Lexeme PullParser::lex_number(std::size_t start, bool& need_more) {
     return false;
   };
   bool integer = true;
-  if (view_[i] == '-') ++i;
+  bool exponent = false;
+  // The digits as one integer, for plain_decimal.hpp's exact path.
+  std::uint64_t w = 0;
+  std::size_t digits = 0, fraction = 0;
+  const auto take = [&](std::size_t at) {
+    w = w * 10 + static_cast<unsigned>(view_[at] - '0');
+    ++digits;
+  };
+  const bool negative = view_[i] == '-';
+  if (negative) ++i;
   if (!have(i)) return Lexeme::Invalid;
   if (view_[i] == '0') {
-    ++i;
+    take(i++);
   } else if (view_[i] >= '1' && view_[i] <= '9') {
-    ++i;
-    while (have(i) && is_digit(view_[i])) ++i;
+    take(i++);
+    while (have(i) && is_digit(view_[i])) take(i++);
     if (need_more) return Lexeme::Invalid;
   } else {
     return Lexeme::Invalid;
@@ -320,11 +331,15 @@ PullParser::Lexeme PullParser::lex_number(std::size_t start, bool& need_more) {
     integer = false;
     ++i;
     if (!have(i) || !is_digit(view_[i])) return Lexeme::Invalid;
-    while (have(i) && is_digit(view_[i])) ++i;
+    while (have(i) && is_digit(view_[i])) {
+      take(i++);
+      ++fraction;
+    }
   }
   if (need_more) return Lexeme::Invalid;
   if (have(i) && (view_[i] == 'e' || view_[i] == 'E')) {
     integer = false;
+    exponent = true;
     ++i;
     if (have(i) && (view_[i] == '+' || view_[i] == '-')) ++i;
     if (!have(i) || !is_digit(view_[i])) return Lexeme::Invalid;
@@ -335,6 +350,8 @@ PullParser::Lexeme PullParser::lex_number(std::size_t start, bool& need_more) {
   number_integer_ = integer;
   if (integer && number_text_ == "-0") {
     number_ = 0.0;  // nlohmann reads "-0" as the integer 0
+  } else if (!exponent && is_exact_decimal(w, digits)) {
+    number_ = exact_decimal(w, fraction, negative);
   } else {
     // Correctly rounded, as strtod (nlohmann's floats and large integers) and the conversion of an
     // int64 or uint64 (nlohmann's other integers) are.

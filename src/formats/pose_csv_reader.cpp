@@ -9,6 +9,7 @@
 
 #include "base/suggest.hpp"
 #include "formats/line_pieces.hpp"
+#include "formats/plain_decimal.hpp"
 #include "formats/pose_finish.hpp"
 #include "formats/shown_text.hpp"
 #include "formats/text_window.hpp"
@@ -96,38 +97,6 @@ void split(const Line& line, const std::string& source, std::vector<Field>& fiel
     if (i >= s.size()) break;
     ++i;  // the comma
   }
-}
-
-// A plain decimal at p ("-12.3456": a sign, at most 19 digits with at least one before and after
-// any point, no exponent) whose digits w fit 2^53: it is w / 10^f with both exact doubles, so one
-// correctly rounded division gives the double nearest it, the bits fast_float gives, at a fraction
-// of the work. Returns the number's end, or null for fast_float to read whatever is there.
-const char* read_plain_decimal(const char* p, const char* end, double& value) {
-  static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8, 1e9,
-                                       1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18};
-  const bool negative = p != end && *p == '-';
-  if (negative) ++p;
-  const auto digit = [end](const char* at) {
-    return at != end ? static_cast<unsigned>(static_cast<unsigned char>(*at)) - unsigned{'0'} : 10u;
-  };
-  std::uint64_t w = 0;
-  const char* const digits = p;
-  for (unsigned d = digit(p); d <= 9; d = digit(++p)) w = w * 10 + d;
-  std::size_t count = static_cast<std::size_t>(p - digits);
-  if (count == 0) return nullptr;
-  std::size_t fraction = 0;
-  if (p != end && *p == '.') {
-    const char* const point = ++p;
-    for (unsigned d = digit(p); d <= 9; d = digit(++p)) w = w * 10 + d;
-    fraction = static_cast<std::size_t>(p - point);
-    if (fraction == 0) return nullptr;
-    count += fraction;
-  }
-  if (count > 19 || w > (std::uint64_t{1} << 53)) return nullptr;
-  if (p != end && (*p == 'e' || *p == 'E')) return nullptr;
-  const double magnitude = static_cast<double>(w) / kPowers[fraction];
-  value = negative ? -magnitude : magnitude;
-  return p;
 }
 
 enum class IndexColumn { None, Time, Frame };

@@ -194,6 +194,39 @@ TEST(PoseJson, ObjectAndDenseRowsAgree) {
   EXPECT_EQ(objects.frame(1)[4], 10.0);
 }
 
+TEST(PoseJson, EveryNumberFormReadsAsFastFloatReadsIt) {
+  // JSON numbers of 1 to 22 digits (the reader's own path takes up to 19 that fit 2^53), with
+  // signs, fractions and exponents: each value the bits fast_float gives.
+  std::mt19937_64 random(12);
+  std::string text = R"({"format": "posec-pose", "version": 1, "dofs": ["elbow.angle", "reach.t"], "frames": [)";
+  std::vector<double> expected;
+  for (int row = 0; row < 20000; ++row) {
+    text += row == 0 ? "[" : ", [";
+    for (int cell = 0; cell < 2; ++cell) {
+      const int digits = 1 + static_cast<int>(random() % 22);
+      std::string number(1, static_cast<char>('1' + random() % 9));
+      for (int d = 1; d < digits; ++d) number += static_cast<char>('0' + random() % 10);
+      if (random() % 3 == 0) number = "0." + number;  // a leading zero, as JSON allows it
+      const auto point = static_cast<std::size_t>(random() % number.size());
+      if (number.find('.') == std::string::npos && point > 0) number.insert(point, ".");
+      if (random() % 8 == 0) number += "e" + std::to_string(static_cast<int>(random() % 40) - 20);
+      if (random() % 2 == 0) number = "-" + number;
+      double value = 0.0;
+      fast_float::from_chars(number.data(), number.data() + number.size(), value);
+      expected.push_back(value);
+      text += (cell == 0 ? "" : ", ") + number;
+    }
+    text += "]";
+  }
+  text += "]}";
+  const Clip clip = read_pose_json(text, "p.json", arm(), {}, {});
+  ASSERT_EQ(clip.frame_count(), expected.size() / 2);
+  for (std::size_t f = 0; f < clip.frame_count(); ++f) {
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(clip.frame(f)[4]), std::bit_cast<std::uint64_t>(expected[2 * f])) << f;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(clip.frame(f)[5]), std::bit_cast<std::uint64_t>(expected[2 * f + 1])) << f;
+  }
+}
+
 TEST(PoseJson, RadiansByFileUnits) {
   const Clip clip = read_pose_json(
       R"({"format": "posec-pose", "version": 1, "units": {"angle": "rad"},
