@@ -53,7 +53,13 @@ for ((r = 1; r <= rounds; r++)); do
     m=$(time_rss_kb "$tmp/time")
     ((m > rss[k])) && rss[k]=$m
     times[k]+="$t "
-    [[ $k == 0 ]] && plain=$t
+    if [[ $k == 0 ]]; then
+      plain=$t
+      # /usr/bin/time counts wall time in hundredths: a ratio to a plain conversion under that
+      # would divide by nothing.
+      awk -v b="$plain" 'BEGIN { exit !(b < 0.01) }' &&
+        die "the plain conversion took under 0.01 s, too short to take ratios to: use a larger input (--size MB, or --input FILE)"
+    fi
     ratio=$(awk -v a="$t" -v b="$plain" 'BEGIN { printf "%.2f", a / b }')
     ratios[k]+="$ratio "
     line+=" ${names[k]} ${t} s (${ratio}×)"
